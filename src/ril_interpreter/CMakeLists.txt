@@ -1,0 +1,90 @@
+cmake_minimum_required(VERSION 3.10)
+project(ril_interpreter)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs ril_msgs)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GVC REQUIRED libgvc libcgraph)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ril_interpreter ril_interpreter_render
+  CATKIN_DEPENDS roscpp std_msgs ril_msgs
+)
+
+set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/config/lexicon.yaml)
+
+# ROS-free core.
+add_library(ril_interpreter
+  src/types.cpp
+  src/text.cpp
+  src/lexicon.cpp
+  src/ril_reader.cpp
+  src/english_reader.cpp
+  src/interpreter.cpp
+  src/topological_map.cpp
+  src/format.cpp
+)
+target_include_directories(ril_interpreter PUBLIC include)
+target_link_libraries(ril_interpreter yaml-cpp)
+
+# Graphviz rendering of the topological map (PNG/SVG), ROS-free.
+add_library(ril_interpreter_render src/graph_render.cpp)
+target_include_directories(ril_interpreter_render PUBLIC include PRIVATE ${GVC_INCLUDE_DIRS})
+target_link_libraries(ril_interpreter_render ${GVC_LIBRARIES})
+
+# ROS <-> core translation, shared by the nodes.
+add_library(ril_interpreter_ros src/ros_conversions.cpp)
+target_include_directories(ril_interpreter_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(ril_interpreter_ros ril_interpreter ${catkin_LIBRARIES})
+add_dependencies(ril_interpreter_ros ${catkin_EXPORTED_TARGETS})
+
+add_executable(ril_parse src/tools/ril_parse.cpp)
+target_link_libraries(ril_parse ril_interpreter ril_interpreter_render)
+target_compile_definitions(ril_parse PRIVATE RIL_DEFAULT_LEXICON="${RIL_LEXICON}")
+
+add_executable(ril_bench bench/ril_bench.cpp)
+target_link_libraries(ril_bench ril_interpreter)
+target_compile_definitions(ril_bench PRIVATE RIL_DEFAULT_LEXICON="${RIL_LEXICON}")
+
+add_executable(ril_interpreter_node src/nodes/ril_interpreter_node.cpp)
+target_link_libraries(ril_interpreter_node ril_interpreter_ros)
+
+add_executable(route_client_node src/nodes/route_client_node.cpp)
+target_link_libraries(route_client_node ril_interpreter_ros ril_interpreter_render)
+
+add_executable(roundtrip_bench_node bench/roundtrip_bench_node.cpp)
+target_link_libraries(roundtrip_bench_node ${catkin_LIBRARIES})
+target_include_directories(roundtrip_bench_node PRIVATE ${catkin_INCLUDE_DIRS})
+add_dependencies(roundtrip_bench_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ril_interpreter ril_interpreter_render ril_interpreter_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ril_parse ril_interpreter_node route_client_node ril_bench roundtrip_bench_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/ril_interpreter/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(ril_interpreter_test
+    test/test_lexicon.cpp
+    test/test_ril_syntax.cpp
+    test/test_robustness.cpp
+    test/test_golden.cpp
+    test/test_english.cpp
+    test/test_topological_map.cpp
+    test/test_format.cpp
+  )
+  target_link_libraries(ril_interpreter_test ril_interpreter)
+  target_compile_definitions(ril_interpreter_test PRIVATE
+    RIL_DEFAULT_LEXICON="${RIL_LEXICON}"
+    RIL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data/golden")
+endif()

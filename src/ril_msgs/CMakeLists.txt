@@ -1,0 +1,19 @@
+cmake_minimum_required(VERSION 3.10)
+project(ril_msgs)
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
+
+add_message_files(FILES
+  Diagnostic.msg
+  LandmarkRef.msg
+  SpatialRelation.msg
+  SymbolicAction.msg
+  SymbolicRoute.msg
+  TopologicalEdge.msg
+  TopologicalMap.msg
+  TopologicalNode.msg
+)
+add_service_files(FILES ParseRoute.srv)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
