@@ -186,7 +186,7 @@ english:
   # Forms of "to be": an instruction only when the clause names a landmark.
   weak_verbs: [is, are, am, was]
   # Continue the current walk: "go on", "keep walking".
-  continuation: [go on, keep, keeps, continue, continues, carry on, still]
+  continuation: [go on, walk on, move on, keep, keeps, continue, continues, carry on, still]
   # Words that end a clause and start the next one.
   clause_breaks: [and, then, and then, afterward, afterwards, after that]
   # "until ...": the rest of the clause is where the walk ends.

@@ -1,5 +1,6 @@
 // The RIL parser: route text -> instructions -> words -> constituents.
 #include <algorithm>
+#include <cctype>
 
 #include "ril_interpreter/front_ends.h"
 
@@ -48,6 +49,9 @@ RawInstruction readStatement(std::string_view text, TextSpan span, const std::ve
   } else if (!words[i].punct && lexicon.findCommand(words[i].norm)) {
     instr.notes.push_back(note(Severity::kWarning, words[i].pos,
                                "'$' missing before the command", "$" + words[i].norm, true));
+  } else {
+    instr.problem = "not a RIL instruction";
+    return instr;
   }
   if (i >= words.size() || words[i].punct) {
     instr.problem = "not a RIL instruction";
@@ -151,7 +155,14 @@ Language detectLanguage(std::string_view text) {
     } else if (isSpace(c) || c == '\n' || c == ';') {
       ++i;
     } else {
-      return c == '$' ? Language::kRil : Language::kEnglish;
+      // "$GO(..." or a slip like "GO(...": RIL; anything else is prose.
+      if (c == '$') return Language::kRil;
+      size_t end = i;
+      while (end < text.size() && std::isalpha(static_cast<unsigned char>(text[end]))) ++end;
+      const std::string_view word = text.substr(i, end - i);
+      while (end < text.size() && isSpace(text[end])) ++end;
+      const bool call = end < text.size() && text[end] == '(';
+      return call && commandFromString(word) ? Language::kRil : Language::kEnglish;
     }
   }
   return Language::kRil;

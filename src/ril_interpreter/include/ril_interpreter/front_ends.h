@@ -17,7 +17,7 @@ std::vector<RawInstruction> readRil(std::string_view text, const Lexicon& lexico
 // Controlled English (docs/ril.md): imperative and descriptive route sentences.
 std::vector<RawInstruction> readEnglish(std::string_view text, const Lexicon& lexicon);
 
-// Auto-detection: RIL when the first instruction of the text starts with '$'.
+// Auto-detection: RIL when the first instruction starts with '$' (or is COMMAND(...)).
 Language detectLanguage(std::string_view text);
 
 }  // namespace ril_interpreter

@@ -1,0 +1,20 @@
+// Translation between the interpreter's core types and ril_msgs (the only ROS-aware code
+// besides the node mains).
+#pragma once
+
+#include <ril_msgs/SymbolicRoute.h>
+#include <ril_msgs/TopologicalMap.h>
+
+#include "ril_interpreter/lexicon.h"
+#include "ril_interpreter/route.h"
+#include "ril_interpreter/topological_map.h"
+
+namespace ril_interpreter {
+
+ril_msgs::SymbolicRoute toMsg(const SymbolicRoute& route, const Lexicon& lexicon);
+ril_msgs::TopologicalMap toMsg(const TopologicalMap& map, const SymbolicRoute& route,
+                               const Lexicon& lexicon);
+// The map's graph (nodes, edges, labels) back in core form, e.g. to write DOT.
+TopologicalMap fromMsg(const ril_msgs::TopologicalMap& msg);
+
+}  // namespace ril_interpreter

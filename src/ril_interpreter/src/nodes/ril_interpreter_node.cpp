@@ -1,0 +1,70 @@
+// ril_interpreter_node: reads routes, publishes their symbolic script and topological map
+// (topics, service and parameters: ../../README.md of this package).
+#include <ros/package.h>
+#include <ros/ros.h>
+#include <ril_msgs/ParseRoute.h>
+#include <std_msgs/String.h>
+
+#include "ril_interpreter/interpreter.h"
+#include "ril_interpreter/ros_conversions.h"
+
+using namespace ril_interpreter;
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "ril_interpreter_node");
+  ros::NodeHandle nh, pnh("~");
+  const std::string lexicon_path = pnh.param<std::string>(
+      "lexicon", ros::package::getPath("ril_interpreter") + "/config/lexicon.yaml");
+  const int max_bytes = pnh.param("max_route_bytes", 64 * 1024);
+  const auto language = languageFromString(pnh.param<std::string>("language", "auto"));
+  if (max_bytes <= 0 || !language) {
+    ROS_FATAL("~max_route_bytes must be > 0 and ~language one of auto, ril, en");
+    return 1;
+  }
+  std::unique_ptr<Interpreter> interpreter;
+  try {
+    interpreter = std::make_unique<Interpreter>(Lexicon::fromFile(lexicon_path),
+                                                InterpreterOptions{static_cast<size_t>(max_bytes)});
+  } catch (const LexiconError& e) {
+    ROS_FATAL("cannot load the lexicon: %s", e.what());
+    return 1;
+  }
+  const auto interpret = [&](const std::string& text, Language lang, ril_msgs::SymbolicRoute& route,
+                             ril_msgs::TopologicalMap& map) {
+    const SymbolicRoute result = interpreter->interpret(text, lang);
+    route = toMsg(result, interpreter->lexicon());
+    map = toMsg(buildTopologicalMap(result, interpreter->lexicon()), result, interpreter->lexicon());
+    route.header.stamp = map.header.stamp = ros::Time::now();
+    if (!route.executable)
+      ROS_WARN("route refused: %s", route.diagnostics.empty() ? "" : route.diagnostics.back().message.c_str());
+  };
+  ros::Publisher route_pub = nh.advertise<ril_msgs::SymbolicRoute>("symbolic_route", 1, true);
+  ros::Publisher map_pub = nh.advertise<ril_msgs::TopologicalMap>("topological_map", 1, true);
+  ros::Subscriber sub = nh.subscribe<std_msgs::String>(
+      "route", 10,
+      [&](const std_msgs::String::ConstPtr& msg) {
+        ril_msgs::SymbolicRoute route;
+        ril_msgs::TopologicalMap map;
+        interpret(msg->data, *language, route, map);
+        route_pub.publish(route);
+        map_pub.publish(map);
+      },
+      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
+  ros::ServiceServer service = nh.advertiseService<ril_msgs::ParseRoute::Request, ril_msgs::ParseRoute::Response>(
+      "parse_route", [&](ril_msgs::ParseRoute::Request& req, ril_msgs::ParseRoute::Response& res) {
+        const auto lang = req.language.empty() ? language : languageFromString(req.language);
+        if (!lang) {  // answered, not failed: the caller learns which field is wrong
+          ril_msgs::Diagnostic d;
+          d.severity = ril_msgs::Diagnostic::ERROR;
+          d.message = "request field 'language' is '" + req.language + "'";
+          d.expected = "auto, ril, en or empty";
+          res.route.diagnostics.push_back(d);
+          return true;
+        }
+        interpret(req.text, *lang, res.route, res.map);
+        return true;
+      });
+  ROS_INFO("ril_interpreter_node ready (lexicon %s)", lexicon_path.c_str());
+  ros::spin();
+  return 0;
+}
