@@ -50,6 +50,15 @@ add_executable(ril_parse src/tools/ril_parse.cpp)
 target_link_libraries(ril_parse ril_interpreter ril_interpreter_render)
 target_compile_definitions(ril_parse PRIVATE RIL_DEFAULT_LEXICON="${RIL_LEXICON}")
 
+add_executable(ril_bench bench/ril_bench.cpp)
+target_link_libraries(ril_bench ril_interpreter)
+target_compile_definitions(ril_bench PRIVATE RIL_DEFAULT_LEXICON="${RIL_LEXICON}")
+
+add_executable(roundtrip_bench_node bench/roundtrip_bench_node.cpp)
+target_include_directories(roundtrip_bench_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(roundtrip_bench_node ril_interpreter ${catkin_LIBRARIES})
+add_dependencies(roundtrip_bench_node ${catkin_EXPORTED_TARGETS})
+
 add_executable(ril_interpreter_node src/nodes/ril_interpreter_node.cpp)
 target_link_libraries(ril_interpreter_node ril_interpreter_ros)
 
@@ -59,7 +68,7 @@ target_link_libraries(route_client_node ril_interpreter_ros ril_interpreter_rend
 install(TARGETS ril_interpreter ril_interpreter_render ril_interpreter_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS ril_parse ril_interpreter_node route_client_node
+install(TARGETS ril_parse ril_interpreter_node route_client_node ril_bench roundtrip_bench_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ril_interpreter/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -43,6 +43,7 @@ class Json {
     return *this;
   }
   Json& value(std::string_view s) { return item().str(s); }
+  Json& value(const char* s) { return value(std::string_view(s)); }  // not the bool overload
   Json& value(uint64_t n) { return item().raw(std::to_string(n)); }
   Json& value(bool b) { return item().raw(b ? "true" : "false"); }
   Json& open(char c) {

@@ -346,8 +346,8 @@ Interpreter::Interpreter(Lexicon lexicon, InterpreterOptions options)
 SymbolicRoute Interpreter::interpret(std::string_view text, Language language) const {
   SymbolicRoute route;
   route.language = language == Language::kAuto ? detectLanguage(text) : language;
+  route.text = std::string(text);
   if (text.size() > options_.max_text_bytes) {
-    route.text = std::string(text.substr(0, 256));
     route.diagnostics.push_back(
         {Severity::kError, {},
          "route refused: it has " + std::to_string(text.size()) + " bytes",
@@ -355,7 +355,6 @@ SymbolicRoute Interpreter::interpret(std::string_view text, Language language) c
     route.executable = false;
     return route;
   }
-  route.text = std::string(text);
   const std::vector<RawInstruction> raw = route.language == Language::kEnglish
                                               ? readEnglish(route.text, lexicon_)
                                               : readRil(route.text, lexicon_);

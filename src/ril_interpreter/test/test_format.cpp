@@ -25,6 +25,10 @@ TEST(Format, JsonCarriesEveryActionWithItsScriptLine) {
   const std::string json = routeToJson(route, shippedInterpreter().lexicon());
   EXPECT_EQ(json.front(), '{');
   EXPECT_NE(json.find("\"executable\":true"), std::string::npos);
+  EXPECT_NE(json.find("\"language\":\"ril\""), std::string::npos);
+  EXPECT_NE(json.find("{\"segment\":3,\"action\":\"VIEW\",\"variables\":[\"x\",\"p2\"]"),
+            std::string::npos);
+  EXPECT_NE(json.find("\"feature_class\":\"Symbol\""), std::string::npos);
   EXPECT_NE(json.find("\"script\":\"3-!VIEW(x,p2);;LOC(p2,RIGHT(LM3,rsys5));;LM3( KarStadt,Symbol)\""),
             std::string::npos);
   EXPECT_NE(json.find("\"source_instruction\":\"$PASS(KarStadt, RIGHT)\""), std::string::npos);

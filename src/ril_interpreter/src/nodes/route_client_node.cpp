@@ -1,11 +1,13 @@
 // route_client_node: publishes a route file on `route` as `rostopic pub -l` does, waits for
 // its symbolic route and topological map, prints the script and writes the map as DOT, PNG
-// and SVG into ~output_dir. Exits 0 when the route is executable.
+// and SVG into ~output_dir, with result.txt saying whether the route is executable (then the
+// exit code is 0).
 #include <ros/ros.h>
 #include <ril_msgs/SymbolicRoute.h>
 #include <ril_msgs/TopologicalMap.h>
 #include <std_msgs/String.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -50,7 +52,9 @@ int main(int argc, char** argv) {
   std::cout << route->script << std::flush;
   for (const auto& d : route->diagnostics)
     std::cerr << route_file << ":" << d.line << ":" << d.column << ": " << d.message << "\n";
+  std::filesystem::create_directories(output_dir);
   const std::string dot = ril_interpreter::mapToDot(ril_interpreter::fromMsg(*map));
+  std::ofstream(output_dir + "/result.txt") << "executable: " << (route->executable ? "true" : "false") << "\n";
   std::ofstream(output_dir + "/topological_map.dot") << dot;
   std::ofstream(output_dir + "/symbolic_route.txt") << route->script;
   std::string error;

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>ril_system_tests</name>
+  <version>0.1.0</version>
+  <description>Cross-package rostest suites of the route instruction stack and their data
+    (the paper's golden example). Linked into the workspace as src/ril_system_tests.</description>
+  <maintainer email="dev@example.org">RIL stack developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>std_msgs</test_depend>
+  <test_depend>ril_msgs</test_depend>
+  <test_depend>ril_interpreter</test_depend>
+</package>
