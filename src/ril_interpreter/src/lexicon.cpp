@@ -25,8 +25,14 @@ class LexiconLoader {
                                   "directions, prepositions, counts, landmarks, english");
     checkKeys(root, {"commands", "directions", "prepositions", "counts", "landmarks", "english"});
     loadEnglish(required(root, "english", "the english section"));
-    loadDirections(required(root, "directions", "the directions section"));
-    loadPrepositions(required(root, "prepositions", "the prepositions section"));
+    const YAML::Node directions = required(root, "directions", "the directions section");
+    loadDirections(directions);
+    if (!lex_.findDirection("FORWARD"))
+      fail(directions, "directions must include FORWARD, the heading of a plain walk");
+    const YAML::Node prepositions = required(root, "prepositions", "the prepositions section");
+    loadPrepositions(prepositions);
+    if (!lex_.findPreposition("AT"))
+      fail(prepositions, "prepositions must include AT, the region of a plain position");
     loadCounts(required(root, "counts", "the counts section"));
     loadLandmarks(required(root, "landmarks", "the landmarks section"));
     loadCommands(required(root, "commands", "the commands section"));

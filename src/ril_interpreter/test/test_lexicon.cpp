@@ -18,6 +18,7 @@ const std::string kMinimal = R"(commands:
   TURN: {syntax: "Direction", action: CH_ORIENT, relation: TO, region: FORWARD}
 directions:
   LEFT: [left]
+  FORWARD: [ahead]
 prepositions:
   AT: {relation: LOC, class: location, region: AT, words: [at]}
 counts:
@@ -113,7 +114,7 @@ TEST(Lexicon, MinimalLexiconLoads) {
 
 TEST(Lexicon, ErrorsNameTheLineAndTheReason) {
   std::string reason;
-  EXPECT_EQ(errorLine(replaced(kMinimal, "class: Symbol", "class: Smell"), &reason), 18);
+  EXPECT_EQ(errorLine(replaced(kMinimal, "class: Symbol", "class: Smell"), &reason), 19);
   EXPECT_NE(reason.find("must be one of Shape, Color, Symbol, Texture"), std::string::npos) << reason;
 
   EXPECT_EQ(errorLine(replaced(kMinimal, "  TURN: {syntax: \"Direction\", action: CH_ORIENT, relation: TO, region: FORWARD}\n", ""), &reason), 2);
@@ -125,10 +126,10 @@ TEST(Lexicon, ErrorsNameTheLineAndTheReason) {
   EXPECT_EQ(errorLine(replaced(kMinimal, "\"Direction\", action", "\"Heading\", action"), &reason), 10);
   EXPECT_NE(reason.find("not Count, Pre, Direction or Landmark"), std::string::npos) << reason;
 
-  EXPECT_EQ(errorLine(replaced(kMinimal, "synonyms: [Lidl store]", "synonyms: [Lidl store], colour: blue"), &reason), 18);
+  EXPECT_EQ(errorLine(replaced(kMinimal, "synonyms: [Lidl store]", "synonyms: [Lidl store], colour: blue"), &reason), 19);
   EXPECT_NE(reason.find("unknown key 'colour'"), std::string::npos) << reason;
 
-  EXPECT_EQ(errorLine(replaced(kMinimal, "  2: [second]", "  2: [second, 2nd]\n  3: [2nd]"), &reason), 17);
+  EXPECT_EQ(errorLine(replaced(kMinimal, "  2: [second]", "  2: [second, 2nd]\n  3: [2nd]"), &reason), 18);
   EXPECT_NE(reason.find("already has another"), std::string::npos) << reason;
 
   EXPECT_EQ(errorLine(replaced(kMinimal, "relation: LOC, region: AT}\n  STOP", "relation: LOC, region: AT, defaults: {Landmark1: Nowhere}}\n  STOP"), &reason), 2);
@@ -138,6 +139,17 @@ TEST(Lexicon, ErrorsNameTheLineAndTheReason) {
   EXPECT_GE(yaml_line, 12);  // where the parser notices the unclosed list
   EXPECT_LE(yaml_line, 14);
   EXPECT_NE(reason.find("not valid YAML"), std::string::npos) << reason;
+}
+
+TEST(Lexicon, TheEnglishDefaultsMustExist) {
+  std::string reason;
+  EXPECT_EQ(errorLine(replaced(kMinimal, "  FORWARD: [ahead]\n", ""), &reason), 12);
+  EXPECT_NE(reason.find("must include FORWARD"), std::string::npos) << reason;
+  // With them, English reads with any lexicon.
+  const Interpreter interpreter(Lexicon::fromString(kMinimal, "minimal.yaml"));
+  // This GO has no free_relation, so a walk without landmark keeps the relation TO.
+  EXPECT_EQ(formatFig4(interpreter.interpret("Go ahead."), interpreter.lexicon()),
+            "1-!GO(x,d1);;TO(d1,FORWARD(rsys1));;-----\n");
 }
 
 TEST(Lexicon, MissingFileIsNamed) {
