@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
               gen_s, ril_forms_used, generator.formCount(),
               static_cast<unsigned long long>(generator.rejected()));
   bool ok = check("RIL", *interpreter, ril, static_cast<uint64_t>(routes * per_route));
-  if (english_routes > 0) ok &= check("English", *interpreter, english, 0);
+  if (english_routes > 0) ok &= check("English", *interpreter, english, 0);  // discourse rules may merge clauses
   ok &= check("Fig. 2 RIL", *interpreter, fig2_ril, 0);
   ok &= check("Fig. 2 English", *interpreter, fig2_en, 0);
   std::printf("\n");

@@ -108,16 +108,16 @@ class RouteGenerator {
   }
 
   // A controlled-English route of about n instructions (sentences of one or two).
+  // A controlled-English route of n >= 2 instructions: a start sentence, sentences of one or
+  // two instructions, a stop sentence.
   std::string englishRoute(int n) {
-    std::string out;
-    int made = 0;
-    while (made < n) {
-      const bool first = made == 0, last = made >= n - 1;
-      int instructions = 0;
-      out += englishSentence(first, last, &instructions);
-      made += instructions;
-      out += made < n ? ' ' : '\n';
-    }
+    int instructions = 0;
+    std::string out = englishSentence(Part::kFirst, &instructions);
+    for (int made = 1; made < n - 1; made += instructions)
+      out += ' ' + englishSentence(made + 2 <= n - 1 ? Part::kMiddle : Part::kMiddleSingle,
+                                   &instructions);
+    out += ' ' + englishSentence(Part::kLast, &instructions);
+    out += '\n';
     return out;
   }
 
@@ -244,23 +244,25 @@ class RouteGenerator {
   std::string direction() { return lower(lex_.directions()[pick(lex_.directions().size())]); }
   std::string side() { return lower(lex_.directions()[any(sides_)]); }
 
-  std::string englishSentence(bool first, bool last, int* instructions) {
+  enum class Part { kFirst, kMiddle, kMiddleSingle, kLast };
+
+  std::string englishSentence(Part part, int* instructions) {
     for (int attempt = 0; attempt < 1000; ++attempt) {
       std::string s;
       int n = 1;
-      if (first) {
+      if (part == Part::kFirst) {
         switch (pick(3)) {
           case 0: s = "Start at the " + landmark() + "."; break;
           case 1: s = "Start with the " + landmark() + " on your " + side() + "."; break;
           default: s = "Begin near the " + landmark() + "."; break;
         }
-      } else if (last) {
+      } else if (part == Part::kLast) {
         switch (pick(2)) {
           case 0: s = "Stop at the " + landmark() + "."; break;
           default: s = "Stop with the " + landmark() + " on your " + side() + "."; break;
         }
       } else {
-        switch (pick(14)) {
+        switch (pick(part == Part::kMiddle ? 14 : 12)) {
           case 0: s = "Go " + direction() + "."; break;
           case 1: s = "Walk to the " + landmark() + "."; break;
           case 2: s = "Go " + direction() + " to the " + landmark() + "."; break;
