@@ -100,6 +100,15 @@ ril_msgs::TopologicalMap toMsg(const TopologicalMap& map, const SymbolicRoute& r
   return msg;
 }
 
+void interpretToMsgs(const Interpreter& interpreter, const std::string& text, Language language,
+                     const ros::Time& stamp, ril_msgs::SymbolicRoute* route,
+                     ril_msgs::TopologicalMap* map) {
+  const SymbolicRoute result = interpreter.interpret(text, language);
+  *route = toMsg(result, interpreter.lexicon());
+  *map = toMsg(buildTopologicalMap(result, interpreter.lexicon()), result, interpreter.lexicon());
+  route->header.stamp = map->header.stamp = stamp;
+}
+
 TopologicalMap fromMsg(const ril_msgs::TopologicalMap& msg) {
   TopologicalMap map;
   std::unordered_map<std::string, size_t> index;

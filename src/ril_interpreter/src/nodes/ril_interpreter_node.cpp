@@ -1,11 +1,10 @@
 // ril_interpreter_node: reads routes, publishes their symbolic script and topological map
-// (topics, service and parameters: ../../README.md of this package).
+// (topics, service and parameters: the package README).
 #include <ros/package.h>
 #include <ros/ros.h>
 #include <ril_msgs/ParseRoute.h>
 #include <std_msgs/String.h>
 
-#include "ril_interpreter/interpreter.h"
 #include "ril_interpreter/ros_conversions.h"
 
 using namespace ril_interpreter;
@@ -29,39 +28,30 @@ int main(int argc, char** argv) {
     ROS_FATAL("cannot load the lexicon: %s", e.what());
     return 1;
   }
-  const auto interpret = [&](const std::string& text, Language lang, ril_msgs::SymbolicRoute& route,
-                             ril_msgs::TopologicalMap& map) {
-    const SymbolicRoute result = interpreter->interpret(text, lang);
-    route = toMsg(result, interpreter->lexicon());
-    map = toMsg(buildTopologicalMap(result, interpreter->lexicon()), result, interpreter->lexicon());
-    route.header.stamp = map.header.stamp = ros::Time::now();
-    if (!route.executable)
-      ROS_WARN("route refused: %s", route.diagnostics.empty() ? "" : route.diagnostics.back().message.c_str());
-  };
   ros::Publisher route_pub = nh.advertise<ril_msgs::SymbolicRoute>("symbolic_route", 1, true);
   ros::Publisher map_pub = nh.advertise<ril_msgs::TopologicalMap>("topological_map", 1, true);
-  ros::Subscriber sub = nh.subscribe<std_msgs::String>(
-      "route", 10,
-      [&](const std_msgs::String::ConstPtr& msg) {
-        ril_msgs::SymbolicRoute route;
-        ril_msgs::TopologicalMap map;
-        interpret(msg->data, *language, route, map);
-        route_pub.publish(route);
-        map_pub.publish(map);
-      },
-      ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay());
-  ros::ServiceServer service = nh.advertiseService<ril_msgs::ParseRoute::Request, ril_msgs::ParseRoute::Response>(
-      "parse_route", [&](ril_msgs::ParseRoute::Request& req, ril_msgs::ParseRoute::Response& res) {
+  const auto on_route = [&](const std_msgs::String::ConstPtr& msg) {
+    ril_msgs::SymbolicRoute route;
+    ril_msgs::TopologicalMap map;
+    interpretToMsgs(*interpreter, msg->data, *language, ros::Time::now(), &route, &map);
+    if (!route.executable) ROS_WARN("route refused: %s", route.diagnostics.back().message.c_str());
+    route_pub.publish(route);
+    map_pub.publish(map);
+  };
+  ros::Subscriber sub = nh.subscribe<std_msgs::String>("route", 10, on_route, ros::VoidConstPtr(),
+                                                       ros::TransportHints().tcpNoDelay());
+  using Service = ril_msgs::ParseRoute;
+  ros::ServiceServer service = nh.advertiseService<Service::Request, Service::Response>(
+      "parse_route", [&](Service::Request& req, Service::Response& res) {
         const auto lang = req.language.empty() ? language : languageFromString(req.language);
         if (!lang) {  // answered, not failed: the caller learns which field is wrong
-          ril_msgs::Diagnostic d;
-          d.severity = ril_msgs::Diagnostic::ERROR;
-          d.message = "request field 'language' is '" + req.language + "'";
-          d.expected = "auto, ril, en or empty";
-          res.route.diagnostics.push_back(d);
+          res.route.diagnostics.resize(1);
+          res.route.diagnostics[0].severity = ril_msgs::Diagnostic::ERROR;
+          res.route.diagnostics[0].message = "request field 'language' is '" + req.language + "'";
+          res.route.diagnostics[0].expected = "auto, ril, en or empty";
           return true;
         }
-        interpret(req.text, *lang, res.route, res.map);
+        interpretToMsgs(*interpreter, req.text, *lang, ros::Time::now(), &res.route, &res.map);
         return true;
       });
   ROS_INFO("ril_interpreter_node ready (lexicon %s)", lexicon_path.c_str());
