@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.10)
+project(ode_humanoid_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED ode)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim)
+
+# ROS-free core: robot model, physics.
+add_library(ode_humanoid_sim
+  src/robot_model.cpp
+  src/physics.cpp
+)
+target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
+  ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} assimp::assimp)
+target_compile_options(ode_humanoid_sim PUBLIC ${ODE_CFLAGS_OTHER})
+
+install(TARGETS ode_humanoid_sim
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(ode_humanoid_sim_test
+    test/test_robot_model.cpp
+    test/test_physics.cpp
+  )
+  target_link_libraries(ode_humanoid_sim_test ode_humanoid_sim gtest_main)
+  target_compile_definitions(ode_humanoid_sim_test PRIVATE
+    HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+endif()

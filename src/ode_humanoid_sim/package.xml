@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>ode_humanoid_sim</name>
+  <version>0.1.0</version>
+  <description>ODE simulator of a small humanoid in the miniature city: URDF robot (urdfdom),
+    SDF world (libsdformat), OSMesa stereo cameras, ROS interface. ROS-free core library.</description>
+  <maintainer email="dev@example.org">RIL stack developers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>liburdfdom-dev</depend>
+  <depend>libode-dev</depend>
+  <depend>assimp</depend>
+  <depend>eigen</depend>
+  <test_depend>gtest</test_depend>
+</package>
