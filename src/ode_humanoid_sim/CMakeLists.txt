@@ -17,10 +17,12 @@ pkg_check_modules(ODE REQUIRED ode)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim)
 
-# ROS-free core: robot model, physics.
+# ROS-free core: robot model, physics, odometry, the simulation loop.
 add_library(ode_humanoid_sim
   src/robot_model.cpp
   src/physics.cpp
+  src/odometry.cpp
+  src/simulator.cpp
 )
 target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
   ${urdfdom_INCLUDE_DIRS})
@@ -37,6 +39,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(ode_humanoid_sim_test
     test/test_robot_model.cpp
     test/test_physics.cpp
+    test/test_simulator.cpp
   )
   target_link_libraries(ode_humanoid_sim_test ode_humanoid_sim gtest_main)
   target_compile_definitions(ode_humanoid_sim_test PRIVATE

@@ -53,6 +53,7 @@ bool isHinge(JointKind k) { return k == JointKind::kRevolute || k == JointKind::
 
 PhysicsWorld::PhysicsWorld(const PhysicsOptions& options) : options_(options) {
   initOde();
+  dRandSetSeed(options.solver_seed);
   world_ = dWorldCreate();
   dWorldSetGravity(world_, options.gravity.x(), options.gravity.y(), options.gravity.z());
   dWorldSetERP(world_, options.erp);

@@ -24,6 +24,9 @@ struct PhysicsOptions {
   double contact_cfm = 1e-5;
   int max_contacts = 8;         // per colliding pair of geoms
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // m/s^2
+  // Seed of ODE's solver, which reorders constraints at random. ODE keeps one generator for
+  // the process: runs are repeatable when one world steps at a time.
+  unsigned long solver_seed = 1;
 };
 
 class PhysicsWorld {
