@@ -17,12 +17,7 @@
 #define RIL_FUZZ_LEXICON "src/ril_interpreter/config/lexicon.yaml"
 #endif
 
-namespace {
-
-using namespace ril_interpreter;
-
-std::unique_ptr<Interpreter> interpreter;
-
+// Aborts, so that libFuzzer saves the input, when an invariant of the results is violated.
 #define FUZZ_CHECK(cond)                                                                   \
   do {                                                                                     \
     if (!(cond)) {                                                                         \
@@ -30,6 +25,12 @@ std::unique_ptr<Interpreter> interpreter;
       std::abort();                                                                        \
     }                                                                                      \
   } while (0)
+
+namespace {
+
+using namespace ril_interpreter;
+
+std::unique_ptr<Interpreter> interpreter;
 
 void check(std::string_view text, Language language) {
   const Lexicon& lexicon = interpreter->lexicon();
