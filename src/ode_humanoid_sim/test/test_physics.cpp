@@ -5,16 +5,10 @@
 #include <random>
 
 #include "ode_humanoid_sim/physics.h"
+#include "test_util.h"
 
 namespace ode_humanoid_sim {
 namespace {
-
-const std::string kData = TEST_DATA_DIR;
-
-const RobotModel& humanoid() {
-  static const RobotModel model = RobotModel::fromUrdfFile(HUMANOID_URDF);
-  return model;
-}
 
 // The root pose that puts both soles on the ground in posture q.
 Eigen::Isometry3d standingPose(const RobotModel& m, const std::vector<double>& q) {

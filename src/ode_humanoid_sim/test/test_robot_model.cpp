@@ -4,16 +4,10 @@
 #include <cmath>
 
 #include "ode_humanoid_sim/robot_model.h"
+#include "test_util.h"
 
 namespace ode_humanoid_sim {
 namespace {
-
-const std::string kData = TEST_DATA_DIR;
-
-const RobotModel& humanoid() {
-  static const RobotModel model = RobotModel::fromUrdfFile(HUMANOID_URDF);
-  return model;
-}
 
 int actuated(const RobotModel& m) {
   int n = 0;

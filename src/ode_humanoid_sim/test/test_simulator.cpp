@@ -4,14 +4,10 @@
 #include <cmath>
 
 #include "ode_humanoid_sim/simulator.h"
+#include "test_util.h"
 
 namespace ode_humanoid_sim {
 namespace {
-
-const RobotModel& humanoid() {
-  static const RobotModel model = RobotModel::fromUrdfFile(HUMANOID_URDF);
-  return model;
-}
 
 TEST(LockStep, HoldsUntilEveryConsumerAcknowledges) {
   LockStep lock({"anchoring", "octomap"});
