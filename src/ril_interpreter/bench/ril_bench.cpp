@@ -2,11 +2,13 @@
 //   ril_bench [--routes N] [--instructions-per-route N] [--english-routes N]
 //             [--repetitions N] [--seed S] [--lexicon PATH]
 // Single-threaded; run it pinned to one core: taskset -c 0 ril_bench (docs/benchmarks.md).
+// Reports the best and the median wall-clock time of the repetitions, and the median CPU time.
 // A benchmark, not a test: it prints figures and checks only that the corpus is valid.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -43,32 +45,47 @@ Times summarize(std::vector<double> seconds) {
   return {seconds.front(), n % 2 ? seconds[n / 2] : (seconds[n / 2 - 1] + seconds[n / 2]) / 2};
 }
 
-// Runs body over the whole corpus `repetitions` times; seconds of each repetition.
-std::vector<double> timeRuns(const Corpus& corpus, int repetitions,
-                             const std::function<size_t(const std::string&)>& body,
-                             uint64_t* sink) {
-  std::vector<double> seconds;
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+struct Runs {
+  std::vector<double> wall, cpu;  // seconds of each repetition
+};
+
+// Runs body over the whole corpus `repetitions` times.
+Runs timeRuns(const Corpus& corpus, int repetitions,
+              const std::function<size_t(const std::string&)>& body, uint64_t* sink) {
+  Runs runs;
   for (int r = 0; r < repetitions; ++r) {
     uint64_t local = 0;
+    const double c0 = threadCpuSeconds();
     const auto t0 = Clock::now();
     for (const std::string& text : corpus.texts) local += body(text);
     const auto t1 = Clock::now();
+    const double c1 = threadCpuSeconds();
     *sink += local;
-    seconds.push_back(std::chrono::duration<double>(t1 - t0).count());
+    runs.wall.push_back(std::chrono::duration<double>(t1 - t0).count());
+    runs.cpu.push_back(c1 - c0);
   }
-  return seconds;
+  return runs;
 }
 
-void report(const char* what, const Corpus& corpus, const std::vector<double>& seconds) {
-  const Times t = summarize(seconds);
+// Wall-clock best and median; the median of the thread's CPU time too, which leaves out the
+// time other processes had the core (the machine may be shared).
+void report(const char* what, const Corpus& corpus, const Runs& runs) {
+  const Times wall = summarize(runs.wall), cpu = summarize(runs.cpu);
   const auto line = [&](const char* which, double s) {
-    std::printf("  %-6s %9.3f ms  %12.0f instructions/s  %8.2f MB/s  %10.0f routes/s  %8.2f us/route\n",
+    std::printf("  %-10s %9.3f ms  %10.0f instructions/s  %7.2f MB/s  %8.0f routes/s  %7.2f us/route\n",
                 which, s * 1e3, corpus.instructions / s, corpus.bytes / s / 1e6,
                 corpus.texts.size() / s, s / corpus.texts.size() * 1e6);
   };
-  std::printf("%s (%zu repetitions)\n", what, seconds.size());
-  line("best", t.best);
-  line("median", t.median);
+  std::printf("%s (%zu repetitions)\n", what, runs.wall.size());
+  line("best", wall.best);
+  line("median", wall.median);
+  line("cpu median", cpu.median);
 }
 
 // Interprets every route once: the check that the corpus is what it should be, and warm-up.
