@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
 
 add_message_files(FILES
   Diagnostic.msg
+  FrameAck.msg
   LandmarkRef.msg
   SpatialRelation.msg
   SymbolicAction.msg
@@ -13,7 +14,7 @@ add_message_files(FILES
   TopologicalMap.msg
   TopologicalNode.msg
 )
-add_service_files(FILES ParseRoute.srv)
+add_service_files(FILES ParseRoute.srv PlaceRobot.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
