@@ -39,11 +39,11 @@ int16_t valueOf(const Meaning& m, SlotKind kind) {
 
 // Aligns constituents with the syntax slots in order (dynamic programming): first as few
 // missing mandatory slots as possible, then as few ignored constituents as possible.
-// match[i] is the slot of constituent i, or -1 if it is ignored.
-std::vector<int> align(const std::vector<uint8_t>& kinds, const std::vector<SlotSpec>& slots) {
+// match[i] becomes the slot of constituent i, or -1 if it is ignored.
+void align(const uint8_t* kinds, size_t n, const std::vector<SlotSpec>& slots, int* match) {
   constexpr int kMissingCost = 1000;
-  const size_t n = kinds.size(), m = slots.size();
-  std::vector<int> cost((n + 1) * (m + 1), 0);
+  const size_t m = slots.size();
+  std::array<int, (kMaxConstituents + 1) * (kMaxSyntaxSlots + 1)> cost{};
   const auto at = [&](size_t i, size_t j) -> int& { return cost[i * (m + 1) + j]; };
   for (size_t i = n + 1; i-- > 0;) {
     for (size_t j = m + 1; j-- > 0;) {
@@ -55,7 +55,6 @@ std::vector<int> align(const std::vector<uint8_t>& kinds, const std::vector<Slot
       at(i, j) = best;
     }
   }
-  std::vector<int> match(n, -1);
   size_t i = 0, j = 0;
   while (i < n || j < m) {
     if (i < n && j < m && (kinds[i] & slots[j].kinds) && at(i, j) == at(i + 1, j + 1)) {
@@ -63,10 +62,9 @@ std::vector<int> align(const std::vector<uint8_t>& kinds, const std::vector<Slot
     } else if (j < m && at(i, j) == at(i, j + 1) + (slots[j].optional ? 0 : kMissingCost)) {
       ++j;
     } else {
-      ++i;
+      match[i++] = -1;
     }
   }
-  return match;
 }
 
 RelationClass classOfRelation(std::string_view relation) {
@@ -237,9 +235,10 @@ AnalysedInstruction analyseInstruction(const RawInstruction& raw, std::string_vi
   }
   const CommandSpec& spec = lexicon.command(*raw.command);
   const size_t n = std::min(raw.constituents.size(), kMaxConstituents);
-  std::vector<uint8_t> kinds(n);
+  std::array<uint8_t, kMaxConstituents> kinds;
   for (size_t i = 0; i < n; ++i) kinds[i] = raw.constituents[i].meaning.slotKinds();
-  const std::vector<int> match = align(kinds, spec.syntax);
+  std::array<int, kMaxConstituents> match;
+  align(kinds.data(), n, spec.syntax, match.data());
 
   bool ignored = raw.constituents.size() > n;
   if (raw.constituents.size() > n) {
@@ -248,8 +247,8 @@ AnalysedInstruction analyseInstruction(const RawInstruction& raw, std::string_vi
                        " surplus arguments",
                    spec.syntax_text, true});
   }
-  std::vector<Fill> by_slot(spec.syntax.size());
-  std::vector<bool> filled(spec.syntax.size(), false);
+  std::array<Fill, kMaxSyntaxSlots> by_slot;
+  std::array<bool, kMaxSyntaxSlots> filled{};
   for (size_t i = 0; i < n; ++i) {
     const Constituent& c = raw.constituents[i];
     const std::string word(c.span.in(text));
@@ -267,6 +266,7 @@ AnalysedInstruction analyseInstruction(const RawInstruction& raw, std::string_vi
     filled[match[i]] = true;
   }
   result.status = ignored || noted ? InstructionStatus::kRepaired : InstructionStatus::kOk;
+  result.fills.reserve(spec.syntax.size());
   for (size_t j = 0; j < spec.syntax.size(); ++j) {
     const SlotSpec& slot = spec.syntax[j];
     if (filled[j]) {

@@ -302,6 +302,8 @@ class LexiconLoader {
       slots.push_back(slot);
     }
     if (slots.empty()) fail(node, command + ": the syntax has no slots");
+    if (slots.size() > kMaxSyntaxSlots)
+      fail(node, command + ": the syntax has more than " + std::to_string(kMaxSyntaxSlots) + " slots");
     return slots;
   }
 

@@ -43,6 +43,7 @@ RawInstruction readStatement(std::string_view text, TextSpan span, const std::ve
   RawInstruction instr;
   instr.span = span;
   instr.pos = words.front().pos;
+  instr.constituents.reserve(5);  // Table 1's longest syntax
   size_t i = 0;
   if (words[i].punct == '$') {
     ++i;

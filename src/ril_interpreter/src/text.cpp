@@ -23,7 +23,7 @@ void appendNormalized(std::string_view word, std::string& out) {
   for (size_t i = 0; i < word.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(word[i]);
     if (c == '\'') continue;
-    if (isTypographicApostrophe(word, i)) {
+    if (c == 0xE2 && isTypographicApostrophe(word, i)) {
       i += 2;
       continue;
     }

@@ -60,6 +60,9 @@ struct PrepositionEntry {
   bool side = false;     // English: only introduces a direction ("on your left")
 };
 
+// Table 1's longest syntax has 5 slots; the loader refuses more than this.
+constexpr size_t kMaxSyntaxSlots = 8;
+
 // One argument slot of a command's syntax, e.g. "[Pre1|Direction]".
 struct SlotSpec {
   std::string name;  // as written in the syntax, e.g. "Pre1|Direction"
