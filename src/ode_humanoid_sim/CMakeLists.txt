@@ -15,7 +15,7 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim)
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_walking)
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
 add_library(ode_humanoid_sim
@@ -32,6 +32,16 @@ target_compile_options(ode_humanoid_sim PUBLIC ${ODE_CFLAGS_OTHER})
 install(TARGETS ode_humanoid_sim
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# ROS-free core: the walking controller (leg IK, ZMP preview control, footsteps, state machine).
+find_package(yaml-cpp REQUIRED)
+add_library(ode_humanoid_sim_walking
+  src/leg_ik.cpp
+)
+target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
+install(TARGETS ode_humanoid_sim_walking
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -45,4 +55,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(ode_humanoid_sim_test PRIVATE
     HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+
+  catkin_add_gtest(walking_test
+    test/test_leg_ik.cpp
+    TIMEOUT 300
+  )
+  target_link_libraries(walking_test ode_humanoid_sim_walking gtest_main)
+  target_compile_definitions(walking_test PRIVATE
+    HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
+    TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 endif()
