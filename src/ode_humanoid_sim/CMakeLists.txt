@@ -37,6 +37,7 @@ install(TARGETS ode_humanoid_sim
 find_package(yaml-cpp REQUIRED)
 add_library(ode_humanoid_sim_walking
   src/leg_ik.cpp
+  src/preview_control.cpp
 )
 target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
 install(TARGETS ode_humanoid_sim_walking
@@ -58,6 +59,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(walking_test
     test/test_leg_ik.cpp
+    test/test_preview_control.cpp
     TIMEOUT 300
   )
   target_link_libraries(walking_test ode_humanoid_sim_walking gtest_main)
