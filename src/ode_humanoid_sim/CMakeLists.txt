@@ -15,7 +15,7 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_walking)
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking)
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
 add_library(ode_humanoid_sim
@@ -30,6 +30,17 @@ target_link_libraries(ode_humanoid_sim ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} ass
 target_compile_options(ode_humanoid_sim PUBLIC ${ODE_CFLAGS_OTHER})
 
 install(TARGETS ode_humanoid_sim
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# ROS-free core: the SDF world (libsdformat 12): scene boxes, static boxes, city metadata.
+find_package(sdformat12 REQUIRED)
+add_library(ode_humanoid_sim_world
+  src/world_model.cpp
+)
+target_include_directories(ode_humanoid_sim_world PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(ode_humanoid_sim_world PUBLIC ode_humanoid_sim PRIVATE sdformat12::sdformat12)
+install(TARGETS ode_humanoid_sim_world
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -56,6 +67,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(ode_humanoid_sim_test PRIVATE
     HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+
+  catkin_add_gtest(world_test
+    test/test_world_model.cpp
+  )
+  target_link_libraries(world_test ode_humanoid_sim_world gtest_main)
+  target_compile_definitions(world_test PRIVATE
+    CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world"
+    WORLD_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data/worlds")
 
   catkin_add_gtest(walking_test
     test/test_leg_ik.cpp
