@@ -15,7 +15,7 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking)
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render)
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
 add_library(ode_humanoid_sim
@@ -54,6 +54,21 @@ target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
 install(TARGETS ode_humanoid_sim_walking
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
+# ROS-free core: offscreen stereo rendering of the scene (OSMesa, no X, no GPU).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+add_library(ode_humanoid_sim_render
+  src/renderer.cpp
+)
+target_include_directories(ode_humanoid_sim_render PUBLIC include ${EIGEN3_INCLUDE_DIR})
+target_include_directories(ode_humanoid_sim_render PRIVATE ${OpenCV_INCLUDE_DIRS}
+  ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim_render PRIVATE opencv_core opencv_imgproc
+  opencv_imgcodecs ${OSMESA_LIBRARIES})
+install(TARGETS ode_humanoid_sim_render
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -86,4 +101,18 @@ if(CATKIN_ENABLE_TESTING)
     HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+  catkin_add_gtest(render_test
+    test/test_renderer.cpp
+  )
+  target_include_directories(render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(render_test ode_humanoid_sim_render opencv_core opencv_imgproc
+    opencv_imgcodecs opencv_calib3d gtest_main)
 endif()
+
+# Renderer timing (not a test): devel/lib/ode_humanoid_sim/render_bench
+add_executable(render_bench bench/render_bench.cpp)
+target_include_directories(render_bench PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(render_bench ode_humanoid_sim_render opencv_core opencv_imgproc
+  opencv_imgcodecs)
