@@ -18,5 +18,7 @@ if ((${#missing[@]})); then
 fi
 
 cd "$root"
-# Debian's rospy lives in /usr/bin/python3's dist-packages, not in other interpreters.
-catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
+# Debian's rospy (and ament, which pluginlib pulls in) live in /usr/bin/python3's
+# dist-packages, not in other interpreters.
+catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
+  -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON

@@ -12,4 +12,5 @@
   <test_depend>std_msgs</test_depend>
   <test_depend>ril_msgs</test_depend>
   <test_depend>ril_interpreter</test_depend>
+  <test_depend>ode_humanoid_sim</test_depend>
 </package>

@@ -8,14 +8,17 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED)
+set(ROS_COMPONENTS roscpp roslib image_transport tf2_ros tf2_eigen sensor_msgs geometry_msgs
+  nav_msgs rosgraph_msgs std_srvs ril_msgs)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render)
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render
+  CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
 add_library(ode_humanoid_sim
@@ -71,6 +74,25 @@ install(TARGETS ode_humanoid_sim_render
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ROS interface (parameters, topics, tf, services) and the node.
+add_library(ode_humanoid_sim_ros src/sim_ros.cpp)
+target_include_directories(ode_humanoid_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim_ros ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
+  ${catkin_LIBRARIES})
+add_dependencies(ode_humanoid_sim_ros ${catkin_EXPORTED_TARGETS})
+add_executable(sim_node src/nodes/sim_node.cpp)
+target_link_libraries(sim_node ode_humanoid_sim_ros)
+# Headless pictures of a world: stereo pair and top-down map (no ROS).
+add_executable(sim_snapshot src/tools/sim_snapshot.cpp)
+target_include_directories(sim_snapshot PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(sim_snapshot ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
+  opencv_core opencv_imgproc opencv_imgcodecs)
+target_compile_definitions(sim_snapshot PRIVATE ODE_HUMANOID_SIM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+install(TARGETS ode_humanoid_sim_ros sim_node sim_snapshot
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(ode_humanoid_sim_test

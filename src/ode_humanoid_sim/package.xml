@@ -11,5 +11,21 @@
   <depend>libode-dev</depend>
   <depend>assimp</depend>
   <depend>eigen</depend>
+  <depend>sdformat</depend>
+  <depend>libosmesa6-dev</depend>
+  <depend>libopencv-dev</depend>
+  <depend>yaml-cpp</depend>
+  <depend>roscpp</depend>
+  <depend>roslib</depend>
+  <depend>image_transport</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>ril_msgs</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -24,7 +24,7 @@ std::vector<std::string> LockStep::waitingFor() const {
   return out;
 }
 
-Simulator::Simulator(RobotModel model, std::vector<StaticBox> statics, SimulatorOptions options)
+Simulator::Simulator(RobotModel model, std::vector<WorldBox> statics, SimulatorOptions options)
     : model_(std::move(model)),
       statics_(std::move(statics)),
       options_(std::move(options)),
@@ -43,7 +43,7 @@ Simulator::Simulator(RobotModel model, std::vector<StaticBox> statics, Simulator
 void Simulator::build(double x, double y, double yaw) {
   robot_.reset();
   world_ = std::make_unique<PhysicsWorld>(options_.physics);
-  for (const StaticBox& b : statics_) world_->addStaticBox(b.pose, b.size);
+  for (const WorldBox& b : statics_) world_->addStaticBox(b.pose, b.size);
   const std::vector<double> q0(model_.joints().size(), 0.0);
   const auto poses = model_.forwardKinematics(q0);
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();

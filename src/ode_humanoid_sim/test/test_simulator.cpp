@@ -105,7 +105,7 @@ TEST(Simulator, PlacesTheRobotStandingWhereAsked) {
 
 TEST(Simulator, StaticBoxesStopTheRobot) {
   // A wall right in front of the robot's chest: leaning forward, it rests against it.
-  StaticBox wall;
+  WorldBox wall;
   wall.pose.translation() = Eigen::Vector3d(0.12, 0, 0.5);
   wall.size = Eigen::Vector3d(0.05, 1.0, 1.0);
   Simulator sim(humanoid(), {wall}, {});

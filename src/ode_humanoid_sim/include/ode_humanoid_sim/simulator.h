@@ -11,13 +11,9 @@
 #include "ode_humanoid_sim/odometry.h"
 #include "ode_humanoid_sim/physics.h"
 #include "ode_humanoid_sim/robot_model.h"
+#include "ode_humanoid_sim/world_model.h"
 
 namespace ode_humanoid_sim {
-
-struct StaticBox {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d size = Eigen::Vector3d::Ones();
-};
 
 // Lock-step: after a frame goes out, time stands still until every listed consumer has
 // acknowledged that frame (or a later one).
@@ -47,7 +43,9 @@ struct SimulatorOptions {
 
 class Simulator {
  public:
-  Simulator(RobotModel model, std::vector<StaticBox> statics, SimulatorOptions options);
+  // `statics`: the world's collision boxes (WorldModel::staticBoxes()); the ground plane z = 0
+  // is always there.
+  Simulator(RobotModel model, std::vector<WorldBox> statics, SimulatorOptions options);
 
   // One physics step (servos, collisions, solver, odometry). Returns false, and does
   // nothing, while lock-step holds.
@@ -75,7 +73,7 @@ class Simulator {
   void build(double x, double y, double yaw);
 
   RobotModel model_;
-  std::vector<StaticBox> statics_;
+  std::vector<WorldBox> statics_;
   SimulatorOptions options_;
   int64_t step_ns_;
   int64_t frame_ns_;

@@ -1,0 +1,66 @@
+// The simulator's ROS interface: parameters, topics, tf and services around the ROS-free
+// Simulator and Renderer (package README: every name, unit and default).
+#pragma once
+
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <ril_msgs/FrameAck.h>
+#include <ril_msgs/PlaceRobot.h>
+#include <ril_msgs/StepSimulation.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/Empty.h>
+#include <std_srvs/SetBool.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ode_humanoid_sim/renderer.h"
+#include "ode_humanoid_sim/simulator.h"
+
+namespace ode_humanoid_sim {
+
+class SimRos {
+ public:
+  // Reads every parameter once; throws std::runtime_error (or ModelError) for a start-up
+  // misconfiguration, which the node reports as FATAL.
+  SimRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  // Steps, publishes and serves until ROS shuts down.
+  void run();
+
+ private:
+  bool advance();  // one physics step if not held; publishes what is due
+  void publishClock();
+  void publishState();
+  void publishFrame();
+  void onJointTargets(const sensor_msgs::JointState::ConstPtr& msg);
+  void onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstPtr& msg);
+  bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  bool onStep(ril_msgs::StepSimulation::Request& req, ril_msgs::StepSimulation::Response& res);
+  bool onPlace(ril_msgs::PlaceRobot::Request& req, ril_msgs::PlaceRobot::Response& res);
+  ros::Time now() const;
+
+  ros::NodeHandle nh_;
+  std::unique_ptr<Simulator> sim_;
+  std::unique_ptr<Renderer> renderer_;
+  PinholeCamera camera_;
+  double real_time_factor_ = 0.0;  // 0: as fast as possible
+  int64_t state_period_ns_ = 0;
+  int64_t next_state_ns_ = 0;
+  bool paused_ = false;
+  int optical_link_[2];
+  sensor_msgs::CameraInfo info_[2];
+  sensor_msgs::Image image_[2];
+
+  ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
+  image_transport::CameraPublisher camera_pub_[2];
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Subscriber targets_sub_;
+  std::vector<ros::Subscriber> ack_subs_;
+  std::vector<ros::ServiceServer> services_;
+};
+
+}  // namespace ode_humanoid_sim

@@ -1,0 +1,267 @@
+#include "ode_humanoid_sim/sim_ros.h"
+
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/WrenchStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/package.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <stdexcept>
+#include <thread>
+
+namespace ode_humanoid_sim {
+namespace {
+
+constexpr const char* kSides[2] = {"left", "right"};
+
+double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
+  const double value = pnh.param(name, fallback);
+  if (!(value > 0)) throw std::runtime_error("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
+  return value;
+}
+
+geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp) {
+  geometry_msgs::TransformStamped msg = tf2::eigenToTransform(t);
+  msg.header.frame_id = parent;
+  msg.header.stamp = stamp;
+  msg.child_frame_id = child;
+  return msg;
+}
+
+}  // namespace
+
+SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
+  std::string urdf;
+  RobotModel model = nh.getParam("robot_description", urdf)
+                         ? RobotModel::fromUrdfString(urdf, "parameter robot_description")
+                         : RobotModel::fromUrdfFile(pnh.param<std::string>(
+                               "urdf_file", ros::package::getPath("ode_humanoid_sim") + "/urdf/humanoid.urdf"));
+  SimulatorOptions options;
+  options.physics.step = 1.0 / positive(pnh, "physics_rate", 1000.0);
+  options.camera_rate = positive(pnh, "camera_rate", 10.0);
+  const int seed = pnh.param("seed", 1);
+  options.physics.solver_seed = static_cast<unsigned long>(seed);
+  options.odometry.seed = static_cast<unsigned>(seed);
+  options.odometry.step_scale_sigma = pnh.param("odometry_step_scale_sigma", 0.01);
+  options.odometry.step_yaw_sigma = pnh.param("odometry_step_yaw_sigma", 0.002);
+  options.start_x = pnh.param("start_x", 0.0);
+  options.start_y = pnh.param("start_y", 0.0);
+  options.start_yaw = pnh.param("start_yaw", 0.0);
+  pnh.param<std::vector<std::string>>("lock_step_topics", options.lock_step_consumers, {});
+  real_time_factor_ = pnh.param("real_time_factor", 0.0);
+  if (real_time_factor_ < 0) throw std::runtime_error("~real_time_factor must be >= 0 (0: as fast as possible)");
+  state_period_ns_ = std::llround(1e9 / positive(pnh, "state_rate", 100.0));
+  paused_ = pnh.param("paused", false);
+
+  for (int side = 0; side < 2; ++side) {
+    optical_link_[side] = model.linkIndex(std::string("stereo_") + kSides[side] + "_optical_frame");
+    if (optical_link_[side] < 0)
+      throw std::runtime_error(std::string("the robot has no link stereo_") + kSides[side] + "_optical_frame");
+  }
+  const std::string world_file = pnh.param<std::string>("world_file", "");
+  const WorldModel world = world_file.empty() ? WorldModel() : WorldModel::fromSdfFile(world_file);
+  sim_ = std::make_unique<Simulator>(std::move(model), world.staticBoxes(), options);
+
+  if (pnh.param("cameras", true)) {
+    const int width = static_cast<int>(positive(pnh, "image_width", 320));
+    const int height = static_cast<int>(positive(pnh, "image_height", 240));
+    camera_ = PinholeCamera::fromHorizontalFov(width, height, positive(pnh, "horizontal_fov", 1.0472));
+    renderer_ = std::make_unique<Renderer>(width, height);
+    renderer_->setScene(world.scene());
+    const auto q0 = std::vector<double>(sim_->model().joints().size(), 0.0);
+    const auto poses = sim_->model().forwardKinematics(q0);
+    const double baseline = (poses[optical_link_[1]].translation() - poses[optical_link_[0]].translation()).norm();
+    image_transport::ImageTransport it(nh);
+    for (int side = 0; side < 2; ++side) {
+      sensor_msgs::CameraInfo& info = info_[side];
+      info.header.frame_id = std::string("stereo_") + kSides[side] + "_optical_frame";
+      info.width = width;
+      info.height = height;
+      info.distortion_model = "plumb_bob";
+      info.D.assign(5, 0.0);
+      info.K = {camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1};
+      info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      info.P = {camera_.fx, 0, camera_.cx, side == 1 ? -camera_.fx * baseline : 0.0,
+                0, camera_.fy, camera_.cy, 0, 0, 0, 1, 0};
+      sensor_msgs::Image& image = image_[side];
+      image.header.frame_id = info.header.frame_id;
+      image.width = width;
+      image.height = height;
+      image.encoding = "rgb8";
+      image.step = 3 * width;
+      image.data.resize(3 * width * height);
+      // Latched: a consumer that subscribes while lock-step holds still gets the frame to ack.
+      camera_pub_[side] = it.advertiseCamera(std::string("stereo/") + kSides[side] + "/image_raw", 2, true);
+    }
+  }
+  clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 10);
+  for (int side = 0; side < 2; ++side)
+    contact_pub_[side] = nh.advertise<geometry_msgs::WrenchStamped>(
+        std::string(side ? "r" : "l") + "_foot_contact", 10);
+  targets_sub_ = nh.subscribe("joint_targets", 10, &SimRos::onJointTargets, this);
+  for (const std::string& topic : options.lock_step_consumers)
+    ack_subs_.push_back(nh.subscribe<ril_msgs::FrameAck>(
+        topic, 10, [this, topic](const ril_msgs::FrameAck::ConstPtr& m) { onAck(topic, m); }));
+  services_.push_back(pnh.advertiseService("reset", &SimRos::onReset, this));
+  services_.push_back(pnh.advertiseService("pause", &SimRos::onPause, this));
+  services_.push_back(pnh.advertiseService("step", &SimRos::onStep, this));
+  services_.push_back(pnh.advertiseService("place_robot", &SimRos::onPlace, this));
+}
+
+ros::Time SimRos::now() const {
+  ros::Time t;
+  t.fromNSec(static_cast<uint64_t>(sim_->timeNs()));
+  return t;
+}
+
+void SimRos::run() {
+  publishClock();
+  const ros::WallTime wall_start = ros::WallTime::now();
+  const int64_t sim_start = sim_->timeNs();
+  while (ros::ok()) {
+    ros::spinOnce();
+    if (paused_ || !advance()) {
+      ros::WallDuration(0.0005).sleep();  // held by pause or lock-step: let callbacks come
+      continue;
+    }
+    if (real_time_factor_ > 0) {
+      const double ahead = (sim_->timeNs() - sim_start) * 1e-9 / real_time_factor_ -
+                           (ros::WallTime::now() - wall_start).toSec();
+      if (ahead > 0) ros::WallDuration(ahead).sleep();
+    }
+  }
+}
+
+bool SimRos::advance() {
+  if (sim_->frameDue() && !sim_->lockStep().holding()) {
+    publishFrame();
+    sim_->frameTaken();
+  }
+  if (!sim_->step()) return false;
+  publishClock();
+  if (sim_->timeNs() >= next_state_ns_) {
+    publishState();
+    next_state_ns_ = sim_->timeNs() + state_period_ns_;
+  }
+  return true;
+}
+
+void SimRos::publishClock() {
+  rosgraph_msgs::Clock clock;
+  clock.clock = now();
+  clock_pub_.publish(clock);
+}
+
+void SimRos::publishState() {
+  const ros::Time stamp = now();
+  const RobotModel& model = sim_->model();
+  sensor_msgs::JointState joints;
+  joints.header.stamp = stamp;
+  const std::vector<double> q = sim_->robot().positions(), qd = sim_->robot().velocities(),
+                            effort = sim_->robot().efforts();
+  for (size_t j = 0; j < model.joints().size(); ++j) {
+    if (!model.joints()[j].actuated()) continue;
+    joints.name.push_back(model.joints()[j].name);
+    joints.position.push_back(q[j]);
+    joints.velocity.push_back(qd[j]);
+    joints.effort.push_back(effort[j]);
+  }
+  joints_pub_.publish(joints);
+
+  const std::string base = model.links()[model.root()].name;
+  const Eigen::Isometry3d truth = sim_->linkInWorld(model.root());
+  const Eigen::Isometry3d odom = sim_->baseInOdom();
+  tf_.sendTransform({transformMsg(truth * odom.inverse(), "world", "odom", stamp),
+                     transformMsg(odom, "odom", base, stamp)});
+  nav_msgs::Odometry odom_msg;
+  odom_msg.header.stamp = stamp;
+  odom_msg.header.frame_id = "odom";
+  odom_msg.child_frame_id = base;
+  odom_msg.pose.pose = tf2::toMsg(odom);
+  odom_pub_.publish(odom_msg);
+  geometry_msgs::PoseStamped truth_msg;
+  truth_msg.header.stamp = stamp;
+  truth_msg.header.frame_id = "world";
+  truth_msg.pose = tf2::toMsg(truth);
+  truth_pub_.publish(truth_msg);
+  for (int side = 0; side < 2; ++side) {
+    geometry_msgs::WrenchStamped contact;
+    contact.header.stamp = stamp;
+    contact.header.frame_id = "world";
+    contact.wrench.force.z = sim_->soleForce(side);
+    contact_pub_[side].publish(contact);
+  }
+}
+
+void SimRos::publishFrame() {
+  if (!renderer_) return;
+  const ros::Time stamp = now();
+  for (int side = 0; side < 2; ++side) {
+    renderer_->render(sim_->linkInWorld(optical_link_[side]), camera_, image_[side].data.data());
+    image_[side].header.stamp = info_[side].header.stamp = stamp;
+    camera_pub_[side].publish(image_[side], info_[side]);
+  }
+}
+
+void SimRos::onJointTargets(const sensor_msgs::JointState::ConstPtr& msg) {
+  if (msg->name.size() != msg->position.size()) {
+    ROS_WARN_THROTTLE(1.0, "joint_targets: %zu names but %zu positions; message ignored",
+                      msg->name.size(), msg->position.size());
+    return;
+  }
+  std::vector<double> targets = sim_->robot().targets();
+  for (size_t i = 0; i < msg->name.size(); ++i) {
+    const int j = sim_->model().jointIndex(msg->name[i]);
+    if (j < 0 || !sim_->model().joints()[j].actuated()) {
+      ROS_WARN_THROTTLE(1.0, "joint_targets: '%s' is not a moving joint of the robot; skipped",
+                        msg->name[i].c_str());
+      continue;
+    }
+    targets[j] = msg->position[i];
+  }
+  sim_->setTargets(targets);
+}
+
+void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstPtr& msg) {
+  sim_->lockStep().acknowledge(consumer, static_cast<int64_t>(msg->stamp.toNSec()));
+}
+
+bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  sim_->reset();
+  next_state_ns_ = 0;
+  publishClock();
+  return true;
+}
+
+bool SimRos::onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+  paused_ = req.data;
+  res.success = true;
+  res.message = paused_ ? "paused" : "running";
+  return true;
+}
+
+bool SimRos::onStep(ril_msgs::StepSimulation::Request& req, ril_msgs::StepSimulation::Response& res) {
+  for (uint32_t i = 0; i < req.steps && advance(); ++i) {
+  }
+  res.time = now();
+  return true;
+}
+
+bool SimRos::onPlace(ril_msgs::PlaceRobot::Request& req, ril_msgs::PlaceRobot::Response& res) {
+  if (!std::isfinite(req.x) || !std::isfinite(req.y) || !std::isfinite(req.yaw)) {
+    res.success = false;
+    res.message = "x, y and yaw must be finite numbers";
+    return true;
+  }
+  sim_->place(req.x, req.y, req.yaw);
+  res.success = true;
+  res.message = "placed";
+  return true;
+}
+
+}  // namespace ode_humanoid_sim
