@@ -105,6 +105,13 @@ if(CATKIN_ENABLE_TESTING)
     HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 
+  catkin_add_gtest(world_render_test test/test_world_render.cpp)
+  target_include_directories(world_render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(world_render_test ode_humanoid_sim_world ode_humanoid_sim_render
+    opencv_core opencv_imgproc opencv_imgcodecs gtest_main)
+  target_compile_definitions(world_render_test PRIVATE
+    CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world")
+
   catkin_add_gtest(world_test
     test/test_world_model.cpp
   )

@@ -5,7 +5,6 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/package.h>
 #include <rosgraph_msgs/Clock.h>
-#include <tf2_eigen/tf2_eigen.h>
 
 #include <stdexcept>
 #include <thread>
@@ -21,9 +20,28 @@ double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) 
   return value;
 }
 
+// (tf2_eigen's own conversion of an Isometry3d gives unnormalised quaternions here.)
+geometry_msgs::Pose poseMsg(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond(t.linear()).normalized();
+  geometry_msgs::Pose msg;
+  msg.position.x = t.translation().x();
+  msg.position.y = t.translation().y();
+  msg.position.z = t.translation().z();
+  msg.orientation.x = q.x();
+  msg.orientation.y = q.y();
+  msg.orientation.z = q.z();
+  msg.orientation.w = q.w();
+  return msg;
+}
+
 geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const std::string& parent,
                                              const std::string& child, const ros::Time& stamp) {
-  geometry_msgs::TransformStamped msg = tf2::eigenToTransform(t);
+  const geometry_msgs::Pose pose = poseMsg(t);
+  geometry_msgs::TransformStamped msg;
+  msg.transform.translation.x = pose.position.x;
+  msg.transform.translation.y = pose.position.y;
+  msg.transform.translation.z = pose.position.z;
+  msg.transform.rotation = pose.orientation;
   msg.header.frame_id = parent;
   msg.header.stamp = stamp;
   msg.child_frame_id = child;
@@ -182,12 +200,12 @@ void SimRos::publishState() {
   odom_msg.header.stamp = stamp;
   odom_msg.header.frame_id = "odom";
   odom_msg.child_frame_id = base;
-  odom_msg.pose.pose = tf2::toMsg(odom);
+  odom_msg.pose.pose = poseMsg(odom);
   odom_pub_.publish(odom_msg);
   geometry_msgs::PoseStamped truth_msg;
   truth_msg.header.stamp = stamp;
   truth_msg.header.frame_id = "world";
-  truth_msg.pose = tf2::toMsg(truth);
+  truth_msg.pose = poseMsg(truth);
   truth_pub_.publish(truth_msg);
   for (int side = 0; side < 2; ++side) {
     geometry_msgs::WrenchStamped contact;

@@ -1,0 +1,30 @@
+<launch>
+  <!-- The simulator headless with its link frames on tf: sim_node (parameters: the package
+       README) and robot_state_publisher, on sim time. -->
+  <arg name="world" default="" doc="SDF world file; empty: flat ground only"/>
+  <arg name="seed" default="1"/>
+  <arg name="real_time_factor" default="0" doc="0: as fast as possible"/>
+  <arg name="cameras" default="true"/>
+  <arg name="image_width" default="320"/>
+  <arg name="image_height" default="240"/>
+  <arg name="lock_step_topics" default="[]" doc="FrameAck topics of the frame consumers"/>
+  <arg name="start_x" default="0"/>
+  <arg name="start_y" default="0"/>
+  <arg name="start_yaw" default="0"/>
+
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find ode_humanoid_sim)/urdf/humanoid.urdf"/>
+  <node pkg="ode_humanoid_sim" type="sim_node" name="sim" output="screen" required="true">
+    <param name="world_file" value="$(arg world)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="cameras" value="$(arg cameras)"/>
+    <param name="image_width" value="$(arg image_width)"/>
+    <param name="image_height" value="$(arg image_height)"/>
+    <param name="start_x" value="$(arg start_x)"/>
+    <param name="start_y" value="$(arg start_y)"/>
+    <param name="start_yaw" value="$(arg start_yaw)"/>
+    <rosparam param="lock_step_topics" subst_value="true">$(arg lock_step_topics)</rosparam>
+  </node>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+</launch>
