@@ -1,5 +1,6 @@
 #include "ode_humanoid_sim/physics.h"
 
+#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -201,6 +202,8 @@ OdeRobot::OdeRobot(PhysicsWorld& world, const RobotModel& model, const Eigen::Is
           break;
         case CollisionShape::Kind::kMesh: {
           Assimp::Importer importer;
+          // Vertices in the link frame as written (assimp would turn a Z-up COLLADA file Y-up).
+          importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
           const aiScene* scene = importer.ReadFile(
               s.mesh_file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                aiProcess_PreTransformVertices);

@@ -133,6 +133,37 @@ TEST(OdeRobot, HumanoidHoldsItsStandingPostureForTenSeconds) {
   EXPECT_NEAR(support, robot.mass() * 9.81, 0.05 * robot.mass() * 9.81);
 }
 
+TEST(OdeRobot, StlAndColladaMeshesCollideLikeTheirShape) {
+  // The same wedge as STL and as COLLADA, dropped on the ground: it comes to rest on its
+  // flat face at z = 0, and a mesh file that is not a mesh is refused naming the file.
+  for (const char* file : {"meshes/wedge.stl", "meshes/wedge.dae"}) {
+    const RobotModel m = RobotModel::fromUrdfString(
+        std::string("<robot name='w'><link name='w'><inertial><mass value='0.5'/><inertia ixx='0.001' "
+                    "ixy='0' ixz='0' iyy='0.001' iyz='0' izz='0.001'/></inertial><collision><geometry>"
+                    "<mesh filename='") + file + "'/></geometry></collision></link></robot>",
+        "w.urdf", kData);
+    PhysicsWorld world;
+    Eigen::Isometry3d drop = Eigen::Isometry3d::Identity();
+    drop.translation().z() = 0.2;
+    OdeRobot robot(world, m, drop);
+    for (int i = 0; i < 1500; ++i) world.step();
+    EXPECT_NEAR(robot.linkPose(0).translation().z(), 0.0, 0.003) << file;
+    EXPECT_LT(robot.linkVelocity(0).norm(), 0.01) << file;
+  }
+  const RobotModel bad = RobotModel::fromUrdfString(
+      "<robot name='b'><link name='b'><inertial><mass value='1'/><inertia ixx='1' ixy='0' ixz='0' "
+      "iyy='1' iyz='0' izz='1'/></inertial><collision><geometry><mesh filename='crane.urdf'/>"
+      "</geometry></collision></link></robot>",
+      "b.urdf", kData);
+  PhysicsWorld world;
+  try {
+    OdeRobot robot(world, bad, Eigen::Isometry3d::Identity());
+    FAIL() << "a URDF file loaded as a mesh";
+  } catch (const ModelError& e) {
+    EXPECT_EQ(e.source(), kData + "/crane.urdf");
+  }
+}
+
 TEST(OdeRobot, MasslessMovingLinkIsRefused) {
   PhysicsWorld world;
   const RobotModel m = RobotModel::fromUrdfString(
