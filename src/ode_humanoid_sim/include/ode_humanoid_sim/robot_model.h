@@ -4,23 +4,14 @@
 #include <Eigen/Geometry>
 #include <functional>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "ode_humanoid_sim/input_error.h"
+
 namespace ode_humanoid_sim {
 
-class ModelError : public std::runtime_error {
- public:
-  ModelError(const std::string& source, const std::string& reason)
-      : std::runtime_error(source + ": " + reason), source_(source), reason_(reason) {}
-  const std::string& source() const { return source_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string source_;
-  std::string reason_;
-};
+using ModelError = InputError;  // a bad URDF or mesh
 
 struct CollisionShape {
   enum class Kind { kBox, kCylinder, kSphere, kMesh };

@@ -25,24 +25,14 @@
 #include <string>
 #include <vector>
 
+#include "ode_humanoid_sim/input_error.h"
 #include "ode_humanoid_sim/scene.h"
 
 namespace ode_humanoid_sim {
 
 class PhysicsWorld;
 
-// What is wrong with a world file: the file, then the element and the fault.
-class WorldError : public std::runtime_error {
- public:
-  WorldError(const std::string& source, const std::string& reason)
-      : std::runtime_error(source + ": " + reason), source_(source), reason_(reason) {}
-  const std::string& source() const { return source_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string source_;
-  std::string reason_;
-};
+using WorldError = InputError;  // a bad world file
 
 // The paper's feature classes of landmarks (lexicon, Fig. 4).
 enum class FeatureClass { kShape, kColor, kSymbol, kTexture };
