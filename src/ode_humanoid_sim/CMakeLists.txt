@@ -52,6 +52,8 @@ find_package(yaml-cpp REQUIRED)
 add_library(ode_humanoid_sim_walking
   src/leg_ik.cpp
   src/preview_control.cpp
+  src/footsteps.cpp
+  src/walking_controller.cpp
 )
 target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
 install(TARGETS ode_humanoid_sim_walking
@@ -123,6 +125,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(walking_test
     test/test_leg_ik.cpp
     test/test_preview_control.cpp
+    test/test_footsteps.cpp
+    test/test_walking.cpp
     TIMEOUT 300
   )
   target_link_libraries(walking_test ode_humanoid_sim_walking gtest_main)

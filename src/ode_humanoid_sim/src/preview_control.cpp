@@ -37,10 +37,11 @@ ZmpPreviewController::ZmpPreviewController(const PreviewOptions& options) : opti
   for (int it = 0; it < 200000; ++it) {
     const double s = r + bt.dot(p * bt);
     const Eigen::RowVector4d pba = bt.transpose() * p * at;
-    const Eigen::Matrix4d next = at.transpose() * p * at - pba.transpose() * pba / s + q;
+    Eigen::Matrix4d next = at.transpose() * p * at - pba.transpose() * pba / s + q;
+    next = 0.5 * (next + next.transpose()).eval();
     const double change = (next - p).norm();
     p = next;
-    if (change <= 1e-13 * p.norm()) {
+    if (change <= 1e-11 * p.norm()) {
       converged = true;
       break;
     }

@@ -1,0 +1,35 @@
+# Kinematic limits of one step of the humanoid (ode_humanoid_sim, urdf/make_humanoid.py).
+# Read by the walking controller (it refuses a plan with a step outside them, naming the step
+# and the key below) and by the footstep planner (it plans within them): one file for both.
+#
+# Every limit is of one step, taken in the frame of the stance sole: the sole of the foot that
+# stays on the ground during the step (x forward along its heading, y to the left). The swing
+# foot is the one that moves; its target is a sole pose (x, y, yaw) in odom. The sole frame is
+# on the ground straight below the ankle (REP-120 l_sole / r_sole), 2 cm behind the middle of
+# the foot. Lengths in metres, angles in radians, times in seconds.
+
+# Swing sole at most this far ahead of the stance sole (m).
+max_forward: 0.08
+# Swing sole at most this far behind the stance sole (m).
+max_backward: 0.04
+# Swing sole at most this far further out sideways than standing_separation (m). Outwards is
+# away from the stance foot: +y for a left swing foot, -y for a right one.
+max_lateral: 0.05
+# Heading of the swing sole at most this far from the stance sole's, either way (rad; 0.35 rad
+# is 20 degrees). Turning in place by 90 degrees takes three left-right pairs.
+max_yaw: 0.35
+# Minimum gap between the outlines of the two feet (m), after the step: the feet must not
+# touch. The swing sole must also stay on its own side of the stance sole (a left foot to the
+# left of the right one); a step that crosses over breaks this limit too.
+min_separation: 0.005
+# Sideways distance of the soles standing side by side (m): the hips' spacing. max_lateral
+# counts from here; the controller closes the feet to it when it stops.
+standing_separation: 0.10
+# The foot outline for min_separation: a box foot_length x foot_width (m), centred
+# foot_front_offset (m) ahead of the sole frame.
+foot_length: 0.16
+foot_width: 0.09
+foot_front_offset: 0.02
+# Duration of one step, weight shift and swing together (s).
+min_duration: 0.3
+max_duration: 3.0

@@ -1,0 +1,182 @@
+// The humanoid's walking controller (ROS-free): a footstep plan in, joint targets out, once per
+// physics step of the Simulator.
+//
+// Pattern: the ZMP reference runs from foot to foot along the plan (double support: from the
+// last stance foot to the next; single support: on the stance foot); ZMP preview control of
+// the cart-table model turns it into a CoM trajectory; the swing foot follows a lifted
+// minimum-jerk path to its target; the base follows the CoM (whole-body CoM of the URDF, the
+// legs posed by analytic IK). Feedback: the torso attitude (an IMU: the base's tilt) goes to
+// the stance ankles, the measured ZMP (the soles' centres of pressure, from the vertical contact
+// wrench at the ankles) shifts the CoM.
+//
+// Frames: plans are in odom. The controller measures the soles (and the ZMP) with the
+// simulator's ground truth, taken into odom through the odom-world transform of its first
+// update: the two agree at the start and odom's drift from then on is the localisation's
+// business. (The simulator's KinematicOdometry cannot serve here: with both soles loaded alike
+// it switches stance at almost every physics step, and each switch re-anchors the soles on
+// the base, so the base stands still in odom while the robot shifts its weight.)
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ode_humanoid_sim/footsteps.h"
+#include "ode_humanoid_sim/leg_ik.h"
+#include "ode_humanoid_sim/preview_control.h"
+#include "ode_humanoid_sim/robot_model.h"
+#include "ode_humanoid_sim/simulator.h"
+
+namespace ode_humanoid_sim {
+
+// Walking parameters, with their defaults. WalkingController checks them once, at construction.
+struct WalkingOptions {
+  double base_height = 0.235;          // m, base_link above the ground while walking (knees bent)
+  double step_height = 0.025;          // m, lift of the swing sole at mid-swing
+  double double_support_ratio = 0.25;  // (0, 1): share of each step spent with both feet down
+  double start_time = 0.5;             // s, ZMP held between the feet before the first step
+  double final_time = 0.5;             // s, ZMP back between the feet after the last step
+  double settle_time = 0.5;            // s, then the robot counts as standing
+  double init_time = 1.0;              // s, from the posture at the first update to walking height
+  double zmp_inset = 0.01;             // m, ZMP reference this far inside the foot centre
+  double preview_dt = 0.005;           // s, preview control period (a multiple of the physics step)
+  double preview_time = 1.6;           // s, preview horizon
+  double zmp_weight = 1.0;             // Q_e of the preview controller
+  double jerk_weight = 1e-6;           // R of the preview controller
+  double servo_gain = 60.0;            // 1/s: the simulator's ServoOptions::gain (velocity feed-forward)
+  double joint_integral_gain = 20.0;  // 1/s: integral of the leg joints' tracking errors (0: off)
+  double attitude_gain = 0.6;          // rad/rad: torso tilt into the stance ankles (0: off)
+  double zmp_gain = 0.0;               // m/m: measured ZMP error into a CoM shift (0: off)
+  double max_tilt = 0.6;               // rad, torso tilt from upright beyond which it has fallen
+  double min_base_height = 0.14;       // m, base height above the ground below which it has fallen
+  double contact_force = 5.0;          // N, vertical sole force from which a foot is on the ground
+};
+
+enum class WalkingState { kStanding, kWalking, kStopping, kFallen };
+enum class SupportPhase { kDouble, kLeft, kRight };  // kLeft: standing on the left foot only
+const char* toString(WalkingState s);
+const char* toString(SupportPhase s);
+
+struct ExecutedStep {
+  int index = -1;        // in the plan
+  Footstep commanded;
+  Pose2 measured;        // the sole in odom, at the end of the double support after touch-down
+  double touchdown_time = 0.0;  // s, sim time at the end of the swing
+};
+
+struct PlanStatus {
+  bool accepted = false;
+  int step = -1;        // refused for a step: its plan index; else -1
+  std::string limit;    // the step limit broken (a key of step_limits.yaml), or "" for other reasons
+  std::string message;  // why, in words (StepViolation::message for a broken limit)
+};
+
+class WalkingController {
+ public:
+  // Throws std::invalid_argument naming a bad option, ModelError if the model lacks the legs.
+  WalkingController(const RobotModel& model, const StepLimits& limits, const WalkingOptions& options = {});
+
+  // Once per physics step, before Simulator::step(): reads the robot's state from `sim` and
+  // writes the targets of all joints (by model joint index) to joint_targets.
+  void update(const Simulator& sim, std::vector<double>* joint_targets);
+
+  // A new plan. Standing: walks it from its step 0. Walking: replaces the steps not started
+  // yet, as replacePlan(nextStepIndex(), plan.steps). Refused (nothing changes) if a step
+  // breaks the limits, or before the first update() (the feet are not known yet), or fallen.
+  PlanStatus setPlan(const FootstepPlan& plan);
+  // Replaces the steps from plan index from_step on (and drops the ones after) by `steps`;
+  // from_step must not be below nextStepIndex() (a started step runs to its end) nor above the
+  // plan's size. Taken over at the next step boundary.
+  PlanStatus replacePlan(int from_step, const std::vector<Footstep>& steps);
+  // Finish the current step, bring the other foot beside it, stand.
+  void requestStop();
+  // After the simulator put the robot somewhere anew: forget everything, start over.
+  void reset();
+
+  WalkingState state() const;
+  const std::string& fallReason() const { return fall_reason_; }
+  SupportPhase supportPhase() const;
+  const std::vector<ExecutedStep>& executedSteps() const { return executed_; }
+  const std::vector<Footstep>& plan() const { return steps_; }
+  int nextStepIndex() const;  // the first step not started
+  int currentStep() const;    // the step under way, -1 if none
+  // In odom (m): the ZMP reference now, the ZMP measured at the soles (NaN with no contact),
+  // the CoM reference.
+  Eigen::Vector2d plannedZmp() const { return zmp_planned_; }
+  Eigen::Vector2d measuredZmp() const { return zmp_measured_; }
+  Eigen::Vector2d plannedCom() const { return com_planned_; }
+  Pose2 footReference(Foot f) const { return foot_[static_cast<int>(f)]; }
+  double comHeight() const { return preview_.options().com_height; }
+  int ikFailures() const { return ik_failures_; }  // IK solves that were not exact
+  const WalkingOptions& options() const { return options_; }
+  const StepLimits& limits() const { return limits_; }
+
+ private:
+  enum class Phase { kStand, kPrep, kDouble, kSingle, kFinal };
+  struct Knot {
+    double t;
+    Eigen::Vector2d p;
+  };
+
+  Eigen::Vector2d footCentre(const Pose2& sole, int side, double inset) const;
+  Eigen::Vector2d middle(const Pose2 feet[2]) const;
+  void buildReference(double now);
+  Eigen::Vector2d zmpAt(double t) const;
+  double ssTime(int i) const;
+  double dsTime(int i) const;
+  Eigen::Vector3d comInBase(const std::vector<double>& q) const;
+  Pose2 measuredSole(const Simulator& sim, int side) const;
+  void advancePhase(const Simulator& sim, double t);
+  void measureZmp(const Simulator& sim);
+  bool checkFall(const Simulator& sim);
+  PlanStatus accept(int from_step, const std::vector<Footstep>& steps);
+  void appendClosingStep();
+
+  RobotModel model_;
+  StepLimits limits_;
+  WalkingOptions options_;
+  LegKinematics legs_[2];
+  ZmpPreviewController preview_;
+  double total_mass_ = 0.0;
+  int sole_link_[2];
+  Eigen::Isometry3d world_to_odom_ = Eigen::Isometry3d::Identity();
+
+  bool initialized_ = false;
+  double init_start_ = 0.0, init_height_ = 0.0;
+  double last_t_ = 0.0;
+  double prev_update_t_ = 0.0;
+  std::vector<double> q_des_, out_;
+  double joint_offset_[2][6] = {};
+
+  // Preview control, x and y.
+  CartState cart_[2];
+  Eigen::Vector3d cart_at_sample_[2];
+  double jerk_[2] = {0, 0};
+  double sample_t_ = 0.0, next_sample_t_ = 0.0;
+  std::vector<double> ref_[2];
+
+  // Plan execution.
+  Phase phase_ = Phase::kStand;
+  double phase_start_ = 0.0;
+  int step_ = 0;  // the step under way (kDouble, kSingle) or next (kStand, kPrep, kFinal)
+  std::vector<Footstep> steps_;
+  Pose2 foot_[2];
+  Pose2 swing_start_;
+  Eigen::Vector2d zmp_from_ = Eigen::Vector2d::Zero();  // ZMP reference where the phase began
+  std::vector<Knot> knots_;
+  bool stopping_ = false;
+  int pending_measure_ = -1;  // executed step whose sole pose is measured at the next boundary
+  double pending_touchdown_ = 0.0;
+
+  std::vector<ExecutedStep> executed_;
+  bool fallen_ = false;
+  std::string fall_reason_;
+  Eigen::Vector2d zmp_planned_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d zmp_measured_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com_planned_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com_shift_ = Eigen::Vector2d::Zero();
+  int ik_failures_ = 0;
+};
+
+}  // namespace ode_humanoid_sim

@@ -1,0 +1,612 @@
+#include "ode_humanoid_sim/walking_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "ode_humanoid_sim/odometry.h"
+
+namespace ode_humanoid_sim {
+namespace {
+
+const WalkingOptions& checked(const WalkingOptions& o) {
+  const auto bad = [](const std::string& what) { throw std::invalid_argument("walking options: " + what); };
+  const auto positive = [&](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v)) bad(std::string(name) + " must be > 0");
+  };
+  const auto nonneg = [&](double v, const char* name) {
+    if (!(v >= 0) || !std::isfinite(v)) bad(std::string(name) + " must be >= 0");
+  };
+  positive(o.base_height, "base_height");
+  nonneg(o.step_height, "step_height");
+  if (!(o.double_support_ratio > 0 && o.double_support_ratio < 1)) bad("double_support_ratio must be in (0, 1)");
+  nonneg(o.start_time, "start_time");
+  positive(o.final_time, "final_time");
+  nonneg(o.settle_time, "settle_time");
+  positive(o.init_time, "init_time");
+  nonneg(o.zmp_inset, "zmp_inset");
+  positive(o.preview_dt, "preview_dt");
+  positive(o.preview_time, "preview_time");
+  positive(o.servo_gain, "servo_gain");
+  nonneg(o.attitude_gain, "attitude_gain");
+  nonneg(o.zmp_gain, "zmp_gain");
+  positive(o.max_tilt, "max_tilt");
+  nonneg(o.min_base_height, "min_base_height");
+  nonneg(o.contact_force, "contact_force");
+  return o;
+}
+
+double smooth(double s) {  // minimum-jerk 0 -> 1
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10 - 15 * s + 6 * s * s);
+}
+
+Eigen::Isometry3d toPose3(const Pose2& p, double z) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.x, p.y, z);
+  return t;
+}
+
+Pose2 toPose2(const Eigen::Isometry3d& t) {
+  const Eigen::Isometry3d f = flattened(t);
+  const Eigen::Vector3d x = t.linear().col(0);
+  return {f.translation().x(), f.translation().y(), std::atan2(x.y(), x.x())};
+}
+
+PreviewOptions previewOptions(const RobotModel& model, const WalkingOptions& o, const LegKinematics legs[2],
+                              const StepLimits& limits) {
+  // The CoM height of the walking posture: feet side by side, base at base_height.
+  std::vector<double> q(model.joints().size(), 0.0);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation().z() = o.base_height;
+  for (int s = 0; s < 2; ++s) {
+    Pose2 sole{0, (s == 0 ? 0.5 : -0.5) * limits.standing_separation, 0};
+    const LegIkResult r = legs[s].solve(base, toPose3(sole, 0));
+    if (r.status != IkStatus::kExact)
+      throw std::invalid_argument(std::string("walking options: base_height: the legs cannot stand there (") +
+                                  toString(r.status) + ")");
+    for (int i = 0; i < 6; ++i) q[legs[s].jointIndices()[i]] = r.q[i];
+  }
+  const auto poses = model.forwardKinematics(q);
+  double m = 0;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (size_t l = 0; l < poses.size(); ++l) {
+    m += model.links()[l].mass;
+    c += model.links()[l].mass * (poses[l] * model.links()[l].com);
+  }
+  PreviewOptions p;
+  p.dt = o.preview_dt;
+  p.preview_time = o.preview_time;
+  p.zmp_weight = o.zmp_weight;
+  p.jerk_weight = o.jerk_weight;
+  p.com_height = o.base_height + c.z() / m;
+  return p;
+}
+
+}  // namespace
+
+const char* toString(WalkingState s) {
+  switch (s) {
+    case WalkingState::kStanding: return "standing";
+    case WalkingState::kWalking: return "walking";
+    case WalkingState::kStopping: return "stopping";
+    case WalkingState::kFallen: return "fallen";
+  }
+  return "?";
+}
+
+const char* toString(SupportPhase s) {
+  switch (s) {
+    case SupportPhase::kDouble: return "double support";
+    case SupportPhase::kLeft: return "left support";
+    case SupportPhase::kRight: return "right support";
+  }
+  return "?";
+}
+
+WalkingController::WalkingController(const RobotModel& model, const StepLimits& limits,
+                                     const WalkingOptions& options)
+    : model_(model),
+      limits_(limits),
+      options_(checked(options)),
+      legs_{LegKinematics(model, 0), LegKinematics(model, 1)},
+      preview_(previewOptions(model, options, legs_, limits)) {
+  total_mass_ = model_.totalMass();
+  sole_link_[0] = model_.linkIndex("l_sole");
+  sole_link_[1] = model_.linkIndex("r_sole");
+  if (sole_link_[0] < 0 || sole_link_[1] < 0)
+    throw ModelError(model_.name(), "walking needs the REP-120 frames l_sole and r_sole");
+  for (auto& r : ref_) r.resize(preview_.horizon() + 1);
+}
+
+void WalkingController::reset() {
+  initialized_ = false;
+  phase_ = Phase::kStand;
+  steps_.clear();
+  knots_.clear();
+  executed_.clear();
+  stopping_ = fallen_ = false;
+  fall_reason_.clear();
+  pending_measure_ = -1;
+  step_ = 0;
+  com_shift_.setZero();
+}
+
+WalkingState WalkingController::state() const {
+  if (fallen_) return WalkingState::kFallen;
+  if (phase_ == Phase::kStand) return WalkingState::kStanding;
+  return stopping_ ? WalkingState::kStopping : WalkingState::kWalking;
+}
+
+SupportPhase WalkingController::supportPhase() const {
+  if (phase_ != Phase::kSingle) return SupportPhase::kDouble;
+  return steps_[step_].foot == Foot::kLeft ? SupportPhase::kRight : SupportPhase::kLeft;
+}
+
+int WalkingController::nextStepIndex() const {
+  return phase_ == Phase::kDouble || phase_ == Phase::kSingle ? step_ + 1 : step_;
+}
+
+int WalkingController::currentStep() const {
+  return phase_ == Phase::kDouble || phase_ == Phase::kSingle ? step_ : -1;
+}
+
+double WalkingController::dsTime(int i) const { return options_.double_support_ratio * steps_[i].duration; }
+double WalkingController::ssTime(int i) const { return steps_[i].duration - dsTime(i); }
+
+Eigen::Vector2d WalkingController::footCentre(const Pose2& sole, int side, double inset) const {
+  const Pose2 c = compose(sole, {limits_.foot_front_offset, (side == 0 ? -1.0 : 1.0) * inset, 0});
+  return {c.x, c.y};
+}
+
+Eigen::Vector2d WalkingController::middle(const Pose2 feet[2]) const {
+  return 0.5 * (footCentre(feet[0], 0, 0) + footCentre(feet[1], 1, 0));
+}
+
+// The ZMP reference as knots of a piecewise linear function of time, from the current phase
+// to the end of the plan (held after the last knot).
+void WalkingController::buildReference(double now) {
+  knots_.clear();
+  Pose2 feet[2] = {foot_[0], foot_[1]};
+  double t = phase_start_;
+  int first = step_;
+  switch (phase_) {
+    case Phase::kStand:
+      knots_.push_back({now, middle(feet)});
+      if (now < init_start_ + options_.init_time) {  // from where the CoM was at the start
+        knots_.front() = {init_start_, zmp_from_};
+        knots_.push_back({init_start_ + options_.init_time, middle(feet)});
+      }
+      return;
+    case Phase::kPrep:
+      knots_.push_back({t, zmp_from_});
+      t += options_.start_time;
+      knots_.push_back({t, middle(feet)});
+      break;
+    case Phase::kDouble:
+      knots_.push_back({t, zmp_from_});
+      break;
+    case Phase::kSingle: {
+      const int stance = 1 - static_cast<int>(steps_[step_].foot);
+      const Eigen::Vector2d c = footCentre(feet[stance], stance, options_.zmp_inset);
+      knots_.push_back({t, c});
+      t += ssTime(step_);
+      knots_.push_back({t, c});
+      feet[static_cast<int>(steps_[step_].foot)] = steps_[step_].target;
+      first = step_ + 1;
+      break;
+    }
+    case Phase::kFinal:
+      knots_.push_back({t, zmp_from_});
+      knots_.push_back({t + options_.final_time, middle(feet)});
+      return;
+  }
+  // In kDouble the current step's double support began at phase_start_ (t).
+  for (int j = first; j < static_cast<int>(steps_.size()); ++j) {
+    const int stance = 1 - static_cast<int>(steps_[j].foot);
+    const Eigen::Vector2d c = footCentre(feet[stance], stance, options_.zmp_inset);
+    knots_.push_back({t + dsTime(j), c});
+    knots_.push_back({t + steps_[j].duration, c});
+    t += steps_[j].duration;
+    feet[static_cast<int>(steps_[j].foot)] = steps_[j].target;
+  }
+  knots_.push_back({t + options_.final_time, middle(feet)});
+}
+
+Eigen::Vector2d WalkingController::zmpAt(double t) const {
+  if (knots_.empty()) return Eigen::Vector2d::Zero();
+  if (t <= knots_.front().t) return knots_.front().p;
+  for (size_t i = 1; i < knots_.size(); ++i) {
+    if (t < knots_[i].t) {
+      const Knot& a = knots_[i - 1];
+      const Knot& b = knots_[i];
+      const double s = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
+      return a.p + s * (b.p - a.p);
+    }
+  }
+  return knots_.back().p;
+}
+
+Eigen::Vector3d WalkingController::comInBase(const std::vector<double>& q) const {
+  const auto poses = model_.forwardKinematics(q);
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (size_t l = 0; l < poses.size(); ++l) c += model_.links()[l].mass * (poses[l] * model_.links()[l].com);
+  return c / total_mass_;
+}
+
+Pose2 WalkingController::measuredSole(const Simulator& sim, int side) const {
+  return toPose2(world_to_odom_ * sim.linkInWorld(sole_link_[side]));
+}
+
+PlanStatus WalkingController::setPlan(const FootstepPlan& plan) {
+  if (phase_ == Phase::kStand || phase_ == Phase::kPrep || phase_ == Phase::kFinal) {
+    // Standing (or about to): the plan's numbering starts anew.
+    PlanStatus s;
+    if (!initialized_ || fallen_) {
+      s.message = fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first";
+      return s;
+    }
+    const StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
+    if (!v.ok()) return {false, v.step, v.limit, v.message};
+    steps_ = plan.steps;
+    step_ = 0;
+    stopping_ = false;
+    if (!steps_.empty()) {
+      zmp_from_ = zmp_planned_;
+      phase_ = Phase::kPrep;
+      phase_start_ = last_t_;
+      buildReference(last_t_);
+    }
+    return {true, -1, "", "accepted"};
+  }
+  return replacePlan(nextStepIndex(), plan.steps);
+}
+
+PlanStatus WalkingController::replacePlan(int from_step, const std::vector<Footstep>& steps) {
+  if (!initialized_ || fallen_)
+    return {false, -1, "", fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first"};
+  if (from_step < nextStepIndex())
+    return {false, -1, "",
+            "step " + std::to_string(from_step) + " has started already: replace from step " +
+                std::to_string(nextStepIndex()) + " on"};
+  if (from_step > static_cast<int>(steps_.size()))
+    return {false, -1, "",
+            "the plan has " + std::to_string(steps_.size()) + " steps: cannot replace from step " +
+                std::to_string(from_step)};
+  return accept(from_step, steps);
+}
+
+PlanStatus WalkingController::accept(int from_step, const std::vector<Footstep>& steps) {
+  // The feet where the kept steps leave them.
+  Pose2 feet[2] = {foot_[0], foot_[1]};
+  for (int j = step_; j < from_step; ++j) feet[static_cast<int>(steps_[j].foot)] = steps_[j].target;
+  const StepViolation v = checkSteps(limits_, feet[0], feet[1], steps, from_step);
+  if (!v.ok()) return {false, v.step, v.limit, v.message};
+  steps_.resize(from_step);
+  steps_.insert(steps_.end(), steps.begin(), steps.end());
+  stopping_ = false;
+  if (phase_ == Phase::kStand || phase_ == Phase::kFinal) {
+    if (step_ < static_cast<int>(steps_.size())) {
+      zmp_from_ = zmp_planned_;
+      phase_ = Phase::kPrep;
+      phase_start_ = last_t_;
+    }
+  }
+  buildReference(last_t_);
+  return {true, -1, "", "accepted"};
+}
+
+void WalkingController::appendClosingStep() {
+  // After the last kept step, the other foot goes beside the last one moved.
+  Pose2 feet[2] = {foot_[0], foot_[1]};
+  for (int j = step_; j < static_cast<int>(steps_.size()); ++j)
+    feet[static_cast<int>(steps_[j].foot)] = steps_[j].target;
+  const Foot last = steps_.empty() ? Foot::kLeft : steps_.back().foot;
+  const int l = static_cast<int>(last), o = 1 - l;
+  const Pose2 beside = compose(feet[l], {0, (o == 0 ? 1.0 : -1.0) * limits_.standing_separation, 0});
+  const Pose2 d = relative(feet[o], beside);
+  if (std::hypot(d.x, d.y) < 0.005 && std::abs(d.yaw) < 0.02) return;  // together already
+  Footstep close;
+  close.foot = other(last);
+  close.target = beside;
+  close.duration = steps_.empty() ? 0.5 : steps_.back().duration;
+  steps_.push_back(close);
+}
+
+void WalkingController::requestStop() {
+  if (fallen_) return;
+  switch (phase_) {
+    case Phase::kStand:
+      return;
+    case Phase::kPrep:
+      steps_.resize(step_);
+      phase_ = Phase::kFinal;
+      zmp_from_ = zmp_planned_;
+      phase_start_ = last_t_;
+      stopping_ = true;
+      break;
+    case Phase::kFinal:
+      steps_.resize(step_);
+      stopping_ = true;
+      break;
+    case Phase::kDouble:
+    case Phase::kSingle:
+      steps_.resize(step_ + 1);
+      appendClosingStep();
+      stopping_ = true;
+      break;
+  }
+  buildReference(last_t_);
+}
+
+bool WalkingController::checkFall(const Simulator& sim) {
+  const Eigen::Isometry3d base = sim.linkInWorld(model_.root());
+  const double tilt = std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0));
+  char buf[160];
+  if (tilt > options_.max_tilt) {
+    std::snprintf(buf, sizeof buf, "torso tilt %.3f rad beyond max_tilt %.3f rad", tilt, options_.max_tilt);
+  } else if (base.translation().z() < options_.min_base_height) {
+    std::snprintf(buf, sizeof buf, "base height %.3f m below min_base_height %.3f m", base.translation().z(),
+                  options_.min_base_height);
+  } else {
+    return false;
+  }
+  fallen_ = true;
+  fall_reason_ = buf;
+  return true;
+}
+
+void WalkingController::measureZmp(const Simulator& sim) {
+  // Each sole's centre of pressure from the wrench the ground puts on the foot, found as a
+  // 6-axis force-torque sensor in the ankle would: the foot body in static balance between the
+  // ground, gravity and the ankle roll joint (whose constraint wrench ODE reports). The CoP is
+  // where that wrench has no horizontal moment, on the sole's plane.
+  const double g = 9.81;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0;
+  for (int s = 0; s < 2; ++s) {
+    const int foot_link = model_.joints()[legs_[s].jointIndices()[5]].child;
+    const dBodyID foot = sim.robot().bodyOf(foot_link);
+    const dBodyID ankle = sim.robot().bodyOf(model_.joints()[legs_[s].jointIndices()[5]].parent);
+    Eigen::Vector3d fj = Eigen::Vector3d::Zero(), tj = Eigen::Vector3d::Zero();
+    for (int i = 0; i < dBodyGetNumJoints(foot); ++i) {
+      const dJointID j = dBodyGetJoint(foot, i);
+      if (dJointGetType(j) != dJointTypeHinge) continue;
+      const bool first = dJointGetBody(j, 0) == foot;
+      if ((first ? dJointGetBody(j, 1) : dJointGetBody(j, 0)) != ankle) continue;
+      const dJointFeedback* fb = dJointGetFeedback(j);
+      if (!fb) continue;
+      const dReal* f = first ? fb->f1 : fb->f2;
+      const dReal* t = first ? fb->t1 : fb->t2;
+      fj = Eigen::Vector3d(f[0], f[1], f[2]);
+      tj = Eigen::Vector3d(t[0], t[1], t[2]);
+    }
+    dMass mass;
+    dBodyGetMass(foot, &mass);
+    const Eigen::Vector3d force = -fj + Eigen::Vector3d(0, 0, mass.mass * g);  // ground on foot
+    const Eigen::Vector3d torque = -tj;                                          // about the foot's COM
+    if (force.z() < options_.contact_force) continue;
+    const Eigen::Vector3d c = sim.robot().bodyCom(foot_link);
+    const double h = c.z() - sim.linkInWorld(sole_link_[s]).translation().z();
+    const Eigen::Vector2d p(c.x() - (torque.y() + h * force.x()) / force.z(),
+                            c.y() - (h * force.y() - torque.x()) / force.z());
+    sum += force.z() * (world_to_odom_ * Eigen::Vector3d(p.x(), p.y(), 0)).head<2>();
+    weight += force.z();
+  }
+  if (weight <= 0) {
+    zmp_measured_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  // The constraint forces are noisy from step to step: a first-order filter of 10 ms.
+  const Eigen::Vector2d now = sum / weight;
+  zmp_measured_ = std::isfinite(zmp_measured_.x()) ? Eigen::Vector2d(zmp_measured_ + 0.1 * (now - zmp_measured_)) : now;
+}
+
+void WalkingController::advancePhase(const Simulator& sim, double t) {
+  const auto measurePending = [&]() {
+    if (pending_measure_ < 0) return;
+    const Footstep& s = steps_[pending_measure_];
+    const int side = static_cast<int>(s.foot);
+    ExecutedStep e;
+    e.index = pending_measure_;
+    e.commanded = s;
+    e.measured = measuredSole(sim, side);
+    e.touchdown_time = pending_touchdown_;
+    executed_.push_back(e);
+    foot_[side] = e.measured;  // from now on the foot is where odometry sees it
+    pending_measure_ = -1;
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    switch (phase_) {
+      case Phase::kStand:
+        break;
+      case Phase::kPrep:
+        if (t >= phase_start_ + options_.start_time) {
+          phase_start_ += options_.start_time;
+          phase_ = Phase::kDouble;
+          zmp_from_ = middle(foot_);
+          changed = true;
+        }
+        break;
+      case Phase::kDouble:
+        if (t >= phase_start_ + dsTime(step_)) {
+          phase_start_ += dsTime(step_);
+          measurePending();
+          phase_ = Phase::kSingle;
+          swing_start_ = foot_[static_cast<int>(steps_[step_].foot)];
+          buildReference(t);
+          changed = true;
+        }
+        break;
+      case Phase::kSingle:
+        if (t >= phase_start_ + ssTime(step_)) {
+          phase_start_ += ssTime(step_);
+          const int side = static_cast<int>(steps_[step_].foot);
+          foot_[side] = steps_[step_].target;
+          pending_measure_ = step_;
+          pending_touchdown_ = phase_start_;
+          const int stance = 1 - side;
+          zmp_from_ = footCentre(foot_[stance], stance, options_.zmp_inset);
+          ++step_;
+          phase_ = step_ < static_cast<int>(steps_.size()) ? Phase::kDouble : Phase::kFinal;
+          buildReference(t);
+          changed = true;
+        }
+        break;
+      case Phase::kFinal:
+        if (pending_measure_ >= 0 && t >= phase_start_ + options_.final_time) {
+          measurePending();
+          buildReference(t);
+        }
+        if (t >= phase_start_ + options_.final_time + options_.settle_time) {
+          phase_ = Phase::kStand;
+          stopping_ = false;
+          steps_.resize(step_);
+          buildReference(t);
+        }
+        break;
+    }
+  }
+}
+
+void WalkingController::update(const Simulator& sim, std::vector<double>* joint_targets) {
+  const double t = sim.timeNs() * 1e-9;
+  const std::vector<double> q = sim.robot().positions();
+  if (!initialized_) {
+    q_des_ = q;
+    // odom and the world, as they stand now (see the header).
+    world_to_odom_ = flattened(sim.baseInOdom()) * flattened(sim.linkInWorld(model_.root())).inverse();
+    for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
+    init_start_ = t;
+    init_height_ = sim.baseInOdom().translation().z();
+    const Eigen::Vector3d com = world_to_odom_ * sim.linkInWorld(model_.root()) * comInBase(q);
+    for (int a = 0; a < 2; ++a) {
+      cart_[a] = CartState();
+      cart_[a].x(0) = com(a);
+      cart_at_sample_[a] = cart_[a].x;
+      jerk_[a] = 0;
+    }
+    sample_t_ = next_sample_t_ = t;
+    zmp_from_ = com.head<2>();
+    phase_ = Phase::kStand;
+    phase_start_ = t;
+    last_t_ = t;
+    buildReference(t);
+    initialized_ = true;
+    prev_update_t_ = t;
+  }
+  if (fallen_ || checkFall(sim)) {
+    *joint_targets = q_des_;
+    return;
+  }
+  last_t_ = t;
+  advancePhase(sim, t);
+  measureZmp(sim);
+
+  // Preview control at its own period; the CoM in between from the cart's cubic.
+  while (t + 1e-9 >= next_sample_t_) {
+    for (int a = 0; a < 2; ++a) {
+      for (int j = 0; j <= preview_.horizon(); ++j) ref_[a][j] = zmpAt(next_sample_t_ + j * preview_.options().dt)(a);
+      cart_at_sample_[a] = cart_[a].x;
+      jerk_[a] = preview_.update(&cart_[a], ref_[a].data());
+    }
+    sample_t_ = next_sample_t_;
+    next_sample_t_ += preview_.options().dt;
+  }
+  zmp_planned_ = zmpAt(t);
+  Eigen::Vector2d com;
+  for (int a = 0; a < 2; ++a) com(a) = ZmpPreviewController::predict(cart_at_sample_[a], jerk_[a], t - sample_t_)(0);
+  com_planned_ = com;
+
+  // ZMP feedback: a CoM shift against the ZMP error (leaky, bounded).
+  if (options_.zmp_gain > 0 && std::isfinite(zmp_measured_.x())) {
+    com_shift_ = (0.98 * com_shift_ + 0.02 * options_.zmp_gain * (zmp_planned_ - zmp_measured_));
+    com_shift_ = com_shift_.cwiseMax(-0.02).cwiseMin(0.02);
+  }
+  com += com_shift_;
+
+  // Feet now.
+  Eigen::Isometry3d sole[2];
+  for (int s = 0; s < 2; ++s) sole[s] = toPose3(foot_[s], 0.0);
+  double yaw = foot_[0].yaw + 0.5 * wrapAngle(foot_[1].yaw - foot_[0].yaw);
+  if (phase_ == Phase::kSingle) {
+    const Footstep& st = steps_[step_];
+    const int side = static_cast<int>(st.foot);
+    const double s = std::clamp((t - phase_start_) / ssTime(step_), 0.0, 1.0);
+    const double h = smooth((s - 0.1) / 0.8);
+    Pose2 p;
+    p.x = swing_start_.x + h * (st.target.x - swing_start_.x);
+    p.y = swing_start_.y + h * (st.target.y - swing_start_.y);
+    p.yaw = swing_start_.yaw + h * wrapAngle(st.target.yaw - swing_start_.yaw);
+    const double lift = options_.step_height * std::pow(std::sin(M_PI * s), 2);
+    sole[side] = toPose3(p, lift);
+    const Pose2& stance = foot_[1 - side];
+    yaw = stance.yaw + 0.5 * wrapAngle(p.yaw - stance.yaw);
+  }
+
+  // The base: at walking height (reached from the start posture in init_time), heading between
+  // the feet, placed so that the whole-body CoM is on the reference.
+  const double height = init_height_ + (options_.base_height - init_height_) * smooth((t - init_start_) / options_.init_time);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<double> qd = q_des_;
+  for (size_t j = 0; j < qd.size(); ++j)
+    if (std::find(legs_[0].jointIndices().begin(), legs_[0].jointIndices().end(), j) == legs_[0].jointIndices().end() &&
+        std::find(legs_[1].jointIndices().begin(), legs_[1].jointIndices().end(), j) == legs_[1].jointIndices().end())
+      qd[j] = q_des_[j] * (1.0 - smooth((t - init_start_) / options_.init_time));  // arms, head to zero
+  Eigen::Vector2d base_xy = com - (base.linear() * comInBase(qd)).head<2>();
+  LegIkResult ik[2];
+  for (int iter = 0; iter < 3; ++iter) {
+    base.translation() = Eigen::Vector3d(base_xy.x(), base_xy.y(), height);
+    for (int s = 0; s < 2; ++s) {
+      ik[s] = legs_[s].solve(base, sole[s]);
+      for (int i = 0; i < 6; ++i) qd[legs_[s].jointIndices()[i]] = ik[s].q[i];
+    }
+    const Eigen::Vector2d c = (base * comInBase(qd)).head<2>();
+    base_xy += com - c;
+  }
+  for (int s = 0; s < 2; ++s)
+    if (ik[s].status != IkStatus::kExact) ++ik_failures_;
+
+  // Velocity feed-forward for the servos: target = q + qdot / gain (bounded).
+  const double dt = t - prev_update_t_;
+  out_ = qd;
+  if (dt > 0) {
+    for (int s = 0; s < 2; ++s)
+      for (int j : legs_[s].jointIndices())
+        out_[j] += std::clamp((qd[j] - q_des_[j]) / dt, -6.0, 6.0) / options_.servo_gain;
+  }
+  // Integral of the leg joints' tracking errors: ODE's iterative solver leaves the loaded
+  // joints (the stance hip roll above all) short of their targets; this makes up for it.
+  if (options_.joint_integral_gain > 0 && dt > 0) {
+    for (int s = 0; s < 2; ++s)
+      for (int i = 0; i < 6; ++i) {
+        const int j = legs_[s].jointIndices()[i];
+        double& acc = joint_offset_[s][i];
+        acc = std::clamp(acc + options_.joint_integral_gain * (q_des_[j] - q[j]) * dt, -0.1, 0.1);
+        out_[j] += acc;
+      }
+  }
+  q_des_ = qd;
+  prev_update_t_ = t;
+
+  // Torso attitude into the stance ankles: a forward (backward) lean pitches the feet down
+  // (up) against it, a sideways one rolls them.
+  if (options_.attitude_gain > 0) {
+    const Eigen::Matrix3d r = sim.linkInWorld(model_.root()).linear();
+    const Eigen::Matrix3d rel = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
+    const double pitch = std::atan2(rel(0, 2), rel(2, 2));  // > 0 leaning forward
+    const double roll = std::atan2(-rel(1, 2), rel(2, 2));  // > 0 leaning to the right
+    for (int s = 0; s < 2; ++s) {
+      if (phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) == s) continue;
+      out_[legs_[s].jointIndices()[4]] += options_.attitude_gain * pitch;
+      out_[legs_[s].jointIndices()[5]] += options_.attitude_gain * roll;
+    }
+  }
+  *joint_targets = out_;
+}
+
+}  // namespace ode_humanoid_sim
