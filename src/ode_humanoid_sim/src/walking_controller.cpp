@@ -315,6 +315,39 @@ void WalkingController::appendClosingStep() {
   steps_.push_back(close);
 }
 
+Pose2 WalkingController::swingPose(double h) const {
+  const Pose2& a = swing_start_;
+  const Pose2& b = steps_[step_].target;
+  return {a.x + h * (b.x - a.x), a.y + h * (b.y - a.y), a.yaw + h * wrapAngle(b.yaw - a.yaw)};
+}
+
+Pose2 WalkingController::swingBulge(double s) const {
+  // Sideways, away from the stance foot (in the swing foot's own frame), with the lift: only
+  // off the ground, most at mid-swing.
+  const int side = static_cast<int>(steps_[step_].foot);
+  return {0, (side == 0 ? 1.0 : -1.0) * bulge_ * std::pow(std::sin(M_PI * std::clamp(s, 0.0, 1.0)), 2), 0};
+}
+
+// The swing foot goes from its start to its target in a straight line, turning on the way;
+// where that line brings it closer to the stance foot than kClearance (turning steps: the
+// heel swings in) it bulges outwards just enough.
+void WalkingController::planSwing() {
+  constexpr double kClearance = 0.015;
+  const int side = static_cast<int>(steps_[step_].foot);
+  const Pose2& stance = foot_[1 - side];
+  bulge_ = 0;
+  for (int iter = 0; iter < 8; ++iter) {
+    double worst = 1e9;
+    for (int k = 1; k < 20; ++k) {
+      const double s = k / 20.0;
+      worst = std::min(worst, footGap(limits_, compose(swingPose(smooth((s - 0.1) / 0.8)), swingBulge(s)), stance));
+    }
+    if (worst >= kClearance) break;
+    bulge_ += kClearance - worst + 0.002;
+  }
+  bulge_ = std::min(bulge_, 0.06);
+}
+
 void WalkingController::requestStop() {
   if (fallen_) return;
   switch (phase_) {
@@ -437,6 +470,7 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
           measurePending();
           phase_ = Phase::kSingle;
           swing_start_ = foot_[static_cast<int>(steps_[step_].foot)];
+          planSwing();
           buildReference(t);
           changed = true;
         }
@@ -537,10 +571,8 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
     const int side = static_cast<int>(st.foot);
     const double s = std::clamp((t - phase_start_) / ssTime(step_), 0.0, 1.0);
     const double h = smooth((s - 0.1) / 0.8);
-    Pose2 p;
-    p.x = swing_start_.x + h * (st.target.x - swing_start_.x);
-    p.y = swing_start_.y + h * (st.target.y - swing_start_.y);
-    p.yaw = swing_start_.yaw + h * wrapAngle(st.target.yaw - swing_start_.yaw);
+    Pose2 p = swingPose(h);
+    p = compose(p, swingBulge(s));
     const double lift = options_.step_height * std::pow(std::sin(M_PI * s), 2);
     sole[side] = toPose3(p, lift);
     const Pose2& stance = foot_[1 - side];

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 
 #include "ode_humanoid_sim/footsteps.h"
@@ -28,18 +29,27 @@ Pose2 groundTruth(const Eigen::Isometry3d& t) { return {t.translation().x(), t.t
 // Footsteps that take the body (the point between the soles, its heading) from `body` through
 // the waypoints: every step moves the body forward by at most `stride`; sideways moves and
 // turns are made by the foot on that side (the other one closes up), by at most `side_step`
-// and `turn`. Ends with the feet side by side.
+// and `turn`, a turning foot set out a little so that its heel clears the other foot. Ends
+// with the feet side by side.
 std::vector<Footstep> planPath(Pose2 body, const std::vector<Pose2>& waypoints, double duration = 0.5,
-                               double stride = 0.06, double side_step = 0.04, double turn = 0.3) {
+                               double stride = 0.06, double side_step = 0.04, double turn = 0.3,
+                               int first_foot = -1) {
   const double half = stepLimits().standing_separation / 2;
+  const auto nominal = [&](const Pose2& b, Foot f) {
+    return compose(b, {0, (f == Foot::kLeft ? 1.0 : -1.0) * half, 0});
+  };
+  Pose2 feet[2] = {nominal(body, Foot::kLeft), nominal(body, Foot::kRight)};
   std::vector<Footstep> steps;
-  Foot next = Foot::kLeft;
-  bool first = true;
+  const auto add = [&](Foot f, const Pose2& target) {
+    steps.push_back({f, target, duration});
+    feet[static_cast<int>(f)] = target;
+  };
+  Foot next = first_foot == 1 ? Foot::kRight : Foot::kLeft;
+  bool first = first_foot < 0;
   for (const Pose2& w : waypoints) {
     for (int guard = 0; guard < 2000; ++guard) {
       const Pose2 d = relative(body, w);
-      const bool there = std::hypot(d.x, d.y) < 1e-4 && std::abs(d.yaw) < 1e-4;
-      if (there) break;
+      if (std::hypot(d.x, d.y) < 1e-4 && std::abs(d.yaw) < 1e-4) break;
       if (first) {  // lead with the foot on the side of the turn or the sideways move
         next = (std::abs(d.yaw) > 1e-4 ? d.yaw : d.y) >= 0 ? Foot::kLeft : Foot::kRight;
         first = false;
@@ -47,17 +57,26 @@ std::vector<Footstep> planPath(Pose2 body, const std::vector<Pose2>& waypoints, 
       const double side = next == Foot::kLeft ? 1.0 : -1.0;
       Pose2 inc;
       inc.x = std::clamp(d.x, -0.7 * stepLimits().max_backward, stride);
-      if (d.y * side > 0) inc.y = std::clamp(d.y, -side_step, side_step);
       if (d.yaw * side > 0) inc.yaw = std::clamp(d.yaw, -turn, turn);
+      const double out = inc.yaw != 0 ? 0.01 + 0.06 * std::abs(std::sin(inc.yaw)) : 0.0;
+      if (d.y * side > 0) inc.y = std::clamp(d.y, -side_step, side_step);
+      // Sideways within side_step of where the stance foot is (it may stand out itself).
+      Pose2 target;
+      for (int k = 0; k < 20; ++k) {
+        target = compose(compose(body, inc), {0, side * (half + out), 0});
+        const double excess =
+            side * relative(feet[static_cast<int>(other(next))], target).y - 2 * half - side_step;
+        if (excess <= 1e-6) break;
+        inc.y -= side * (excess + 1e-4);
+      }
       body = compose(body, inc);
-      steps.push_back({next, compose(body, {0, side * half, 0}), duration});
+      add(next, target);
       next = other(next);
     }
   }
-  // The last foot to move closes up beside the other one.
-  if (!steps.empty()) {
-    const double side = next == Foot::kLeft ? 1.0 : -1.0;
-    steps.push_back({next, compose(body, {0, side * half, 0}), duration});
+  for (int k = 0; k < 2; ++k, next = other(next)) {  // close up
+    const Pose2 n = nominal(body, next), d = relative(feet[static_cast<int>(next)], n);
+    if (std::hypot(d.x, d.y) > 1e-4 || std::abs(d.yaw) > 1e-4) add(next, n);
   }
   return steps;
 }
@@ -99,6 +118,15 @@ class Walking : public ::testing::Test {
         err.gt_pos.push_back(std::hypot(actual.x - wanted.x, actual.y - wanted.y));
         err.gt_yaw.push_back(std::abs(wrapAngle(actual.yaw - wanted.yaw)));
         stance_cmd[side] = e.commanded.target;
+      }
+      if (trace && sim.timeNs() % 20000000 == 0) {
+        const Eigen::Isometry3d b = sim.linkInWorld(humanoid().root());
+        std::printf("t %.2f %s %s step %d base %.3f %.3f %.3f yaw %.3f tilt %.3f com %.3f %.3f zmp %.3f %.3f meas %.3f %.3f F %.0f %.0f\n",
+                    sim.timeNs() * 1e-9, toString(ctl.state()), toString(ctl.supportPhase()), ctl.currentStep(),
+                    b.translation().x(), b.translation().y(), b.translation().z(), yawOf(b),
+                    std::acos(std::clamp(b.linear()(2, 2), -1.0, 1.0)), ctl.plannedCom().x(), ctl.plannedCom().y(),
+                    ctl.plannedZmp().x(), ctl.plannedZmp().y(), ctl.measuredZmp().x(), ctl.measuredZmp().y(),
+                    sim.soleForce(0), sim.soleForce(1));
       }
       if (ctl.state() == WalkingState::kFallen) return;
       if (done && done()) return;
@@ -150,6 +178,7 @@ class Walking : public ::testing::Test {
   Pose2 stance_cmd[2];
   TouchdownErrors err;
   double max_tilt = 0;
+  const bool trace = std::getenv("WALK_TRACE") != nullptr;  // a line every 20 ms of sim time
 };
 
 TEST_F(Walking, StandsAtWalkingHeight) {
@@ -176,14 +205,236 @@ TEST_F(Walking, StepsInPlace) {
   EXPECT_EQ(ctl.executedSteps().size(), 8u);
 }
 
-TEST_F(Walking, WalksTwoMetresStraight) {
+double baseYaw(const Simulator& sim) { return yawOf(sim.linkInWorld(humanoid().root())); }
+Eigen::Vector3d basePosition(const Simulator& sim) { return sim.linkInWorld(humanoid().root()).translation(); }
+
+TEST_F(Walking, WalksTenMetresStraight) {
   stand();
-  const std::vector<Footstep> steps = planPath(body(), {{2.0, 0, 0}});
-  const double t = walk(steps, 60);
-  const Eigen::Vector3d base = sim.linkInWorld(humanoid().root()).translation();
-  std::printf("[ figures  ] 2 m: %.3f m in %.2f s, %zu steps\n", base.x(), t, steps.size());
-  EXPECT_NEAR(base.x(), 2.0, 0.1);
-  expectAccurate("2 m straight");
+  const std::vector<Footstep> steps = planPath(body(), {{10.0, 0, 0}});
+  const double t = walk(steps, 120);
+  const Eigen::Vector3d base = basePosition(sim);
+  std::printf("[ figures  ] 10 m: base at x %.3f y %.3f m after %.1f s sim, %zu steps of %.2f s: %.3f m/s\n",
+              base.x(), base.y(), t, steps.size(), steps[0].duration, base.x() / t);
+  EXPECT_NEAR(base.x(), 10.0, 0.05);
+  EXPECT_NEAR(base.y(), 0.0, 0.05);
+  EXPECT_EQ(ctl.executedSteps().size(), steps.size());
+  expectAccurate("10 m straight");
+}
+
+class TurnInPlace : public Walking, public ::testing::WithParamInterface<double> {};
+
+TEST_P(TurnInPlace, EndsOnTheNewHeading) {
+  stand();
+  const double angle = GetParam() * M_PI / 180;
+  const Pose2 b = body();
+  walk(planPath(b, {{b.x, b.y, b.yaw + angle}}), 60);
+  std::printf("[ figures  ] turn %+.0f deg: heading %+.2f deg, base moved %.3f m, %zu steps\n", GetParam(),
+              baseYaw(sim) * 180 / M_PI, basePosition(sim).head<2>().norm(), ctl.executedSteps().size());
+  EXPECT_LT(std::abs(wrapAngle(baseYaw(sim) - (b.yaw + angle))), 3 * M_PI / 180);
+  EXPECT_LT((basePosition(sim).head<2>() - Eigen::Vector2d(b.x, b.y)).norm(), 0.05);
+  expectAccurate("turn in place");
+}
+
+INSTANTIATE_TEST_SUITE_P(Walking, TurnInPlace, ::testing::Values(90.0, -90.0, 180.0));
+
+TEST_F(Walking, WalksSidewaysHalfAMetre) {
+  stand();
+  const Pose2 b = body();
+  walk(planPath(b, {compose(b, {0, 0.5, 0})}), 60);
+  const Eigen::Vector3d base = basePosition(sim);
+  std::printf("[ figures  ] sideways: base at x %.3f y %.3f m, %zu steps\n", base.x(), base.y(),
+              ctl.executedSteps().size());
+  EXPECT_NEAR(base.y(), 0.5, 0.03);
+  EXPECT_NEAR(base.x(), b.x, 0.03);
+  expectAccurate("sideways 0.5 m");
+}
+
+TEST_F(Walking, WalksATwoMetreSquareTurningAtTheCorners) {
+  stand();
+  const Pose2 b = body();
+  std::vector<Pose2> corners;
+  Pose2 p = b;
+  for (int side = 0; side < 4; ++side) {
+    p = compose(p, {2.0, 0, 0});
+    corners.push_back(p);
+    p = compose(p, {0, 0, M_PI / 2});
+    corners.push_back(p);
+  }
+  const std::vector<Footstep> steps = planPath(b, corners);
+  const double t = walk(steps, 200);
+  const Eigen::Vector3d base = basePosition(sim);
+  std::printf("[ figures  ] square: back at x %.3f y %.3f m heading %.2f deg after %.1f s, %zu steps\n",
+              base.x() - b.x, base.y() - b.y, baseYaw(sim) * 180 / M_PI, t, steps.size());
+  EXPECT_LT((base.head<2>() - Eigen::Vector2d(b.x, b.y)).norm(), 0.05);
+  EXPECT_LT(std::abs(wrapAngle(baseYaw(sim) - b.yaw)), 3 * M_PI / 180);
+  expectAccurate("square");
+}
+
+TEST(WalkingSlalom, WeavesBetweenThreePosts) {
+  // Three posts 1 m apart on the x axis; the path passes them left, right, left.
+  std::vector<WorldBox> posts;
+  for (int i = 0; i < 3; ++i) {
+    WorldBox post;
+    post.pose.translation() = Eigen::Vector3d(i + 1.0, 0, 0.25);
+    post.size = Eigen::Vector3d(0.04, 0.04, 0.5);
+    posts.push_back(post);
+  }
+  Simulator sim(humanoid(), posts, SimulatorOptions());
+  WalkingController ctl(humanoid(), stepLimits());
+  std::vector<double> q;
+  const auto run = [&](double seconds, const std::function<bool()>& done) {
+    for (int64_t end = sim.timeNs() + static_cast<int64_t>(seconds * 1e9); sim.timeNs() < end;) {
+      ctl.update(sim, &q);
+      sim.setTargets(q);
+      sim.step();
+      if (done()) return;
+    }
+  };
+  run(1.5, [] { return false; });
+  // y = 0.2 sin(pi (x - 0.5)): +0.2 at x = 1, -0.2 at 2, +0.2 at 3; heading along it.
+  std::vector<Pose2> path;
+  for (double x = 0.5; x <= 3.5 + 1e-9; x += 0.1)
+    path.push_back({x, 0.2 * std::sin(M_PI * (x - 0.5)), std::atan(0.2 * M_PI * std::cos(M_PI * (x - 0.5)))});
+  path.push_back({3.5, 0.0, 0.0});
+  const std::vector<Footstep> steps = planPath({0, 0, 0}, path);
+  const PlanStatus s = ctl.setPlan({steps});
+  ASSERT_TRUE(s.accepted) << s.message;
+  double nearest = 1e9, side[3] = {0, 0, 0};
+  run(150, [&] {
+    const Eigen::Vector3d b = basePosition(sim);
+    for (int i = 0; i < 3; ++i) {
+      const double d = (b.head<2>() - Eigen::Vector2d(i + 1.0, 0)).norm();
+      nearest = std::min(nearest, d);
+      if (std::abs(b.x() - (i + 1.0)) < 0.02) side[i] = b.y();
+    }
+    return ctl.state() != WalkingState::kWalking;
+  });
+  std::printf("[ figures  ] slalom: %zu steps, base passed the posts at y %+.3f %+.3f %+.3f m, nearest %.3f m; end x %.3f\n",
+              steps.size(), side[0], side[1], side[2], nearest, basePosition(sim).x());
+  EXPECT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
+  EXPECT_GT(side[0], 0.15);
+  EXPECT_LT(side[1], -0.15);
+  EXPECT_GT(side[2], 0.15);
+  EXPECT_GT(nearest, 0.15);
+  EXPECT_NEAR(basePosition(sim).x(), 3.5, 0.05);
+  EXPECT_NEAR(basePosition(sim).y(), 0.0, 0.05);
+}
+
+TEST_F(Walking, TwoHundredStepsWithoutAFall) {
+  stand();
+  // Out and back twice along 2.5 m, turning round at the ends.
+  Pose2 b = body();
+  std::vector<Pose2> legs;
+  std::vector<Footstep> steps;
+  while (steps.size() < 200) {
+    b = compose(b, {2.5, 0, 0});
+    legs.push_back(b);
+    b = compose(b, {0, 0, M_PI});
+    legs.push_back(b);
+    steps = planPath(body(), legs);
+  }
+  const double t = walk(steps, 300);
+  std::printf("[ figures  ] %zu steps in %.1f s without a fall (max tilt %.3f rad)\n", ctl.executedSteps().size(), t,
+              max_tilt);
+  EXPECT_GE(ctl.executedSteps().size(), 200u);
+  expectAccurate("200 steps");
+}
+
+TEST_F(Walking, RefusesAnInfeasibleStepAndKeepsStanding) {
+  stand();
+  const Pose2 l = ctl.footReference(Foot::kLeft), r = ctl.footReference(Foot::kRight);
+  const std::vector<Footstep> steps = {{Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5},
+                                       {Foot::kRight, compose(r, {0.10, 0, 0}), 0.5},
+                                       {Foot::kLeft, compose(l, {0.25, 0, 0}), 0.5}};  // 0.15 ahead
+  const PlanStatus s = ctl.setPlan({steps});
+  EXPECT_FALSE(s.accepted);
+  EXPECT_EQ(s.step, 2);
+  EXPECT_EQ(s.limit, "max_forward");
+  EXPECT_EQ(s.message, "step 2 (left foot): forward step 0.150 m breaks max_forward 0.080 m");
+  run(2.0);
+  EXPECT_EQ(ctl.state(), WalkingState::kStanding);
+  EXPECT_TRUE(ctl.executedSteps().empty());
+  const Eigen::Vector3d sole = sim.linkInWorld(humanoid().linkIndex("l_sole")).translation();
+  EXPECT_LT((sole.head<2>() - Eigen::Vector2d(l.x, l.y)).norm(), 0.002);
+  EXPECT_LT(max_tilt, 0.02);
+}
+
+TEST_F(Walking, TakesOverAReplacedPlanAtTheNextStepBoundary) {
+  stand();
+  const Pose2 b = body();
+  const std::vector<Footstep> straight = planPath(b, {compose(b, {2.0, 0, 0})});
+  ASSERT_TRUE(ctl.setPlan({straight}).accepted);
+  run(30, [&] { return ctl.executedSteps().size() >= 8; });
+  ASSERT_EQ(ctl.state(), WalkingState::kWalking);
+  const int current = ctl.currentStep(), next = ctl.nextStepIndex();
+  ASSERT_EQ(next, current + 1);
+  // A started step cannot be replaced.
+  const PlanStatus late = ctl.replacePlan(current, {});
+  EXPECT_FALSE(late.accepted);
+  EXPECT_NE(late.message.find("has started already"), std::string::npos) << late.message;
+  // From the next step on: veer off to the left by 45 degrees, 1 m.
+  Pose2 feet[2] = {ctl.footReference(Foot::kLeft), ctl.footReference(Foot::kRight)};
+  for (int j = current; j < next; ++j) feet[static_cast<int>(straight[j].foot)] = straight[j].target;
+  const Pose2 from = {0.5 * (feet[0].x + feet[1].x), 0.5 * (feet[0].y + feet[1].y), 0};
+  const Pose2 goal = {from.x + 0.7, from.y + 0.7, M_PI / 4};
+  const std::vector<Footstep> veer =
+      planPath(from, {{from.x, from.y, M_PI / 4}, goal}, 0.5, 0.06, 0.04, 0.3,
+               static_cast<int>(other(straight[current].foot)));
+  const PlanStatus s = ctl.replacePlan(next, veer);
+  ASSERT_TRUE(s.accepted) << s.message;
+  run(60, [&] { return ctl.state() == WalkingState::kStanding; });
+  ASSERT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
+  const auto& done = ctl.executedSteps();
+  ASSERT_EQ(done.size(), static_cast<size_t>(next) + veer.size());
+  EXPECT_EQ(done[current].commanded.target.x, straight[current].target.x);  // the old step ran out
+  for (size_t k = 0; k < veer.size(); ++k) {
+    EXPECT_EQ(done[next + k].index, static_cast<int>(next + k));
+    EXPECT_EQ(done[next + k].commanded.target.x, veer[k].target.x);
+  }
+  const Eigen::Vector3d base = basePosition(sim);
+  std::printf("[ figures  ] replaced at step %d: ended at x %.3f y %.3f heading %.1f deg\n", next, base.x(), base.y(),
+              baseYaw(sim) * 180 / M_PI);
+  EXPECT_NEAR(base.x(), goal.x, 0.05);
+  EXPECT_NEAR(base.y(), goal.y, 0.05);
+  expectAccurate("replaced plan");
+}
+
+TEST_F(Walking, StopsOnRequestWithTheFeetTogether) {
+  stand();
+  const Pose2 b = body();
+  ASSERT_TRUE(ctl.setPlan({planPath(b, {compose(b, {2.0, 0, 0})})}).accepted);
+  run(30, [&] { return ctl.executedSteps().size() >= 5; });
+  const int current = ctl.currentStep();
+  ctl.requestStop();
+  EXPECT_EQ(ctl.state(), WalkingState::kStopping);
+  run(10, [&] { return ctl.state() == WalkingState::kStanding; });
+  ASSERT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
+  // The current step, then one to close up.
+  EXPECT_EQ(ctl.executedSteps().size(), static_cast<size_t>(current) + 2);
+  const Pose2 l = groundTruth(sim.linkInWorld(humanoid().linkIndex("l_sole")));
+  const Pose2 r = groundTruth(sim.linkInWorld(humanoid().linkIndex("r_sole")));
+  const Pose2 d = relative(r, l);
+  EXPECT_NEAR(d.x, 0.0, 0.01);
+  EXPECT_NEAR(d.y, stepLimits().standing_separation, 0.01);
+  EXPECT_NEAR(d.yaw, 0.0, 0.02);
+  expectAccurate("stop");
+}
+
+TEST_F(Walking, ReportsAFallWithItsReason) {
+  stand();
+  // A hard shove at the chest, backwards: more than the ankles can hold.
+  const dBodyID base = sim.robot().bodyOf(humanoid().root());
+  for (int i = 0; i < 100 && ctl.state() != WalkingState::kFallen; ++i) {
+    dBodyAddForce(base, -60.0, 0, 0);
+    run(0.001);
+  }
+  run(3.0);
+  ASSERT_EQ(ctl.state(), WalkingState::kFallen);
+  EXPECT_NE(ctl.fallReason().find("torso tilt"), std::string::npos) << ctl.fallReason();
+  // Fallen, it takes no plan.
+  const PlanStatus s = ctl.setPlan({{{Foot::kLeft, ctl.footReference(Foot::kLeft), 0.5}}});
+  EXPECT_FALSE(s.accepted);
+  EXPECT_NE(s.message.find("fallen"), std::string::npos);
 }
 
 }  // namespace

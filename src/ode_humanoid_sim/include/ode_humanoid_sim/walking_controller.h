@@ -132,6 +132,9 @@ class WalkingController {
   bool checkFall(const Simulator& sim);
   PlanStatus accept(int from_step, const std::vector<Footstep>& steps);
   void appendClosingStep();
+  void planSwing();
+  Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
+  Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]
 
   RobotModel model_;
   StepLimits limits_;
@@ -163,6 +166,7 @@ class WalkingController {
   std::vector<Footstep> steps_;
   Pose2 foot_[2];
   Pose2 swing_start_;
+  double bulge_ = 0.0;  // m, the swing path's outward bulge at mid-swing
   Eigen::Vector2d zmp_from_ = Eigen::Vector2d::Zero();  // ZMP reference where the phase began
   std::vector<Knot> knots_;
   bool stopping_ = false;
