@@ -345,7 +345,7 @@ void WalkingController::planSwing() {
     if (worst >= kClearance) break;
     bulge_ += kClearance - worst + 0.002;
   }
-  bulge_ = std::min(bulge_, 0.06);
+  bulge_ = std::min(bulge_, 0.03);
 }
 
 void WalkingController::requestStop() {

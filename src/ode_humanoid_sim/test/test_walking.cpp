@@ -94,7 +94,8 @@ struct TouchdownErrors {
 
 class Walking : public ::testing::Test {
  protected:
-  Walking() : sim(humanoid(), {}, SimulatorOptions()), ctl(humanoid(), stepLimits()) {}
+  explicit Walking(std::vector<WorldBox> statics = {})
+      : sim(humanoid(), std::move(statics), SimulatorOptions()), ctl(humanoid(), stepLimits()) {}
 
   // Runs the controller for at most `seconds` of sim time or until done() holds.
   void run(double seconds, const std::function<bool()>& done = nullptr) {
@@ -127,6 +128,11 @@ class Walking : public ::testing::Test {
                     std::acos(std::clamp(b.linear()(2, 2), -1.0, 1.0)), ctl.plannedCom().x(), ctl.plannedCom().y(),
                     ctl.plannedZmp().x(), ctl.plannedZmp().y(), ctl.measuredZmp().x(), ctl.measuredZmp().y(),
                     sim.soleForce(0), sim.soleForce(1));
+        const Pose2 gl = groundTruth(sim.linkInWorld(sole[0])), gr = groundTruth(sim.linkInWorld(sole[1]));
+        const Pose2 rl = ctl.footReference(Foot::kLeft), rr = ctl.footReference(Foot::kRight);
+        std::printf("   soles L %.3f %.3f %.3f (ref %.3f %.3f %.3f) R %.3f %.3f %.3f (ref %.3f %.3f %.3f) z %.3f %.3f\n", gl.x, gl.y,
+                    gl.yaw, rl.x, rl.y, rl.yaw, gr.x, gr.y, gr.yaw, rr.x, rr.y, rr.yaw,
+                    sim.linkInWorld(sole[0]).translation().z(), sim.linkInWorld(sole[1]).translation().z());
       }
       if (ctl.state() == WalkingState::kFallen) return;
       if (done && done()) return;
@@ -157,10 +163,10 @@ class Walking : public ::testing::Test {
 
   void expectAccurate(const char* what) {
     std::printf("[ figures  ] %s: %zu steps; touch-down (odom) median %.4f m %.3f deg, max %.4f m %.3f deg;"
-                " ground truth vs stance median %.4f m %.3f deg, max %.4f m %.3f deg; max tilt %.3f rad\n",
+                " ground truth vs stance median %.4f m %.3f deg, max %.4f m %.3f deg; max tilt %.3f rad; inexact IK %d\n",
                 what, err.pos.size(), err.median(err.pos), err.median(err.yaw) * 180 / M_PI, err.max(err.pos),
                 err.max(err.yaw) * 180 / M_PI, err.median(err.gt_pos), err.median(err.gt_yaw) * 180 / M_PI,
-                err.max(err.gt_pos), err.max(err.gt_yaw) * 180 / M_PI, max_tilt);
+                err.max(err.gt_pos), err.max(err.gt_yaw) * 180 / M_PI, max_tilt, ctl.ikFailures());
     EXPECT_LE(err.median(err.pos), 0.01);
     EXPECT_LE(err.median(err.yaw), 2 * M_PI / 180);
     EXPECT_LE(err.max(err.pos), 0.03);
@@ -270,54 +276,58 @@ TEST_F(Walking, WalksATwoMetreSquareTurningAtTheCorners) {
   expectAccurate("square");
 }
 
-TEST(WalkingSlalom, WeavesBetweenThreePosts) {
-  // Three posts 1 m apart on the x axis; the path passes them left, right, left.
+// Three posts 1 m apart along y = 0.22, in the physics.
+std::vector<WorldBox> threePosts() {
   std::vector<WorldBox> posts;
   for (int i = 0; i < 3; ++i) {
     WorldBox post;
-    post.pose.translation() = Eigen::Vector3d(i + 1.0, 0, 0.25);
+    post.name = "post" + std::to_string(i);
+    post.pose.translation() = Eigen::Vector3d(i + 1.0, 0.22, 0.25);
     post.size = Eigen::Vector3d(0.04, 0.04, 0.5);
     posts.push_back(post);
   }
-  Simulator sim(humanoid(), posts, SimulatorOptions());
-  WalkingController ctl(humanoid(), stepLimits());
-  std::vector<double> q;
-  const auto run = [&](double seconds, const std::function<bool()>& done) {
-    for (int64_t end = sim.timeNs() + static_cast<int64_t>(seconds * 1e9); sim.timeNs() < end;) {
-      ctl.update(sim, &q);
-      sim.setTargets(q);
-      sim.step();
-      if (done()) return;
-    }
-  };
-  run(1.5, [] { return false; });
-  // y = 0.2 sin(pi (x - 0.5)): +0.2 at x = 1, -0.2 at 2, +0.2 at 3; heading along it.
+  return posts;
+}
+
+class Slalom : public Walking {
+ protected:
+  Slalom() : Walking(threePosts()) {}
+};
+
+TEST_F(Slalom, WeavesBetweenThreePosts) {
+  stand();
+  // y = a - a cos(pi x), a = 0.22: 0.44 at x = 1, 0 at 2, 0.44 at 3 (left, right, left of the
+  // posts), level at the start and the end (x = 4), the heading along it.
+  const double a = 0.22;
   std::vector<Pose2> path;
-  for (double x = 0.5; x <= 3.5 + 1e-9; x += 0.1)
-    path.push_back({x, 0.2 * std::sin(M_PI * (x - 0.5)), std::atan(0.2 * M_PI * std::cos(M_PI * (x - 0.5)))});
-  path.push_back({3.5, 0.0, 0.0});
-  const std::vector<Footstep> steps = planPath({0, 0, 0}, path);
+  for (double x = 0.1; x <= 4.0 + 1e-9; x += 0.1)
+    path.push_back({x, a - a * std::cos(M_PI * x), std::atan(a * M_PI * std::sin(M_PI * x))});
+  const std::vector<Footstep> steps = planPath(body(), path);
+  if (trace)
+    for (const Footstep& f : steps) std::printf("step %s %.3f %.3f %.3f\n", toString(f.foot), f.target.x, f.target.y, f.target.yaw);
   const PlanStatus s = ctl.setPlan({steps});
   ASSERT_TRUE(s.accepted) << s.message;
   double nearest = 1e9, side[3] = {0, 0, 0};
   run(150, [&] {
     const Eigen::Vector3d b = basePosition(sim);
     for (int i = 0; i < 3; ++i) {
-      const double d = (b.head<2>() - Eigen::Vector2d(i + 1.0, 0)).norm();
-      nearest = std::min(nearest, d);
-      if (std::abs(b.x() - (i + 1.0)) < 0.02) side[i] = b.y();
+      nearest = std::min(nearest, (b.head<2>() - Eigen::Vector2d(i + 1.0, a)).norm());
+      if (std::abs(b.x() - (i + 1.0)) < 0.02) side[i] = b.y() - a;
     }
-    return ctl.state() != WalkingState::kWalking;
+    return ctl.state() == WalkingState::kStanding;
   });
-  std::printf("[ figures  ] slalom: %zu steps, base passed the posts at y %+.3f %+.3f %+.3f m, nearest %.3f m; end x %.3f\n",
-              steps.size(), side[0], side[1], side[2], nearest, basePosition(sim).x());
+  std::printf("[ figures  ] slalom: %zu steps, base passed the posts at y %+.3f %+.3f %+.3f m, nearest %.3f m; "
+              "end x %.3f y %.3f\n",
+              steps.size(), side[0], side[1], side[2], nearest, basePosition(sim).x(), basePosition(sim).y());
   EXPECT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
+  // Passed left, right, left; never nearer than the shoulders' half width plus the post's.
   EXPECT_GT(side[0], 0.15);
   EXPECT_LT(side[1], -0.15);
   EXPECT_GT(side[2], 0.15);
-  EXPECT_GT(nearest, 0.15);
-  EXPECT_NEAR(basePosition(sim).x(), 3.5, 0.05);
+  EXPECT_GT(nearest, 0.13 + 0.02);
+  EXPECT_NEAR(basePosition(sim).x(), 4.0, 0.05);
   EXPECT_NEAR(basePosition(sim).y(), 0.0, 0.05);
+  expectAccurate("slalom");
 }
 
 TEST_F(Walking, TwoHundredStepsWithoutAFall) {

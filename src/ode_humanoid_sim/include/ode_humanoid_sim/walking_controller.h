@@ -32,14 +32,14 @@ namespace ode_humanoid_sim {
 
 // Walking parameters, with their defaults. WalkingController checks them once, at construction.
 struct WalkingOptions {
-  double base_height = 0.235;          // m, base_link above the ground while walking (knees bent)
+  double base_height = 0.225;          // m, base_link above the ground while walking (knees bent)
   double step_height = 0.025;          // m, lift of the swing sole at mid-swing
   double double_support_ratio = 0.25;  // (0, 1): share of each step spent with both feet down
   double start_time = 0.5;             // s, ZMP held between the feet before the first step
   double final_time = 0.5;             // s, ZMP back between the feet after the last step
   double settle_time = 0.5;            // s, then the robot counts as standing
   double init_time = 1.0;              // s, from the posture at the first update to walking height
-  double zmp_inset = 0.01;             // m, ZMP reference this far inside the foot centre
+  double zmp_inset = 0.02;             // m, ZMP reference this far inside the foot centre
   double preview_dt = 0.005;           // s, preview control period (a multiple of the physics step)
   double preview_time = 1.6;           // s, preview horizon
   double zmp_weight = 1.0;             // Q_e of the preview controller
