@@ -12,10 +12,12 @@ find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs ril_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED libgvc libcgraph)
+find_package(nlohmann_json 3 REQUIRED)
+pkg_check_modules(CAIRO REQUIRED cairo)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ril_interpreter ril_interpreter_render
+  LIBRARIES ril_interpreter ril_interpreter_render ril_interpreter_sketch_render
   CATKIN_DEPENDS roscpp std_msgs ril_msgs
 )
 
@@ -31,14 +33,20 @@ add_library(ril_interpreter
   src/interpreter.cpp
   src/topological_map.cpp
   src/format.cpp
+  src/sketch.cpp
 )
 target_include_directories(ril_interpreter PUBLIC include)
-target_link_libraries(ril_interpreter yaml-cpp)
+target_link_libraries(ril_interpreter yaml-cpp nlohmann_json::nlohmann_json)
 
 # Graphviz rendering of the topological map (PNG/SVG), ROS-free.
 add_library(ril_interpreter_render src/graph_render.cpp)
 target_include_directories(ril_interpreter_render PUBLIC include PRIVATE ${GVC_INCLUDE_DIRS})
 target_link_libraries(ril_interpreter_render ${GVC_LIBRARIES})
+
+# Sketch pictures (SVG as text, PNG with cairo), ROS-free.
+add_library(ril_interpreter_sketch_render src/sketch_render.cpp)
+target_include_directories(ril_interpreter_sketch_render PUBLIC include PRIVATE ${CAIRO_INCLUDE_DIRS})
+target_link_libraries(ril_interpreter_sketch_render ril_interpreter ${CAIRO_LIBRARIES})
 
 # ROS <-> core translation, shared by the nodes.
 add_library(ril_interpreter_ros src/ros_conversions.cpp)
@@ -49,6 +57,10 @@ add_dependencies(ril_interpreter_ros ${catkin_EXPORTED_TARGETS})
 add_executable(ril_parse src/tools/ril_parse.cpp)
 target_link_libraries(ril_parse ril_interpreter ril_interpreter_render)
 target_compile_definitions(ril_parse PRIVATE RIL_DEFAULT_LEXICON="${RIL_LEXICON}")
+
+add_executable(ril_sketch src/tools/ril_sketch.cpp)
+target_link_libraries(ril_sketch ril_interpreter ril_interpreter_render ril_interpreter_sketch_render)
+target_compile_definitions(ril_sketch PRIVATE RIL_DEFAULT_LEXICON="${RIL_LEXICON}")
 
 add_executable(ril_bench bench/ril_bench.cpp)
 target_link_libraries(ril_bench ril_interpreter)
@@ -65,10 +77,10 @@ target_link_libraries(ril_interpreter_node ril_interpreter_ros)
 add_executable(route_client_node src/nodes/route_client_node.cpp)
 target_link_libraries(route_client_node ril_interpreter_ros ril_interpreter_render)
 
-install(TARGETS ril_interpreter ril_interpreter_render ril_interpreter_ros
+install(TARGETS ril_interpreter ril_interpreter_render ril_interpreter_ros ril_interpreter_sketch_render
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS ril_parse ril_interpreter_node route_client_node ril_bench roundtrip_bench_node
+install(TARGETS ril_parse ril_sketch ril_interpreter_node route_client_node ril_bench roundtrip_bench_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ril_interpreter/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

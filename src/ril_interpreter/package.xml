@@ -14,6 +14,8 @@
   <depend>ril_msgs</depend>
   <depend>yaml-cpp</depend>
   <depend>graphviz</depend>
+  <depend>nlohmann-json-dev</depend>
+  <depend>libcairo2-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 </package>
