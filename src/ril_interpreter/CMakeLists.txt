@@ -99,4 +99,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(ril_interpreter_test PRIVATE
     RIL_DEFAULT_LEXICON="${RIL_LEXICON}"
     RIL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data/golden")
+
+  catkin_add_gtest(ril_sketch_test test/test_sketch.cpp)
+  target_link_libraries(ril_sketch_test ril_interpreter ril_interpreter_sketch_render gtest_main)
+  target_compile_definitions(ril_sketch_test PRIVATE
+    RIL_DEFAULT_LEXICON="${RIL_LEXICON}"
+    RIL_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data/golden"
+    RIL_SKETCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data/sketches")
 endif()

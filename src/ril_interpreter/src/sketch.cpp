@@ -55,10 +55,14 @@ int resolveLandmark(const Lexicon& lexicon, const std::string& name) {
   tokenize(name, TextSpan{0, static_cast<uint32_t>(name.size())}, cursor, all);
   for (Word& w : all)
     if (!w.punct) words.push_back(std::move(w));
-  if (words.empty()) return -1;
-  const Meaning* m = nullptr;
-  const size_t n = lexicon.match(words, 0, words.size(), &m);
-  if (n == words.size() && m && m->landmark >= 0) return m->landmark;
+  // The whole name is one lexicon phrase, perhaps after an article ("the Karstadt store").
+  for (size_t begin = 0; begin < words.size(); ++begin) {
+    const Meaning* m = nullptr;
+    const size_t n = lexicon.match(words, begin, words.size(), &m);
+    if (n == words.size() - begin && m && m->landmark >= 0) return m->landmark;
+    const std::string& w = words[begin].norm;
+    if (w != "the" && w != "a" && w != "an") break;
+  }
   return -1;
 }
 
@@ -271,6 +275,7 @@ class Parser {
 
   void parseLandmark(const json& e, size_t i, Sketch& sketch) {
     SketchLandmark lm;
+    lm.index = i;
     lm.id = idOf(e);
     const std::string element = elementName("landmarks", i, lm.id);
     unknownKeys(e, {"id", "name", "at"}, element);
@@ -293,6 +298,7 @@ class Parser {
 
   void parseMove(const json& e, size_t i, Sketch& sketch) {
     SketchMove mv;
+    mv.index = i;
     mv.id = idOf(e);
     const std::string element = elementName("moves", i, mv.id);
     unknownKeys(e, {"id", "points"}, element);
@@ -318,11 +324,11 @@ class Parser {
       mv.points.push_back(p);
     }
     sketch.moves.push_back(std::move(mv));
-    move_index_.push_back(i);
   }
 
   void parseJunction(const json& e, size_t i, Sketch& sketch) {
     SketchJunction j;
+    j.index = i;
     j.id = idOf(e);
     const std::string element = elementName("junctions", i, j.id);
     unknownKeys(e, {"id", "at"}, element);
@@ -346,6 +352,7 @@ class Parser {
 
   void parseNotify(const json& e, size_t i, Sketch& sketch) {
     SketchNotify n;
+    n.index = i;
     n.id = idOf(e);
     const std::string element = elementName("notifies", i, n.id);
     unknownKeys(e, {"id", "from", "landmark", "kind"}, element);
@@ -399,7 +406,6 @@ class Parser {
   const Lexicon& lexicon_;
   std::vector<SketchDiagnostic>& out_;
   std::map<std::string, std::set<std::string>> ids_;
-  std::vector<size_t> move_index_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -438,7 +444,8 @@ struct Place {
   Turn turn = Turn::kNone;
   double turn_angle = 0;
   std::vector<Relation> relations;      // positions here ($START, $BE, $STOP)
-  std::vector<std::string> elements;    // what made it (junctions, corner moves)
+  std::vector<std::string> elements;    // the junctions (and crossroads notifies) drawn here
+  std::string corner_element;           // the move(s) turning here
 };
 
 struct MidItem {
@@ -476,7 +483,7 @@ class Reasoner {
     out_.diagnostics.push_back(std::move(d));
   }
 
-  std::string moveName(size_t m) const { return elementName("moves", m, sk_.moves[m].id); }
+  std::string moveName(size_t m) const { return elementName("moves", sk_.moves[m].index, sk_.moves[m].id); }
 
   Turn classify(double angle) const {
     const double a = std::fabs(angle);
@@ -647,7 +654,7 @@ class Reasoner {
       const std::string where = legs_[l - 1].last_move == legs_[l].first_move
                                     ? moveName(legs_[l].first_move)
                                     : moveName(legs_[l - 1].last_move) + " -> " + moveName(legs_[l].first_move);
-      corner.elements.push_back(where);
+      corner.corner_element = where;
       if (corner.turn == Turn::kUnclear)
         add(Severity::kError, where,
             "turns " + num(std::fabs(corner.turn_angle)) + " degrees " +
@@ -695,7 +702,7 @@ class Reasoner {
   void placeJunctions() {
     for (size_t i = 0; i < sk_.junctions.size(); ++i) {
       const SketchJunction& j = sk_.junctions[i];
-      const std::string element = elementName("junctions", i, j.id);
+      const std::string element = elementName("junctions", j.index, j.id);
       const auto [s, d] = project(j.at);
       if (d > snap_) {
         add(Severity::kError, element,
@@ -736,7 +743,7 @@ class Reasoner {
         if (lm->entry < 0) continue;  // reported with the landmark
         const bool crossroads = lm->entry == crossroads_;
         if ((pass == 0) != crossroads) continue;
-        const std::string element = elementName("notifies", i, n.id);
+        const std::string element = elementName("notifies", n.index, n.id);
         const auto [s, d] = project(n.from);
         if (d > snap_) {
           add(Severity::kError, element,
@@ -809,7 +816,7 @@ class Reasoner {
     for (size_t i = 0; i < sk_.landmarks.size(); ++i) {
       const SketchLandmark& lm = sk_.landmarks[i];
       if (!used_.count(lm.id) && lm.entry >= 0)
-        add(Severity::kWarning, elementName("landmarks", i, lm.id),
+        add(Severity::kWarning, elementName("landmarks", lm.index, lm.id),
             "\"" + lm.name + "\" is connected to nothing: ignored",
             "a notify (dashed line) from the path to it, or the stop naming it");
     }
@@ -919,6 +926,7 @@ class Reasoner {
         std::vector<std::string> src;
         for (size_t q = k; q < m; ++q) src.push_back(stretchMoves(q));
         for (size_t q = k + 1; q <= m; ++q) src.push_back(join(places_[q].elements));
+        src.push_back(at.corner_element);
         line("$GO(" + std::to_string(m - k) + ", " + turnWord(at.turn) + ")", join(src));
         k = m;
         continue;
@@ -942,7 +950,7 @@ class Reasoner {
         position("BE", arriving, true);
       }
       if (next.turn != Turn::kNone && next.turn != Turn::kUnclear)
-        line(std::string("$TURN(") + turnWord(next.turn) + ")", join(next.elements));
+        line(std::string("$TURN(") + turnWord(next.turn) + ")", next.corner_element);
       ++k;
     }
   }

@@ -36,6 +36,7 @@ struct SketchTolerances {
 
 struct SketchLandmark {
   std::string id;
+  size_t index = 0;  // position in its JSON list, for diagnostics
   std::string name;  // as written
   int entry = -1;    // index into Lexicon::landmarks(), -1: not in the lexicon
   Point2 at;
@@ -44,12 +45,14 @@ struct SketchLandmark {
 // A move: solid straight lines; a turn is a line in a new direction.
 struct SketchMove {
   std::string id;
+  size_t index = 0;  // position in its JSON list, for diagnostics
   std::vector<Point2> points;
 };
 
 // A junction (crossroads) drawn on the path.
 struct SketchJunction {
   std::string id;
+  size_t index = 0;  // position in its JSON list, for diagnostics
   Point2 at;
 };
 
@@ -58,6 +61,7 @@ enum class NotifyKind : uint8_t { kAuto, kPass, kBe };
 // A notify: a dashed line from a point of the path to a landmark.
 struct SketchNotify {
   std::string id;
+  size_t index = 0;  // position in its JSON list, for diagnostics
   Point2 from;           // on the path
   std::string landmark;  // id of a SketchLandmark
   NotifyKind kind = NotifyKind::kAuto;
