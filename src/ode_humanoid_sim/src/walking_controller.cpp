@@ -30,7 +30,7 @@ const WalkingOptions& checked(const WalkingOptions& o) {
   positive(o.preview_time, "preview_time");
   positive(o.servo_gain, "servo_gain");
   nonneg(o.attitude_gain, "attitude_gain");
-  nonneg(o.zmp_gain, "zmp_gain");
+  nonneg(o.cop_gain, "cop_gain");
   positive(o.max_tilt, "max_tilt");
   nonneg(o.min_base_height, "min_base_height");
   nonneg(o.contact_force, "contact_force");
@@ -131,7 +131,9 @@ void WalkingController::reset() {
   fall_reason_.clear();
   pending_measure_ = -1;
   step_ = 0;
-  com_shift_.setZero();
+  for (auto& leg : joint_offset_) std::fill(std::begin(leg), std::end(leg), 0.0);
+  for (auto& a : ankle_offset_) a[0] = a[1] = 0.0;
+  foot_fz_[0] = foot_fz_[1] = 0.0;
 }
 
 WalkingState WalkingController::state() const {
@@ -400,6 +402,8 @@ void WalkingController::measureZmp(const Simulator& sim) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   double weight = 0;
   for (int s = 0; s < 2; ++s) {
+    const double fz_before = foot_fz_[s];
+    foot_fz_[s] = 0;
     const int foot_link = model_.joints()[legs_[s].jointIndices()[5]].child;
     const dBodyID foot = sim.robot().bodyOf(foot_link);
     const dBodyID ankle = sim.robot().bodyOf(model_.joints()[legs_[s].jointIndices()[5]].parent);
@@ -421,10 +425,15 @@ void WalkingController::measureZmp(const Simulator& sim) {
     const Eigen::Vector3d force = -fj + Eigen::Vector3d(0, 0, mass.mass * g);  // ground on foot
     const Eigen::Vector3d torque = -tj;                                          // about the foot's COM
     if (force.z() < options_.contact_force) continue;
+    foot_fz_[s] = fz_before;
     const Eigen::Vector3d c = sim.robot().bodyCom(foot_link);
     const double h = c.z() - sim.linkInWorld(sole_link_[s]).translation().z();
     const Eigen::Vector2d p(c.x() - (torque.y() + h * force.x()) / force.z(),
                             c.y() - (h * force.y() - torque.x()) / force.z());
+    const Eigen::Isometry3d sole = sim.linkInWorld(sole_link_[s]);
+    const Eigen::Vector2d in_sole = (sole.inverse() * Eigen::Vector3d(p.x(), p.y(), sole.translation().z())).head<2>();
+    foot_cop_[s] = foot_fz_[s] > 0 ? Eigen::Vector2d(foot_cop_[s] + 0.1 * (in_sole - foot_cop_[s])) : in_sole;
+    foot_fz_[s] = force.z();
     sum += force.z() * (world_to_odom_ * Eigen::Vector3d(p.x(), p.y(), 0)).head<2>();
     weight += force.z();
   }
@@ -555,12 +564,6 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   for (int a = 0; a < 2; ++a) com(a) = ZmpPreviewController::predict(cart_at_sample_[a], jerk_[a], t - sample_t_)(0);
   com_planned_ = com;
 
-  // ZMP feedback: a CoM shift against the ZMP error (leaky, bounded).
-  if (options_.zmp_gain > 0 && std::isfinite(zmp_measured_.x())) {
-    com_shift_ = (0.98 * com_shift_ + 0.02 * options_.zmp_gain * (zmp_planned_ - zmp_measured_));
-    com_shift_ = com_shift_.cwiseMax(-0.02).cwiseMin(0.02);
-  }
-  com += com_shift_;
 
   // Feet now.
   Eigen::Isometry3d sole[2];
@@ -636,6 +639,29 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
       if (phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) == s) continue;
       out_[legs_[s].jointIndices()[4]] += options_.attitude_gain * pitch;
       out_[legs_[s].jointIndices()[5]] += options_.attitude_gain * roll;
+    }
+  }
+
+  // Foot damping control on the stance foot in single support: its measured centre of
+  // pressure is pulled towards the planned ZMP by turning the ankle against the excess
+  // (toes up when the pressure is too far forward, the loaded edge up when it is too far out);
+  // the offsets leak away, and do so on the swing foot and in double support.
+  if (options_.cop_gain > 0 && dt > 0) {
+    for (int s = 0; s < 2; ++s) {
+      double* off = ankle_offset_[s];
+      off[0] -= off[0] * dt / 0.3;
+      off[1] -= off[1] * dt / 0.3;
+      const bool stance = phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) != s;
+      if (stance && foot_fz_[s] > options_.contact_force) {
+        const Eigen::Isometry3d sole = world_to_odom_ * sim.linkInWorld(sole_link_[s]);
+        const Eigen::Vector2d want =
+            (sole.inverse() * Eigen::Vector3d(zmp_planned_.x(), zmp_planned_.y(), sole.translation().z())).head<2>();
+        const Eigen::Vector2d e = foot_cop_[s] - want;
+        off[0] = std::clamp(off[0] - options_.cop_gain * e.x() * dt, -0.1, 0.1);
+        off[1] = std::clamp(off[1] + options_.cop_gain * e.y() * dt, -0.1, 0.1);
+      }
+      out_[legs_[s].jointIndices()[4]] += off[0];
+      out_[legs_[s].jointIndices()[5]] += off[1];
     }
   }
   *joint_targets = out_;

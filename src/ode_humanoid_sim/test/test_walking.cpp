@@ -106,6 +106,11 @@ class Walking : public ::testing::Test {
       sim.setTargets(q);
       sim.step();
       max_tilt = std::max(max_tilt, std::acos(std::clamp(sim.linkInWorld(humanoid().root()).linear()(2, 2), -1.0, 1.0)));
+      if (ctl.state() == WalkingState::kWalking && std::isfinite(ctl.measuredZmp().x())) {
+        const double e = (ctl.measuredZmp() - ctl.plannedZmp()).norm();
+        zmp_sq += e * e;
+        ++zmp_n;
+      }
       // Ground truth at touch-down: the new sole against the stance sole, when measured.
       while (seen < ctl.executedSteps().size()) {
         const ExecutedStep& e = ctl.executedSteps()[seen++];
@@ -163,10 +168,11 @@ class Walking : public ::testing::Test {
 
   void expectAccurate(const char* what) {
     std::printf("[ figures  ] %s: %zu steps; touch-down (odom) median %.4f m %.3f deg, max %.4f m %.3f deg;"
-                " ground truth vs stance median %.4f m %.3f deg, max %.4f m %.3f deg; max tilt %.3f rad; inexact IK %d\n",
+                " ground truth vs stance median %.4f m %.3f deg, max %.4f m %.3f deg; max tilt %.3f rad; ZMP rms error %.4f m; inexact IK %d\n",
                 what, err.pos.size(), err.median(err.pos), err.median(err.yaw) * 180 / M_PI, err.max(err.pos),
                 err.max(err.yaw) * 180 / M_PI, err.median(err.gt_pos), err.median(err.gt_yaw) * 180 / M_PI,
-                err.max(err.gt_pos), err.max(err.gt_yaw) * 180 / M_PI, max_tilt, ctl.ikFailures());
+                err.max(err.gt_pos), err.max(err.gt_yaw) * 180 / M_PI, max_tilt, std::sqrt(zmp_sq / std::max(zmp_n, 1)),
+                ctl.ikFailures());
     EXPECT_LE(err.median(err.pos), 0.01);
     EXPECT_LE(err.median(err.yaw), 2 * M_PI / 180);
     EXPECT_LE(err.max(err.pos), 0.03);
@@ -184,6 +190,8 @@ class Walking : public ::testing::Test {
   Pose2 stance_cmd[2];
   TouchdownErrors err;
   double max_tilt = 0;
+  double zmp_sq = 0;  // measured against planned ZMP while walking
+  int zmp_n = 0;
   const bool trace = std::getenv("WALK_TRACE") != nullptr;  // a line every 20 ms of sim time
 };
 

@@ -4,10 +4,13 @@
 // Pattern: the ZMP reference runs from foot to foot along the plan (double support: from the
 // last stance foot to the next; single support: on the stance foot); ZMP preview control of
 // the cart-table model turns it into a CoM trajectory; the swing foot follows a lifted
-// minimum-jerk path to its target; the base follows the CoM (whole-body CoM of the URDF, the
-// legs posed by analytic IK). Feedback: the torso attitude (an IMU: the base's tilt) goes to
-// the stance ankles, the measured ZMP (the soles' centres of pressure, from the vertical contact
-// wrench at the ankles) shifts the CoM.
+// minimum-jerk path to its target (bulging out around the stance foot where it would come too
+// near); the base follows the CoM (whole-body CoM of the URDF, the legs posed by analytic IK).
+// Feedback: the torso attitude (an IMU: the base's tilt) turns the stance ankles against it;
+// the stance sole's measured centre of pressure (from the ground's wrench on the foot, as a
+// 6-axis ankle sensor sees it) is pulled to the planned ZMP by foot damping control; an
+// integral of the leg joints' tracking errors makes up for the joints ODE's iterative solver
+// leaves short under load. The measured ZMP (both soles) is an output.
 //
 // Frames: plans are in odom. The controller measures the soles (and the ZMP) with the
 // simulator's ground truth, taken into odom through the odom-world transform of its first
@@ -47,7 +50,7 @@ struct WalkingOptions {
   double servo_gain = 60.0;            // 1/s: the simulator's ServoOptions::gain (velocity feed-forward)
   double joint_integral_gain = 20.0;  // 1/s: integral of the leg joints' tracking errors (0: off)
   double attitude_gain = 0.6;          // rad/rad: torso tilt into the stance ankles (0: off)
-  double zmp_gain = 0.0;               // m/m: measured ZMP error into a CoM shift (0: off)
+  double cop_gain = 8.0;               // rad/s per m of CoP error: stance-foot damping control (0: off)
   double max_tilt = 0.6;               // rad, torso tilt from upright beyond which it has fallen
   double min_base_height = 0.14;       // m, base height above the ground below which it has fallen
   double contact_force = 5.0;          // N, vertical sole force from which a foot is on the ground
@@ -151,6 +154,9 @@ class WalkingController {
   double prev_update_t_ = 0.0;
   std::vector<double> q_des_, out_;
   double joint_offset_[2][6] = {};
+  double ankle_offset_[2][2] = {};  // rad, damping control: pitch, roll
+  Eigen::Vector2d foot_cop_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // in the sole frame
+  double foot_fz_[2] = {0, 0};  // N
 
   // Preview control, x and y.
   CartState cart_[2];
@@ -179,7 +185,6 @@ class WalkingController {
   Eigen::Vector2d zmp_planned_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d zmp_measured_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_planned_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d com_shift_ = Eigen::Vector2d::Zero();
   int ik_failures_ = 0;
 };
 
