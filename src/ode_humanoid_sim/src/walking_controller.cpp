@@ -114,6 +114,9 @@ WalkingController::WalkingController(const RobotModel& model, const StepLimits& 
       legs_{LegKinematics(model, 0), LegKinematics(model, 1)},
       preview_(previewOptions(model, options, legs_, limits)) {
   total_mass_ = model_.totalMass();
+  leg_joint_.assign(model_.joints().size(), false);
+  for (const LegKinematics& leg : legs_)
+    for (int j : leg.jointIndices()) leg_joint_[j] = true;
   sole_link_[0] = model_.linkIndex("l_sole");
   sole_link_[1] = model_.linkIndex("r_sole");
   if (sole_link_[0] < 0 || sole_link_[1] < 0)
@@ -243,27 +246,28 @@ Pose2 WalkingController::measuredSole(const Simulator& sim, int side) const {
 }
 
 PlanStatus WalkingController::setPlan(const FootstepPlan& plan) {
-  if (phase_ == Phase::kStand || phase_ == Phase::kPrep || phase_ == Phase::kFinal) {
-    // Standing (or about to): the plan's numbering starts anew.
-    PlanStatus s;
-    if (!initialized_ || fallen_) {
-      s.message = fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first";
-      return s;
-    }
-    const StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
-    if (!v.ok()) return {false, v.step, v.limit, v.message};
-    steps_ = plan.steps;
-    step_ = 0;
-    stopping_ = false;
-    if (!steps_.empty()) {
-      zmp_from_ = zmp_planned_;
-      phase_ = Phase::kPrep;
-      phase_start_ = last_t_;
-      buildReference(last_t_);
-    }
-    return {true, -1, "", "accepted"};
-  }
-  return replacePlan(nextStepIndex(), plan.steps);
+  // Standing, or about to start a plan from standing: the numbering starts anew.
+  const bool fresh = phase_ == Phase::kStand || (phase_ == Phase::kPrep && step_ == 0 && pending_measure_ < 0);
+  if (!fresh) return replacePlan(nextStepIndex(), plan.steps);
+  if (!initialized_ || fallen_)
+    return {false, -1, "", fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first"};
+  const StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
+  if (!v.ok()) return {false, v.step, v.limit, v.message};
+  steps_ = plan.steps;
+  step_ = 0;
+  executed_.clear();
+  stopping_ = false;
+  if (!steps_.empty() && phase_ == Phase::kStand) startPrep();
+  if (steps_.empty()) phase_ = Phase::kStand;
+  buildReference(last_t_);
+  return {true, -1, "", "accepted"};
+}
+
+void WalkingController::startPrep() {
+  zmp_from_ = zmp_planned_;
+  phase_ = Phase::kPrep;
+  // The first weight shift waits for the walking posture (init_time after the first update).
+  phase_start_ = std::max(last_t_, init_start_ + options_.init_time - options_.start_time);
 }
 
 PlanStatus WalkingController::replacePlan(int from_step, const std::vector<Footstep>& steps) {
@@ -289,13 +293,7 @@ PlanStatus WalkingController::accept(int from_step, const std::vector<Footstep>&
   steps_.resize(from_step);
   steps_.insert(steps_.end(), steps.begin(), steps.end());
   stopping_ = false;
-  if (phase_ == Phase::kStand || phase_ == Phase::kFinal) {
-    if (step_ < static_cast<int>(steps_.size())) {
-      zmp_from_ = zmp_planned_;
-      phase_ = Phase::kPrep;
-      phase_start_ = last_t_;
-    }
-  }
+  if ((phase_ == Phase::kStand || phase_ == Phase::kFinal) && step_ < static_cast<int>(steps_.size())) startPrep();
   buildReference(last_t_);
   return {true, -1, "", "accepted"};
 }
@@ -519,7 +517,7 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   const double t = sim.timeNs() * 1e-9;
   const std::vector<double> q = sim.robot().positions();
   if (!initialized_) {
-    q_des_ = q;
+    q_des_ = init_q_ = q;
     // odom and the world, as they stand now (see the header).
     world_to_odom_ = flattened(sim.baseInOdom()) * flattened(sim.linkInWorld(model_.root())).inverse();
     for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
@@ -588,10 +586,9 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   std::vector<double> qd = q_des_;
+  const double settled = smooth((t - init_start_) / options_.init_time);
   for (size_t j = 0; j < qd.size(); ++j)
-    if (std::find(legs_[0].jointIndices().begin(), legs_[0].jointIndices().end(), j) == legs_[0].jointIndices().end() &&
-        std::find(legs_[1].jointIndices().begin(), legs_[1].jointIndices().end(), j) == legs_[1].jointIndices().end())
-      qd[j] = q_des_[j] * (1.0 - smooth((t - init_start_) / options_.init_time));  // arms, head to zero
+    if (!leg_joint_[j]) qd[j] = init_q_[j] * (1.0 - settled);  // arms and head to zero
   Eigen::Vector2d base_xy = com - (base.linear() * comInBase(qd)).head<2>();
   LegIkResult ik[2];
   for (int iter = 0; iter < 3; ++iter) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <stdexcept>
 
 #include "ode_humanoid_sim/footsteps.h"
 #include "ode_humanoid_sim/walking_controller.h"
@@ -453,6 +454,73 @@ TEST_F(Walking, ReportsAFallWithItsReason) {
   const PlanStatus s = ctl.setPlan({{{Foot::kLeft, ctl.footReference(Foot::kLeft), 0.5}}});
   EXPECT_FALSE(s.accepted);
   EXPECT_NE(s.message.find("fallen"), std::string::npos);
+}
+
+TEST(WalkingOptionsCheck, RefusesBadOptionsNamingThem) {
+  WalkingOptions o;
+  o.double_support_ratio = 1.5;
+  try {
+    WalkingController c(humanoid(), stepLimits(), o);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("double_support_ratio"), std::string::npos) << e.what();
+  }
+  o = WalkingOptions();
+  o.base_height = 0.30;  // above the stretched legs
+  EXPECT_THROW(WalkingController(humanoid(), stepLimits(), o), std::invalid_argument);
+}
+
+// The same inputs give the same walk, to the bit (the simulator is seeded, the controller has
+// no randomness).
+TEST(WalkingDeterminism, SameInputsGiveBitIdenticalWalks) {
+  const auto walk = [] {
+    Simulator sim(humanoid(), {}, SimulatorOptions());
+    WalkingController ctl(humanoid(), stepLimits());
+    std::vector<double> q;
+    for (int i = 0; i < 4500; ++i) {
+      if (i == 1) {
+        const Pose2 l = ctl.footReference(Foot::kLeft), r = ctl.footReference(Foot::kRight);
+        ctl.setPlan({{{Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5}, {Foot::kRight, compose(r, {0.05, 0, 0}), 0.5}}});
+      }
+      ctl.update(sim, &q);
+      sim.setTargets(q);
+      sim.step();
+    }
+    std::vector<double> out = sim.robot().positions();
+    for (const ExecutedStep& e : ctl.executedSteps()) out.insert(out.end(), {e.measured.x, e.measured.y, e.measured.yaw});
+    return out;
+  };
+  const std::vector<double> a = walk(), b = walk();
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), humanoid().joints().size());  // the steps were made
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i], b[i]) << i;
+}
+
+// Put down elsewhere: the simulator's odom starts anew under the robot, and so do the plans.
+TEST_F(Walking, WalksInTheOdomFrameAfterBeingPlacedAnew) {
+  EXPECT_FALSE(ctl.setPlan({{{Foot::kLeft, {0, 0.05, 0}, 0.5}}}).accepted);  // no update yet
+  sim.place(1.0, -0.5, M_PI / 2);
+  ctl.reset();
+  stand();
+  const Pose2 b = body();
+  EXPECT_NEAR(b.x, 0.0, 0.03);
+  EXPECT_NEAR(b.yaw, 0.0, 0.01);
+  walk(planPath(b, {compose(b, {0.3, 0, 0})}), 30);
+  // 0.3 m ahead in odom is 0.3 m along the world's +y here.
+  const Eigen::Vector3d base = basePosition(sim);
+  EXPECT_NEAR(base.x(), 1.0, 0.03);
+  EXPECT_NEAR(base.y(), -0.5 + 0.3 + 0.016, 0.03);
+  expectAccurate("placed anew");
+}
+
+// A plan given at the first update: the first step waits for the walking posture.
+TEST_F(Walking, TakesAPlanRightAtTheStart) {
+  run(0.001);
+  const Pose2 b = body();
+  ASSERT_TRUE(ctl.setPlan({planPath(b, {compose(b, {0.3, 0, 0})})}).accepted);
+  run(20, [&] { return ctl.state() == WalkingState::kStanding; });
+  EXPECT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
+  EXPECT_NEAR(basePosition(sim).x(), 0.3 + 0.016, 0.03);
 }
 
 }  // namespace

@@ -84,9 +84,11 @@ class WalkingController {
   // writes the targets of all joints (by model joint index) to joint_targets.
   void update(const Simulator& sim, std::vector<double>* joint_targets);
 
-  // A new plan. Standing: walks it from its step 0. Walking: replaces the steps not started
-  // yet, as replacePlan(nextStepIndex(), plan.steps). Refused (nothing changes) if a step
-  // breaks the limits, or before the first update() (the feet are not known yet), or fallen.
+  // A new plan. Standing: walks it from its step 0 (executedSteps() starts anew; the first
+  // step waits for the walking posture, init_time after the first update). Walking: replaces
+  // the steps not started yet, as replacePlan(nextStepIndex(), plan.steps). Refused (nothing
+  // changes) if a step breaks the limits, or before the first update() (the feet are not
+  // known yet), or fallen.
   PlanStatus setPlan(const FootstepPlan& plan);
   // Replaces the steps from plan index from_step on (and drops the ones after) by `steps`;
   // from_step must not be below nextStepIndex() (a started step runs to its end) nor above the
@@ -135,6 +137,7 @@ class WalkingController {
   bool checkFall(const Simulator& sim);
   PlanStatus accept(int from_step, const std::vector<Footstep>& steps);
   void appendClosingStep();
+  void startPrep();
   void planSwing();
   Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
   Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]
@@ -152,7 +155,8 @@ class WalkingController {
   double init_start_ = 0.0, init_height_ = 0.0;
   double last_t_ = 0.0;
   double prev_update_t_ = 0.0;
-  std::vector<double> q_des_, out_;
+  std::vector<double> q_des_, out_, init_q_;
+  std::vector<bool> leg_joint_;  // by model joint index
   double joint_offset_[2][6] = {};
   double ankle_offset_[2][2] = {};  // rad, damping control: pitch, roll
   Eigen::Vector2d foot_cop_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // in the sole frame
