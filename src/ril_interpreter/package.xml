@@ -16,6 +16,9 @@
   <depend>graphviz</depend>
   <depend>nlohmann-json-dev</depend>
   <depend>libcairo2-dev</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -7,6 +7,7 @@ add_message_files(FILES
   Diagnostic.msg
   FrameAck.msg
   LandmarkRef.msg
+  SketchDiagnostic.msg
   SpatialRelation.msg
   SymbolicAction.msg
   SymbolicRoute.msg
@@ -14,7 +15,7 @@ add_message_files(FILES
   TopologicalMap.msg
   TopologicalNode.msg
 )
-add_service_files(FILES ParseRoute.srv PlaceRobot.srv StepSimulation.srv)
+add_service_files(FILES ConvertSketch.srv ParseRoute.srv PlaceRobot.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

@@ -109,6 +109,28 @@ void interpretToMsgs(const Interpreter& interpreter, const std::string& text, La
   route->header.stamp = map->header.stamp = stamp;
 }
 
+void convertSketchToMsgs(const Interpreter& interpreter, const std::string& sketch_json,
+                         const ros::Time& stamp, ril_msgs::ConvertSketch::Response* response) {
+  const SketchConversion c = convertSketch(sketch_json, interpreter);
+  response->readable = c.reading.readable;
+  response->ril = c.reading.ril;
+  response->ril_sources = c.reading.sources;
+  response->sketch_diagnostics.clear();
+  for (const SketchDiagnostic& d : c.reading.diagnostics) {
+    ril_msgs::SketchDiagnostic dm;
+    dm.severity = static_cast<uint8_t>(d.severity);
+    dm.element = d.element;
+    dm.message = d.message;
+    dm.expected = d.expected;
+    dm.line = d.pos.line;
+    dm.column = d.pos.column;
+    response->sketch_diagnostics.push_back(dm);
+  }
+  response->route = toMsg(c.route, interpreter.lexicon());
+  response->map = toMsg(buildTopologicalMap(c.route, interpreter.lexicon()), c.route, interpreter.lexicon());
+  response->route.header.stamp = response->map.header.stamp = stamp;
+}
+
 TopologicalMap fromMsg(const ril_msgs::TopologicalMap& msg) {
   TopologicalMap map;
   std::unordered_map<std::string, size_t> index;

@@ -2,6 +2,7 @@
 // (topics, service and parameters: the package README).
 #include <ros/package.h>
 #include <ros/ros.h>
+#include <ril_msgs/ConvertSketch.h>
 #include <ril_msgs/ParseRoute.h>
 #include <std_msgs/String.h>
 
@@ -52,6 +53,12 @@ int main(int argc, char** argv) {
           return true;
         }
         interpretToMsgs(*interpreter, req.text, *lang, ros::Time::now(), &res.route, &res.map);
+        return true;
+      });
+  using Sketch = ril_msgs::ConvertSketch;
+  ros::ServiceServer sketch_service = nh.advertiseService<Sketch::Request, Sketch::Response>(
+      "convert_sketch", [&](Sketch::Request& req, Sketch::Response& res) {
+        convertSketchToMsgs(*interpreter, req.sketch, ros::Time::now(), &res);
         return true;
       });
   ROS_INFO("ril_interpreter_node ready (lexicon %s)", lexicon_path.c_str());
