@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Builds the workspace and runs the two benchmarks of docs/benchmarks.md: the ROS-free
-# interpreter (ril_bench, pinned to one core) and the round trip of ril_interpreter_node
-# (roundtrip_bench.launch). Prints the figures; full logs go to build/bench/.
+# Builds the workspace and runs the benchmarks of docs/benchmarks.md: the ROS-free
+# interpreter (ril_bench, pinned to one core), the round trip of ril_interpreter_node
+# (roundtrip_bench.launch) and the simulator (sim_bench, default options). Prints the
+# figures; full logs go to build/bench/.
 set -euo pipefail
 
 usage() {
@@ -68,4 +69,8 @@ if ! grep -q 'timeouts 0 of' "$logs/roundtrip.log"; then
   echo "bench.sh: the round trip did not complete without timeouts (log: build/bench/roundtrip.log)" >&2
   status=1
 fi
+
+echo
+echo "== simulator: devel/lib/ode_humanoid_sim/sim_bench (sim_node itself: scripts/sim_node_bench.sh)"
+"$root/devel/lib/ode_humanoid_sim/sim_bench" | tee "$logs/sim_bench.log" || status=$?
 exit "$status"

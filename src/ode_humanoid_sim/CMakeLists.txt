@@ -149,3 +149,12 @@ add_executable(render_bench bench/render_bench.cpp)
 target_include_directories(render_bench PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(render_bench ode_humanoid_sim_render opencv_core opencv_imgproc
   opencv_imgcodecs)
+
+# Simulator timing (not a test; issue 3): devel/lib/ode_humanoid_sim/sim_bench
+add_executable(sim_bench bench/sim_bench.cpp)
+target_include_directories(sim_bench PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(sim_bench ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
+  ${OSMESA_LIBRARIES})
+target_compile_definitions(sim_bench PRIVATE
+  HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
+  CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world")
