@@ -33,3 +33,7 @@ foot_front_offset: 0.02
 # Duration of one step, weight shift and swing together (s).
 min_duration: 0.3
 max_duration: 3.0
+# How fast a step may be (m/s): the distance the swing sole travels, from where it stood to
+# its target, divided by the step's duration. The servos (6 rad/s) set it: a 0.08 m stride
+# (0.16 m of travel) needs 0.58 s or more, a 0.06 m one 0.43 s.
+max_foot_speed: 0.28

@@ -57,6 +57,7 @@ StepLimits loadStepLimits(const std::string& path) {
   get("foot_front_offset", &l.foot_front_offset);
   get("min_duration", &l.min_duration);
   get("max_duration", &l.max_duration);
+  get("max_foot_speed", &l.max_foot_speed);
   if (l.min_duration > l.max_duration)
     throw std::runtime_error(path + ": min_duration is greater than max_duration");
   if (l.foot_length <= 0 || l.foot_width <= 0)
@@ -157,6 +158,9 @@ StepViolation checkSteps(const StepLimits& l, const Pose2& left, const Pose2& ri
       return broken("sideways distance to its own side", outward, "min_separation", l.min_separation, "m");
     const double gap = footGap(l, stance, s.target);
     if (gap < l.min_separation) return broken("gap between the feet", gap, "min_separation", l.min_separation, "m");
+    const double travel = std::hypot(s.target.x - feet[swing].x, s.target.y - feet[swing].y);
+    if (travel > l.max_foot_speed * s.duration)
+      return broken("foot speed", travel / s.duration, "max_foot_speed", l.max_foot_speed, "m/s");
     feet[swing] = s.target;
   }
   return {};

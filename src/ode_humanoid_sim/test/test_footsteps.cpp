@@ -22,6 +22,7 @@ TEST(StepLimits, LoadsTheSharedConfigFile) {
   EXPECT_DOUBLE_EQ(l.standing_separation, 0.10);
   EXPECT_DOUBLE_EQ(l.foot_length, 0.16);
   EXPECT_DOUBLE_EQ(l.foot_width, 0.09);
+  EXPECT_DOUBLE_EQ(l.max_foot_speed, 0.28);
 }
 
 TEST(StepLimits, NamesTheFileAndTheKeyWhenWrong) {
@@ -93,6 +94,11 @@ TEST(Footsteps, CheckNamesTheFirstBadStepAndTheLimit) {
   EXPECT_EQ(first({Foot::kLeft, {0.0, -0.15, 0}, 0.5}).limit, "min_separation");  // crossed over
   EXPECT_EQ(first({Foot::kLeft, {0.0, 0.1, 0}, 0.1}).limit, "min_duration");
   EXPECT_EQ(first({Foot::kLeft, {0.0, 0.1, 0}, 9.0}).limit, "max_duration");
+  // 0.15 m of travel in 0.5 s: 0.30 m/s.
+  const StepViolation fast = checkSteps(l, {-0.07, 0.05, 0}, right, {{Foot::kLeft, {0.08, 0.05, 0}, 0.5}});
+  EXPECT_EQ(fast.limit, "max_foot_speed");
+  EXPECT_EQ(fast.message, "step 0 (left foot): foot speed 0.300 m/s breaks max_foot_speed 0.280 m/s");
+  EXPECT_TRUE(checkSteps(l, {-0.07, 0.05, 0}, right, {{Foot::kLeft, {0.08, 0.05, 0}, 0.6}}).ok());
   EXPECT_TRUE(first({Foot::kLeft, {0.08, 0.09, 0.3}, 0.5}).ok());
 }
 

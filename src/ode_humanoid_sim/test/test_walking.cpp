@@ -236,6 +236,22 @@ TEST_F(Walking, WalksTenMetresStraight) {
   expectAccurate("10 m straight");
 }
 
+// The fastest straight walk the limits allow: the longest stride at the shortest duration
+// max_foot_speed leaves for it.
+TEST_F(Walking, WalksAtTheLimits) {
+  stand();
+  const double stride = stepLimits().max_forward - 1e-6;
+  const double duration = 2 * stride / stepLimits().max_foot_speed + 1e-3;
+  const Pose2 b = body();
+  const std::vector<Footstep> steps = planPath(b, {compose(b, {2.0, 0, 0})}, duration, stride);
+  const double t = walk(steps, 60);
+  const Eigen::Vector3d base = basePosition(sim);
+  std::printf("[ figures  ] at the limits: stride %.3f m, %.3f s steps: %.3f m in %.1f s, %.3f m/s walking\n", stride,
+              duration, base.x() - b.x, t, stride / duration);
+  EXPECT_NEAR(base.x(), b.x + 2.0 + 0.016, 0.03);
+  expectAccurate("at the limits");
+}
+
 class TurnInPlace : public Walking, public ::testing::WithParamInterface<double> {};
 
 TEST_P(TurnInPlace, EndsOnTheNewHeading) {

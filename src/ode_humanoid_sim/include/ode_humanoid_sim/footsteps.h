@@ -45,6 +45,7 @@ struct StepLimits {
   double foot_front_offset = 0.02;
   double min_duration = 0.3;          // of a step
   double max_duration = 3.0;
+  double max_foot_speed = 0.28;       // m/s: swing sole's travel (start to target) / duration
 };
 
 // Reads the limits from a YAML file with the keys above. Throws std::runtime_error naming the
