@@ -252,6 +252,24 @@ TEST_F(Walking, WalksAtTheLimits) {
   expectAccurate("at the limits");
 }
 
+// Sideways steps and turns at their limits, at the shortest step duration.
+TEST_F(Walking, StepsSidewaysAndTurnsAtTheLimits) {
+  stand();
+  const double d = stepLimits().min_duration;
+  const Pose2 b = body();
+  const Pose2 aside = compose(b, {0, 0.3, 0});
+  std::vector<Footstep> steps =
+      planPath(b, {aside, compose(aside, {0, 0, M_PI / 2})}, d, 0.06, stepLimits().max_lateral - 1e-6,
+               stepLimits().max_yaw - 1e-6);
+  walk(steps, 60);
+  const Eigen::Vector3d base = basePosition(sim);
+  std::printf("[ figures  ] sideways and turning at the limits (%.2f s steps): base at x %.3f y %.3f heading %.1f deg\n",
+              d, base.x(), base.y(), baseYaw(sim) * 180 / M_PI);
+  EXPECT_NEAR(base.y(), aside.y, 0.03);
+  EXPECT_LT(std::abs(wrapAngle(baseYaw(sim) - M_PI / 2)), 3 * M_PI / 180);
+  expectAccurate("sideways and turning at the limits");
+}
+
 class TurnInPlace : public Walking, public ::testing::WithParamInterface<double> {};
 
 TEST_P(TurnInPlace, EndsOnTheNewHeading) {
