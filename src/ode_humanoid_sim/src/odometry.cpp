@@ -35,8 +35,9 @@ Eigen::Isometry3d KinematicOdometry::soleInBase(const std::vector<double>& q, in
 void KinematicOdometry::update(const std::vector<double>& q, double left_force, double right_force) {
   const double force[2] = {left_force, right_force};
   const int other = 1 - stance_;
-  if (force[other] > options_.contact_force && force[other] > force[stance_]) {
-    // The other sole has landed: where the legs put it, with this step's error, flat.
+  if (force[stance_] < options_.contact_force && force[other] > options_.contact_force) {
+    // The stance sole has lifted and the other one carries the robot: it landed where the
+    // legs put it, with this step's error, flat. (In double support the stance is kept.)
     const Eigen::Isometry3d landed = flattened(base_in_odom_ * soleInBase(q, other));
     Eigen::Isometry3d step = sole_in_odom_[stance_].inverse() * landed;
     std::normal_distribution<double> unit(0.0, 1.0);

@@ -134,9 +134,12 @@ TEST(KinematicOdometry, FollowsTheStanceSoleAndDriftsBySeed) {
   EXPECT_NEAR(odom.baseInOdom().translation().x(), 0.203 * std::sin(0.2), 1e-9);
   EXPECT_NEAR(odom.baseInOdom().translation().z(), 0.046 + 0.203 * std::cos(0.2), 1e-9);
   EXPECT_EQ(odom.stanceChanges(), 0);
-  // The weight moves to the right foot: the stance changes, the base stays where it is.
+  // Both feet loaded: the stance stays. Then the left foot lifts: the stance changes to the
+  // right one, and the base stays where it is.
+  odom.update(q, 20.0, 25.0);
+  EXPECT_EQ(odom.stanceChanges(), 0);
   const Eigen::Vector3d before = odom.baseInOdom().translation();
-  odom.update(q, 10.0, 40.0);
+  odom.update(q, 2.0, 40.0);
   EXPECT_EQ(odom.stanceSide(), 1);
   EXPECT_EQ(odom.stanceChanges(), 1);
   EXPECT_LT((odom.baseInOdom().translation() - before).norm(), 1e-9);

@@ -1,6 +1,8 @@
 // Kinematic odometry of a legged robot: the stance sole is taken to stand still on flat
-// ground, and the base is found from it through the legs' forward kinematics. Each change of
-// stance adds a seeded error to the step, so odometry drifts as a real robot's does.
+// ground, and the base is found from it through the legs' forward kinematics. The stance
+// passes to the other sole when the stance sole lifts off (in double support it is kept).
+// Each change of stance adds a seeded error to the step, so odometry drifts as a real
+// robot's does.
 #pragma once
 
 #include <Eigen/Geometry>
