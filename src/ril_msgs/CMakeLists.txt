@@ -5,6 +5,9 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
 
 add_message_files(FILES
   Diagnostic.msg
+  ExecutedStep.msg
+  Footstep.msg
+  FootstepPlan.msg
   FrameAck.msg
   LandmarkRef.msg
   SketchDiagnostic.msg
@@ -14,8 +17,9 @@ add_message_files(FILES
   TopologicalEdge.msg
   TopologicalMap.msg
   TopologicalNode.msg
+  WalkingStatus.msg
 )
-add_service_files(FILES ConvertSketch.srv ParseRoute.srv PlaceRobot.srv StepSimulation.srv)
+add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
