@@ -578,7 +578,7 @@ class Reasoner {
           worst_move = v[k].move;
         }
       }
-      if (worst > tol_.bend * len) {
+      if (len > 0 && worst > tol_.bend * len) {
         add(Severity::kError, moveName(worst_move),
             "is bent: it strays " + num(100 * worst / len) + " % of its length from a straight line",
             "straight lines (at most " + num(100 * tol_.bend) + " %); draw a turn as a new line");
@@ -599,6 +599,7 @@ class Reasoner {
     double best_d = std::numeric_limits<double>::infinity(), best_s = 0;
     for (const Leg& leg : legs_) {
       const double len = leg.s1 - leg.s0;
+      if (len <= 0) continue;
       const double ux = (leg.b.x - leg.a.x) / len, uy = (leg.b.y - leg.a.y) / len;
       double t = (p.x - leg.a.x) * ux + (p.y - leg.a.y) * uy;
       t = std::clamp(t, 0.0, len);
@@ -614,7 +615,7 @@ class Reasoner {
 
   Point2 pointAt(double s) const {
     for (const Leg& leg : legs_) {
-      if (s <= leg.s1 + 1e-9) {
+      if (s <= leg.s1 + 1e-9 && leg.s1 > leg.s0) {
         const double t = std::clamp((s - leg.s0) / (leg.s1 - leg.s0), 0.0, 1.0);
         return {leg.a.x + t * (leg.b.x - leg.a.x), leg.a.y + t * (leg.b.y - leg.a.y)};
       }

@@ -1,7 +1,9 @@
 // The sketch front end: the paper's graphical route description read into RIL and the script.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "ril_interpreter/sketch.h"
 #include "ril_interpreter/sketch_render.h"
@@ -452,6 +454,41 @@ TEST(SketchDiagnostics, CrossroadsWithoutLexiconEntry) {
   doc["junctions"] = json::parse(R"([{"id": "j", "at": [0, 100]}])");
   const SketchConversion c = convertSketch(doc.dump(), interpreter);
   EXPECT_NE(find(c, "junctions[0] \"j\"", "no CrossRoads", Severity::kError), nullptr) << listed(c);
+}
+
+TEST(SketchDiagnostics, MangledSketchesNeverBreakTheReader) {
+  // Points moved, elements dropped and duplicated at random: always an answer, never a crash.
+  std::mt19937 random(8);
+  std::vector<SketchDiagnostic> diagnostics;
+  for (int round = 0; round < 600; ++round) {
+    json doc = round % 2 ? fig2() : experiment1();
+    for (const char* list : {"landmarks", "moves", "junctions", "notifies"}) {
+      json& arr = doc[list];
+      for (size_t i = 0; i < arr.size(); ++i) {
+        switch (random() % 8) {
+          case 0: arr.erase(arr.begin() + static_cast<long>(i)); break;
+          case 1: arr.push_back(arr[i]); break;
+          case 2:
+            for (const char* key : {"at", "from"})
+              if (arr[i].contains(key))
+                for (json& v : arr[i][key]) v = v.get<double>() + static_cast<double>(random() % 200) - 100;
+            break;
+          default: break;
+        }
+      }
+    }
+    for (json& m : doc["moves"])
+      for (json& p : m["points"])
+        if (random() % 5 == 0) p = json::array({static_cast<double>(random() % 500) - 250, static_cast<double>(random() % 500)});
+    if (random() % 7 == 0) doc["robot"]["heading"] = static_cast<double>(random() % 360);
+    const SketchConversion c = convert(doc);
+    ASSERT_TRUE(c.sketch) << doc.dump();
+    for (const SketchDiagnostic& d : c.reading.diagnostics) ASSERT_FALSE(d.message.empty());
+    ASSERT_EQ(c.reading.sources.size(), static_cast<size_t>(std::count(c.reading.ril.begin(), c.reading.ril.end(), '\n')));
+    if (c.reading.readable) {
+      ASSERT_EQ(c.route.text, c.reading.ril);
+    }
+  }
 }
 
 // ---- pictures
