@@ -14,10 +14,12 @@
 //
 // Frames: plans are in odom. The controller measures the soles (and the ZMP) with the
 // simulator's ground truth, taken into odom through the odom-world transform of its first
-// update: the two agree at the start and odom's drift from then on is the localisation's
-// business. (The simulator's KinematicOdometry cannot serve here: with both soles loaded alike
-// it switches stance at almost every physics step, and each switch re-anchors the soles on
-// the base, so the base stands still in odom while the robot shifts its weight.)
+// update: the two agree at the start, and odom's drift from then on is the localisation's
+// business. Why not through the simulator's KinematicOdometry: when this was written it
+// switched stance at almost every physics step in double support (both soles loaded alike),
+// re-anchoring the soles on the base each time, so that the base stood still in odom while
+// the robot shifted its weight. Once odometry keeps the stance sole in double support, the
+// soles can be taken as baseInOdom() * forward kinematics instead (measuredSole()).
 #pragma once
 
 #include <Eigen/Core>
