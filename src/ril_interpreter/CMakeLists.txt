@@ -13,6 +13,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GVC REQUIRED libgvc libcgraph)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyxml2 REQUIRED)
 pkg_check_modules(CAIRO REQUIRED cairo)
 
 catkin_package(
@@ -34,9 +35,10 @@ add_library(ril_interpreter
   src/topological_map.cpp
   src/format.cpp
   src/sketch.cpp
+  src/sketch_svg.cpp
 )
 target_include_directories(ril_interpreter PUBLIC include)
-target_link_libraries(ril_interpreter yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(ril_interpreter yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 
 # Graphviz rendering of the topological map (PNG/SVG), ROS-free.
 add_library(ril_interpreter_render src/graph_render.cpp)

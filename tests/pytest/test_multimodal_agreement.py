@@ -2,8 +2,8 @@
 and the same symbolic script (and the paper's Fig. 4 where the golden case has it).
 
 A route is a name: NAME.ril and NAME.en anywhere under tests/ (tests/data/golden,
-tests/data/sketches, tests/worlds/routes, ...), NAME.json in tests/data/sketches. Every route
-needs its sketch."""
+tests/data/sketches, tests/worlds/routes, ...), NAME.json (and NAME.svg, the same drawn in
+SVG) in tests/data/sketches. Every route needs its JSON sketch."""
 import os
 import pathlib
 import subprocess
@@ -30,7 +30,7 @@ def route_files():
                 continue
             seen.add(real)
             routes.setdefault(path.stem, []).append(path)
-    for sketch in SKETCHES.glob("*.json"):
+    for sketch in [*SKETCHES.glob("*.json"), *SKETCHES.glob("*.svg")]:
         routes.setdefault(sketch.stem, [])
     return routes
 
@@ -39,7 +39,7 @@ ROUTES = route_files()
 
 
 def script_of(path):
-    if path.suffix == ".json":
+    if path.suffix in (".json", ".svg"):
         cmd = [str(tool("ril_sketch")), "convert", "--format", "fig4", str(path)]
     else:
         cmd = [str(tool("ril_parse")), str(path)]
@@ -59,6 +59,9 @@ def test_sketch_ril_and_english_give_the_same_script(name):
     verbal = ROUTES[name]
     assert verbal, f"sketch {name} has no RIL or English version under tests/"
     expected = script_of(sketch)
+    svg = SKETCHES / f"{name}.svg"
+    if svg.is_file():
+        assert script_of(svg) == expected, f"{svg.relative_to(ROOT)} and {sketch.relative_to(ROOT)} differ"
     for path in verbal:
         assert script_of(path) == expected, f"{path.relative_to(ROOT)} and {sketch.relative_to(ROOT)} differ"
     if name in GOLDEN_SCRIPTS:

@@ -80,7 +80,7 @@ def test_render_draws_png_and_svg(tmp_path, name):
     text = svg.read_text()
     assert text.startswith("<?xml") and 'width="640"' in text
     assert text.count('<g class="landmark"') == len(json.loads((SKETCHES / f"{name}.json").read_text())["landmarks"])
-    assert 'stroke-dasharray' in text and '<g class="robot">' in text and '<g class="stop">' in text
+    assert 'stroke-dasharray' in text and '<g class="robot" data-heading="90">' in text and '<g class="stop">' in text
 
 
 def test_png_shows_the_papers_style(tmp_path):
@@ -103,3 +103,13 @@ def test_topological_map_of_a_sketch(tmp_path):
     result = ril_sketch("convert", "--format", "ril", "--map-svg", svg, FIG2)
     assert result.returncode == 0, result.stderr
     assert b"<svg" in svg.read_bytes()
+
+
+def test_svg_sketches_read_like_json(tmp_path):
+    # A plain SVG drawing (solid path, dashed notifies, text labels) and a rendered picture.
+    assert ril_sketch("convert", "--format", "fig4", SKETCHES / "fig2_townhall_to_railway.svg").stdout == FIG4
+    svg = tmp_path / "fig2.svg"
+    assert ril_sketch("render", FIG2, "-o", svg).returncode == 0
+    again = ril_sketch("convert", "--format", "fig4", svg)
+    assert again.returncode == 0, again.stderr
+    assert again.stdout == FIG4

@@ -48,7 +48,9 @@ std::string elementName(const char* list, size_t index, const std::string& id) {
 // ---------------------------------------------------------------------------------------------
 // Parsing and checking.
 
-int resolveLandmark(const Lexicon& lexicon, const std::string& name) {
+}  // namespace
+
+int findSketchLandmark(const Lexicon& lexicon, const std::string& name) {
   if (auto i = lexicon.findLandmark(name)) return *i;
   std::vector<Word> all, words;
   PositionCursor cursor(name);
@@ -65,6 +67,8 @@ int resolveLandmark(const Lexicon& lexicon, const std::string& name) {
   }
   return -1;
 }
+
+namespace {
 
 std::string landmarkNames(const Lexicon& lexicon) {
   std::string s;
@@ -289,7 +293,7 @@ class Parser {
     }
     lm.name = e["name"].get<std::string>();
     if (!requirePoint(e, "at", element, &lm.at) || !claimId("landmarks", lm.id, element)) return;
-    lm.entry = resolveLandmark(lexicon_, lm.name);
+    lm.entry = findSketchLandmark(lexicon_, lm.name);
     if (lm.entry < 0)
       add(Severity::kError, element, "landmark \"" + lm.name + "\" is not in the lexicon: ignored",
           landmarkNames(lexicon_));
@@ -1054,6 +1058,13 @@ std::string sketchToJson(const Sketch& sketch) {
   return doc.dump(2) + "\n";
 }
 
+std::optional<Sketch> parseSketchText(std::string_view text, const Lexicon& lexicon,
+                                      std::vector<SketchDiagnostic>& out) {
+  const size_t first = text.find_first_not_of(" \t\r\n");
+  if (first != std::string_view::npos && text[first] == '<') return parseSketchSvg(text, lexicon, out);
+  return parseSketch(text, lexicon, out);
+}
+
 SketchReading readSketch(const Sketch& sketch, const Lexicon& lexicon) {
   SketchReading reading;
   Reasoner(sketch, lexicon, reading).run();
@@ -1065,7 +1076,7 @@ SketchReading readSketch(const Sketch& sketch, const Lexicon& lexicon) {
 SketchConversion convertSketch(std::string_view json_text, const Interpreter& interpreter) {
   SketchConversion c;
   std::vector<SketchDiagnostic> parse_diagnostics;
-  c.sketch = parseSketch(json_text, interpreter.lexicon(), parse_diagnostics);
+  c.sketch = parseSketchText(json_text, interpreter.lexicon(), parse_diagnostics);
   if (c.sketch) c.reading = readSketch(*c.sketch, interpreter.lexicon());
   c.reading.diagnostics.insert(c.reading.diagnostics.begin(), parse_diagnostics.begin(),
                                parse_diagnostics.end());

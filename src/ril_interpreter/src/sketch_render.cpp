@@ -71,11 +71,12 @@ std::string fmt(double v) {
 
 class SvgCanvas : public Canvas {
  public:
-  SvgCanvas(int w, int h) {
+  SvgCanvas(int w, int h, const std::string& title) {
     out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
          << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
-         << "\" viewBox=\"0 0 " << w << " " << h << "\" font-family=\"DejaVu Sans, sans-serif\">\n"
-         << "<rect width=\"" << w << "\" height=\"" << h << "\" fill=\"#ffffff\"/>\n";
+         << "\" viewBox=\"0 0 " << w << " " << h << "\" font-family=\"DejaVu Sans, sans-serif\">\n";
+    if (!title.empty()) out_ << "<title>" << xmlEscape(title) << "</title>\n";
+    out_ << "<rect width=\"" << w << "\" height=\"" << h << "\" fill=\"#ffffff\"/>\n";
   }
   std::string finish() {
     out_ << "</svg>\n";
@@ -235,13 +236,6 @@ class Painter {
       c.endGroup();
     }
     const Point2 target = sk_.moves.empty() ? sk_.robot : sk_.moves.back().points.back();
-    if (sk_.stop) {
-      for (const std::string& id : sk_.stop->landmarks) {
-        const SketchLandmark* lm = landmark(id);
-        if (!lm) continue;
-        c.path({map(target), map(lm->at)}, Style{"#c03030", nullptr, unit_ * 0.25, true}, false);
-      }
-    }
     // The path: solid straight lines as drawn.
     std::vector<Point2> path{map(sk_.robot)};
     for (const SketchMove& m : sk_.moves)
@@ -258,6 +252,17 @@ class Painter {
     for (const SketchLandmark& lm : sk_.landmarks) icon(c, lm);
     robot(c);
     if (!sk_.moves.empty()) flag(c, map(target));
+    if (sk_.stop) {
+      // The stop's dashed lines to its landmarks (a group of their own: an SVG reader takes the
+      // target from the flag, the landmarks from these lines).
+      c.group("stop", "");
+      c.circle(map(target), unit_ * 0.6, Style{"#c03030", "#c03030", 1, false});
+      for (const std::string& id : sk_.stop->landmarks) {
+        const SketchLandmark* lm = landmark(id);
+        if (lm) c.path({map(target), map(lm->at)}, Style{"#c03030", nullptr, unit_ * 0.25, true}, false);
+      }
+      c.endGroup();
+    }
   }
 
  private:
@@ -320,7 +325,7 @@ class Painter {
     const auto at = [&](double angle, double radius) {
       return Point2{p.x + radius * std::cos(h + angle), p.y + radius * std::sin(h + angle)};
     };
-    c.group("robot", "");
+    c.group("robot", " data-heading=\"" + fmt(sk_.heading) + "\"");
     c.circle(p, r, Style{"#111111", "#ffffff", unit_ * 0.2, false});
     c.path({at(0, r * 0.9), at(2.4, r * 0.7), at(-2.4, r * 0.7)}, Style{"#111111", "#111111", 1, false}, true);
     c.text({p.x, p.y + r + unit_ * 1.4}, "robot", unit_ * 1.1, "#111111", true, Anchor::kMiddle);
@@ -329,7 +334,7 @@ class Painter {
 
   void flag(Canvas& c, const Point2& p) {
     const double r = unit_ * 1.6;
-    c.group("stop", "");
+    c.group("target", "");
     c.circle(p, unit_ * 0.6, Style{"#c03030", "#c03030", 1, false});
     c.path({p, {p.x, p.y - 2 * r}}, Style{"#c03030", nullptr, unit_ * 0.25, false}, false);
     c.path({{p.x, p.y - 2 * r}, {p.x + r * 1.2, p.y - 1.6 * r}, {p.x, p.y - 1.2 * r}},
@@ -351,7 +356,7 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 
 std::string sketchToSvg(const Sketch& sketch, const Lexicon& lexicon, const SketchRenderOptions& options) {
   Painter painter(sketch, lexicon, options);
-  SvgCanvas canvas(painter.width, painter.height);
+  SvgCanvas canvas(painter.width, painter.height, sketch.title);
   painter.draw(canvas);
   return canvas.finish();
 }

@@ -491,6 +491,55 @@ TEST(SketchDiagnostics, MangledSketchesNeverBreakTheReader) {
   }
 }
 
+// ---- SVG
+
+TEST(SketchSvg, HandDrawnFig2GivesFig4) {
+  const SketchConversion c = convert(readFile(kSketches + "/fig2_townhall_to_railway.svg"));
+  EXPECT_TRUE(c.ok()) << listed(c);
+  EXPECT_TRUE(c.reading.diagnostics.empty()) << listed(c);
+  EXPECT_EQ(fig4(c), readFile(kGolden + "/fig4_townhall_to_railway.sym"));
+  EXPECT_EQ(c.sketch->title, "Town hall - railway station (paper, Fig. 2), in SVG");
+}
+
+TEST(SketchSvg, RenderedSketchesReadBack) {
+  for (const json* doc : {&fig2(), &experiment1()}) {
+    std::vector<SketchDiagnostic> diagnostics;
+    const Sketch sketch = *parseSketch(doc->dump(), shippedInterpreter().lexicon(), diagnostics);
+    const std::string svg = sketchToSvg(sketch, shippedInterpreter().lexicon());
+    const SketchConversion c = convert(svg);
+    EXPECT_TRUE(c.ok()) << listed(c);
+    EXPECT_EQ(c.reading.ril, convert(*doc).reading.ril);
+  }
+}
+
+TEST(SketchSvg, Diagnostics) {
+  SketchConversion c = convert(std::string("<svg>\n<path d='M0 0'>\n</svg>"));
+  ASSERT_FALSE(c.sketch);
+  EXPECT_NE(c.reading.diagnostics.at(0).message.find("not SVG"), std::string::npos) << listed(c);
+  EXPECT_EQ(c.reading.diagnostics[0].pos.line, 2u);  // the element left open
+  c = convert(std::string("<html/>"));
+  EXPECT_DIAGNOSTIC(c, "", "the root element is <html>", Severity::kError);
+  c = convert(std::string(R"svg(<svg xmlns="http://www.w3.org/2000/svg">
+    <g transform="rotate(30)"><path d="M0,0 L0,-100 Q 50 -150 100 -100"/></g>
+    <path d="M100,-100 X 3"/>
+    <circle class="robot" cx="0" cy="0"/><circle class="robot" cx="5" cy="5"/>
+    <g class="landmark" data-name="Lidl"></g>
+    <text x="120" y="-100">Lidl</text>
+    <line x1="100" y1="-100" x2="120" y2="-100" stroke-dasharray="3" data-landmark="ghost"/>
+  </svg>)svg"));
+  ASSERT_TRUE(c.sketch) << listed(c);
+  EXPECT_DIAGNOSTIC(c, "<g> line 2", "transform rotate() is not read", Severity::kWarning);
+  EXPECT_DIAGNOSTIC(c, "<path> line 2", "curves are read as straight lines", Severity::kWarning);
+  EXPECT_DIAGNOSTIC(c, "<path> line 3", "path command 'X' is not read", Severity::kWarning);
+  EXPECT_DIAGNOSTIC(c, "<circle> line 4", "a second robot", Severity::kWarning);
+  EXPECT_DIAGNOSTIC(c, "<g> line 5", "a landmark without a position", Severity::kError);
+  EXPECT_DIAGNOSTIC(c, "notifies[0] \"svg line 7\"", "refers to landmark \"ghost\"", Severity::kError);
+  c = convert(std::string(R"svg(<svg><path d="M0,0 V-100 H100"/><text x="100" y="-130">Lidl</text>
+    <line class="stop" x1="100" y1="-100" x2="100" y2="-130" stroke-dasharray="2"/></svg>)svg"));
+  EXPECT_DIAGNOSTIC(c, "robot", "no element of class robot", Severity::kWarning);
+  EXPECT_EQ(c.reading.ril, "$GO(FORWARD)\n$TURN(RIGHT)\n$GO(FORWARD)\n$STOP(LEFT, Lidl)\n") << listed(c);
+}
+
 // ---- pictures
 
 TEST(SketchRender, SvgHasThePapersElements) {

@@ -106,6 +106,20 @@ constexpr size_t kMaxSketchElements = 2000;  // per list, and points per move
 std::optional<Sketch> parseSketch(std::string_view json, const Lexicon& lexicon,
                                   std::vector<SketchDiagnostic>& out);
 
+// An SVG drawing of the same meaning (docs/ril.md, "Sketches in SVG"): solid lines are moves,
+// dashed lines notifies, elements of class robot, landmark, junction, stop the rest; the SVG
+// is read into the JSON form and checked as parseSketch does.
+std::optional<Sketch> parseSketchSvg(std::string_view svg, const Lexicon& lexicon,
+                                     std::vector<SketchDiagnostic>& out);
+
+// JSON or SVG, told by the first character ('<': SVG).
+std::optional<Sketch> parseSketchText(std::string_view text, const Lexicon& lexicon,
+                                      std::vector<SketchDiagnostic>& out);
+
+// The lexicon landmark a sketch names (canonical name or synonym, case-insensitive, after an
+// article); -1 if none.
+int findSketchLandmark(const Lexicon& lexicon, const std::string& name);
+
 // The canonical JSON of a sketch (what parseSketch reads back to the same sketch).
 std::string sketchToJson(const Sketch& sketch);
 
@@ -130,7 +144,7 @@ struct SketchConversion {
   bool ok() const { return sketch && reading.readable && route.executable; }
 };
 
-// parseSketch + readSketch + Interpreter::interpret (as RIL). The route refers to the
+// parseSketchText + readSketch + Interpreter::interpret (as RIL). The route refers to the
 // interpreter's lexicon.
 SketchConversion convertSketch(std::string_view json, const Interpreter& interpreter);
 

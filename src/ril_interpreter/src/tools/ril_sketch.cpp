@@ -1,6 +1,7 @@
 // ril_sketch: the paper's graphical route description from the command line, without ROS.
 //   ril_sketch convert [--format both|ril|fig4|json] [--lexicon FILE] [--map-png F] [--map-svg F] SKETCH|-
 //   ril_sketch render [--lexicon FILE] [--width PX] SKETCH|- -o OUT.png|OUT.svg
+// SKETCH is JSON, or SVG of the same meaning (docs/ril.md, "Sketches").
 // Diagnostics go to stderr. Exit code: 0 the sketch reads into an executable route, 1 it does
 // not (diagnostics say why), 2 usage, input, lexicon or output error.
 #include <cstdlib>
@@ -23,8 +24,8 @@ using namespace ril_interpreter;
 
 constexpr const char* kUsage =
     "usage: ril_sketch convert [--format both|ril|fig4|json] [--lexicon FILE]\n"
-    "                          [--map-png FILE] [--map-svg FILE] SKETCH.json|-\n"
-    "       ril_sketch render [--lexicon FILE] [--width PX] SKETCH.json|- -o OUT.png|OUT.svg\n";
+    "                          [--map-png FILE] [--map-svg FILE] SKETCH.json|SKETCH.svg|-\n"
+    "       ril_sketch render [--lexicon FILE] [--width PX] SKETCH.json|SKETCH.svg|- -o OUT.png|OUT.svg\n";
 
 int usage(const std::string& problem) {
   std::cerr << "ril_sketch: " << problem << "\n" << kUsage;
@@ -123,7 +124,7 @@ int main(int argc, char** argv) {
 
   if (command == "render") {
     std::vector<SketchDiagnostic> diagnostics;
-    const std::optional<Sketch> sketch = parseSketch(text.str(), lexicon, diagnostics);
+    const std::optional<Sketch> sketch = parseSketchText(text.str(), lexicon, diagnostics);
     for (const SketchDiagnostic& d : diagnostics) std::cerr << formatSketchDiagnostic(d, source) << "\n";
     if (!sketch) return 2;
     std::string error;
