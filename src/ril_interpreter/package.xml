@@ -16,6 +16,7 @@
   <depend>graphviz</depend>
   <depend>nlohmann-json-dev</depend>
   <depend>libcairo2-dev</depend>
+  <depend>tinyxml2</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

@@ -3,6 +3,8 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/WrenchStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <ril_msgs/ExecutedStep.h>
+#include <ril_msgs/WalkingStatus.h>
 #include <ros/package.h>
 #include <rosgraph_msgs/Clock.h>
 
@@ -81,6 +83,24 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   const std::string world_file = pnh.param<std::string>("world_file", "");
   const WorldModel world = world_file.empty() ? WorldModel() : WorldModel::fromSdfFile(world_file);
   sim_ = std::make_unique<Simulator>(std::move(model), world.staticBoxes(), options);
+  const RobotModel& robot = sim_->model();
+  targets_.assign(robot.joints().size(), 0.0);
+  targeted_.assign(robot.joints().size(), false);
+  leg_joint_.assign(robot.joints().size(), false);
+  if (pnh.param("walking", true)) {
+    const std::string limits = pnh.param<std::string>(
+        "step_limits", ros::package::getPath("ode_humanoid_sim") + "/config/step_limits.yaml");
+    walking_ = std::make_unique<WalkingController>(robot, loadStepLimits(limits));
+    // The legs: every joint between the root and a sole.
+    for (const char* sole : {"l_sole", "r_sole"}) {
+      for (int link = robot.linkIndex(sole); link != robot.root();) {
+        int j = 0;
+        while (robot.joints()[j].child != link) ++j;
+        leg_joint_[j] = robot.joints()[j].actuated();
+        link = robot.joints()[j].parent;
+      }
+    }
+  }
 
   if (pnh.param("cameras", true)) {
     const int width = static_cast<int>(positive(pnh, "image_width", 320));
@@ -122,6 +142,13 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     contact_pub_[side] = nh.advertise<geometry_msgs::WrenchStamped>(
         std::string(side ? "r" : "l") + "_foot_contact", 10);
   targets_sub_ = nh.subscribe("joint_targets", 10, &SimRos::onJointTargets, this);
+  if (walking_) {
+    walking_pub_ = nh.advertise<ril_msgs::WalkingStatus>("walking_status", 10);
+    executed_pub_ = nh.advertise<ril_msgs::ExecutedStep>("executed_steps", 100);
+    plan_sub_ = nh.subscribe("footstep_plan", 10, &SimRos::onFootstepPlan, this);
+    services_.push_back(pnh.advertiseService("execute_plan", &SimRos::onExecutePlan, this));
+    services_.push_back(pnh.advertiseService("stop_walking", &SimRos::onStopWalking, this));
+  }
   for (const std::string& topic : options.lock_step_consumers)
     ack_subs_.push_back(nh.subscribe<ril_msgs::FrameAck>(
         topic, 10, [this, topic](const ril_msgs::FrameAck::ConstPtr& m) { onAck(topic, m); }));
@@ -160,9 +187,17 @@ bool SimRos::advance() {
     publishFrame();
     sim_->frameTaken();
   }
-  if (!sim_->step()) return false;
+  if (sim_->lockStep().holding()) return false;
+  std::vector<double> targets = sim_->robot().targets();
+  if (walking_) walking_->update(*sim_, &targets);
+  for (size_t j = 0; j < targets.size(); ++j)
+    if (targeted_[j] && !leg_joint_[j]) targets[j] = targets_[j];  // head and arms: joint_targets
+  sim_->setTargets(targets);
+  sim_->step();
   publishClock();
+  if (walking_) publishExecutedSteps();
   if (sim_->timeNs() >= next_state_ns_) {
+    if (walking_) publishWalking();
     publishState();
     next_state_ns_ = sim_->timeNs() + state_period_ns_;
   }
@@ -232,7 +267,6 @@ void SimRos::onJointTargets(const sensor_msgs::JointState::ConstPtr& msg) {
                       msg->name.size(), msg->position.size());
     return;
   }
-  std::vector<double> targets = sim_->robot().targets();
   for (size_t i = 0; i < msg->name.size(); ++i) {
     const int j = sim_->model().jointIndex(msg->name[i]);
     if (j < 0 || !sim_->model().joints()[j].actuated()) {
@@ -240,9 +274,101 @@ void SimRos::onJointTargets(const sensor_msgs::JointState::ConstPtr& msg) {
                         msg->name[i].c_str());
       continue;
     }
-    targets[j] = msg->position[i];
+    if (walking_ && leg_joint_[j]) {
+      ROS_WARN_THROTTLE(1.0, "joint_targets: '%s' is driven by the walking controller; skipped",
+                        msg->name[i].c_str());
+      continue;
+    }
+    targets_[j] = msg->position[i];
+    targeted_[j] = true;
   }
-  sim_->setTargets(targets);
+  if (!walking_) {  // without the controller the targets are the servos' own
+    std::vector<double> targets = sim_->robot().targets();
+    for (size_t j = 0; j < targets.size(); ++j)
+      if (targeted_[j]) targets[j] = targets_[j];
+    sim_->setTargets(targets);
+  }
+}
+
+void SimRos::publishExecutedSteps() {
+  const std::vector<ExecutedStep>& executed = walking_->executedSteps();
+  if (executed.size() < executed_published_) executed_published_ = 0;  // a new plan began
+  for (; executed_published_ < executed.size(); ++executed_published_) {
+    const ExecutedStep& e = executed[executed_published_];
+    ril_msgs::ExecutedStep msg;
+    msg.index = e.index;
+    msg.commanded.foot = e.commanded.foot == Foot::kLeft ? ril_msgs::Footstep::LEFT : ril_msgs::Footstep::RIGHT;
+    msg.commanded.x = e.commanded.target.x;
+    msg.commanded.y = e.commanded.target.y;
+    msg.commanded.yaw = e.commanded.target.yaw;
+    msg.commanded.duration = e.commanded.duration;
+    msg.x = e.measured.x;
+    msg.y = e.measured.y;
+    msg.yaw = e.measured.yaw;
+    msg.touchdown.fromSec(e.touchdown_time);
+    executed_pub_.publish(msg);
+  }
+}
+
+void SimRos::publishWalking() {
+  ril_msgs::WalkingStatus msg;
+  msg.header.stamp = now();
+  msg.header.frame_id = "odom";
+  msg.state = static_cast<uint8_t>(walking_->state());
+  msg.fall_reason = walking_->fallReason();
+  msg.support = static_cast<uint8_t>(walking_->supportPhase());
+  msg.current_step = walking_->currentStep();
+  msg.next_step = walking_->nextStepIndex();
+  msg.executed_steps = static_cast<uint32_t>(walking_->executedSteps().size());
+  msg.planned_zmp_x = walking_->plannedZmp().x();
+  msg.planned_zmp_y = walking_->plannedZmp().y();
+  msg.measured_zmp_x = walking_->measuredZmp().x();
+  msg.measured_zmp_y = walking_->measuredZmp().y();
+  msg.planned_com_x = walking_->plannedCom().x();
+  msg.planned_com_y = walking_->plannedCom().y();
+  msg.last_plan_result = last_plan_result_;
+  walking_pub_.publish(msg);
+}
+
+PlanStatus SimRos::takePlan(const ril_msgs::FootstepPlan& msg) {
+  std::vector<Footstep> steps;
+  for (const ril_msgs::Footstep& f : msg.steps) {
+    Footstep step;
+    step.foot = f.foot == ril_msgs::Footstep::RIGHT ? Foot::kRight : Foot::kLeft;
+    step.target = {f.x, f.y, f.yaw};
+    step.duration = f.duration;
+    steps.push_back(step);
+  }
+  PlanStatus status;
+  if (std::any_of(msg.steps.begin(), msg.steps.end(),
+                  [](const ril_msgs::Footstep& f) { return f.foot > ril_msgs::Footstep::RIGHT; })) {
+    status.message = "field 'foot' must be LEFT (0) or RIGHT (1)";
+  } else if (msg.replace_from < 0) {
+    status = walking_->setPlan(FootstepPlan{steps});
+  } else {
+    status = walking_->replacePlan(msg.replace_from, steps);
+  }
+  last_plan_result_ = status.accepted ? "accepted " + std::to_string(steps.size()) + " steps" : status.message;
+  if (!status.accepted) ROS_WARN("footstep plan refused: %s", status.message.c_str());
+  return status;
+}
+
+void SimRos::onFootstepPlan(const ril_msgs::FootstepPlan::ConstPtr& msg) { takePlan(*msg); }
+
+bool SimRos::onExecutePlan(ril_msgs::ExecutePlan::Request& req, ril_msgs::ExecutePlan::Response& res) {
+  const PlanStatus status = takePlan(req.plan);
+  res.accepted = status.accepted;
+  res.step = status.step;
+  res.limit = status.limit;
+  res.message = status.message;
+  return true;
+}
+
+bool SimRos::onStopWalking(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  walking_->requestStop();
+  res.success = true;
+  res.message = std::string("stopping from state ") + toString(walking_->state());
+  return true;
 }
 
 void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstPtr& msg) {
@@ -251,6 +377,8 @@ void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstP
 
 bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   sim_->reset();
+  if (walking_) walking_->reset();
+  executed_published_ = 0;
   next_state_ns_ = 0;
   publishClock();
   return true;
@@ -277,6 +405,8 @@ bool SimRos::onPlace(ril_msgs::PlaceRobot::Request& req, ril_msgs::PlaceRobot::R
     return true;
   }
   sim_->place(req.x, req.y, req.yaw);
+  if (walking_) walking_->reset();
+  executed_published_ = 0;
   res.success = true;
   res.message = "placed";
   return true;

@@ -4,6 +4,8 @@
 
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
+#include <ril_msgs/ExecutePlan.h>
+#include <ril_msgs/FootstepPlan.h>
 #include <ril_msgs/FrameAck.h>
 #include <ril_msgs/PlaceRobot.h>
 #include <ril_msgs/StepSimulation.h>
@@ -11,6 +13,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Empty.h>
 #include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <memory>
@@ -19,6 +22,7 @@
 
 #include "ode_humanoid_sim/renderer.h"
 #include "ode_humanoid_sim/simulator.h"
+#include "ode_humanoid_sim/walking_controller.h"
 
 namespace ode_humanoid_sim {
 
@@ -35,6 +39,12 @@ class SimRos {
   void publishClock();
   void publishState();
   void publishFrame();
+  void publishWalking();
+  void publishExecutedSteps();
+  PlanStatus takePlan(const ril_msgs::FootstepPlan& msg);
+  void onFootstepPlan(const ril_msgs::FootstepPlan::ConstPtr& msg);
+  bool onExecutePlan(ril_msgs::ExecutePlan::Request& req, ril_msgs::ExecutePlan::Response& res);
+  bool onStopWalking(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   void onJointTargets(const sensor_msgs::JointState::ConstPtr& msg);
   void onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstPtr& msg);
   bool onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&);
@@ -46,6 +56,12 @@ class SimRos {
   ros::NodeHandle nh_;
   std::unique_ptr<Simulator> sim_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<WalkingController> walking_;  // null with ~walking false
+  std::vector<bool> leg_joint_;                 // joints the walking controller drives
+  std::vector<double> targets_;                 // joint_targets received, by joint index
+  std::vector<bool> targeted_;                  //   and which of them were set
+  std::string last_plan_result_;
+  size_t executed_published_ = 0;
   PinholeCamera camera_;
   double real_time_factor_ = 0.0;  // 0: as fast as possible
   int64_t state_period_ns_ = 0;
@@ -56,9 +72,10 @@ class SimRos {
   sensor_msgs::Image image_[2];
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
+  ros::Publisher walking_pub_, executed_pub_;
   image_transport::CameraPublisher camera_pub_[2];
   tf2_ros::TransformBroadcaster tf_;
-  ros::Subscriber targets_sub_;
+  ros::Subscriber targets_sub_, plan_sub_;
   std::vector<ros::Subscriber> ack_subs_;
   std::vector<ros::ServiceServer> services_;
 };
