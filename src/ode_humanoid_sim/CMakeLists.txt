@@ -81,7 +81,7 @@ install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 add_library(ode_humanoid_sim_ros src/sim_ros.cpp)
 target_include_directories(ode_humanoid_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ode_humanoid_sim_ros ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
-  ${catkin_LIBRARIES})
+  ode_humanoid_sim_walking ${catkin_LIBRARIES})
 add_dependencies(ode_humanoid_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_link_libraries(sim_node ode_humanoid_sim_ros)
