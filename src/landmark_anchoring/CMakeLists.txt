@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.10)
+project(landmark_anchoring)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros ril_msgs ril_interpreter)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d flann)
+
+catkin_package(INCLUDE_DIRS include LIBRARIES landmark_anchoring CATKIN_DEPENDS ${ROS_COMPONENTS})
+
+set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/models)
+set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml)
+
+# ROS-free core: appearance models, stereo localisation, recognition, conceptual space,
+# anchoring.
+add_library(landmark_anchoring
+  src/appearance.cpp
+  src/stereo.cpp
+  src/conceptual_space.cpp
+  src/recognition.cpp
+  src/lexicon_models.cpp
+)
+target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+# The interpreter's ROS-free lexicon (its library target when built in this workspace).
+if(TARGET ril_interpreter)
+  set(RIL_INTERPRETER_CORE ril_interpreter)
+else()
+  set(RIL_INTERPRETER_CORE ${ril_interpreter_LIBRARIES})
+endif()
+target_include_directories(landmark_anchoring PRIVATE ${ril_interpreter_INCLUDE_DIRS})
+target_link_libraries(landmark_anchoring PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d
+  opencv_calib3d opencv_flann PRIVATE ${RIL_INTERPRETER_CORE})
+
+install(TARGETS landmark_anchoring
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/landmark_anchoring/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
+  # Unit tests without the simulator.
+  catkin_add_gtest(anchoring_core_test
+    test/test_appearance.cpp
+    test/test_stereo.cpp
+  )
+  target_link_libraries(anchoring_core_test landmark_anchoring gtest_main)
+  target_compile_definitions(anchoring_core_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
+    RIL_LEXICON="${RIL_LEXICON}")
+
+  # On images the simulator's renderer makes of the city (ode_humanoid_sim).
+  catkin_add_gtest(anchoring_recognition_test test/test_recognition.cpp TIMEOUT 600)
+  target_link_libraries(anchoring_recognition_test landmark_anchoring ode_humanoid_sim_world
+    ode_humanoid_sim_render gtest_main)
+  target_compile_definitions(anchoring_recognition_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
+    CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
+
+  # Debugging aid (not a test): renders a viewpoint, prints and draws its percepts.
+  add_executable(anchoring_view_tool test/view_tool.cpp)
+  target_link_libraries(anchoring_view_tool landmark_anchoring ode_humanoid_sim_world ode_humanoid_sim_render)
+  target_compile_definitions(anchoring_view_tool PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
+    CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
+endif()

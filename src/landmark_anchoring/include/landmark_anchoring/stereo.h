@@ -1,0 +1,128 @@
+// Stereo localisation of percepts (ROS-free): a rectified pinhole pair as camera_info
+// describes it, sparse ZNCC matching along the rows, a robust disparity plane per image
+// region, and the 3-D point of a pixel of that region with its covariance.
+//
+// A plane in the left camera's optical frame has a disparity that is affine in the pixel
+// coordinates, d(u, v) = a u + b v + c (rectified pair), so a region's surface is found from
+// a few dozen matched points even where its texture is weak, and the point of any pixel of
+// the region follows from d(u, v): Z = fx b / d, X = (u - cx) Z / fx, Y = (v - cy) Z / fy.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace landmark_anchoring {
+
+// A rectified stereo pair: both cameras share K; the right one sits `baseline` metres along
+// the left one's x axis (camera_info: right P[3] = -fx * baseline).
+struct StereoCamera {
+  int width = 0, height = 0;  // pixels
+  double fx = 0, fy = 0;      // pixels
+  double cx = 0, cy = 0;      // pixels (OpenCV: pixel centres at integers)
+  double baseline = 0;        // m
+
+  bool valid() const { return width > 0 && height > 0 && fx > 0 && fy > 0 && baseline > 0; }
+  // The ray through pixel (u, v), in the left optical frame, with z = 1.
+  Eigen::Vector3d ray(double u, double v) const { return {(u - cx) / fx, (v - cy) / fy, 1.0}; }
+  Eigen::Vector2d project(const Eigen::Vector3d& p) const {
+    return {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy};
+  }
+  double disparityAt(double depth) const { return fx * baseline / depth; }
+};
+
+// One stereo frame: the images of both cameras (RGB8, as sim_node publishes them), the
+// camera, where the left optical frame was in `odom` when the pair was taken, and when.
+struct StereoFrame {
+  cv::Mat left, right;  // CV_8UC3, RGB
+  StereoCamera camera;
+  Eigen::Isometry3d left_in_odom = Eigen::Isometry3d::Identity();
+  bool has_pose = true;  // false: no transform to odom was available (positions stay in the camera frame)
+  double time = 0.0;     // s
+};
+
+// d(u, v) = a u + b v + c over a region of the left image.
+struct DisparityPlane {
+  bool valid = false;
+  double a = 0, b = 0, c = 0;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // of (a, b, c), px^2
+  double residual = 0;  // px, RMS of the inliers
+  int points = 0;       // inliers
+  int matched = 0;      // points matched before the robust fit
+  double inlier_u = 0, inlier_v = 0;  // centroid of the inliers, left image
+
+  double at(double u, double v) const { return a * u + b * v + c; }
+  double sigmaAt(double u, double v) const;  // px, standard error of d(u, v)
+  // The plane in the left optical frame: n . X = 1 / k with n unit; returns the unit normal
+  // pointing towards the camera.
+  Eigen::Vector3d normal(const StereoCamera& cam) const;
+};
+
+// A point seen in the left image, located by stereo.
+struct StereoPoint {
+  bool valid = false;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // m, left optical frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();    // m^2
+  double disparity = 0;                                     // px
+};
+
+struct StereoOptions {
+  int patch_radius = 4;        // ZNCC window (2r+1)^2
+  double min_depth = 0.2;      // m: largest disparity searched
+  double max_depth = 12.0;     // m: smallest disparity searched
+  double min_score = 0.85;     // ZNCC of an accepted match
+  double uniqueness = 0.03;    // the best score must beat any other (beyond +-1 px) by this
+  double min_gradient = 6.0;   // grey levels per px along x at a sampled point
+  int max_points = 120;        // sampled per region
+  double ransac_threshold = 0.35;  // px
+  int ransac_iterations = 60;
+  double pixel_sigma = 0.5;    // px: uncertainty of a designated pixel
+  double disparity_floor = 0.08;  // px: lower bound of a plane's disparity error
+};
+
+// Matches points of the left image in the right one. Holds the frame's grey images.
+class StereoMatcher {
+ public:
+  explicit StereoMatcher(StereoOptions options = {}) : options_(options) {}
+  // Grey CV_8UC1 images of the same size.
+  void setImages(const cv::Mat& left_gray, const cv::Mat& right_gray, const StereoCamera& cam);
+
+  // The disparity of left pixel (u, v) (subpixel) searched in [d_lo, d_hi] (default: the
+  // range of min_depth .. max_depth), false if no unique match.
+  bool match(int u, int v, double* disparity, double* score = nullptr, double d_lo = -1, double d_hi = -1) const;
+
+  // The disparity of a whole region (its bounding box matched as one template along the
+  // rows): unique even where the region's texture repeats (rows of windows), but only an
+  // average over a slanted surface. False if no clear match.
+  bool regionDisparity(const cv::Rect& roi, double* disparity) const;
+
+  // The robust disparity plane of the pixels of `mask` (CV_8UC1 of the image's size, or of
+  // `roi`'s size when roi is not empty: then mask(0,0) is roi's top-left pixel). With
+  // use_prior, points are searched only near the region's own disparity (regionDisparity),
+  // so that repeated texture cannot match a neighbour.
+  DisparityPlane fitPlane(const cv::Mat& mask, const cv::Rect& roi = {}, bool use_prior = false) const;
+
+  // The point of pixel (u, v) on a fitted plane, with its covariance.
+  StereoPoint locate(const DisparityPlane& plane, double u, double v) const;
+
+  const StereoOptions& options() const { return options_; }
+  const StereoCamera& camera() const { return cam_; }
+
+ private:
+  StereoOptions options_;
+  StereoCamera cam_;
+  cv::Mat left_, right_;
+  cv::Mat gradient_;  // |d left / dx|, CV_16S
+};
+
+// Triangulation of a pixel at a given disparity, with the covariance from pixel and
+// disparity standard deviations.
+StereoPoint triangulate(const StereoCamera& cam, double u, double v, double disparity,
+                        double sigma_pixel, double sigma_disparity);
+
+// The point where the ray of pixel (u, v) meets the plane n . X = offset (left optical frame).
+bool intersectRay(const StereoCamera& cam, double u, double v, const Eigen::Vector3d& n, double offset,
+                  Eigen::Vector3d* point);
+
+}  // namespace landmark_anchoring

@@ -1,0 +1,274 @@
+#include "landmark_anchoring/stereo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace landmark_anchoring {
+
+double DisparityPlane::sigmaAt(double u, double v) const {
+  const Eigen::Vector3d j(u, v, 1.0);
+  return std::sqrt(std::max(0.0, j.dot(covariance * j)));
+}
+
+Eigen::Vector3d DisparityPlane::normal(const StereoCamera& cam) const {
+  // fx b = a fx X + b fy Y + (a cx + b cy + c) Z for the plane's points.
+  const Eigen::Vector3d n(a * cam.fx, b * cam.fy, a * cam.cx + b * cam.cy + c);
+  return -n.normalized();
+}
+
+StereoPoint triangulate(const StereoCamera& cam, double u, double v, double d, double sigma_pixel,
+                        double sigma_disparity) {
+  StereoPoint p;
+  if (!(d > 1e-6)) return p;
+  const double z = cam.fx * cam.baseline / d;
+  p.position = Eigen::Vector3d((u - cam.cx) * z / cam.fx, (v - cam.cy) * z / cam.fy, z);
+  // Jacobian of (X, Y, Z) with respect to (u, v, d).
+  Eigen::Matrix3d j;
+  j << z / cam.fx, 0, -p.position.x() / d,  //
+      0, z / cam.fy, -p.position.y() / d,    //
+      0, 0, -z / d;
+  const Eigen::Vector3d var(sigma_pixel * sigma_pixel, sigma_pixel * sigma_pixel, sigma_disparity * sigma_disparity);
+  p.covariance = j * var.asDiagonal() * j.transpose();
+  p.disparity = d;
+  p.valid = true;
+  return p;
+}
+
+bool intersectRay(const StereoCamera& cam, double u, double v, const Eigen::Vector3d& n, double offset,
+                  Eigen::Vector3d* point) {
+  const Eigen::Vector3d r = cam.ray(u, v);
+  const double den = n.dot(r);
+  if (std::abs(den) < 1e-9) return false;
+  const double t = offset / den;
+  if (!(t > 0)) return false;
+  *point = t * r;
+  return true;
+}
+
+void StereoMatcher::setImages(const cv::Mat& left_gray, const cv::Mat& right_gray, const StereoCamera& cam) {
+  CV_Assert(left_gray.type() == CV_8UC1 && right_gray.type() == CV_8UC1 && left_gray.size() == right_gray.size());
+  left_ = left_gray;
+  right_ = right_gray;
+  cam_ = cam;
+  gradient_.create(left_.size(), CV_16S);
+  for (int y = 0; y < left_.rows; ++y) {
+    const uint8_t* l = left_.ptr<uint8_t>(y);
+    int16_t* g = gradient_.ptr<int16_t>(y);
+    g[0] = g[left_.cols - 1] = 0;
+    for (int x = 1; x + 1 < left_.cols; ++x) g[x] = static_cast<int16_t>(std::abs(int(l[x + 1]) - int(l[x - 1])) / 2);
+  }
+}
+
+bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, double d_lo, double d_hi) const {
+  const int r = options_.patch_radius;
+  if (u - r < 0 || v - r < 0 || u + r >= left_.cols || v + r >= left_.rows) return false;
+  if (d_hi < 0) d_hi = cam_.disparityAt(options_.min_depth);
+  if (d_lo < 0) d_lo = cam_.disparityAt(options_.max_depth);
+  const int d_max = std::min(static_cast<int>(std::ceil(d_hi)) + 1, u - r);
+  const int d_min = std::max(0, static_cast<int>(std::floor(d_lo)) - 1);
+  if (d_max <= d_min + 2) return false;
+  const int n = (2 * r + 1) * (2 * r + 1);
+  // Left patch, zero mean.
+  float lp[(2 * 8 + 1) * (2 * 8 + 1)];
+  if (r > 8) return false;
+  double mean = 0;
+  int k = 0;
+  for (int y = -r; y <= r; ++y) {
+    const uint8_t* row = left_.ptr<uint8_t>(v + y);
+    for (int x = -r; x <= r; ++x) mean += (lp[k++] = row[u + x]);
+  }
+  mean /= n;
+  double lvar = 0;
+  for (int i = 0; i < n; ++i) {
+    lp[i] -= static_cast<float>(mean);
+    lvar += lp[i] * lp[i];
+  }
+  if (lvar < n * 4.0) return false;  // flat patch
+  thread_local std::vector<double> scores;
+  scores.assign(d_max + 1, -2.0);
+  int best = -1;
+  for (int d = d_min; d <= d_max; ++d) {
+    double sum = 0, sum2 = 0, cross = 0;
+    k = 0;
+    for (int y = -r; y <= r; ++y) {
+      const uint8_t* row = right_.ptr<uint8_t>(v + y) + (u - d);
+      for (int x = -r; x <= r; ++x) {
+        const double p = row[x];
+        sum += p;
+        sum2 += p * p;
+        cross += p * lp[k++];
+      }
+    }
+    const double rvar = sum2 - sum * sum / n;
+    if (rvar < 1e-6) continue;
+    scores[d] = cross / std::sqrt(lvar * rvar);
+    if (best < 0 || scores[d] > scores[best]) best = d;
+  }
+  if (best < 0 || scores[best] < options_.min_score) return false;
+  for (int d = d_min; d <= d_max; ++d)
+    if (std::abs(d - best) > 1 && scores[d] > scores[best] - options_.uniqueness) return false;
+  double sub = 0;
+  if (best > d_min && best < d_max) {
+    const double s0 = scores[best - 1], s1 = scores[best], s2 = scores[best + 1];
+    const double den = s0 - 2 * s1 + s2;
+    if (den < -1e-9) sub = std::clamp(0.5 * (s0 - s2) / den, -0.5, 0.5);
+  }
+  *disparity = best + sub;
+  if (score_out) *score_out = scores[best];
+  return true;
+}
+
+namespace {
+
+// Least squares d = a u + b v + c over the points `idx`; returns false if degenerate.
+bool fitAffine(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& idx, Eigen::Vector3d* abc,
+               Eigen::Matrix3d* normal_inverse) {
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  for (int i : idx) {
+    const Eigen::Vector3d row(pts[i].x(), pts[i].y(), 1.0);
+    ata += row * row.transpose();
+    atb += row * pts[i].z();
+  }
+  Eigen::FullPivLU<Eigen::Matrix3d> lu(ata);
+  if (lu.rank() < 3) return false;
+  *abc = lu.solve(atb);
+  if (normal_inverse) *normal_inverse = lu.inverse();
+  return true;
+}
+
+}  // namespace
+
+bool StereoMatcher::regionDisparity(const cv::Rect& roi_in, double* disparity) const {
+  const cv::Rect roi = roi_in & cv::Rect(0, 0, left_.cols, left_.rows);
+  if (roi.width < 4 || roi.height < 4) return false;
+  const int d_max = std::min(static_cast<int>(std::ceil(cam_.disparityAt(options_.min_depth))), roi.x);
+  const int d_min = std::max(0, static_cast<int>(std::floor(cam_.disparityAt(options_.max_depth))));
+  if (d_max <= d_min + 2) return false;
+  // The right image strip where the region can be: columns roi.x - d_max .. roi.x - d_min + width.
+  const cv::Rect strip(roi.x - d_max, roi.y, roi.width + d_max - d_min, roi.height);
+  cv::Mat result;
+  cv::matchTemplate(right_(strip), left_(roi), result, cv::TM_CCOEFF_NORMED);
+  // result(0, k): template at strip column k, i.e. disparity d_max - k.
+  double best_v;
+  cv::Point best;
+  cv::minMaxLoc(result, nullptr, &best_v, nullptr, &best);
+  if (!(best_v > 0.5)) return false;
+  double sub = 0;
+  const int k = best.x;
+  if (k > 0 && k + 1 < result.cols) {
+    const double s0 = result.at<float>(0, k - 1), s1 = result.at<float>(0, k), s2 = result.at<float>(0, k + 1);
+    const double den = s0 - 2 * s1 + s2;
+    if (den < -1e-9) sub = std::clamp(0.5 * (s0 - s2) / den, -0.5, 0.5);
+  }
+  *disparity = d_max - (k + sub);
+  return true;
+}
+
+DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_in, bool use_prior) const {
+  DisparityPlane plane;
+  const cv::Rect roi = roi_in.empty() ? cv::Rect(0, 0, left_.cols, left_.rows) : roi_in;
+  double d_lo = -1, d_hi = -1, d0;
+  if (use_prior && regionDisparity(roi, &d0)) {
+    const double margin = std::max(3.0 * cam_.width / 320.0, 0.35 * d0);
+    d_lo = std::max(0.0, d0 - margin);
+    d_hi = d0 + margin;
+  }
+  CV_Assert(mask.type() == CV_8UC1 && mask.rows == roi.height && mask.cols == roi.width);
+  const int r = options_.patch_radius;
+  // Candidates: textured pixels of the mask, spread over a grid.
+  const int area = cv::countNonZero(mask);
+  if (area < 4) return plane;
+  const int step = std::max(2, static_cast<int>(std::sqrt(area / (3.0 * options_.max_points))));
+  std::vector<cv::Point> candidates;
+  for (int y = step / 2; y < roi.height; y += step) {
+    const uint8_t* m = mask.ptr<uint8_t>(y);
+    for (int x = step / 2; x < roi.width; x += step) {
+      if (!m[x]) continue;
+      const int u = roi.x + x, v = roi.y + y;
+      if (u < r || v < r || u + r >= left_.cols || v + r >= left_.rows) continue;
+      // The strongest horizontal gradient in the cell.
+      int best = -1, bu = u, bv = v;
+      for (int dy = -step / 2; dy <= step / 2; ++dy)
+        for (int dx = -step / 2; dx <= step / 2; ++dx) {
+          const int uu = u + dx, vv = v + dy;
+          if (uu < r + 1 || vv < r || uu + r + 1 >= left_.cols || vv + r >= left_.rows) continue;
+          const int g = gradient_.at<int16_t>(vv, uu);
+          if (g > best) best = g, bu = uu, bv = vv;
+        }
+      if (best >= options_.min_gradient) candidates.emplace_back(bu, bv);
+    }
+  }
+  if (static_cast<int>(candidates.size()) > options_.max_points) {
+    std::vector<cv::Point> kept;
+    const double stride = static_cast<double>(candidates.size()) / options_.max_points;
+    for (int i = 0; i < options_.max_points; ++i) kept.push_back(candidates[static_cast<size_t>(i * stride)]);
+    candidates.swap(kept);
+  }
+  std::vector<Eigen::Vector3d> pts;
+  for (const cv::Point& p : candidates) {
+    double d;
+    if (match(p.x, p.y, &d, nullptr, d_lo, d_hi)) pts.emplace_back(p.x, p.y, d);
+  }
+  plane.matched = static_cast<int>(pts.size());
+  if (pts.size() < 6) return plane;
+  // RANSAC over minimal triples, deterministic (fixed-seed LCG), then least squares.
+  uint32_t seed = 12345u + static_cast<uint32_t>(pts.size());
+  auto next = [&seed](size_t n) {
+    seed = seed * 1664525u + 1013904223u;
+    return static_cast<int>((seed >> 8) % n);
+  };
+  std::vector<int> best_inliers;
+  const double thr = options_.ransac_threshold;
+  for (int it = 0; it < options_.ransac_iterations; ++it) {
+    const int i0 = next(pts.size()), i1 = next(pts.size()), i2 = next(pts.size());
+    if (i0 == i1 || i1 == i2 || i0 == i2) continue;
+    Eigen::Vector3d abc;
+    if (!fitAffine(pts, {i0, i1, i2}, &abc, nullptr)) continue;
+    std::vector<int> inliers;
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+      if (std::abs(abc.x() * pts[i].x() + abc.y() * pts[i].y() + abc.z() - pts[i].z()) < 1.5 * thr) inliers.push_back(i);
+    if (inliers.size() > best_inliers.size()) best_inliers.swap(inliers);
+  }
+  if (best_inliers.size() < 5) return plane;
+  Eigen::Vector3d abc;
+  Eigen::Matrix3d inv;
+  for (int round = 0; round < 2; ++round) {  // refit, then keep the points within the threshold
+    if (!fitAffine(pts, best_inliers, &abc, &inv)) return plane;
+    std::vector<int> inliers;
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+      if (std::abs(abc.x() * pts[i].x() + abc.y() * pts[i].y() + abc.z() - pts[i].z()) < (round ? thr : 1.5 * thr))
+        inliers.push_back(i);
+    if (inliers.size() < 5) return plane;
+    best_inliers.swap(inliers);
+  }
+  if (!fitAffine(pts, best_inliers, &abc, &inv)) return plane;
+  double ss = 0;
+  for (int i : best_inliers) {
+    const double e = abc.x() * pts[i].x() + abc.y() * pts[i].y() + abc.z() - pts[i].z();
+    ss += e * e;
+    plane.inlier_u += pts[i].x();
+    plane.inlier_v += pts[i].y();
+  }
+  plane.inlier_u /= best_inliers.size();
+  plane.inlier_v /= best_inliers.size();
+  const int n = static_cast<int>(best_inliers.size());
+  plane.residual = std::sqrt(ss / n);
+  const double sigma2 = std::max(ss / std::max(1, n - 3), 0.05 * 0.05);
+  plane.a = abc.x();
+  plane.b = abc.y();
+  plane.c = abc.z();
+  plane.covariance = sigma2 * inv;
+  plane.points = n;
+  plane.valid = true;
+  return plane;
+}
+
+StereoPoint StereoMatcher::locate(const DisparityPlane& plane, double u, double v) const {
+  if (!plane.valid) return {};
+  const double sd = std::hypot(plane.sigmaAt(u, v), options_.disparity_floor);
+  return triangulate(cam_, u, v, plane.at(u, v), options_.pixel_sigma, sd);
+}
+
+}  // namespace landmark_anchoring

@@ -1,0 +1,141 @@
+// Stereo localisation on synthetic rectified pairs: a textured plane seen by both cameras,
+// the right image made by resampling the left one at the plane's exact disparity.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "landmark_anchoring/stereo.h"
+
+namespace landmark_anchoring {
+namespace {
+
+StereoCamera camera320() {
+  StereoCamera c;
+  c.width = 320;
+  c.height = 240;
+  c.fx = c.fy = 160.0 / std::tan(M_PI / 6);
+  c.cx = 159.5;
+  c.cy = 119.5;
+  c.baseline = 0.07;
+  return c;
+}
+
+// A smooth random texture (blurred noise), big enough to be resampled.
+cv::Mat texture(int w, int h, unsigned seed) {
+  cv::Mat noise(h, w, CV_32F);
+  cv::RNG rng(seed);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.2);
+  cv::normalize(noise, noise, 20, 235, cv::NORM_MINMAX);
+  return noise;
+}
+
+// Left and right images of the plane n . X = offset (left optical frame) painted with `tex`
+// by its coordinates (X, Y) on the plane (tex pixel = 400 per m, centred).
+void planePair(const StereoCamera& cam, const Eigen::Vector3d& n, double offset, const cv::Mat& tex, cv::Mat* left,
+               cv::Mat* right) {
+  auto paint = [&](double shift_x, cv::Mat* out) {
+    cv::Mat mx(cam.height, cam.width, CV_32F), my(cam.height, cam.width, CV_32F);
+    for (int v = 0; v < cam.height; ++v)
+      for (int u = 0; u < cam.width; ++u) {
+        // Ray of the camera at (shift_x, 0, 0) through (u, v).
+        const Eigen::Vector3d o(shift_x, 0, 0), r = cam.ray(u, v);
+        const double t = (offset - n.dot(o)) / n.dot(r);
+        const Eigen::Vector3d x = o + t * r;
+        mx.at<float>(v, u) = static_cast<float>(x.x() * 400 + tex.cols / 2.0);
+        my.at<float>(v, u) = static_cast<float>(x.y() * 400 + tex.rows / 2.0);
+      }
+    cv::Mat f;
+    cv::remap(tex, f, mx, my, cv::INTER_CUBIC, cv::BORDER_REFLECT);
+    f.convertTo(*out, CV_8U);
+  };
+  paint(0.0, left);
+  paint(cam.baseline, right);
+}
+
+TEST(Stereo, PointMatchesFindTheDisparityToATenthOfAPixel) {
+  const StereoCamera cam = camera320();
+  const cv::Mat tex = texture(1600, 1200, 1);
+  cv::Mat l, r;
+  const double depth = 1.5;  // fronto-parallel: d = fx b / Z everywhere
+  planePair(cam, Eigen::Vector3d(0, 0, 1), depth, tex, &l, &r);
+  StereoMatcher m;
+  m.setImages(l, r, cam);
+  int n = 0;
+  for (int v = 30; v < 210; v += 20)
+    for (int u = 60; u < 300; u += 20) {
+      double d, score;
+      if (!m.match(u, v, &d, &score)) continue;
+      EXPECT_NEAR(d, cam.disparityAt(depth), 0.1) << u << "," << v;
+      EXPECT_GT(score, 0.85);
+      ++n;
+    }
+  EXPECT_GT(n, 80);
+  double d;
+  EXPECT_FALSE(m.match(2, 100, &d));  // too close to the border
+}
+
+TEST(Stereo, PlaneOfASlantedWallAndThePointOfAPixel) {
+  const StereoCamera cam = camera320();
+  const cv::Mat tex = texture(2400, 1600, 2);
+  // A wall turned 50 degrees, 1.2 m ahead on the optical axis.
+  const double a = 50 * M_PI / 180;
+  const Eigen::Vector3d n(std::sin(a), 0, std::cos(a));
+  const double offset = n.z() * 1.2;
+  cv::Mat l, r;
+  planePair(cam, n, offset, tex, &l, &r);
+  StereoMatcher m;
+  m.setImages(l, r, cam);
+  const cv::Rect roi(40, 40, 240, 160);
+  const DisparityPlane p = m.fitPlane(cv::Mat(roi.size(), CV_8UC1, cv::Scalar(255)), roi);
+  ASSERT_TRUE(p.valid);
+  EXPECT_GT(p.points, 40);
+  EXPECT_LT(p.residual, 0.2);
+  // The plane's normal (towards the camera) is the wall's.
+  EXPECT_GT(p.normal(cam).dot(-n), 0.995);
+  for (const auto& [u, v] : {std::pair{80.0, 60.0}, std::pair{160.0, 120.0}, std::pair{250.0, 180.0}}) {
+    const StereoPoint sp = m.locate(p, u, v);
+    ASSERT_TRUE(sp.valid);
+    Eigen::Vector3d truth;
+    ASSERT_TRUE(intersectRay(cam, u, v, n, offset, &truth));
+    const double err = (sp.position - truth).norm();
+    EXPECT_LT(err, 0.01 * truth.norm()) << u << "," << v << ": " << sp.position.transpose() << " vs " << truth.transpose();
+    // The covariance covers the error and is a real covariance.
+    EXPECT_LT(err, 4 * std::sqrt(sp.covariance.trace()));
+    EXPECT_GT(sp.covariance.determinant(), 0);
+    // Depth is the least certain direction: along the ray.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(sp.covariance);
+    EXPECT_GT(std::abs(es.eigenvectors().col(2).dot(truth.normalized())), 0.9);
+  }
+}
+
+TEST(Stereo, FlatRegionGivesNoPlane) {
+  const StereoCamera cam = camera320();
+  const cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(128));
+  StereoMatcher m;
+  m.setImages(flat, flat, cam);
+  EXPECT_FALSE(m.fitPlane(cv::Mat(240, 320, CV_8UC1, cv::Scalar(255))).valid);
+  double d;
+  EXPECT_FALSE(m.match(160, 120, &d));
+}
+
+TEST(Stereo, TriangulationAndItsUncertainty) {
+  const StereoCamera cam = camera320();
+  const StereoPoint p = triangulate(cam, cam.cx + 50, cam.cy - 20, cam.disparityAt(2.0), 0.5, 0.1);
+  ASSERT_TRUE(p.valid);
+  EXPECT_NEAR(p.position.z(), 2.0, 1e-12);
+  EXPECT_NEAR(p.position.x(), 50 * 2.0 / cam.fx, 1e-12);
+  EXPECT_NEAR(p.position.y(), -20 * 2.0 / cam.fy, 1e-12);
+  // sigma_Z = Z^2 sigma_d / (fx b)
+  EXPECT_NEAR(std::sqrt(p.covariance(2, 2)), 4.0 * 0.1 / (cam.fx * cam.baseline), 1e-9);
+  EXPECT_FALSE(triangulate(cam, 10, 10, 0.0, 0.5, 0.1).valid);
+  Eigen::Vector3d x;
+  EXPECT_TRUE(intersectRay(cam, cam.cx, cam.cy, Eigen::Vector3d(0, 0, 1), 3.0, &x));
+  EXPECT_NEAR(x.z(), 3.0, 1e-12);
+  EXPECT_FALSE(intersectRay(cam, cam.cx, cam.cy, Eigen::Vector3d(0, 0, 1), -3.0, &x));  // behind
+}
+
+}  // namespace
+}  // namespace landmark_anchoring
