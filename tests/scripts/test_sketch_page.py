@@ -13,6 +13,8 @@ import tempfile
 import threading
 import time
 import unittest
+import urllib.error
+import urllib.request
 
 import rospy
 import rostest
@@ -95,7 +97,7 @@ class SketchPageTest(unittest.TestCase):
     def tool(self, name):
         self.driver.find_element(By.ID, "tool-" + name).click()
 
-    def drag(self, a, b, steps=6):
+    def drag(self, a, b, steps=3):
         actions = ActionBuilder(self.driver)
         pointer = actions.pointer_action
         pointer.move_to_location(*self.screen(a))
@@ -208,6 +210,31 @@ class SketchPageTest(unittest.TestCase):
             self.fail("not readable: " + self.text("diagnostics"))
         self.assertEqual(self.text("ril"), "$START(LEFT, TownHall)\n$GO(FORWARD)\n$TURN(RIGHT)\n"
                                            "$GO(FORWARD)\n$STOP(LEFT, Lidl)\n")
+
+    def test_3_the_server_offers_the_lexicon_and_refuses_foreign_posts(self):
+        with urllib.request.urlopen(self.url + "api/lexicon", timeout=WAIT) as reply:
+            lexicon = json.load(reply)
+        names = [lm["name"] for lm in lexicon["landmarks"]]
+        for name in ("TownHall", "KarStadt", "Lidl", "BurgerKing", "Parking", "RailwayStation",
+                     "McDonalds", "CrossRoads"):
+            self.assertIn(name, names)
+        self.assertEqual(lexicon["route_topic"], "/ril/route")
+        body = json.dumps(self.fig2).encode()
+        form = urllib.request.Request(self.url + "api/send", data=body,
+                                      headers={"Content-Type": "text/plain"})
+        with self.assertRaises(urllib.error.HTTPError) as refused:
+            urllib.request.urlopen(form, timeout=WAIT)
+        self.assertEqual(refused.exception.code, 415)
+        with self.assertRaises(urllib.error.HTTPError) as missing:
+            urllib.request.urlopen(self.url + "nowhere", timeout=WAIT)
+        self.assertEqual(missing.exception.code, 404)
+        ok = urllib.request.Request(self.url + "api/convert", data=b"{not json",
+                                    headers={"Content-Type": "application/json"})
+        with urllib.request.urlopen(ok, timeout=WAIT) as reply:
+            reading = json.load(reply)
+        self.assertFalse(reading["readable"])
+        self.assertIn("not JSON", reading["diagnostics"][0]["message"])
+        self.assertEqual(reading["diagnostics"][0]["line"], 1)
 
 
 if __name__ == "__main__":

@@ -270,7 +270,7 @@
     }
     for (const lm of sketch.landmarks) icon(lm);
     // The robot, looking up the page.
-    const o = ORIGIN;
+    const o = toCanvas(sketch.robot.at);
     ctx.beginPath();
     ctx.arc(o.x, o.y, 15, 0, 2 * Math.PI);
     ctx.fillStyle = "#fff";
