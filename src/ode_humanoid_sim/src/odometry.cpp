@@ -44,7 +44,9 @@ void KinematicOdometry::update(const std::vector<double>& q, double left_force, 
     step.translation() *= 1.0 + options_.step_scale_sigma * unit(rng_);
     step.linear() = Eigen::AngleAxisd(options_.step_yaw_sigma * unit(rng_), Eigen::Vector3d::UnitZ()) *
                     step.linear();
-    sole_in_odom_[other] = sole_in_odom_[stance_] * step;
+    // Flattened again: composing rotations through inverse() = transpose() would double any
+    // loss of orthonormality at every step.
+    sole_in_odom_[other] = flattened(sole_in_odom_[stance_] * step);
     stance_ = other;
     ++changes_;
   }

@@ -126,6 +126,13 @@ class Walking : public ::testing::Test {
         err.gt_yaw.push_back(std::abs(wrapAngle(actual.yaw - wanted.yaw)));
         stance_cmd[side] = e.commanded.target;
       }
+      // The simulator's kinematic odometry against ground truth, in the odom frame it started in.
+      if (!odom_started) {
+        world_to_odom = sim.linkInWorld(humanoid().root()) * sim.baseInOdom().inverse();
+        odom_started = true;
+      }
+      const Eigen::Vector3d truth_in_odom = world_to_odom.inverse() * sim.linkInWorld(humanoid().root()).translation();
+      odom_error = (sim.baseInOdom().translation() - truth_in_odom).head<2>().norm();
       if (trace && sim.timeNs() % 20000000 == 0) {
         const Eigen::Isometry3d b = sim.linkInWorld(humanoid().root());
         std::printf("t %.2f %s %s step %d base %.3f %.3f %.3f yaw %.3f tilt %.3f com %.3f %.3f zmp %.3f %.3f meas %.3f %.3f F %.0f %.0f\n",
@@ -194,6 +201,9 @@ class Walking : public ::testing::Test {
   double zmp_sq = 0;  // measured against planned ZMP while walking
   int zmp_n = 0;
   const bool trace = std::getenv("WALK_TRACE") != nullptr;  // a line every 20 ms of sim time
+  bool odom_started = false;
+  Eigen::Isometry3d world_to_odom = Eigen::Isometry3d::Identity();
+  double odom_error = 0;  // m, the simulator's odometry from ground truth, now
 };
 
 TEST_F(Walking, StandsAtWalkingHeight) {
@@ -234,6 +244,10 @@ TEST_F(Walking, WalksTenMetresStraight) {
   EXPECT_NEAR(base.y(), 0.0, 0.05);
   EXPECT_EQ(ctl.executedSteps().size(), steps.size());
   expectAccurate("10 m straight");
+  // The simulator's kinematic odometry (seeded drift: 1 % of each step's length, 0.002 rad of
+  // its heading, 1 sigma) stays within 3 % of the distance walked.
+  std::printf("[ figures  ] 10 m: kinematic odometry %.3f m from ground truth\n", odom_error);
+  EXPECT_LT(odom_error, 0.3);
 }
 
 // The fastest straight walk the limits allow: the longest stride at the shortest duration
