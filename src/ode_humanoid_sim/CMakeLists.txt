@@ -158,3 +158,12 @@ target_link_libraries(sim_bench ode_humanoid_sim ode_humanoid_sim_world ode_huma
 target_compile_definitions(sim_bench PRIVATE
   HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
   CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world")
+
+# Walking timing (not a test; issue 4): devel/lib/ode_humanoid_sim/walk_bench
+add_executable(walk_bench bench/walk_bench.cpp)
+target_link_libraries(walk_bench ode_humanoid_sim ode_humanoid_sim_walking ode_humanoid_sim_world
+  ode_humanoid_sim_render)
+target_compile_definitions(walk_bench PRIVATE
+  HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
+  CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world"
+  STEP_LIMITS="${CMAKE_CURRENT_SOURCE_DIR}/config/step_limits.yaml")
