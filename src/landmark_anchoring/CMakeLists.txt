@@ -6,6 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros ril_msgs ril_interpreter)
@@ -26,6 +27,7 @@ add_library(landmark_anchoring
   src/conceptual_space.cpp
   src/recognition.cpp
   src/lexicon_models.cpp
+  src/anchoring.cpp
 )
 target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 # The interpreter's ROS-free lexicon (its library target when built in this workspace).
@@ -62,9 +64,22 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(anchoring_recognition_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
     CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
 
+  catkin_add_gtest(anchoring_test test/test_anchoring.cpp TIMEOUT 600)
+  target_link_libraries(anchoring_test landmark_anchoring ode_humanoid_sim_world ode_humanoid_sim_render gtest_main)
+  target_compile_definitions(anchoring_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
+    CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
+
   # Debugging aid (not a test): renders a viewpoint, prints and draws its percepts.
   add_executable(anchoring_view_tool test/view_tool.cpp)
   target_link_libraries(anchoring_view_tool landmark_anchoring ode_humanoid_sim_world ode_humanoid_sim_render)
   target_compile_definitions(anchoring_view_tool PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
     CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
+endif()
+
+# Per-frame timing (not a test; docs/benchmarks.md): devel/lib/landmark_anchoring/anchoring_bench
+if(TARGET ode_humanoid_sim_render)
+  add_executable(anchoring_bench bench/anchoring_bench.cpp)
+  target_link_libraries(anchoring_bench landmark_anchoring ode_humanoid_sim_world ode_humanoid_sim_render)
+  target_compile_definitions(anchoring_bench PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
+    CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world" RIL_LEXICON="${RIL_LEXICON}")
 endif()

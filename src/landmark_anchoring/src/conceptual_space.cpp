@@ -95,6 +95,7 @@ double knoxelDistance(const Knoxel& a, const Knoxel& b) {
     if (!a.has(i) || !b.has(i)) continue;
     double d = (a[i] - b[i]) / scale[i];
     if (i == kSiftMatches) d = (std::log1p(std::max(0.0, a[i])) - std::log1p(std::max(0.0, b[i]))) / 0.7;
+    if (i == kSize) d = std::log(std::max(1e-3, a[i]) / std::max(1e-3, b[i])) / 0.5;  // relative
     s += d * d;
     ++n;
   }

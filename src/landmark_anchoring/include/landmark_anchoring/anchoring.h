@@ -1,0 +1,152 @@
+// Perceptual anchoring (paper, "Symbol grounding"; Coradeschi and Saffiotti's anchors via
+// conceptual spaces), ROS-free.
+//
+// An anchor alpha(t) = (sigma, pi, gamma) ties a symbol sigma (the lexicon's landmark name and,
+// once grounded, the route's symbol LMn) to the latest percept pi that denotes it and to its
+// signature gamma: the running estimate of its knoxel in the conceptual space, with its pose
+// in odom. Lifecycle:
+//   find      a percept that no anchor explains creates one (state FOUND);
+//   track     a percept of the same landmark (definite: same name; indefinite: same name, close
+//             to the anchor and near its signature) updates pose, signature, confidence
+//             (TRACKED);
+//   lost      not seen for `lost_after` seconds (LOST; the anchor is kept);
+//   reacquire a lost anchor seen again (REACQUIRED, then TRACKED).
+// The route's landmark symbols are grounded in anchors in route order; where several anchors
+// fit an indefinite symbol, or a definite one is not recognised, the route's relations (the
+// side the route names, the order along the route, the neighbour landmarks of the same place)
+// and the robot's motion (ahead, not behind) choose, and the choice is reported with its
+// confidence. A definite landmark seen far from its anchor is reported.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "landmark_anchoring/appearance.h"
+#include "landmark_anchoring/conceptual_space.h"
+#include "landmark_anchoring/recognition.h"
+
+namespace landmark_anchoring {
+
+// A landmark symbol of the route (SymbolicRoute + TopologicalMap), in route order.
+struct RouteSymbol {
+  std::string id;        // "LM3"
+  std::string name;      // lexicon name: KarStadt
+  FeatureClass feature_class = FeatureClass::kShape;
+  bool definite = true;
+  std::string region;    // the route's region of it: LEFT, RIGHT, AT, FRONT, ... ("" unknown)
+  std::string relation;  // LOC, TO, ...
+  unsigned segment = 0;  // route segment of the action that names it
+  std::string place;     // topological map place it is seen from ("P4"); "" unknown
+};
+
+struct RouteContext {
+  std::vector<RouteSymbol> symbols;  // route order
+};
+
+enum class AnchorState { kFound = 0, kTracked = 1, kLost = 2, kReacquired = 3 };
+const char* toString(AnchorState s);
+
+struct Anchor {
+  int id = 0;
+  std::string symbol;  // the route symbol it grounds ("LM3"), "" if none (yet)
+  std::string name;    // lexicon landmark name
+  FeatureClass feature_class = FeatureClass::kShape;
+  bool definite = true;
+  AnchorState state = AnchorState::kFound;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();          // m, odom
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();    // m^2
+  Knoxel signature;                                            // gamma
+  HueHistogram hue_signature{};
+  double confidence = 0;        // running mean of its percepts' confidences
+  double choice_confidence = 0; // how sure the grounding of `symbol` is (1: no alternative)
+  std::string note;             // the last choice / conflict report about it
+  double first_seen = 0, last_seen = 0;  // s
+  int observations = 0;
+  int times_lost = 0, times_reacquired = 0;
+  bool seen = false;            // seen in the latest frame
+  double side_bearing = 0;      // rad, bearing from the robot's heading when last seen (left +)
+  Percept percept;              // the latest percept
+};
+
+// Something the anchoring module says about a frame.
+struct AnchorReport {
+  enum Kind { kFound, kLost, kReacquired, kChoice, kNotRecognised, kConflict };
+  Kind kind = kFound;
+  double time = 0;
+  int anchor = 0;       // anchor id (0: none)
+  std::string symbol;   // route symbol concerned ("" if none)
+  double confidence = 0;
+  std::string text;
+};
+const char* toString(AnchorReport::Kind k);
+
+struct AnchoringOptions {
+  double lost_after = 1.0;        // s without a matching percept
+  double gate = 0.5;              // m (plus 3 sigma; at least 0.9 of the landmark's size): an indefinite
+                                  // landmark's percept this close is the same landmark
+  double max_signature_distance = 3.0;  // knoxel distance of a percept to the anchor's gamma
+  double conflict_distance = 1.0; // m (plus 3 sigma): a definite landmark seen farther from its anchor is reported
+  double signature_rate = 0.3;    // weight of a new knoxel in gamma (at least 1/n)
+  double drift_rate = 0.02;       // m per sqrt(s): odometry drift added to an anchor's uncertainty
+  double side_margin = 0.1;       // rad: bearings within this of straight ahead are on neither side
+  double behind = 0.3;            // m: anchors this far behind the robot are not chosen for a new symbol
+  double weak_choice = 0.25;      // a weak candidate grounds a definite symbol not recognised from this
+  bool merge_same_frame = true;   // percepts of one indefinite landmark in one frame (an occluded patch) are merged
+};
+
+class AnchorManager {
+ public:
+  explicit AnchorManager(AnchoringOptions options = {}) : options_(options) {}
+
+  void setRoute(RouteContext route);
+  const RouteContext& route() const { return route_; }
+
+  // One frame's percepts (Recognizer::recognise) taken at frame.time with the camera at
+  // frame.left_in_odom; `base_in_odom` is the robot (its heading defines LEFT and RIGHT), the
+  // camera's heading if null. Percepts without a position (no stereo, no pose) are ignored.
+  void update(const std::vector<Percept>& percepts, const StereoFrame& frame,
+              const Eigen::Isometry3d* base_in_odom = nullptr);
+
+  const std::vector<Anchor>& anchors() const { return anchors_; }
+  const Anchor* find(int id) const;
+  const Anchor* forSymbol(const std::string& symbol) const;
+  std::vector<const Anchor*> named(const std::string& name) const;
+  const std::vector<AnchorReport>& reports() const { return reports_; }  // of the latest frame
+  const std::vector<AnchorReport>& history() const { return history_; }  // of every frame
+
+  // "Is KarStadt visible on the RIGHT?": the anchor of a landmark name or route symbol in view
+  // (not lost: seen within lost_after) on `side` (LEFT, RIGHT, AHEAD / FRONT, or "" for any)
+  // of the robot.
+  struct Query {
+    bool visible = false;
+    const Anchor* anchor = nullptr;
+    double confidence = 0;
+    std::string message;
+  };
+  Query query(const std::string& name_or_symbol, const std::string& side) const;
+
+  // Bearing (rad, left positive) of an odom point from the robot's latest pose, and the side
+  // it is on: "LEFT", "RIGHT" or "AHEAD".
+  double bearingOf(const Eigen::Vector3d& p) const;
+  std::string sideOf(double bearing) const;
+
+ private:
+  void associate(const std::vector<Percept>& percepts, double t);
+  void ground(const std::vector<Percept>& weak, double t);
+  void report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence, const std::string& text);
+  Anchor& create(const Percept& p, double t);
+  void fuse(Anchor& a, const Percept& p, double t);
+  double sideMembership(const std::string& region, double bearing) const;
+  double gateFor(const Percept& p) const;
+
+  AnchoringOptions options_;
+  RouteContext route_;
+  std::vector<Anchor> anchors_;
+  std::vector<AnchorReport> reports_, history_;
+  int next_id_ = 1;
+  double time_ = 0;
+  Eigen::Isometry3d robot_ = Eigen::Isometry3d::Identity();  // base in odom, latest frame
+};
+
+}  // namespace landmark_anchoring

@@ -1,0 +1,442 @@
+#include "landmark_anchoring/anchoring.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <set>
+
+namespace landmark_anchoring {
+
+const char* toString(AnchorState s) {
+  switch (s) {
+    case AnchorState::kFound: return "FOUND";
+    case AnchorState::kTracked: return "TRACKED";
+    case AnchorState::kLost: return "LOST";
+    case AnchorState::kReacquired: return "REACQUIRED";
+  }
+  return "?";
+}
+
+const char* toString(AnchorReport::Kind k) {
+  switch (k) {
+    case AnchorReport::kFound: return "found";
+    case AnchorReport::kLost: return "lost";
+    case AnchorReport::kReacquired: return "reacquired";
+    case AnchorReport::kChoice: return "choice";
+    case AnchorReport::kNotRecognised: return "not_recognised";
+    case AnchorReport::kConflict: return "conflict";
+  }
+  return "?";
+}
+
+namespace {
+
+// How far the point a percept stands for may wander over the object between sightings (the
+// visible part of a patch or a wall changes as the robot walks), 1 sigma, m.
+double extentSigma(FeatureClass c) {
+  switch (c) {
+    case FeatureClass::kSymbol: return 0.02;
+    case FeatureClass::kColor: return 0.1;
+    case FeatureClass::kShape: return 0.15;
+    case FeatureClass::kTexture: return 0.2;
+  }
+  return 0.1;
+}
+
+double sigma3(const Eigen::Matrix3d& c) { return 3.0 * std::sqrt(std::max(0.0, c.trace() / 3.0)); }
+
+std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list ap;
+  va_start(ap, f);
+  std::vsnprintf(buf, sizeof buf, f, ap);
+  va_end(ap);
+  return buf;
+}
+
+double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+}  // namespace
+
+// Pieces of one extended landmark (a patch partly hidden, two faces of a building) may be
+// most of its size apart.
+double AnchorManager::gateFor(const Percept& p) const {
+  const AppearanceModel* m = p.measurement.model;
+  return m ? std::max(options_.gate, 0.9 * std::max(m->size_m[0], m->size_m[1])) : options_.gate;
+}
+
+namespace {
+
+}  // namespace
+
+void AnchorManager::setRoute(RouteContext route) {
+  route_ = std::move(route);
+  for (Anchor& a : anchors_) {
+    a.symbol.clear();
+    a.choice_confidence = 0;
+  }
+}
+
+const Anchor* AnchorManager::find(int id) const {
+  for (const Anchor& a : anchors_)
+    if (a.id == id) return &a;
+  return nullptr;
+}
+
+const Anchor* AnchorManager::forSymbol(const std::string& symbol) const {
+  for (const Anchor& a : anchors_)
+    if (!symbol.empty() && a.symbol == symbol) return &a;
+  return nullptr;
+}
+
+std::vector<const Anchor*> AnchorManager::named(const std::string& name) const {
+  std::vector<const Anchor*> out;
+  for (const Anchor& a : anchors_)
+    if (a.name == name) out.push_back(&a);
+  return out;
+}
+
+double AnchorManager::bearingOf(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3d f = robot_.linear().col(0);
+  const Eigen::Vector3d d = p - robot_.translation();
+  return std::atan2(f.x() * d.y() - f.y() * d.x(), f.x() * d.x() + f.y() * d.y());
+}
+
+std::string AnchorManager::sideOf(double bearing) const {
+  if (bearing > options_.side_margin) return "LEFT";
+  if (bearing < -options_.side_margin) return "RIGHT";
+  return "AHEAD";
+}
+
+double AnchorManager::sideMembership(const std::string& region, double bearing) const {
+  if (region == "LEFT") return sigmoid((bearing - options_.side_margin) / 0.05);
+  if (region == "RIGHT") return sigmoid((-bearing - options_.side_margin) / 0.05);
+  if (region == "AHEAD" || region == "FRONT" || region == "FORWARD") return std::exp(-std::pow(bearing / 0.5, 2));
+  if (region == "BACK" || region == "BACKWARD") return sigmoid((std::abs(bearing) - M_PI / 2) / 0.1);
+  return 1.0;  // AT, NEAR, ...: no side
+}
+
+void AnchorManager::report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence,
+                           const std::string& text) {
+  AnchorReport r;
+  r.kind = k;
+  r.time = time_;
+  r.anchor = anchor;
+  r.symbol = symbol;
+  r.confidence = confidence;
+  r.text = text;
+  reports_.push_back(r);
+}
+
+Anchor& AnchorManager::create(const Percept& p, double t) {
+  Anchor a;
+  a.id = next_id_++;
+  a.name = p.name;
+  a.feature_class = p.feature_class;
+  a.definite = p.definite;
+  a.state = AnchorState::kFound;
+  a.position = p.position;
+  const double e = extentSigma(p.feature_class);
+  a.covariance = p.covariance + e * e * Eigen::Matrix3d::Identity();
+  a.signature = p.knoxel;
+  a.hue_signature = p.hue;
+  a.confidence = p.confidence;
+  a.first_seen = a.last_seen = t;
+  a.observations = 1;
+  a.seen = true;
+  a.side_bearing = bearingOf(p.position);
+  a.percept = p;
+  anchors_.push_back(a);
+  report(AnchorReport::kFound, a.id, "", p.confidence,
+         fmt("found %s (anchor %d) at (%.2f, %.2f, %.2f) on the %s, %.2f m away, confidence %.2f", p.name.c_str(), a.id,
+             p.position.x(), p.position.y(), p.position.z(), sideOf(a.side_bearing).c_str(), p.distance, p.confidence));
+  return anchors_.back();
+}
+
+void AnchorManager::fuse(Anchor& a, const Percept& p, double t) {
+  if (a.state == AnchorState::kLost) {
+    a.state = AnchorState::kReacquired;
+    ++a.times_reacquired;
+    report(AnchorReport::kReacquired, a.id, a.symbol, p.confidence,
+           fmt("reacquired %s (anchor %d%s%s) after %.1f s, %.2f m from where it was", a.name.c_str(), a.id,
+               a.symbol.empty() ? "" : ", ", a.symbol.c_str(), t - a.last_seen, (p.position - a.position).norm()));
+  } else {
+    a.state = AnchorState::kTracked;
+  }
+  // A static landmark seen again: information fusion of the two positions, the anchor's
+  // uncertainty grown by odometry drift since it was last seen.
+  const double dt = std::max(0.0, t - a.last_seen);
+  const Eigen::Matrix3d prior = a.covariance + options_.drift_rate * options_.drift_rate * dt * Eigen::Matrix3d::Identity();
+  const double e = extentSigma(p.feature_class);
+  const Eigen::Matrix3d meas = p.covariance + e * e * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d pi = prior.inverse(), mi = meas.inverse();
+  a.covariance = (pi + mi).inverse();
+  a.position = a.covariance * (pi * a.position + mi * p.position);
+  // The signature gamma follows the landmark's appearance.
+  const double alpha = std::max(options_.signature_rate, 1.0 / (a.observations + 1));
+  for (int i = 0; i < kQualityCount; ++i) {
+    if (!p.knoxel.has(i)) continue;
+    a.signature[i] = a.signature.has(i) ? (1 - alpha) * a.signature[i] + alpha * p.knoxel[i] : p.knoxel[i];
+  }
+  for (int i = 0; i < kHueBins; ++i) a.hue_signature[i] = static_cast<float>((1 - alpha) * a.hue_signature[i] + alpha * p.hue[i]);
+  a.confidence = (1 - alpha) * a.confidence + alpha * p.confidence;
+  a.last_seen = t;
+  ++a.observations;
+  a.seen = true;
+  a.side_bearing = bearingOf(a.position);
+  a.percept = p;
+}
+
+void AnchorManager::associate(const std::vector<Percept>& percepts, double t) {
+  std::vector<const Percept*> order;
+  for (const Percept& p : percepts) order.push_back(&p);
+  std::stable_sort(order.begin(), order.end(), [](const Percept* a, const Percept* b) { return a->confidence > b->confidence; });
+  std::set<int> updated;  // anchors that took a percept this frame
+  for (const Percept* p : order) {
+    if (p->definite) {
+      Anchor* a = nullptr;
+      for (Anchor& c : anchors_)
+        if (c.name == p->name) {
+          a = &c;
+          break;
+        }
+      if (!a) {
+        updated.insert(create(*p, t).id);
+        continue;
+      }
+      const double d = (p->position - a->position).norm();
+      const double gate = options_.conflict_distance + sigma3(a->covariance + p->covariance);
+      if (d > gate || updated.count(a->id)) {
+        if (d <= 0.3) continue;  // a second percept of the same logo in this frame
+        a->note = fmt("%s seen at (%.2f, %.2f), %.2f m from its anchor at (%.2f, %.2f): a definite landmark in two places",
+                      p->name.c_str(), p->position.x(), p->position.y(), d, a->position.x(), a->position.y());
+        report(AnchorReport::kConflict, a->id, a->symbol, p->confidence, a->note);
+        continue;
+      }
+      fuse(*a, *p, t);
+      updated.insert(a->id);
+    } else {
+      Anchor* best = nullptr;
+      double best_d = 1e9;
+      for (Anchor& c : anchors_) {
+        // (An anchor may take several pieces of its landmark in one frame: a patch split by
+        // something in front of it.)
+        if (c.name != p->name) continue;
+        const double d = (p->position - c.position).norm();
+        if (d > gateFor(*p) + sigma3(c.covariance + p->covariance)) continue;
+        Knoxel k = p->knoxel;
+        if (p->truncated) k[kSize] = std::numeric_limits<double>::quiet_NaN();  // a part's size says nothing
+        if (knoxelDistance(c.signature, k) > options_.max_signature_distance) continue;
+        if (d < best_d) best_d = d, best = &c;
+      }
+      if (best) {
+        fuse(*best, *p, t);
+        updated.insert(best->id);
+      } else {
+        updated.insert(create(*p, t).id);
+      }
+    }
+  }
+}
+
+void AnchorManager::ground(const std::vector<Percept>& weak, double t) {
+  std::set<int> bound;
+  for (const Anchor& a : anchors_)
+    if (!a.symbol.empty()) bound.insert(a.id);
+  std::set<std::string> waiting;  // indefinite names whose earlier symbol is not grounded yet
+  for (size_t si = 0; si < route_.symbols.size(); ++si) {
+    const RouteSymbol& s = route_.symbols[si];
+    if (forSymbol(s.id)) continue;
+    // The anchor of the previous symbol of the same name: the new one lies beyond it.
+    const Anchor* previous = nullptr;
+    for (size_t k = si; k-- > 0;)
+      if (route_.symbols[k].name == s.name) {
+        previous = forSymbol(route_.symbols[k].id);
+        break;
+      }
+    if (s.definite) {
+      Anchor* a = nullptr;
+      for (Anchor& c : anchors_)
+        if (c.name == s.name && !bound.count(c.id)) {
+          a = &c;
+          break;
+        }
+      if (a) {
+        const double side = sideMembership(s.region, a->side_bearing);
+        a->symbol = s.id;
+        a->choice_confidence = a->confidence * side;
+        bound.insert(a->id);
+        if (side < 0.5) {
+          a->note = fmt("%s (%s) is on the %s, the route says %s", s.id.c_str(), s.name.c_str(), sideOf(a->side_bearing).c_str(),
+                        s.region.c_str());
+          report(AnchorReport::kChoice, a->id, s.id, a->choice_confidence, a->note);
+        }
+        continue;
+      }
+      // Not recognised: when a neighbour of the same place or segment is in view, a weak
+      // candidate on the side the route names may be it.
+      bool neighbour_seen = false;
+      for (const RouteSymbol& o : route_.symbols) {
+        if (o.id == s.id || !((!s.place.empty() && o.place == s.place) || o.segment == s.segment)) continue;
+        const Anchor* oa = forSymbol(o.id);
+        if (oa && oa->state != AnchorState::kLost) neighbour_seen = true;
+      }
+      if (!neighbour_seen) continue;
+      const Percept* best = nullptr;
+      double best_score = 0;
+      for (const Percept& w : weak) {
+        if (w.feature_class != s.feature_class) continue;
+        const double score = (w.name == s.name ? 1.0 : 0.5) * std::max(w.confidence, 0.3) * sideMembership(s.region, bearingOf(w.position));
+        if (score > best_score) best_score = score, best = &w;
+      }
+      if (!best || best_score < options_.weak_choice) continue;
+      Percept p = *best;
+      p.name = s.name;
+      p.definite = true;
+      p.confidence = best_score;
+      Anchor& na = create(p, t);
+      na.symbol = s.id;
+      na.choice_confidence = best_score;
+      na.note = fmt("%s (%s) not recognised; the candidate on the %s (hue %.2f, %.0f SIFT points) is taken by the route's "
+                    "relations (%s, next to a landmark of the same place), confidence %.2f",
+                    s.id.c_str(), s.name.c_str(), sideOf(na.side_bearing).c_str(), best->knoxel[kHueCorrelation],
+                    best->knoxel.has(kSiftMatches) ? best->knoxel[kSiftMatches] : 0.0, s.region.c_str(), best_score);
+      bound.insert(na.id);
+      report(AnchorReport::kNotRecognised, na.id, s.id, best_score, na.note);
+      continue;
+    }
+    // Indefinite: the first ungrounded symbol of each name is the one the robot meets next.
+    if (waiting.count(s.name)) continue;
+    waiting.insert(s.name);
+    struct Cand {
+      Anchor* a;
+      double score, bearing, distance;
+    };
+    std::vector<Cand> cands;
+    const Eigen::Vector3d f = robot_.linear().col(0);
+    for (Anchor& c : anchors_) {
+      if (c.name != s.name || bound.count(c.id) || c.state == AnchorState::kLost) continue;  // in view (lately)
+      const Eigen::Vector3d d = c.position - robot_.translation();
+      if (d.head<2>().dot(f.head<2>()) < -options_.behind) continue;  // passed already
+      if (previous && (c.position - previous->position).norm() < options_.gate) continue;
+      const double bearing = bearingOf(c.position);
+      const double dist = d.head<2>().norm();
+      const double score = c.confidence * sideMembership(s.region, bearing) * std::exp(-dist / 3.0);
+      cands.push_back({&c, score, bearing, dist});
+    }
+    if (cands.empty()) continue;
+    std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) { return a.score > b.score; });
+    double total = 0;
+    for (const Cand& c : cands) total += c.score;
+    const Cand& b = cands[0];
+    if (b.score < 0.1) continue;
+    b.a->symbol = s.id;
+    b.a->choice_confidence = b.score / total * sideMembership(s.region, b.bearing);
+    bound.insert(b.a->id);
+    if (cands.size() > 1) {
+      b.a->note = fmt("%s (%s%s%s): %zu candidates in view; anchor %d on the %s, %.2f m away (bearing %+.2f rad) chosen, "
+                      "confidence %.2f",
+                      s.id.c_str(), s.name.c_str(), s.region.empty() ? "" : ", ", s.region.c_str(), cands.size(), b.a->id,
+                      sideOf(b.bearing).c_str(), b.distance, b.bearing, b.a->choice_confidence);
+      report(AnchorReport::kChoice, b.a->id, s.id, b.a->choice_confidence, b.a->note);
+    }
+  }
+}
+
+void AnchorManager::update(const std::vector<Percept>& percepts, const StereoFrame& frame, const Eigen::Isometry3d* base) {
+  reports_.clear();
+  time_ = frame.time;
+  if (base) {
+    robot_ = *base;
+  } else {  // the camera's heading, on the ground
+    const Eigen::Vector3d f = frame.left_in_odom.linear().col(2);
+    const double yaw = std::atan2(f.y(), f.x());
+    robot_ = Eigen::Isometry3d::Identity();
+    robot_.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    robot_.translation() = Eigen::Vector3d(frame.left_in_odom.translation().x(), frame.left_in_odom.translation().y(), 0);
+  }
+  for (Anchor& a : anchors_) a.seen = false;
+  std::vector<Percept> accepted, weak;
+  for (const Percept& p : percepts) {
+    if (!p.localised || !frame.has_pose) continue;
+    (p.weak ? weak : accepted).push_back(p);
+  }
+  if (options_.merge_same_frame) {
+    // Pieces of one indefinite landmark (a patch split by something in front of it) are one
+    // percept: the information-weighted mean of their points.
+    std::vector<Percept> merged;
+    std::vector<bool> used(accepted.size(), false);
+    for (size_t i = 0; i < accepted.size(); ++i) {
+      if (used[i]) continue;
+      Percept p = accepted[i];
+      if (!p.definite) {
+        Eigen::Matrix3d info = p.covariance.inverse();
+        Eigen::Vector3d acc = info * p.position;
+        for (size_t j = i + 1; j < accepted.size(); ++j) {
+          const Percept& q = accepted[j];
+          if (used[j] || q.name != p.name || (q.position - p.position).norm() > gateFor(p)) continue;
+          const Eigen::Matrix3d qi = q.covariance.inverse();
+          info += qi;
+          acc += qi * q.position;
+          p.confidence = std::max(p.confidence, q.confidence);
+          used[j] = true;
+        }
+        p.covariance = info.inverse();
+        p.position = p.covariance * acc;
+      }
+      merged.push_back(p);
+    }
+    accepted.swap(merged);
+  }
+  associate(accepted, frame.time);
+  for (Anchor& a : anchors_) {
+    if (a.seen || a.state == AnchorState::kLost) continue;
+    if (frame.time - a.last_seen > options_.lost_after) {
+      a.state = AnchorState::kLost;
+      ++a.times_lost;
+      report(AnchorReport::kLost, a.id, a.symbol, a.confidence,
+             fmt("lost %s (anchor %d%s%s): not seen for %.1f s", a.name.c_str(), a.id, a.symbol.empty() ? "" : ", ",
+                 a.symbol.c_str(), frame.time - a.last_seen));
+    }
+  }
+  ground(weak, frame.time);
+  history_.insert(history_.end(), reports_.begin(), reports_.end());
+}
+
+AnchorManager::Query AnchorManager::query(const std::string& key, const std::string& side) const {
+  Query q;
+  const Anchor* best = nullptr;
+  double best_conf = -1;
+  const Anchor* any = nullptr;
+  for (const Anchor& a : anchors_) {
+    if (a.name != key && a.symbol != key) continue;
+    any = &a;
+    if (a.state == AnchorState::kLost) continue;  // seen within lost_after
+    const std::string s = sideOf(a.side_bearing);
+    const double m = side.empty() ? 1.0 : sideMembership(side == "AHEAD" ? "AHEAD" : side, a.side_bearing);
+    if (!side.empty() && s != (side == "FRONT" || side == "FORWARD" ? "AHEAD" : side)) continue;
+    const double c = a.confidence * m;
+    if (c > best_conf) best_conf = c, best = &a;
+  }
+  if (best) {
+    q.visible = true;
+    q.anchor = best;
+    q.confidence = best_conf;
+    q.message = fmt("%s (anchor %d%s%s) is visible on the %s, %.2f m away (bearing %+.2f rad), confidence %.2f", best->name.c_str(),
+                    best->id, best->symbol.empty() ? "" : ", ", best->symbol.c_str(), sideOf(best->side_bearing).c_str(),
+                    (best->position - robot_.translation()).head<2>().norm(), best->side_bearing, best_conf);
+  } else if (any) {
+    q.anchor = any;
+    q.message = any->state != AnchorState::kLost ? fmt("%s is in view, but on the %s, not %s", key.c_str(), sideOf(any->side_bearing).c_str(), side.c_str())
+                          : fmt("%s is not in view (last seen %.1f s ago on the %s)", key.c_str(), time_ - any->last_seen,
+                                sideOf(bearingOf(any->position)).c_str());
+  } else {
+    q.message = fmt("no anchor of %s", key.c_str());
+  }
+  return q;
+}
+
+}  // namespace landmark_anchoring

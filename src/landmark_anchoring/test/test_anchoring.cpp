@@ -1,0 +1,241 @@
+// Anchoring: lifecycle on walks through the rendered city (found, tracked, lost, reacquired:
+// the same anchor), ambiguity resolved with the route's relations (two Buildings in view, the
+// route says LEFT; the crossroads count along a street with one patch occluded), a definite
+// landmark seen in two places, a definite landmark not recognised, the side query.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "city_views.h"
+#include "landmark_anchoring/anchoring.h"
+#include "landmark_anchoring/lexicon_models.h"
+#include "landmark_anchoring/recognition.h"
+
+namespace landmark_anchoring {
+namespace {
+
+using namespace landmark_anchoring::testing;
+
+const ModelLibrary& library() {
+  static const ModelLibrary lib = loadLexiconModels(RIL_LEXICON, ANCHORING_MODELS);
+  return lib;
+}
+
+// Walks: a camera pose per frame, 10 frames a second.
+struct Walker {
+  explicit Walker(const sim::Scene& scene = city().scene()) : camera(320, 240, scene), rec(library()) {}
+  void step(const Eigen::Isometry3d& pose) {
+    const StereoFrame f = camera.shoot(pose, t);
+    last = rec.recognise(f);
+    anchors.update(last, f);
+    for (const AnchorReport& r : anchors.reports()) log.push_back(r);
+    t += 0.1;
+  }
+  CityCamera camera;
+  Recognizer rec;
+  AnchorManager anchors;
+  std::vector<Percept> last;
+  std::vector<AnchorReport> log;
+  double t = 0;
+};
+
+int count(const std::vector<AnchorReport>& log, AnchorReport::Kind k, int anchor) {
+  int n = 0;
+  for (const AnchorReport& r : log) n += r.kind == k && r.anchor == anchor;
+  return n;
+}
+
+TEST(Anchoring, WalkPastLoseAndSeeAgainReacquiresTheSameAnchor) {
+  const sim::Landmark* karstadt = city().landmark("KarStadt");
+  ASSERT_NE(karstadt, nullptr);
+  Walker w;
+  // East along street y=1, looking 60 degrees to the right at the facades on its south side.
+  for (double x = 0.2; x <= 0.8 + 1e-9; x += 0.1) w.step(heading(x, 2.0, -M_PI / 3));
+  std::vector<const Anchor*> ks = w.anchors.named("KarStadt");
+  ASSERT_EQ(ks.size(), 1u) << "KarStadt anchored while walking past it";
+  const int id = ks[0]->id;
+  EXPECT_GE(ks[0]->observations, 4);
+  EXPECT_EQ(ks[0]->state, AnchorState::kTracked);
+  const Knoxel first_signature = ks[0]->signature;
+  EXPECT_TRUE(w.anchors.query("KarStadt", "RIGHT").visible) << w.anchors.query("KarStadt", "RIGHT").message;
+  EXPECT_FALSE(w.anchors.query("KarStadt", "LEFT").visible);
+  // Walk on: KarStadt leaves the view, the anchor is lost after a second.
+  for (double x = 0.9; x <= 2.6 + 1e-9; x += 0.1) w.step(heading(x, 2.0, -M_PI / 3));
+  ASSERT_NE(w.anchors.find(id), nullptr);
+  EXPECT_EQ(w.anchors.find(id)->state, AnchorState::kLost);
+  EXPECT_EQ(count(w.log, AnchorReport::kLost, id), 1);
+  EXPECT_FALSE(w.anchors.query("KarStadt", "").visible);
+  EXPECT_NE(w.anchors.query("KarStadt", "").message.find("not in view"), std::string::npos);
+  // BurgerKing came into view meanwhile: another anchor.
+  EXPECT_EQ(w.anchors.named("BurgerKing").size(), 1u);
+  // Look back at KarStadt from further east: the same anchor again.
+  for (int k = 0; k < 3; ++k) w.step(lookAt(Eigen::Vector3d(2.3 - 0.1 * k, 2.0, kEyeHeight), karstadt->facade_centre));
+  ks = w.anchors.named("KarStadt");
+  ASSERT_EQ(ks.size(), 1u);
+  EXPECT_EQ(ks[0]->id, id);
+  EXPECT_EQ(count(w.log, AnchorReport::kReacquired, id), 1);
+  EXPECT_EQ(ks[0]->times_lost, 1);
+  EXPECT_EQ(ks[0]->times_reacquired, 1);
+  EXPECT_TRUE(ks[0]->state == AnchorState::kTracked || ks[0]->state == AnchorState::kReacquired);
+  // Its pose is the facade's; the signature followed the new sightings.
+  EXPECT_LT((ks[0]->position - karstadt->facade_centre).norm(), 0.05);
+  EXPECT_NE(ks[0]->signature[kSiftMatches], first_signature[kSiftMatches]);
+  EXPECT_GT(ks[0]->confidence, 0.9);
+}
+
+TEST(Anchoring, TwoBuildingsInViewTheRouteSaysLeft) {
+  // North along street x=3 between I(3,1) and I(3,2): building_2_2 on the left, building_3_2
+  // on the right.
+  for (const char* side : {"LEFT", "RIGHT"}) {
+    Walker w;
+    RouteContext route;
+    route.symbols.push_back({"LM1", "Building", FeatureClass::kTexture, false, side, "LOC", 1, "P1"});
+    w.anchors.setRoute(route);
+    for (double y = 2.6; y <= 3.8 + 1e-9; y += 0.1) w.step(lookAt(Eigen::Vector3d(6.0, y, kEyeHeight), {6.0, 6.5, 0.45}));
+    const Anchor* a = w.anchors.forSymbol("LM1");
+    ASSERT_NE(a, nullptr) << side;
+    const std::string want = std::string(side) == "LEFT" ? "building_2_2" : "building_3_2";
+    const Eigen::AlignedBox3d box = modelBounds(city(), want);
+    EXPECT_LT(box.exteriorDistance(a->position), 0.1) << side << ": LM1 is anchored at " << a->position.transpose();
+    EXPECT_GT(a->choice_confidence, 0.5) << side;
+    int buildings = 0;
+    for (const Anchor* b : w.anchors.named("Building")) buildings += b->state != AnchorState::kLost;
+    EXPECT_GE(buildings, 2) << side << ": both buildings anchored";
+    if (std::string(side) == "LEFT") {
+      // The choice among the candidates is reported, with its confidence.
+      bool reported = false;
+      for (const AnchorReport& r : w.log)
+        if (r.kind == AnchorReport::kChoice && r.symbol == "LM1") {
+          reported = true;
+          EXPECT_NE(r.text.find("candidates"), std::string::npos) << r.text;
+          EXPECT_NE(r.text.find("LEFT"), std::string::npos) << r.text;
+          EXPECT_GT(r.confidence, 0.5);
+        }
+      EXPECT_TRUE(reported);
+    }
+  }
+}
+
+TEST(Anchoring, CrossroadsCountAlongAStreetStaysRightWithAPatchOccluded) {
+  // East along street y=1; a low wall stands across the patch of I(2,1) and splits it.
+  sim::Scene scene = city().scene();
+  sim::SceneBox wall;
+  wall.name = "occluder/link/wall";
+  wall.pose.translation() = Eigen::Vector3d(4.0, 2.0, 0.1);
+  wall.size = Eigen::Vector3d(0.12, 0.9, 0.2);
+  wall.color = Eigen::Vector3f(0.2f, 0.2f, 0.22f);
+  scene.boxes.push_back(wall);
+  Walker w(scene);
+  RouteContext route;  // "... the first, second and third crossroads"
+  for (int k = 1; k <= 3; ++k)
+    route.symbols.push_back({"LM" + std::to_string(k), "CrossRoads", FeatureClass::kColor, false, "AT", "LOC", unsigned(k), ""});
+  w.anchors.setRoute(route);
+  int split_frames = 0;
+  for (double x = 0.3; x <= 5.5 + 1e-9; x += 0.1) {
+    w.step(heading(x, 2.0, 0.0, 0.2));
+    int at_occluded = 0;
+    for (const Percept& p : w.last) at_occluded += p.name == "CrossRoads" && !p.weak && (p.position - Eigen::Vector3d(4, 2, 0)).norm() < 0.6;
+    split_frames += at_occluded >= 2;
+  }
+  EXPECT_GT(split_frames, 0) << "the wall splits the patch into two percepts in some frames";
+  // The crossroads along the street walked (others are seen down the cross streets).
+  std::vector<const Anchor*> xs;
+  for (const Anchor* a : w.anchors.named("CrossRoads"))
+    if (std::abs(a->position.y() - 2.0) < 0.5) xs.push_back(a);
+  for (const Anchor* a : w.anchors.named("CrossRoads"))
+    std::printf("  anchor %d %s at (%.2f, %.2f) seen %d times\n", a->id, a->symbol.c_str(), a->position.x(), a->position.y(),
+                a->observations);
+  ASSERT_EQ(xs.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d at(2.0 * (k + 1), 2.0, 0.0);
+    const Anchor* a = w.anchors.forSymbol("LM" + std::to_string(k + 1));
+    ASSERT_NE(a, nullptr) << k;
+    EXPECT_LT((a->position - at).norm(), 0.3) << "LM" << k + 1 << " at " << a->position.transpose();
+  }
+}
+
+// Synthetic percepts for the rules that need no images.
+Percept percept(const std::string& name, FeatureClass c, bool definite, const Eigen::Vector3d& at, double conf, bool weak = false) {
+  Percept p;
+  p.name = name;
+  p.feature_class = c;
+  p.definite = definite;
+  p.localised = true;
+  p.position = at;
+  p.covariance = 0.0004 * Eigen::Matrix3d::Identity();
+  p.confidence = conf;
+  p.weak = weak;
+  p.knoxel[kHueCorrelation] = 0.9;
+  p.knoxel[kSiftMatches] = weak ? 4 : 30;
+  p.distance = at.norm();
+  return p;
+}
+
+StereoFrame still(double t) {  // a camera at the origin looking along +x
+  StereoFrame f;
+  f.left_in_odom = heading(0, 0, 0);
+  f.time = t;
+  return f;
+}
+
+TEST(Anchoring, DefiniteLandmarkSeenInTwoPlacesIsReported) {
+  AnchorManager m;
+  m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2, -1, 0.5}, 0.95)}, still(0.0));
+  m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2.01, -1, 0.5}, 0.95)}, still(0.1));
+  ASSERT_EQ(m.anchors().size(), 1u);
+  EXPECT_TRUE(m.reports().empty());
+  m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2, 3, 0.5}, 0.9)}, still(0.2));
+  ASSERT_EQ(m.anchors().size(), 1u) << "a definite landmark keeps one anchor";
+  ASSERT_EQ(m.reports().size(), 1u);
+  EXPECT_EQ(m.reports()[0].kind, AnchorReport::kConflict);
+  EXPECT_NE(m.reports()[0].text.find("two places"), std::string::npos) << m.reports()[0].text;
+  EXPECT_LT((m.anchors()[0].position - Eigen::Vector3d(2, -1, 0.5)).norm(), 0.02) << "the outlier is not fused";
+}
+
+TEST(Anchoring, DefiniteLandmarkNotRecognisedIsGroundedByTheRouteRelations) {
+  // "pass the Building on the LEFT and BurgerKing on the RIGHT" (segment 4 of Fig. 4): the
+  // logo is not recognised (too few SIFT points), a weak candidate of its hue is on the right.
+  AnchorManager m;
+  RouteContext route;
+  route.symbols.push_back({"LM6", "Building", FeatureClass::kTexture, false, "LEFT", "LOC", 4, "P5"});
+  route.symbols.push_back({"LM7", "BurgerKing", FeatureClass::kSymbol, true, "RIGHT", "LOC", 4, "P6"});
+  m.setRoute(route);
+  m.update({percept("Building", FeatureClass::kTexture, false, {1.5, 0.8, 0.4}, 0.9),
+            percept("BurgerKing", FeatureClass::kSymbol, true, {1.5, -0.8, 0.5}, 0.3, true),
+            percept("Lidl", FeatureClass::kSymbol, true, {1.5, 0.7, 0.5}, 0.3, true)},
+           still(0.0));
+  const Anchor* bk = m.forSymbol("LM7");
+  ASSERT_NE(bk, nullptr);
+  EXPECT_EQ(bk->name, "BurgerKing");
+  EXPECT_LT(bk->position.y(), 0) << "the candidate on the right";
+  EXPECT_GT(bk->choice_confidence, 0.2);
+  EXPECT_LT(bk->choice_confidence, 0.6) << "a choice by relations is less sure than a recognition";
+  bool reported = false;
+  for (const AnchorReport& r : m.reports())
+    if (r.kind == AnchorReport::kNotRecognised && r.symbol == "LM7") reported = true;
+  EXPECT_TRUE(reported);
+  EXPECT_NE(m.forSymbol("LM6"), nullptr);
+}
+
+TEST(Anchoring, IndefinitePercepstGateAndLifecycleStates) {
+  AnchoringOptions o;
+  o.lost_after = 0.5;
+  AnchorManager m(o);
+  m.update({percept("CrossRoads", FeatureClass::kColor, false, {2, 0, 0}, 0.9)}, still(0.0));
+  EXPECT_EQ(m.anchors()[0].state, AnchorState::kFound);
+  m.update({percept("CrossRoads", FeatureClass::kColor, false, {2.1, 0, 0}, 0.9)}, still(0.1));
+  EXPECT_EQ(m.anchors().size(), 1u);
+  EXPECT_EQ(m.anchors()[0].state, AnchorState::kTracked);
+  m.update({percept("CrossRoads", FeatureClass::kColor, false, {4, 0, 0}, 0.9)}, still(0.2));  // the next one
+  EXPECT_EQ(m.anchors().size(), 2u);
+  m.update({}, still(0.8));
+  EXPECT_EQ(m.anchors()[0].state, AnchorState::kLost);
+  m.update({percept("CrossRoads", FeatureClass::kColor, false, {2.05, 0.05, 0}, 0.9)}, still(0.9));
+  EXPECT_EQ(m.anchors().size(), 2u);
+  EXPECT_EQ(m.anchors()[0].state, AnchorState::kReacquired);
+  m.update({percept("CrossRoads", FeatureClass::kColor, false, {2.05, 0.05, 0}, 0.9)}, still(1.0));
+  EXPECT_EQ(m.anchors()[0].state, AnchorState::kTracked);
+}
+
+}  // namespace
+}  // namespace landmark_anchoring
