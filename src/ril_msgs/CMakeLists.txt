@@ -4,12 +4,16 @@ project(ril_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
 
 add_message_files(FILES
+  Anchor.msg
+  Anchors.msg
   Diagnostic.msg
   ExecutedStep.msg
   Footstep.msg
   FootstepPlan.msg
   FrameAck.msg
   LandmarkRef.msg
+  Percept.msg
+  Percepts.msg
   SketchDiagnostic.msg
   SpatialRelation.msg
   SymbolicAction.msg
@@ -19,7 +23,7 @@ add_message_files(FILES
   TopologicalNode.msg
   WalkingStatus.msg
 )
-add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv StepSimulation.srv)
+add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv QueryLandmark.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
