@@ -39,9 +39,16 @@ double normalizeDeg(double a) {
   return a;
 }
 
+// A JSON value as a diagnostic quotes it: short, and valid UTF-8.
+std::string quoted(const json& v) {
+  std::string s = v.dump(-1, ' ', false, json::error_handler_t::replace);
+  if (s.size() > 60) s = s.substr(0, 57) + "...";
+  return s;
+}
+
 std::string elementName(const char* list, size_t index, const std::string& id) {
   std::string s = std::string(list) + "[" + std::to_string(index) + "]";
-  if (!id.empty()) s += " \"" + id + "\"";
+  if (!id.empty()) s += " \"" + (id.size() > 40 ? id.substr(0, 37) + "..." : id) + "\"";
   return s;
 }
 
@@ -97,6 +104,9 @@ class Parser {
       d.pos = positionOf(text, e.byte);
       out_.push_back(d);
       return std::nullopt;
+    } catch (const json::exception& e) {  // e.g. a number beyond double
+      add(Severity::kError, "", "not JSON: " + std::string(e.what()), "a sketch in JSON (docs/ril.md, \"Sketches\")");
+      return std::nullopt;
     }
     if (!doc.is_object()) {
       add(Severity::kError, "", "the sketch is a JSON " + std::string(doc.type_name()),
@@ -107,7 +117,7 @@ class Parser {
     const auto version = doc.find("sketch");
     if (version == doc.end() || !version->is_number_integer() || version->get<int>() != 1) {
       add(Severity::kError, "sketch",
-          version == doc.end() ? "no format version" : "format version " + version->dump(),
+          version == doc.end() ? "no format version" : "format version " + quoted(*version),
           "\"sketch\": 1");
       return std::nullopt;
     }
@@ -206,7 +216,7 @@ class Parser {
       return false;
     }
     if (!point(e[key], p)) {
-      add(Severity::kError, element, "\"" + std::string(key) + "\" is " + e[key].dump() + ": ignored",
+      add(Severity::kError, element, "\"" + std::string(key) + "\" is " + quoted(e[key]) + ": ignored",
           "[x, y], two numbers");
       return false;
     }
@@ -231,14 +241,14 @@ class Parser {
     }
     unknownKeys(r, {"at", "heading"}, "robot");
     if (r.contains("at") && !point(r["at"], &sketch.robot)) {
-      add(Severity::kError, "robot", "\"at\" is " + r["at"].dump() + ": (0, 0) used", "[x, y]");
+      add(Severity::kError, "robot", "\"at\" is " + quoted(r["at"]) + ": (0, 0) used", "[x, y]");
       sketch.robot = {};
     }
     if (r.contains("heading")) {
       if (r["heading"].is_number() && std::isfinite(r["heading"].get<double>()))
         sketch.heading = r["heading"].get<double>();
       else
-        add(Severity::kError, "robot", "\"heading\" is " + r["heading"].dump() + ": 90 used",
+        add(Severity::kError, "robot", "\"heading\" is " + quoted(r["heading"]) + ": 90 used",
             "degrees from the x axis, 90 = up the page");
     }
   }
@@ -269,7 +279,7 @@ class Parser {
       if (v.is_number() && v.get<double>() >= f.lo && v.get<double>() <= f.hi)
         *f.value = v.get<double>();
       else
-        add(Severity::kError, std::string("tolerances.") + f.key, "is " + v.dump() + ": default used",
+        add(Severity::kError, std::string("tolerances.") + f.key, "is " + quoted(v) + ": default used",
             "a number from " + num(f.lo) + " to " + num(f.hi));
     }
     if (tol.straight >= 90 - tol.right_angle)
@@ -321,7 +331,7 @@ class Parser {
     for (size_t k = 0; k < pts.size(); ++k) {
       Point2 p;
       if (!point(pts[k], &p)) {
-        add(Severity::kError, element, "point " + std::to_string(k) + " is " + pts[k].dump() +
+        add(Severity::kError, element, "point " + std::to_string(k) + " is " + quoted(pts[k]) +
             ": the move is ignored", "[x, y], two numbers");
         return;
       }
@@ -342,7 +352,7 @@ class Parser {
 
   bool landmarkRef(const json& v, const std::string& element, const Sketch& sketch, std::string* id) {
     if (!v.is_string() && !v.is_number_integer()) {
-      add(Severity::kError, element, "landmark reference " + v.dump() + " is not an id: ignored",
+      add(Severity::kError, element, "landmark reference " + quoted(v) + " is not an id: ignored",
           "the id of one of the sketch's landmarks");
       return false;
     }
@@ -367,7 +377,7 @@ class Parser {
     }
     if (!landmarkRef(e["landmark"], element, sketch, &n.landmark)) return;
     if (e.contains("kind")) {
-      const std::string kind = e["kind"].is_string() ? e["kind"].get<std::string>() : e["kind"].dump();
+      const std::string kind = e["kind"].is_string() ? e["kind"].get<std::string>() : quoted(e["kind"]);
       if (kind == "pass") n.kind = NotifyKind::kPass;
       else if (kind == "be") n.kind = NotifyKind::kBe;
       else if (kind != "auto")
@@ -389,7 +399,7 @@ class Parser {
     if (e.contains("at")) {
       Point2 p;
       if (point(e["at"], &p)) s.at = p;
-      else add(Severity::kError, element, "\"at\" is " + e["at"].dump() + ": the end of the path used", "[x, y]");
+      else add(Severity::kError, element, "\"at\" is " + quoted(e["at"]) + ": the end of the path used", "[x, y]");
     }
     json refs = json::array();
     if (e.contains("landmark")) refs.push_back(e["landmark"]);
@@ -1055,7 +1065,7 @@ std::string sketchToJson(const Sketch& sketch) {
     e["landmarks"] = sketch.stop->landmarks;
     doc["stop"] = e;
   }
-  return doc.dump(2) + "\n";
+  return doc.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 std::optional<Sketch> parseSketchText(std::string_view text, const Lexicon& lexicon,

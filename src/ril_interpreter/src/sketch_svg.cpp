@@ -488,7 +488,7 @@ class SvgReader {
       }
       doc["stop"] = s;
     }
-    return doc.dump();
+    return doc.dump(-1, ' ', false, ordered_json::error_handler_t::replace);
   }
 
   const Lexicon& lexicon_;

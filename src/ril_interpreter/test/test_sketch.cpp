@@ -287,6 +287,8 @@ TEST(SketchDiagnostics, NotASketch) {
   c = convert(std::string("{\"sketch\": 2}"));
   EXPECT_DIAGNOSTIC(c, "sketch", "format version 2", Severity::kError);
   EXPECT_FALSE(c.ok());
+  c = convert(std::string("{\"sketch\": 1, \"robot\": {\"at\": [1e999, 0]}}"));  // found by fuzzing
+  EXPECT_DIAGNOSTIC(c, "", "not JSON", Severity::kError);
   c = convert(std::string(kMaxSketchBytes + 1, ' '));
   EXPECT_DIAGNOSTIC(c, "", "bytes long", Severity::kError);
 }
@@ -517,6 +519,9 @@ TEST(SketchSvg, Diagnostics) {
   ASSERT_FALSE(c.sketch);
   EXPECT_NE(c.reading.diagnostics.at(0).message.find("not SVG"), std::string::npos) << listed(c);
   EXPECT_EQ(c.reading.diagnostics[0].pos.line, 2u);  // the element left open
+  c = convert(std::string("<svg><title>Fig\xff\xfe</title><text x='0' y='0'>Lidl\xc3</text></svg>"));  // fuzzing
+  ASSERT_TRUE(c.sketch) << listed(c);
+  EXPECT_EQ(c.sketch->title, "Fig\xef\xbf\xbd\xef\xbf\xbd");  // replaced, valid UTF-8
   c = convert(std::string("<html/>"));
   EXPECT_DIAGNOSTIC(c, "", "the root element is <html>", Severity::kError);
   c = convert(std::string(R"svg(<svg xmlns="http://www.w3.org/2000/svg">

@@ -50,7 +50,7 @@ std::string diagnosticsJson(const std::vector<SketchDiagnostic>& diagnostics) {
     }
     arr.push_back(e);
   }
-  return arr.dump();
+  return arr.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     doc["script"] = script;
     doc["sketch_diagnostics"] = nlohmann::ordered_json::parse(diagnosticsJson(c.reading.diagnostics));
     doc["route"] = nlohmann::ordered_json::parse(routeToJson(c.route, lexicon));
-    std::cout << doc.dump(2) << "\n";
+    std::cout << doc.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
   }
   const TopologicalMap map = buildTopologicalMap(c.route, lexicon);
   std::string error;
