@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "read_input.h"
 #include "ril_interpreter/format.h"
 #include "ril_interpreter/graph_render.h"
 #include "ril_interpreter/interpreter.h"
@@ -63,16 +64,10 @@ int main(int argc, char** argv) {
       format != "ril")
     return usage("unknown format '" + format + "'");
 
-  std::stringstream text;
-  if (input == "-") {
-    text << std::cin.rdbuf();
-  } else {
-    std::ifstream file(input, std::ios::binary);
-    if (!file) {
-      std::cerr << "ril_parse: cannot read " << input << "\n";
-      return 2;
-    }
-    text << file.rdbuf();
+  const std::optional<std::string> text = readInput(input);
+  if (!text) {
+    std::cerr << "ril_parse: cannot read " << input << "\n";
+    return 2;
   }
   std::optional<Interpreter> interpreter;
   try {
@@ -82,7 +77,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const Lexicon& lexicon = interpreter->lexicon();
-  const SymbolicRoute route = interpreter->interpret(text.str(), language);
+  const SymbolicRoute route = interpreter->interpret(*text, language);
   const TopologicalMap map = buildTopologicalMap(route, lexicon);
   const std::string source = input == "-" ? "<stdin>" : input;
   for (const Diagnostic& d : route.diagnostics) std::cerr << formatDiagnostic(d, source) << "\n";

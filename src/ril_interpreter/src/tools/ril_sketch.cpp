@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "read_input.h"
 #include "ril_interpreter/format.h"
 #include "ril_interpreter/graph_render.h"
 #include "ril_interpreter/interpreter.h"
@@ -101,16 +102,10 @@ int main(int argc, char** argv) {
       return usage("the output must end in .png or .svg");
   }
 
-  std::stringstream text;
-  if (input == "-") {
-    text << std::cin.rdbuf();
-  } else {
-    std::ifstream file(input, std::ios::binary);
-    if (!file) {
-      std::cerr << "ril_sketch: cannot read " << input << "\n";
-      return 2;
-    }
-    text << file.rdbuf();
+  const std::optional<std::string> text = readInput(input);
+  if (!text) {
+    std::cerr << "ril_sketch: cannot read " << input << "\n";
+    return 2;
   }
   const std::string source = input == "-" ? "<stdin>" : input;
   std::optional<Interpreter> interpreter;
@@ -124,7 +119,7 @@ int main(int argc, char** argv) {
 
   if (command == "render") {
     std::vector<SketchDiagnostic> diagnostics;
-    const std::optional<Sketch> sketch = parseSketchText(text.str(), lexicon, diagnostics);
+    const std::optional<Sketch> sketch = parseSketchText(*text, lexicon, diagnostics);
     for (const SketchDiagnostic& d : diagnostics) std::cerr << formatSketchDiagnostic(d, source) << "\n";
     if (!sketch) return 2;
     std::string error;
@@ -135,7 +130,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  const SketchConversion c = convertSketch(text.str(), *interpreter);
+  const SketchConversion c = convertSketch(*text, *interpreter);
   for (const SketchDiagnostic& d : c.reading.diagnostics) std::cerr << formatSketchDiagnostic(d, source) << "\n";
   if (!c.sketch) return 2;
   const std::string ril_source = source + " (as RIL)";
