@@ -13,5 +13,6 @@
   <test_depend>ril_msgs</test_depend>
   <test_depend>ril_interpreter</test_depend>
   <test_depend>ode_humanoid_sim</test_depend>
+  <test_depend>landmark_anchoring</test_depend>
   <test_depend>python3-selenium</test_depend>
 </package>

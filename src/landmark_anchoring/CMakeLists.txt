@@ -9,12 +9,12 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros ril_msgs ril_interpreter)
+set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros tf2_msgs ril_msgs ril_interpreter)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d flann)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES landmark_anchoring CATKIN_DEPENDS ${ROS_COMPONENTS})
+catkin_package(INCLUDE_DIRS include LIBRARIES landmark_anchoring landmark_anchoring_ros CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/models)
 set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml)
@@ -40,9 +40,18 @@ target_include_directories(landmark_anchoring PRIVATE ${ril_interpreter_INCLUDE_
 target_link_libraries(landmark_anchoring PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d
   opencv_calib3d opencv_flann PRIVATE ${RIL_INTERPRETER_CORE})
 
-install(TARGETS landmark_anchoring
+# ROS interface (parameters, topics, tf, lock-step, the query service) and the node.
+add_library(landmark_anchoring_ros src/anchoring_ros.cpp)
+target_include_directories(landmark_anchoring_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(landmark_anchoring_ros landmark_anchoring ${catkin_LIBRARIES})
+add_dependencies(landmark_anchoring_ros ${catkin_EXPORTED_TARGETS})
+add_executable(anchoring_node src/nodes/anchoring_node.cpp)
+target_link_libraries(anchoring_node landmark_anchoring_ros)
+
+install(TARGETS landmark_anchoring landmark_anchoring_ros anchoring_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/landmark_anchoring/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

@@ -18,6 +18,7 @@
   <depend>geometry_msgs</depend>
   <depend>message_filters</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
   <depend>ril_msgs</depend>
   <test_depend>gtest</test_depend>
   <test_depend>ode_humanoid_sim</test_depend>

@@ -1,0 +1,83 @@
+// The anchoring node's ROS interface: parameters, the exactly synchronised stereo pair, tf,
+// the route, percepts, anchors, a tf frame per anchor, lock-step acknowledgements and the
+// side query, around the ROS-free Recognizer and AnchorManager (package README: every name,
+// unit and default).
+#pragma once
+
+#include <message_filters/subscriber.h>
+#include <message_filters/sync_policies/exact_time.h>
+#include <message_filters/synchronizer.h>
+#include <ril_msgs/Anchors.h>
+#include <ril_msgs/FrameAck.h>
+#include <ril_msgs/Percepts.h>
+#include <ril_msgs/QueryLandmark.h>
+#include <ril_msgs/SymbolicRoute.h>
+#include <ril_msgs/TopologicalMap.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_msgs/TFMessage.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "landmark_anchoring/anchoring.h"
+#include "landmark_anchoring/recognition.h"
+
+namespace landmark_anchoring {
+
+// Translation between ROS messages and the core (no state).
+StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& left, const sensor_msgs::CameraInfo& right);
+// The route's landmark symbols in route order, with the region and segment of the action that
+// first names them and (from the map, if given) the place they are seen from.
+RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map);
+ril_msgs::Percept toMsg(const Percept& p, const std::string& side);
+ril_msgs::Anchor toMsg(const Anchor& a, const AnchorManager& m, const std::string& frame_prefix);
+
+class AnchoringRos {
+ public:
+  // Reads every parameter once; throws std::runtime_error or ModelError for a start-up
+  // misconfiguration, which the node reports as FATAL.
+  AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  using Policy = message_filters::sync_policies::ExactTime<sensor_msgs::Image, sensor_msgs::Image,
+                                                           sensor_msgs::CameraInfo, sensor_msgs::CameraInfo>;
+  using Sync = message_filters::Synchronizer<Policy>;
+
+  void onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
+               const sensor_msgs::CameraInfoConstPtr& left_info, const sensor_msgs::CameraInfoConstPtr& right_info);
+  void onRoute(const ril_msgs::SymbolicRoute::ConstPtr& msg);
+  void onMap(const ril_msgs::TopologicalMap::ConstPtr& msg);
+  bool onQuery(ril_msgs::QueryLandmark::Request& req, ril_msgs::QueryLandmark::Response& res);
+  void onTf(const tf2_msgs::TFMessage::ConstPtr& msg);
+  ros::Time poseTime(const ros::Time& stamp) const;
+  bool lookup(const std::string& parent, const std::string& child, const ros::Time& stamp, Eigen::Isometry3d* pose);
+  void acknowledge(const ros::Time& stamp);
+
+  std::string odom_frame_, base_frame_, frame_prefix_, consumer_;
+  double tf_timeout_ = 0.5;  // s, wall time
+  bool publish_tf_ = true;
+  ModelLibrary models_;
+  std::unique_ptr<Recognizer> recognizer_;
+  AnchorManager anchors_;
+  ril_msgs::SymbolicRoute::ConstPtr route_;
+  ril_msgs::TopologicalMap::ConstPtr map_;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  message_filters::Subscriber<sensor_msgs::Image> left_sub_, right_sub_;
+  message_filters::Subscriber<sensor_msgs::CameraInfo> left_info_sub_, right_info_sub_;
+  std::unique_ptr<Sync> sync_;
+  ros::Subscriber route_sub_, map_sub_, tf_sub_;
+  std::deque<ros::Time> base_stamps_;  // stamps of odom -> base transforms received, increasing
+  ros::Publisher percepts_pub_, anchors_pub_, ack_pub_;
+  ros::ServiceServer query_srv_;
+};
+
+}  // namespace landmark_anchoring

@@ -1,0 +1,13 @@
+<launch>
+  <!-- anchoring_node on the simulator's stereo pair (parameters: the package README). Add
+       /anchoring/frame_ack to sim_node's ~lock_step_topics to run lock-stepped. -->
+  <arg name="lexicon" default="$(find ril_interpreter)/config/lexicon.yaml"/>
+  <arg name="models_dir" default="$(find landmark_anchoring)/models"/>
+  <arg name="lost_after" default="1.0"/>
+  <arg name="output" default="screen"/>
+  <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="true">
+    <param name="lexicon" value="$(arg lexicon)"/>
+    <param name="models_dir" value="$(arg models_dir)"/>
+    <param name="lost_after" value="$(arg lost_after)"/>
+  </node>
+</launch>

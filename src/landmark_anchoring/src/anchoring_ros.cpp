@@ -1,0 +1,339 @@
+#include "landmark_anchoring/anchoring_ros.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <ros/package.h>
+
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "landmark_anchoring/lexicon_models.h"
+
+namespace landmark_anchoring {
+namespace {
+
+Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
+  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  return out;
+}
+
+geometry_msgs::TransformStamped transformMsg(const Eigen::Vector3d& p, const std::string& parent, const std::string& child,
+                                             const ros::Time& stamp) {
+  geometry_msgs::TransformStamped t;
+  t.header.frame_id = parent;
+  t.header.stamp = stamp;
+  t.child_frame_id = child;
+  t.transform.translation.x = p.x();
+  t.transform.translation.y = p.y();
+  t.transform.translation.z = p.z();
+  t.transform.rotation.w = 1.0;
+  return t;
+}
+
+cv::Mat imageOf(const sensor_msgs::Image& msg) {
+  if (msg.encoding == "rgb8" || msg.encoding == "bgr8") {
+    cv::Mat wrapped(static_cast<int>(msg.height), static_cast<int>(msg.width), CV_8UC3, const_cast<uint8_t*>(msg.data.data()),
+                    msg.step);
+    if (msg.encoding == "rgb8") return wrapped;
+    cv::Mat rgb;
+    cv::cvtColor(wrapped, rgb, cv::COLOR_BGR2RGB);
+    return rgb;
+  }
+  throw std::runtime_error("image encoding '" + msg.encoding + "' (expected rgb8 or bgr8)");
+}
+
+std::vector<std::string> qualityNames() {
+  std::vector<std::string> out;
+  for (int i = 0; i < kQualityCount; ++i) out.push_back(qualityName(i));
+  return out;
+}
+
+template <typename Array>
+void fill3(const Eigen::Vector3d& v, Array& a) {
+  for (int i = 0; i < 3; ++i) a[i] = v[i];
+}
+template <typename Array>
+void fill9(const Eigen::Matrix3d& m, Array& a) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) a[r * 3 + c] = m(r, c);
+}
+
+}  // namespace
+
+StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& l, const sensor_msgs::CameraInfo& r) {
+  StereoCamera c;
+  c.width = static_cast<int>(l.width);
+  c.height = static_cast<int>(l.height);
+  c.fx = l.P[0] != 0 ? l.P[0] : l.K[0];
+  c.fy = l.P[5] != 0 ? l.P[5] : l.K[4];
+  c.cx = l.P[0] != 0 ? l.P[2] : l.K[2];
+  c.cy = l.P[5] != 0 ? l.P[6] : l.K[5];
+  c.baseline = r.P[0] != 0 ? -r.P[3] / r.P[0] : 0.0;
+  return c;
+}
+
+RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map) {
+  RouteContext ctx;
+  for (const ril_msgs::SymbolicAction& a : route.actions) {
+    for (const ril_msgs::SpatialRelation& rel : a.relations) {
+      for (const std::string& id : rel.landmark_ids) {
+        bool known = false;
+        for (const RouteSymbol& s : ctx.symbols) known |= s.id == id;
+        if (known) continue;
+        for (const ril_msgs::LandmarkRef& l : a.landmarks) {
+          if (l.id != id) continue;
+          RouteSymbol s;
+          s.id = id;
+          s.name = l.name;
+          if (!featureClassFromString(l.feature_class, &s.feature_class)) s.feature_class = FeatureClass::kShape;
+          s.definite = l.definite;
+          s.region = rel.region;
+          s.relation = rel.relation;
+          s.segment = a.segment;
+          if (map)
+            for (const ril_msgs::TopologicalEdge& e : map->edges)
+              if (e.kind == ril_msgs::TopologicalEdge::RELATION && e.target == id) {
+                s.place = e.source;
+                break;
+              }
+          ctx.symbols.push_back(s);
+        }
+      }
+    }
+  }
+  return ctx;
+}
+
+ril_msgs::Percept toMsg(const Percept& p, const std::string& side) {
+  ril_msgs::Percept m;
+  m.name = p.name;
+  m.feature_class = toString(p.feature_class);
+  m.definite = p.definite;
+  m.weak = p.weak;
+  m.confidence = p.confidence;
+  m.runner_up = p.runner_up;
+  m.runner_up_confidence = p.runner_up_confidence;
+  m.x = p.roi.x;
+  m.y = p.roi.y;
+  m.width = p.roi.width;
+  m.height = p.roi.height;
+  m.u = p.pixel.x;
+  m.v = p.pixel.y;
+  m.truncated = p.truncated;
+  m.quality_names = qualityNames();
+  m.knoxel.assign(p.knoxel.q.begin(), p.knoxel.q.end());
+  m.localised = p.localised;
+  fill3(p.position, m.position);
+  fill9(p.covariance, m.covariance);
+  m.distance = p.distance;
+  m.bearing = p.bearing;
+  m.side = side;
+  m.stereo_points = p.stereo_points;
+  return m;
+}
+
+ril_msgs::Anchor toMsg(const Anchor& a, const AnchorManager& mgr, const std::string& prefix) {
+  ril_msgs::Anchor m;
+  m.id = a.id;
+  m.frame_id = prefix + std::to_string(a.id);
+  m.symbol = a.symbol;
+  m.name = a.name;
+  m.feature_class = toString(a.feature_class);
+  m.definite = a.definite;
+  m.state = static_cast<uint8_t>(a.state);
+  fill3(a.position, m.position);
+  fill9(a.covariance, m.covariance);
+  m.confidence = a.confidence;
+  m.choice_confidence = a.choice_confidence;
+  m.note = a.note;
+  m.quality_names = qualityNames();
+  m.signature.assign(a.signature.q.begin(), a.signature.q.end());
+  m.first_seen = ros::Time(a.first_seen);
+  m.last_seen = ros::Time(a.last_seen);
+  m.observations = static_cast<uint32_t>(a.observations);
+  m.times_lost = static_cast<uint32_t>(a.times_lost);
+  m.times_reacquired = static_cast<uint32_t>(a.times_reacquired);
+  m.side = mgr.sideOf(a.side_bearing);
+  m.bearing = a.side_bearing;
+  m.percept = toMsg(a.percept, mgr.sideOf(mgr.bearingOf(a.percept.position)));
+  return m;
+}
+
+AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
+  const std::string share = ros::package::getPath("landmark_anchoring");
+  const std::string lexicon =
+      pnh.param<std::string>("lexicon", ros::package::getPath("ril_interpreter") + "/config/lexicon.yaml");
+  const std::string models_dir = pnh.param<std::string>("models_dir", share + "/models");
+  models_ = loadLexiconModels(lexicon, models_dir);
+  odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
+  base_frame_ = pnh.param<std::string>("base_frame", "base_link");
+  frame_prefix_ = pnh.param<std::string>("anchor_frame_prefix", "anchor_");
+  consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
+  tf_timeout_ = pnh.param("tf_timeout", 0.5);
+  publish_tf_ = pnh.param("publish_tf", true);
+  RecognizerOptions ro;
+  ro.accept = pnh.param("accept", ro.accept);
+  ro.candidate = pnh.param("candidate", ro.candidate);
+  if (!(ro.accept > 0 && ro.accept <= 1) || !(ro.candidate >= 0 && ro.candidate <= ro.accept))
+    throw std::runtime_error("~accept must be in (0, 1] and ~candidate in [0, ~accept]");
+  recognizer_ = std::make_unique<Recognizer>(models_, ro);
+  AnchoringOptions ao;
+  ao.lost_after = pnh.param("lost_after", ao.lost_after);
+  ao.gate = pnh.param("gate", ao.gate);
+  ao.conflict_distance = pnh.param("conflict_distance", ao.conflict_distance);
+  if (!(ao.lost_after > 0) || !(ao.gate > 0) || !(ao.conflict_distance > 0))
+    throw std::runtime_error("~lost_after, ~gate and ~conflict_distance must be > 0");
+  anchors_ = AnchorManager(ao);
+
+  const int queue = pnh.param("queue_size", 100);
+  left_sub_.subscribe(nh, "stereo/left/image_raw", queue);
+  right_sub_.subscribe(nh, "stereo/right/image_raw", queue);
+  left_info_sub_.subscribe(nh, "stereo/left/camera_info", queue);
+  right_info_sub_.subscribe(nh, "stereo/right/camera_info", queue);
+  sync_ = std::make_unique<Sync>(Policy(queue), left_sub_, right_sub_, left_info_sub_, right_info_sub_);
+  sync_->registerCallback(&AnchoringRos::onFrame, this);
+  route_sub_ = nh.subscribe(pnh.param<std::string>("route_topic", "ril/symbolic_route"), 1, &AnchoringRos::onRoute, this);
+  map_sub_ = nh.subscribe(pnh.param<std::string>("map_topic", "ril/topological_map"), 1, &AnchoringRos::onMap, this);
+  percepts_pub_ = pnh.advertise<ril_msgs::Percepts>("percepts", 10);
+  anchors_pub_ = pnh.advertise<ril_msgs::Anchors>("anchors", 10, true);
+  // Latched: a simulator that connects after an acknowledgement still gets it (lock-step).
+  ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "anchoring/frame_ack"), 10, true);
+  query_srv_ = pnh.advertiseService("query_landmark", &AnchoringRos::onQuery, this);
+  tf_sub_ = nh.subscribe("/tf", 200, &AnchoringRos::onTf, this);
+}
+
+void AnchoringRos::onTf(const tf2_msgs::TFMessage::ConstPtr& msg) {
+  for (const geometry_msgs::TransformStamped& t : msg->transforms) {
+    if (t.header.frame_id != odom_frame_ || t.child_frame_id != base_frame_) continue;
+    if (!base_stamps_.empty() && t.header.stamp < base_stamps_.back()) base_stamps_.clear();  // time went back (reset)
+    if (base_stamps_.empty() || t.header.stamp > base_stamps_.back()) base_stamps_.push_back(t.header.stamp);
+    while (base_stamps_.size() > 500) base_stamps_.pop_front();
+  }
+}
+
+// The time to take the camera's pose at: the latest robot pose published at or before the
+// frame (the simulator publishes its state between frames, and in lock-step nothing after
+// the frame until it is acknowledged). The same choice live and from a bag: the same anchors.
+ros::Time AnchoringRos::poseTime(const ros::Time& stamp) const {
+  for (auto it = base_stamps_.rbegin(); it != base_stamps_.rend(); ++it)
+    if (*it <= stamp) return stamp - *it < ros::Duration(0.1) ? *it : stamp;
+  return stamp;
+}
+
+void AnchoringRos::onRoute(const ril_msgs::SymbolicRoute::ConstPtr& msg) {
+  route_ = msg;
+  anchors_.setRoute(routeFromMsgs(*route_, map_ && map_->header.stamp == route_->header.stamp ? map_.get() : nullptr));
+}
+
+void AnchoringRos::onMap(const ril_msgs::TopologicalMap::ConstPtr& msg) {
+  map_ = msg;
+  if (route_ && route_->header.stamp == map_->header.stamp) anchors_.setRoute(routeFromMsgs(*route_, map_.get()));
+}
+
+bool AnchoringRos::lookup(const std::string& parent, const std::string& child, const ros::Time& stamp,
+                          Eigen::Isometry3d* pose) {
+  // Waits in wall time: in lock-step, sim time stands still until this frame is acknowledged.
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
+  std::string error;
+  while (!tf_buffer_.canTransform(parent, child, stamp, &error)) {
+    if (ros::WallTime::now() > until || !ros::ok()) {
+      // (Throttled in wall time: sim time may stand still.)
+      static ros::WallTime last;
+      if ((ros::WallTime::now() - last).toSec() > 5.0) {
+        last = ros::WallTime::now();
+        ROS_WARN("anchoring: no transform %s -> %s at %.3f: %s", parent.c_str(), child.c_str(), stamp.toSec(), error.c_str());
+      }
+      return false;
+    }
+    ros::WallDuration(0.001).sleep();
+  }
+  *pose = fromMsg(tf_buffer_.lookupTransform(parent, child, stamp).transform);
+  return true;
+}
+
+void AnchoringRos::acknowledge(const ros::Time& stamp) {
+  ril_msgs::FrameAck ack;
+  ack.stamp = stamp;
+  ack.consumer = consumer_;
+  ack_pub_.publish(ack);
+}
+
+void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
+                           const sensor_msgs::CameraInfoConstPtr& left_info, const sensor_msgs::CameraInfoConstPtr& right_info) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ros::Time stamp = left->header.stamp;
+  StereoFrame frame;
+  try {
+    frame.left = imageOf(*left);
+    frame.right = imageOf(*right);
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "anchoring: %s; frame skipped", e.what());
+    acknowledge(stamp);
+    return;
+  }
+  frame.camera = cameraFromInfo(*left_info, *right_info);
+  if (!frame.camera.valid() || frame.left.size() != frame.right.size() || frame.left.cols != frame.camera.width) {
+    ROS_ERROR_THROTTLE(5.0, "anchoring: camera_info does not describe a rectified pair of these images; frame skipped");
+    acknowledge(stamp);
+    return;
+  }
+  frame.time = stamp.toSec();
+  // The robot in odom at the latest pose published at or before the frame; the camera on the
+  // robot as last published (robot_state_publisher throttles the moving joints' frames).
+  const ros::Time pose_time = poseTime(stamp);
+  Eigen::Isometry3d base, camera_in_base;
+  frame.has_pose = !pose_time.isZero() && lookup(odom_frame_, base_frame_, pose_time, &base) &&
+                   lookup(base_frame_, left->header.frame_id, ros::Time(0), &camera_in_base);
+  if (frame.has_pose) frame.left_in_odom = base * camera_in_base;
+  const bool has_base = frame.has_pose;
+  const std::vector<Percept> percepts = recognizer_->recognise(frame);
+  if (frame.has_pose) anchors_.update(percepts, frame, has_base ? &base : nullptr);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  ril_msgs::Percepts pm;
+  pm.header.stamp = stamp;
+  pm.header.frame_id = frame.has_pose ? odom_frame_ : left->header.frame_id;
+  for (const Percept& p : percepts)
+    pm.percepts.push_back(toMsg(p, frame.has_pose ? anchors_.sideOf(anchors_.bearingOf(p.position)) : ""));
+  pm.processing_ms = ms;
+  percepts_pub_.publish(pm);
+  if (frame.has_pose) {
+    ril_msgs::Anchors am;
+    am.header.stamp = stamp;
+    am.header.frame_id = odom_frame_;
+    std::vector<geometry_msgs::TransformStamped> frames;
+    for (const Anchor& a : anchors_.anchors()) {
+      am.anchors.push_back(toMsg(a, anchors_, frame_prefix_));
+      frames.push_back(transformMsg(a.position, odom_frame_, frame_prefix_ + std::to_string(a.id), stamp));
+    }
+    for (const AnchorReport& r : anchors_.reports()) {
+      am.report_kinds.push_back(toString(r.kind));
+      am.reports.push_back(r.text);
+      ROS_INFO("anchoring: %s", r.text.c_str());
+    }
+    anchors_pub_.publish(am);
+    if (publish_tf_ && !frames.empty()) tf_broadcaster_.sendTransform(frames);
+  }
+  acknowledge(stamp);
+}
+
+bool AnchoringRos::onQuery(ril_msgs::QueryLandmark::Request& req, ril_msgs::QueryLandmark::Response& res) {
+  std::string side = req.side;
+  for (char& c : side) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (!side.empty() && side != "LEFT" && side != "RIGHT" && side != "AHEAD" && side != "FRONT" && side != "FORWARD") {
+    res.visible = false;
+    res.message = "side '" + req.side + "' is not LEFT, RIGHT, AHEAD or empty";
+    return true;
+  }
+  const AnchorManager::Query q = anchors_.query(req.landmark, side == "FRONT" || side == "FORWARD" ? "AHEAD" : side);
+  res.visible = q.visible;
+  res.confidence = q.confidence;
+  res.message = q.message;
+  if (q.anchor) res.anchor = toMsg(*q.anchor, anchors_, frame_prefix_);
+  return true;
+}
+
+}  // namespace landmark_anchoring
