@@ -4,10 +4,12 @@
   <arg name="lexicon" default="$(find ril_interpreter)/config/lexicon.yaml"/>
   <arg name="models_dir" default="$(find landmark_anchoring)/models"/>
   <arg name="lost_after" default="1.0"/>
+  <arg name="reproducible" default="false" doc="wait for the robot's pose and joint frames of each frame (bags replayed exactly)"/>
   <arg name="output" default="screen"/>
   <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="true">
     <param name="lexicon" value="$(arg lexicon)"/>
     <param name="models_dir" value="$(arg models_dir)"/>
     <param name="lost_after" value="$(arg lost_after)"/>
+    <param name="reproducible" value="$(arg reproducible)"/>
   </node>
 </launch>

@@ -3,6 +3,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/package.h>
 
+#include <boost/bind/bind.hpp>
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -173,6 +174,9 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   frame_prefix_ = pnh.param<std::string>("anchor_frame_prefix", "anchor_");
   consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
   tf_timeout_ = pnh.param("tf_timeout", 0.5);
+  reproducible_ = pnh.param("reproducible", false);
+  state_period_ = pnh.param("state_period", 0.01);
+  if (!(state_period_ > 0)) throw std::runtime_error("~state_period must be > 0");
   publish_tf_ = pnh.param("publish_tf", true);
   RecognizerOptions ro;
   ro.accept = pnh.param("accept", ro.accept);
@@ -202,25 +206,53 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   // Latched: a simulator that connects after an acknowledgement still gets it (lock-step).
   ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "anchoring/frame_ack"), 10, true);
   query_srv_ = pnh.advertiseService("query_landmark", &AnchoringRos::onQuery, this);
-  tf_sub_ = nh.subscribe("/tf", 200, &AnchoringRos::onTf, this);
+  ros::SubscribeOptions so = ros::SubscribeOptions::create<tf2_msgs::TFMessage>(
+      "/tf", 500, boost::bind(&AnchoringRos::onTf, this, boost::placeholders::_1), ros::VoidPtr(), &tf_queue_);
+  tf_sub_ = nh.subscribe(so);
+  tf_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &tf_queue_);
+  tf_spinner_->start();
 }
 
 void AnchoringRos::onTf(const tf2_msgs::TFMessage::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(stamps_mutex_);
+  auto record = [](std::deque<ros::Time>& q, const ros::Time& t) {
+    if (!q.empty() && t < q.back()) q.clear();  // time went back (reset)
+    if (q.empty() || t > q.back()) q.push_back(t);
+    while (q.size() > 500) q.pop_front();
+  };
   for (const geometry_msgs::TransformStamped& t : msg->transforms) {
-    if (t.header.frame_id != odom_frame_ || t.child_frame_id != base_frame_) continue;
-    if (!base_stamps_.empty() && t.header.stamp < base_stamps_.back()) base_stamps_.clear();  // time went back (reset)
-    if (base_stamps_.empty() || t.header.stamp > base_stamps_.back()) base_stamps_.push_back(t.header.stamp);
-    while (base_stamps_.size() > 500) base_stamps_.pop_front();
+    if (t.header.frame_id == odom_frame_ && t.child_frame_id == base_frame_) record(base_stamps_, t.header.stamp);
+    else if (t.header.frame_id != odom_frame_ && t.child_frame_id.compare(0, frame_prefix_.size(), frame_prefix_) != 0 &&
+             t.header.frame_id != "world")
+      record(joint_stamps_, t.header.stamp);  // the robot's moving joints (robot_state_publisher)
   }
 }
 
 // The time to take the camera's pose at: the latest robot pose published at or before the
 // frame (the simulator publishes its state between frames, and in lock-step nothing after
 // the frame until it is acknowledged). The same choice live and from a bag: the same anchors.
-ros::Time AnchoringRos::poseTime(const ros::Time& stamp) const {
-  for (auto it = base_stamps_.rbegin(); it != base_stamps_.rend(); ++it)
-    if (*it <= stamp) return stamp - *it < ros::Duration(0.1) ? *it : stamp;
-  return stamp;
+ros::Time AnchoringRos::poseTime(const std::deque<ros::Time>& stamps, const ros::Time& stamp, const ros::Time& fallback,
+                                 double window) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
+  while (true) {
+    {
+      std::lock_guard<std::mutex> lock(stamps_mutex_);
+      for (auto it = stamps.rbegin(); it != stamps.rend(); ++it) {
+        if (*it > stamp) continue;
+        if (!reproducible_ || window < 0 || stamp - *it < ros::Duration(window))
+          return stamp - *it < ros::Duration(0.1) ? *it : fallback;
+        break;
+      }
+    }
+    // Reproducible mode: what the robot published just before the frame is still on its way
+    // (from a bag the frame may come first).
+    if (!reproducible_ || window < 0 || ros::WallTime::now() > until || !ros::ok()) break;
+    ros::WallDuration(0.0005).sleep();
+  }
+  std::lock_guard<std::mutex> lock(stamps_mutex_);
+  for (auto it = stamps.rbegin(); it != stamps.rend(); ++it)
+    if (*it <= stamp) return stamp - *it < ros::Duration(0.1) ? *it : fallback;
+  return fallback;
 }
 
 void AnchoringRos::onRoute(const ril_msgs::SymbolicRoute::ConstPtr& msg) {
@@ -234,12 +266,14 @@ void AnchoringRos::onMap(const ril_msgs::TopologicalMap::ConstPtr& msg) {
 }
 
 bool AnchoringRos::lookup(const std::string& parent, const std::string& child, const ros::Time& stamp,
-                          Eigen::Isometry3d* pose) {
+                          Eigen::Isometry3d* pose, double timeout) {
   // Waits in wall time: in lock-step, sim time stands still until this frame is acknowledged.
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
+  const bool quiet = timeout >= 0;  // a wait that may fail
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(quiet ? timeout : tf_timeout_);
   std::string error;
   while (!tf_buffer_.canTransform(parent, child, stamp, &error)) {
     if (ros::WallTime::now() > until || !ros::ok()) {
+      if (quiet) return false;
       // (Throttled in wall time: sim time may stand still.)
       static ros::WallTime last;
       if ((ros::WallTime::now() - last).toSec() > 5.0) {
@@ -281,12 +315,20 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
     return;
   }
   frame.time = stamp.toSec();
-  // The robot in odom at the latest pose published at or before the frame; the camera on the
-  // robot as last published (robot_state_publisher throttles the moving joints' frames).
-  const ros::Time pose_time = poseTime(stamp);
+  // The robot in odom at its latest pose published at or before the frame; the camera on the
+  // robot at the latest joint frames published at or before that (robot_state_publisher
+  // throttles them), else the latest there are (a robot without moving joints).
+  // ~reproducible: the robot's pose published within ~state_period before the frame and the
+  // joint frames at exactly its time are waited for (robot_state_publisher publishing every
+  // joint state): the same poses live and from a bag, whatever the order messages come in.
+  const ros::Time pose_time = poseTime(base_stamps_, stamp, stamp, state_period_);
   Eigen::Isometry3d base, camera_in_base;
-  frame.has_pose = !pose_time.isZero() && lookup(odom_frame_, base_frame_, pose_time, &base) &&
-                   lookup(base_frame_, left->header.frame_id, ros::Time(0), &camera_in_base);
+  frame.has_pose = !pose_time.isZero() && lookup(odom_frame_, base_frame_, pose_time, &base);
+  if (frame.has_pose) {
+    const bool exact = reproducible_ && lookup(base_frame_, left->header.frame_id, pose_time, &camera_in_base, tf_timeout_);
+    frame.has_pose = exact || lookup(base_frame_, left->header.frame_id, poseTime(joint_stamps_, pose_time, ros::Time(0)),
+                                     &camera_in_base);
+  }
   if (frame.has_pose) frame.left_in_odom = base * camera_in_base;
   const bool has_base = frame.has_pose;
   const std::vector<Percept> percepts = recognizer_->recognise(frame);

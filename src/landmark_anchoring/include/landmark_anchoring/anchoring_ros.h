@@ -13,6 +13,7 @@
 #include <ril_msgs/QueryLandmark.h>
 #include <ril_msgs/SymbolicRoute.h>
 #include <ril_msgs/TopologicalMap.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -23,6 +24,7 @@
 
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "landmark_anchoring/anchoring.h"
@@ -55,12 +57,19 @@ class AnchoringRos {
   void onMap(const ril_msgs::TopologicalMap::ConstPtr& msg);
   bool onQuery(ril_msgs::QueryLandmark::Request& req, ril_msgs::QueryLandmark::Response& res);
   void onTf(const tf2_msgs::TFMessage::ConstPtr& msg);
-  ros::Time poseTime(const ros::Time& stamp) const;
-  bool lookup(const std::string& parent, const std::string& child, const ros::Time& stamp, Eigen::Isometry3d* pose);
+  // The latest of `stamps` at or before `stamp` (within 0.1 s), else `fallback`; in
+  // ~reproducible mode first waits (wall time, up to ~tf_timeout) for one within `window`.
+  ros::Time poseTime(const std::deque<ros::Time>& stamps, const ros::Time& stamp, const ros::Time& fallback,
+                     double window = -1);
+  // odom-style lookup waiting up to ~tf_timeout (warns on failure), or `timeout` s (quietly).
+  bool lookup(const std::string& parent, const std::string& child, const ros::Time& stamp, Eigen::Isometry3d* pose,
+              double timeout = -1);
   void acknowledge(const ros::Time& stamp);
 
   std::string odom_frame_, base_frame_, frame_prefix_, consumer_;
   double tf_timeout_ = 0.5;  // s, wall time
+  bool reproducible_ = false;
+  double state_period_ = 0.01;  // s of sim time between the robot's published poses
   bool publish_tf_ = true;
   ModelLibrary models_;
   std::unique_ptr<Recognizer> recognizer_;
@@ -75,7 +84,12 @@ class AnchoringRos {
   message_filters::Subscriber<sensor_msgs::CameraInfo> left_info_sub_, right_info_sub_;
   std::unique_ptr<Sync> sync_;
   ros::Subscriber route_sub_, map_sub_, tf_sub_;
-  std::deque<ros::Time> base_stamps_;  // stamps of odom -> base transforms received, increasing
+  // Stamps of the odom -> base and of the robot's other (joint) transforms received,
+  // increasing; kept by their own thread (tf_queue_, tf_spinner_) so that a frame can wait for them.
+  std::mutex stamps_mutex_;
+  std::deque<ros::Time> base_stamps_, joint_stamps_;
+  ros::CallbackQueue tf_queue_;
+  std::unique_ptr<ros::AsyncSpinner> tf_spinner_;
   ros::Publisher percepts_pub_, anchors_pub_, ack_pub_;
   ros::ServiceServer query_srv_;
 };

@@ -1,0 +1,119 @@
+"""anchoring_node from a bag: a simulated walk's stereo topics, /clock and tf recorded with
+`rosbag record` while sim_node walks the robot along street y=1 towards KarStadt (lock-stepped
+with the node; footsteps from the walking controller), then
+played back with `rosbag play --clock` into anchoring_node alone: the same anchors (the same
+set, positions within 1 cm) as the live run.
+
+Needs the workspace built and sourced (ROS_PACKAGE_PATH with landmark_anchoring, sim_node).
+Each phase has its own ROS master on a free port.
+"""
+import json
+import os
+import pathlib
+import signal
+import socket
+import subprocess
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data" / "anchoring_rosbag"
+DRIVER = ROOT / "tests" / "scripts" / "anchoring_rosbag_driver.py"
+WORLD = ROOT / "worlds" / "miniature_city.world"
+RECORDED = ["/stereo/left/image_raw", "/stereo/left/camera_info", "/stereo/right/image_raw",
+            "/stereo/right/camera_info", "/clock", "/tf", "/tf_static"]
+# Played back: everything but the recorded /clock (rosbag play --clock publishes the bag's
+# own clock; two clocks would fight).
+PLAYED = [t for t in RECORDED if t != "/clock"]
+
+
+def ros_available():
+    try:
+        subprocess.run(["rospack", "find", "landmark_anchoring"], check=True, capture_output=True, timeout=30)
+        subprocess.run(["rospack", "find", "ode_humanoid_sim"], check=True, capture_output=True, timeout=30)
+        return True
+    except (OSError, subprocess.SubprocessError):
+        return False
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Ros:
+    """A ROS master of our own and the processes started under it (stopped by their ids)."""
+
+    def __init__(self, log_dir):
+        self.port = free_port()
+        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % self.port, ROS_LOG_DIR=str(log_dir))
+        self.procs = []
+        self.log_dir = log_dir
+
+    def start(self, name, args):
+        log = open(self.log_dir / (name + ".log"), "w")
+        p = subprocess.Popen(args, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        self.procs.append(p)
+        return p
+
+    def run(self, name, args, timeout):
+        log = self.log_dir / (name + ".log")
+        with open(log, "w") as f:
+            r = subprocess.run(args, env=self.env, stdout=f, stderr=subprocess.STDOUT, timeout=timeout)
+        assert r.returncode == 0, "%s failed:\n%s" % (name, log.read_text()[-3000:])
+
+    @staticmethod
+    def stop(p, timeout=20):
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGINT)  # its own process group: the launch and its nodes
+            try:
+                p.wait(timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+
+    def close(self):
+        for p in reversed(self.procs):
+            self.stop(p)
+
+
+def anchors(path):
+    return {a["id"]: a for a in json.loads(path.read_text())["anchors"]}
+
+
+@pytest.mark.skipif(not ros_available(), reason="the catkin workspace is not sourced")
+def test_played_back_bag_gives_the_live_anchors(tmp_path):
+    bag = tmp_path / "walk.bag"
+    live_json, replay_json = tmp_path / "live.json", tmp_path / "replay.json"
+    live = Ros(tmp_path)
+    try:
+        live.start("live_launch", ["roslaunch", "-p", str(live.port), str(DATA / "live.launch"), "world:=%s" % WORLD])
+        time.sleep(3.0)
+        live.start("record", ["rosbag", "record", "-O", str(bag), "--tcpnodelay"] + RECORDED)
+        live.run("live_driver", ["/usr/bin/python3", str(DRIVER), "live", str(live_json)], timeout=600)
+    finally:
+        live.close()
+    assert bag.exists(), "rosbag record wrote no bag"
+    info = subprocess.run(["rosbag", "info", "--yaml", str(bag)], capture_output=True, text=True, timeout=120).stdout
+    assert "/stereo/left/image_raw" in info and "/clock" in info
+
+    replay = Ros(tmp_path)
+    try:
+        replay.start("replay_launch", ["roslaunch", "-p", str(replay.port), str(DATA / "replay.launch")])
+        time.sleep(3.0)
+        replay.run("replay_driver", ["/usr/bin/python3", str(DRIVER), "replay", str(replay_json), str(bag)] + PLAYED,
+                   timeout=900)
+    finally:
+        replay.close()
+
+    a, b = anchors(live_json), anchors(replay_json)
+    assert any(x["name"] == "KarStadt" for x in a.values()), "the walk anchored KarStadt: %s" % a
+    assert {(i, x["name"]) for i, x in a.items()} == {(i, x["name"]) for i, x in b.items()}, (a, b)
+    worst = 0.0
+    for i, x in a.items():
+        d = sum((p - q) ** 2 for p, q in zip(x["position"], b[i]["position"])) ** 0.5
+        worst = max(worst, d)
+        assert d < 0.01, "anchor %d (%s) %.4f m from the live run's" % (i, x["name"], d)
+    print("%d anchors, the same live and from the bag; largest position difference %.6f m" % (len(a), worst))
