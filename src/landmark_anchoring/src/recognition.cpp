@@ -524,16 +524,26 @@ struct Recognizer::Impl {
                                  cv::Point2f(box.x, box.y + box.height), cv::Point2f(box.x + box.width, box.y + box.height)}) {
       if (!s.point(cam, q.x, q.y, &x)) return 0;
       const cv::Point2f m = s.planar(x);
-      x0 = std::min(x0, m.x), x1 = std::max(x1, m.x), z0 = std::min(z0, m.y), z1 = std::max(z1, m.y);
+      z0 = std::min(z0, m.y), z1 = std::max(z1, m.y);
+    }
+    // Along the wall: the region's width at its middle row (a slanted wall's corners reach far).
+    for (const cv::Point2f& q : {cv::Point2f(box.x, box.y + 0.5f * box.height), cv::Point2f(box.x + box.width, box.y + 0.5f * box.height)}) {
+      if (!s.point(cam, q.x, q.y, &x)) return 0;
+      const float m = s.planar(x).x;
+      x0 = std::min(x0, m), x1 = std::max(x1, m);
     }
     const double k = kSilhouettePerMetre;
-    // At most 1.3 times the model (centred on the component).
     const double mw = 1.3 * model.cols / k, mh = 1.3 * model.rows / k;
-    if (x1 - x0 > mw) {
+    if (x1 - x0 > mw) {  // at most 1.3 times the model (centred on the region)
       const double c = 0.5 * (x0 + x1);
       x0 = static_cast<float>(c - mw / 2), x1 = static_cast<float>(c + mw / 2);
     }
-    if (z1 - z0 > mh) {
+    if (frame->has_pose) {
+      // Heights are known: compare from the ground to a little above the model's top.
+      const double h = frame->left_in_odom.translation().z();
+      z0 = static_cast<float>(std::max<double>(z0, -h - 0.02));
+      z1 = static_cast<float>(std::min<double>(z1, model.rows / k - h + 0.05));
+    } else if (z1 - z0 > mh) {
       const double c = 0.5 * (z0 + z1);
       z0 = static_cast<float>(c - mh / 2), z1 = static_cast<float>(c + mh / 2);
     }
@@ -664,7 +674,13 @@ struct Recognizer::Impl {
           relocate(&p, s, c.x, c.y);
         }
         const double openings_score = matched >= 2 ? std::min(1.0, best + 0.1 * (matched - 1)) : 0.85 * best;
-        const double silhouette = silhouetteMatch(mask, box, s, silhouettes[si]);
+        // The silhouette of the wall on this plane: where its stereo points are (a side wall of
+        // the same colour, at another depth, is left out).
+        const int margin = std::max(2, static_cast<int>(std::lround(4 * scale)));
+        const cv::Rect on_plane =
+            (cv::Rect(s.disparity.inlier_box.x - margin, s.disparity.inlier_box.y - margin,
+                      s.disparity.inlier_box.width + 2 * margin, s.disparity.inlier_box.height + 2 * margin) & box);
+        const double silhouette = on_plane.area() > 0 ? silhouetteMatch(mask, on_plane, s, silhouettes[si]) : 0.0;
         if (opt.debug) std::fprintf(stderr, "  openings %.2f silhouette %.2f\n", openings_score, silhouette);
         me.shape_match = std::max(openings_score, silhouette);
         std::vector<Measurement> ms{me};

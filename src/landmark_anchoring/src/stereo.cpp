@@ -253,6 +253,14 @@ DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_
   }
   plane.inlier_u /= best_inliers.size();
   plane.inlier_v /= best_inliers.size();
+  {
+    int u0 = 1 << 30, v0 = 1 << 30, u1 = -1, v1 = -1;
+    for (int i : best_inliers) {
+      u0 = std::min(u0, static_cast<int>(pts[i].x())), u1 = std::max(u1, static_cast<int>(pts[i].x()));
+      v0 = std::min(v0, static_cast<int>(pts[i].y())), v1 = std::max(v1, static_cast<int>(pts[i].y()));
+    }
+    plane.inlier_box = cv::Rect(u0, v0, u1 - u0 + 1, v1 - v0 + 1);
+  }
   const int n = static_cast<int>(best_inliers.size());
   plane.residual = std::sqrt(ss / n);
   const double sigma2 = std::max(ss / std::max(1, n - 3), 0.05 * 0.05);

@@ -51,6 +51,7 @@ struct DisparityPlane {
   int points = 0;       // inliers
   int matched = 0;      // points matched before the robust fit
   double inlier_u = 0, inlier_v = 0;  // centroid of the inliers, left image
+  cv::Rect inlier_box;                 // bounding box of the inliers, left image
 
   double at(double u, double v) const { return a * u + b * v + c; }
   double sigmaAt(double u, double v) const;  // px, standard error of d(u, v)
