@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.10)
+project(footstep_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2_ros ril_msgs ode_humanoid_sim)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(ompl REQUIRED)
+find_package(octomap REQUIRED)
+
+catkin_package(INCLUDE_DIRS include
+  LIBRARIES footstep_planner_maps footstep_planner footstep_planner_obstacles
+  CATKIN_DEPENDS ${ROS_COMPONENTS})
+
+# The walking controller's step library (ROS-free) from ode_humanoid_sim: its target when built
+# in this workspace.
+if(TARGET ode_humanoid_sim_walking)
+  set(STEP_LIBRARY ode_humanoid_sim_walking)
+else()
+  set(STEP_LIBRARY ${ode_humanoid_sim_LIBRARIES})
+endif()
+set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limits.yaml)
+
+# ---- ROS-free core: 2-D maps (occupancy grid, map_server files, distance map) ----
+
+# ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
+
+# ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
+
+# ---- ROS interface and nodes ----
+
+# ---- Tools ----
+
+install(DIRECTORY include/footstep_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # ---- tests: maps ----
+
+  # ---- tests: search ----
+
+  # ---- tests: obstacle model ----
+
+  # ---- tests: ROS ----
+endif()

@@ -1,0 +1,64 @@
+// The footstep planner (ROS-free): an anytime search (ARA*-style) over a discrete footstep
+// set on a DistanceMap, guided by a body path. It returns a status, never throws at a caller
+// for a planning failure.
+//
+// Interface contract shared by the node, the CLI and the route follower; the search and the
+// footstep set implementation may add fields, not change these.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "footstep_planner/footstep_set.h"
+#include "footstep_planner/grid_map.h"
+#include "ode_humanoid_sim/footsteps.h"
+
+namespace footstep_planner {
+
+using ode_humanoid_sim::Foot;
+using ode_humanoid_sim::Footstep;
+using ode_humanoid_sim::Pose2;
+
+enum class PlanStatus {
+  kSolved,           // reached the goal within its tolerance
+  kApproximate,      // the goal cannot be reached: the plan ends at the closest reachable stance
+  kInfeasibleStart,  // a foot of the start stance overlaps an obstacle (or is off the map)
+  kInfeasibleGoal,   // no stance at the goal is free
+  kTimeout,          // the budget ran out before any solution
+};
+const char* toString(PlanStatus status);
+
+struct PlanRequest {
+  Pose2 left, right;  // sole poses (l_sole, r_sole) now, both on the ground, in the map's frame
+  Pose2 goal;         // body goal: the mid-point of the two soles and their heading
+  // The foot that must move first (the stance of a plan taken over mid-walk is fixed), or
+  // -1: either.
+  int first_foot = -1;  // -1, or int(Foot::kLeft) / int(Foot::kRight)
+  double time_budget = -1;  // s; < 0: the options' default
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kTimeout;
+  std::string reason;             // why, for anything but kSolved
+  std::vector<Footstep> steps;    // in order, durations set, first step from the request's stance
+  double cost = 0.0;              // of the returned plan, in the set's step-cost units
+  double epsilon = 0.0;           // heuristic inflation of the returned plan (1: no inflation)
+  double time_to_first = 0.0;     // s, wall time until the first solution
+  double time_total = 0.0;        // s, wall time of the whole call
+  long expansions = 0;            // states expanded over all iterations
+  int solutions = 0;              // improved solutions found
+  std::vector<Pose2> body_path;   // the smoothed OMPL body path that guided the search
+  bool ok() const { return status == PlanStatus::kSolved || status == PlanStatus::kApproximate; }
+};
+
+class FootstepPlanner {
+ public:
+  explicit FootstepPlanner(FootstepPlannerOptions options);
+  PlanResult plan(const DistanceMap& map, const PlanRequest& request);
+  const FootstepPlannerOptions& options() const { return options_; }
+
+ private:
+  FootstepPlannerOptions options_;
+};
+
+}  // namespace footstep_planner
