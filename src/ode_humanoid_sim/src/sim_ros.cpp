@@ -130,8 +130,19 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
       image.encoding = "rgb8";
       image.step = 3 * width;
       image.data.resize(3 * width * height);
-      // Latched: a consumer that subscribes while lock-step holds still gets the frame to ack.
-      camera_pub_[side] = it.advertiseCamera(std::string("stereo/") + kSides[side] + "/image_raw", 2, true);
+      // image_transport drops (and so does not latch) a frame nobody subscribes to, so a
+      // consumer that subscribes after it would never get the frame lock-step waits for: each
+      // new subscriber is sent the last frame.
+      camera_pub_[side] = it.advertiseCamera(
+          std::string("stereo/") + kSides[side] + "/image_raw", 2,
+          [this, side](const image_transport::SingleSubscriberPublisher& sub) {
+            if (frames_published_) sub.publish(image_[side]);
+          },
+          {},
+          [this, side](const ros::SingleSubscriberPublisher& sub) {
+            if (frames_published_) sub.publish(info_[side]);
+          },
+          {}, ros::VoidPtr(), true);
     }
   }
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
@@ -259,6 +270,7 @@ void SimRos::publishFrame() {
     image_[side].header.stamp = info_[side].header.stamp = stamp;
     camera_pub_[side].publish(image_[side], info_[side]);
   }
+  frames_published_ = true;
 }
 
 void SimRos::onJointTargets(const sensor_msgs::JointState::ConstPtr& msg) {

@@ -70,6 +70,7 @@ class SimRos {
   int optical_link_[2];
   sensor_msgs::CameraInfo info_[2];
   sensor_msgs::Image image_[2];
+  bool frames_published_ = false;  // image_ and info_ hold the last frame
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
   ros::Publisher walking_pub_, executed_pub_;
