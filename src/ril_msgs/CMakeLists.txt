@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(ril_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
 add_message_files(FILES
   Anchor.msg
@@ -10,6 +10,7 @@ add_message_files(FILES
   ExecutedStep.msg
   Footstep.msg
   FootstepPlan.msg
+  FootstepPlannerStatus.msg
   FrameAck.msg
   LandmarkRef.msg
   Percept.msg
@@ -23,7 +24,8 @@ add_message_files(FILES
   TopologicalNode.msg
   WalkingStatus.msg
 )
-add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv QueryLandmark.srv StepSimulation.srv)
-generate_messages(DEPENDENCIES std_msgs)
+add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv PlanFootsteps.srv QueryLandmark.srv StepSimulation.srv)
+add_action_files(FILES FollowRoute.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs nav_msgs actionlib_msgs)
