@@ -30,6 +30,10 @@ endif()
 set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limits.yaml)
 
 # ---- ROS-free core: 2-D maps (occupancy grid, map_server files, distance map) ----
+add_library(footstep_planner_maps src/grid_map.cpp src/test_maps.cpp)
+target_include_directories(footstep_planner_maps PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS}
+  ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_maps ${OpenCV_LIBS} yaml-cpp)
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
 
@@ -38,12 +42,16 @@ set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limi
 # ---- ROS interface and nodes ----
 
 # ---- Tools ----
+add_executable(make_test_maps src/tools/make_test_maps.cpp)
+target_link_libraries(make_test_maps footstep_planner_maps)
 
 install(DIRECTORY include/footstep_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # ---- tests: maps ----
+  catkin_add_gtest(test_grid_map test/test_grid_map.cpp)
+  target_link_libraries(test_grid_map footstep_planner_maps gtest_main)
 
   # ---- tests: search ----
 

@@ -26,6 +26,10 @@ struct OccupancyGrid {
   OccupancyGrid(int w, int h, double res, double ox, double oy, int8_t fill = kFree)
       : resolution(res), origin_x(ox), origin_y(oy), width(w), height(h), cells(size_t(w) * h, fill) {}
 
+  // An obstacle for the planners: kOccupied (costmap_2d's lethal threshold; a scale-mode map's
+  // partial occupancies 1..99 and unknown cells count as free).
+  static bool isObstacle(int8_t value) { return value >= kOccupied; }
+
   bool contains(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
   int8_t at(int ix, int iy) const { return cells[size_t(iy) * width + ix]; }
   int8_t& at(int ix, int iy) { return cells[size_t(iy) * width + ix]; }
@@ -36,15 +40,20 @@ struct OccupancyGrid {
 };
 
 // Reads a map_server map: the YAML (image, resolution, origin [x, y, yaw], negate,
-// occupied_thresh, free_thresh; mode trinary) and the image it names (relative to the YAML's
-// folder). Throws ode_humanoid_sim::InputError naming the file and the field at fault.
+// occupied_thresh, free_thresh; optional mode trinary (default) / scale / raw, read as
+// map_server reads them) and the image it names (PGM or PNG, relative to the YAML's folder).
+// Only yaw 0 is supported. Throws ode_humanoid_sim::InputError naming the file and the field
+// at fault.
 OccupancyGrid loadMapServerMap(const std::string& yaml_path);
-// Writes a map_server map (PGM next to the YAML, same stem) that loadMapServerMap and
-// map_server read back cell for cell.
+// Writes a map_server map as map_saver does (PGM next to the YAML, same stem: free (0..25)
+// 254, occupied (65..100) 0, the rest unknown 205; thresholds 0.65 / 0.196) that
+// loadMapServerMap and map_server read back cell for cell. Throws InputError on a write error.
 void saveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path);
 
-// The Euclidean distance from every cell centre to the nearest occupied cell centre (unknown
-// counts as free), in metres. Outside the grid everything counts as occupied (distance 0).
+// The Euclidean distance from every cell centre to the nearest obstacle cell centre
+// (OccupancyGrid::isObstacle; unknown counts as free), in metres (cv::distanceTransform, exact
+// L2). Outside the grid everything counts as occupied: distance 0 there, and a cell's
+// distance is at most the one to the nearest cell centre just outside the grid.
 class DistanceMap {
  public:
   DistanceMap() = default;
