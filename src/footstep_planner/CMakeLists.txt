@@ -44,6 +44,14 @@ target_link_libraries(footstep_planner_maps ${OpenCV_LIBS} yaml-cpp)
 # ---- Tools ----
 add_executable(make_test_maps src/tools/make_test_maps.cpp)
 target_link_libraries(make_test_maps footstep_planner_maps)
+find_package(nlohmann_json 3 REQUIRED)
+if(TARGET footstep_planner)  # TODO(fp-maps): unconditional once the search library is merged
+  add_executable(plan_footsteps src/tools/plan_footsteps.cpp)
+  target_link_libraries(plan_footsteps footstep_planner nlohmann_json::nlohmann_json)
+  # The default footstep set: the ASIMO-like one of humanoid_navigation (the benchmark's).
+  target_compile_definitions(plan_footsteps PRIVATE
+    FOOTSTEP_DEFAULT_SET="${CMAKE_CURRENT_SOURCE_DIR}/config/footsteps_asimo.yaml")
+endif()
 
 install(DIRECTORY include/footstep_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -22,6 +22,7 @@
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
+  <depend>nlohmann-json-dev</depend>
   <depend>ompl</depend>
   <depend>octomap</depend>
   <depend>dynamic-edt-3d</depend>

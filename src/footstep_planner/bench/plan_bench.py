@@ -1,0 +1,84 @@
+#!/usr/bin/python3
+"""The footstep planner benchmark: plan_footsteps on every query of queries.yaml (one process
+per query, so that its peak memory is its own), then a table of the figures, their medians and
+the issue's targets. Run through scripts/plan_bench.sh."""
+import argparse
+import json
+import pathlib
+import statistics
+import subprocess
+import sys
+
+import yaml
+
+TARGET_FIRST_MS = 10.0
+TARGET_CONVERGED_MS = 500.0
+TARGET_MEMORY_MB = 50.0
+
+
+def main():
+    here = pathlib.Path(__file__).resolve().parent
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--devel", type=pathlib.Path, required=True,
+                        help="devel/lib/footstep_planner with plan_footsteps and make_test_maps")
+    parser.add_argument("--out", type=pathlib.Path, required=True, help="maps, JSON and PNGs go here")
+    parser.add_argument("--queries", type=pathlib.Path, default=here / "queries.yaml")
+    parser.add_argument("--footsteps", help="footstep set (default: plan_footsteps' own, ASIMO-like)")
+    parser.add_argument("--budget", type=float, default=7.0,
+                        help="time budget per query in s (default 7, the reference planner's)")
+    parser.add_argument("--prefix", default="", help="command put before each run, e.g. 'taskset -c 0'")
+    args = parser.parse_args()
+
+    maps = args.out / "maps"
+    subprocess.run([str(args.devel / "make_test_maps"), str(maps)], check=True, stdout=subprocess.DEVNULL)
+    queries = yaml.safe_load(args.queries.read_text())["queries"]
+    rows = []
+    for q in queries:
+        out_json = args.out / (q["name"] + ".json")
+        cmd = args.prefix.split() + [
+            str(args.devel / "plan_footsteps"), "--map", str(maps / (q["map"] + ".yaml")),
+            "--start", ",".join(map(str, q["start"])), "--goal", ",".join(map(str, q["goal"])),
+            "--budget", str(args.budget), "--json", str(out_json), "--png", str(args.out / (q["name"] + ".png"))]
+        if args.footsteps:
+            cmd += ["--footsteps", args.footsteps]
+        run = subprocess.run(cmd, capture_output=True, text=True)
+        if run.returncode == 2 or not out_json.exists():
+            sys.exit("plan_bench: %s failed:\n%s%s" % (" ".join(cmd), run.stdout, run.stderr))
+        r = json.loads(out_json.read_text())
+        r["name"] = q["name"]
+        r["converged"] = r["status"] == "solved" and r["epsilon"] <= 1.0
+        rows.append(r)
+
+    print("| query | status | first solution (ms) | converged (ms) | final epsilon | expansions "
+          "| steps | cost | peak memory (MB) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        converged = "%.1f" % (1e3 * r["time_total"]) if r["converged"] else "not (%.0f ms)" % (1e3 * r["time_total"])
+        print("| %s | %s | %.2f | %s | %.2f | %d | %d | %.3f | %.1f |" % (
+            r["name"], r["status"], 1e3 * r["time_to_first"], converged, r["epsilon"], r["expansions"],
+            len(r["steps"]), r["cost"], r["peak_memory_mb"]))
+    solved = [r for r in rows if r["status"] == "solved"]
+
+    def median(key, rs=solved, scale=1.0):
+        return scale * statistics.median(r[key] for r in rs) if rs else float("nan")
+
+    conv = [r for r in rows if r["converged"]]
+    print("| **median** (%d solved) | | %.2f | %.1f (%d converged) | %.2f | %d | %d | %.3f | %.1f |" % (
+        len(solved), median("time_to_first", scale=1e3), median("time_total", conv, 1e3), len(conv),
+        median("epsilon"), median("expansions"), statistics.median(len(r["steps"]) for r in solved) if solved else 0,
+        median("cost"), median("peak_memory_mb", rows)))
+    print()
+    first_ok = [r["name"] for r in rows if r["status"] == "solved" and 1e3 * r["time_to_first"] <= TARGET_FIRST_MS]
+    conv_ok = [r["name"] for r in rows if r["converged"] and 1e3 * r["time_total"] <= TARGET_CONVERGED_MS]
+    mem_ok = [r["name"] for r in rows if r["peak_memory_mb"] <= TARGET_MEMORY_MB]
+    for what, ok in (("first solution <= %g ms" % TARGET_FIRST_MS, first_ok),
+                     ("converged (epsilon 1) <= %g ms" % TARGET_CONVERGED_MS, conv_ok),
+                     ("peak memory <= %g MB" % TARGET_MEMORY_MB, mem_ok)):
+        missed = [r["name"] for r in rows if r["name"] not in ok]
+        print("target %s: %d of %d queries%s" % (what, len(ok), len(rows),
+                                                  "" if not missed else " (missed: %s)" % ", ".join(missed)))
+    return 0 if len(solved) == len(rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
