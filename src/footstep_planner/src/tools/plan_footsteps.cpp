@@ -8,8 +8,6 @@
 // the map's frame); the start stance has the soles side by side at +-foot/separation / 2.
 // Exit codes: 0 solved, 1 any other planner status (printed with its reason), 2 bad arguments
 // or input files.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -99,10 +97,31 @@ Arguments parseArguments(int argc, char** argv) {
   return a;
 }
 
-double peakMemoryMb() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;  // Linux: kB
+// A "Vm...:  N kB" figure of this process from /proc/self/status, in MB (0 if absent).
+double procStatusMb(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key + ":", 0) == 0) return std::atof(line.c_str() + key.size() + 1) / 1024.0;
+  return 0.0;
+}
+
+// Resident memory: of the whole process at its peak (what /usr/bin/time -v reports), before
+// plan() (libraries, map, distance map), and at the peak during plan(): the high-water mark is
+// reset before planning (Linux clear_refs 5).
+struct Memory {
+  double process_peak = 0, before_plan = 0, plan_peak = 0;
+};
+
+template <typename F>
+Memory measureMemory(F&& plan) {
+  Memory m;
+  const double peak_before = procStatusMb("VmHWM");
+  m.before_plan = procStatusMb("VmRSS");
+  std::ofstream("/proc/self/clear_refs") << "5";
+  plan();
+  m.plan_peak = procStatusMb("VmHWM");
+  m.process_peak = std::max(peak_before, m.plan_peak);
+  return m;
 }
 
 // The sole rectangle of `foot` at sole pose p (origin shift mirrored for the right foot).
@@ -153,7 +172,7 @@ void drawPlan(const std::string& path, const fp::OccupancyGrid& grid, const fp::
 nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.yaw}; }
 
 void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPlannerOptions& o,
-               const fp::PlanRequest& request, const fp::PlanResult& r, double peak_mb) {
+               const fp::PlanRequest& request, const fp::PlanResult& r, const Memory& memory) {
   nlohmann::json j;
   j["map"] = a.map;
   j["footsteps_file"] = a.footsteps;
@@ -171,7 +190,9 @@ void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPl
   j["solutions"] = r.solutions;
   j["cost"] = r.cost;
   j["epsilon"] = r.epsilon;
-  j["peak_memory_mb"] = peak_mb;
+  j["peak_memory_mb"] = memory.process_peak;
+  j["memory_before_plan_mb"] = memory.before_plan;
+  j["memory_plan_peak_mb"] = memory.plan_peak;
   j["steps"] = nlohmann::json::array();
   for (const fp::Footstep& s : r.steps)
     j["steps"].push_back({{"foot", ode_humanoid_sim::toString(s.foot)}, {"pose", poseJson(s.target)}, {"duration", s.duration}});
@@ -210,8 +231,8 @@ int main(int argc, char** argv) {
   request.time_budget = a.budget;
   const fp::DistanceMap map(grid);
   fp::FootstepPlanner planner(options);
-  const fp::PlanResult r = planner.plan(map, request);
-  const double peak_mb = peakMemoryMb();
+  fp::PlanResult r;
+  const Memory memory = measureMemory([&] { r = planner.plan(map, request); });
 
   std::cout << "map:             " << a.map << " (" << grid.width << " x " << grid.height << " cells of "
             << grid.resolution << " m)\n"
@@ -224,10 +245,11 @@ int main(int argc, char** argv) {
             << "steps:           " << r.steps.size() << "\n"
             << "cost:            " << r.cost << "\n"
             << "epsilon:         " << r.epsilon << "\n"
-            << "peak_memory:     " << peak_mb << " MB\n";
+            << "peak_memory:     " << memory.process_peak << " MB (process; before planning "
+            << memory.before_plan << " MB, peak while planning " << memory.plan_peak << " MB)\n";
   try {
     if (!a.png.empty()) drawPlan(a.png, grid, options, request, r);
-    if (!a.json.empty()) writeJson(a.json, a, options, request, r, peak_mb);
+    if (!a.json.empty()) writeJson(a.json, a, options, request, r, memory);
   } catch (const std::exception& e) {
     std::cerr << "plan_footsteps: " << e.what() << "\n";
     return 2;
