@@ -16,6 +16,10 @@ import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DEVEL = ROOT / "devel" / "lib" / "footstep_planner"
+# plan_footsteps is built only with the search library (CMakeLists.txt "Tools"); make_test_maps
+# always is, and its absence fails.
+pytestmark = pytest.mark.skipif(not (DEVEL / "plan_footsteps").exists() and (DEVEL / "make_test_maps").exists(),
+                                reason="plan_footsteps not built: the footstep search library is not in this tree")
 QUERIES = {q["name"]: q for q in yaml.safe_load(
     (ROOT / "src" / "footstep_planner" / "bench" / "queries.yaml").read_text())["queries"]}
 

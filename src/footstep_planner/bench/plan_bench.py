@@ -47,26 +47,28 @@ def main():
         r = json.loads(out_json.read_text())
         r["name"] = q["name"]
         r["converged"] = r["status"] == "solved" and r["epsilon"] <= 1.0
+        # the peak while planning above the resident size before it
+        r["plan_memory_mb"] = max(0.0, r["memory_plan_peak_mb"] - r["memory_before_plan_mb"])
         rows.append(r)
 
     print("| query | status | first solution (ms) | converged (ms) | final epsilon | expansions "
-          "| steps | cost | peak memory (MB) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| steps | cost | peak memory (MB) | of it plan() (MB) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         converged = "%.1f" % (1e3 * r["time_total"]) if r["converged"] else "not (%.0f ms)" % (1e3 * r["time_total"])
-        print("| %s | %s | %.2f | %s | %.2f | %d | %d | %.3f | %.1f |" % (
+        print("| %s | %s | %.2f | %s | %.2f | %d | %d | %.3f | %.1f | %.1f |" % (
             r["name"], r["status"], 1e3 * r["time_to_first"], converged, r["epsilon"], r["expansions"],
-            len(r["steps"]), r["cost"], r["peak_memory_mb"]))
+            len(r["steps"]), r["cost"], r["peak_memory_mb"], r["plan_memory_mb"]))
     solved = [r for r in rows if r["status"] == "solved"]
 
     def median(key, rs=solved, scale=1.0):
         return scale * statistics.median(r[key] for r in rs) if rs else float("nan")
 
     conv = [r for r in rows if r["converged"]]
-    print("| **median** (%d solved) | | %.2f | %.1f (%d converged) | %.2f | %d | %d | %.3f | %.1f |" % (
+    print("| **median** (%d solved) | | %.2f | %.1f (%d converged) | %.2f | %d | %d | %.3f | %.1f | %.1f |" % (
         len(solved), median("time_to_first", scale=1e3), median("time_total", conv, 1e3), len(conv),
         median("epsilon"), median("expansions"), statistics.median(len(r["steps"]) for r in solved) if solved else 0,
-        median("cost"), median("peak_memory_mb", rows)))
+        median("cost"), median("peak_memory_mb", rows), median("plan_memory_mb", rows)))
     print()
     first_ok = [r["name"] for r in rows if r["status"] == "solved" and 1e3 * r["time_to_first"] <= TARGET_FIRST_MS]
     conv_ok = [r["name"] for r in rows if r["converged"] and 1e3 * r["time_total"] <= TARGET_CONVERGED_MS]
