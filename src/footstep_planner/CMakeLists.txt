@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2_ros ril_msgs ode_humanoid_sim)
+set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2 tf2_ros actionlib actionlib_msgs ril_msgs ode_humanoid_sim)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -17,7 +17,7 @@ find_package(ompl REQUIRED)
 find_package(octomap REQUIRED)
 
 catkin_package(INCLUDE_DIRS include
-  LIBRARIES footstep_planner_maps footstep_planner footstep_planner_obstacles
+  LIBRARIES footstep_planner_maps footstep_planner footstep_planner_obstacles footstep_planner_navigation
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # The walking controller's step library (ROS-free) from ode_humanoid_sim: its target when built
@@ -39,7 +39,18 @@ target_link_libraries(footstep_planner_maps ${OpenCV_LIBS} yaml-cpp)
 
 # ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
 
+# ---- ROS-free core: plan execution, the planning canvas, route following (action anchoring) ----
+add_library(footstep_planner_navigation src/plan_execution.cpp src/planning_map.cpp src/route_follower.cpp)
+target_include_directories(footstep_planner_navigation PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_navigation footstep_planner_maps ${STEP_LIBRARY})
+
 # ---- ROS interface and nodes ----
+add_library(footstep_planner_follower_ros src/route_follower_ros.cpp)
+target_include_directories(footstep_planner_follower_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_follower_ros footstep_planner_navigation ${catkin_LIBRARIES})
+add_dependencies(footstep_planner_follower_ros ${catkin_EXPORTED_TARGETS})
+add_executable(route_follower_node src/nodes/route_follower_node.cpp)
+target_link_libraries(route_follower_node footstep_planner_follower_ros)
 
 # ---- Tools ----
 add_executable(make_test_maps src/tools/make_test_maps.cpp)
@@ -66,4 +77,22 @@ if(CATKIN_ENABLE_TESTING)
   # ---- tests: obstacle model ----
 
   # ---- tests: ROS ----
+  # Plan execution and canvas (core).
+  catkin_add_gtest(test_plan_execution test/test_plan_execution.cpp)
+  target_link_libraries(test_plan_execution footstep_planner_navigation gtest_main)
+  # The follower on routes the interpreter reads, through the ril_msgs the node gets.
+  if(TARGET ril_interpreter_ros)
+    set(RIL_INTERPRETER_ROS ril_interpreter_ros)
+  else()
+    find_package(ril_interpreter REQUIRED)
+    set(RIL_INTERPRETER_ROS ${ril_interpreter_LIBRARIES})
+    include_directories(${ril_interpreter_INCLUDE_DIRS})
+  endif()
+  set(RIL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+  catkin_add_gtest(test_route_follower test/test_route_follower.cpp)
+  target_link_libraries(test_route_follower footstep_planner_follower_ros ${RIL_INTERPRETER_ROS} gtest_main)
+  target_compile_definitions(test_route_follower PRIVATE
+    RIL_LEXICON="${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml"
+    FIG2_RIL="${RIL_ROOT}/tests/data/golden/fig2_townhall_to_railway.ril"
+    EXPERIMENT1_RIL="${RIL_ROOT}/tests/data/sketches/experiment1_station_to_mcdonalds.ril")
 endif()

@@ -26,6 +26,12 @@
   <depend>ompl</depend>
   <depend>octomap</depend>
   <depend>dynamic-edt-3d</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
+  <depend>tf2</depend>
+  <!-- the route follower tests read routes with the interpreter core -->
+  <build_depend>ril_interpreter</build_depend>
+  <test_depend>ril_interpreter</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
 </package>

@@ -1,0 +1,65 @@
+// What the walking controller has done of the footstep plan it was given, and where a new or
+// re-made plan starts (ROS-free). The node keeps one of these: it hears the controller's
+// executed steps and status, and asks it for the stance to plan from.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "ode_humanoid_sim/footsteps.h"
+
+namespace footstep_planner {
+
+using ode_humanoid_sim::Foot;
+using ode_humanoid_sim::Footstep;
+using ode_humanoid_sim::Pose2;
+
+// Where a plan starts: both soles, and the foot that must move first (-1: either).
+struct Stance {
+  Pose2 left, right;
+  int first_foot = -1;
+  // -1: a new plan, walked from its step 0 (the robot stands); k >= 0: it replaces the
+  // current plan from step k on (FootstepPlan::replace_from).
+  int replace_from = -1;
+};
+
+class PlanExecution {
+ public:
+  // The robot stands with its soles here (and has no plan): measured, e.g. from tf.
+  void setStanding(const Pose2& left, const Pose2& right);
+  bool hasStance() const { return has_stance_; }
+
+  // The controller took `steps` as the plan from step `replace_from` on (-1: a new plan) at
+  // time `time` (s).
+  void planAccepted(const std::vector<Footstep>& steps, int replace_from, double time);
+  // The controller executed plan step `index` with `foot`, whose sole was measured at
+  // `measured` (steps it adds itself, such as closing the feet, have indices past the plan).
+  void stepExecuted(int index, Foot foot, const Pose2& measured);
+  // The controller's status at `time` (s): the first step not started, and whether it walks
+  // (a plan under way) or stands. A status from before the last plan was taken is ignored.
+  void status(int next_step, bool walking, double time);
+
+  bool walking() const { return walking_; }
+  const std::vector<Footstep>& steps() const { return steps_; }
+  int nextStep() const { return next_step_; }
+
+  // Where a new plan would start now: standing, from the measured soles; walking, from the
+  // stance after the steps before the first one not started (executed steps as measured,
+  // the others as planned), `lead` steps further on when the caller needs more time.
+  Stance replanStance(int lead = 0) const;
+
+  // The first step from `from` on that `is_free` rejects, or -1 if none: to see whether a
+  // changed map blocks the rest of the plan.
+  int firstBlockedStep(int from, const std::function<bool(const Footstep&)>& is_free) const;
+
+ private:
+  bool has_stance_ = false;
+  Pose2 sole_[2];          // the soles as last measured
+  std::vector<Footstep> steps_;
+  int executed_ = 0;       // steps of the plan executed (and measured into sole_)
+  int next_step_ = 0;      // the first step not started, as the controller last said
+  bool walking_ = false;
+  double accepted_time_ = -1e300;
+};
+
+}  // namespace footstep_planner

@@ -1,0 +1,20 @@
+// The map the planner node plans on (ROS-free): the obstacle grid as far as it reaches, and
+// beyond it free ground. The obstacle model only knows what the cameras have seen, and a
+// DistanceMap treats everything outside its grid as occupied, so the grid is embedded into a
+// canvas that covers the start, the goal and a margin around them.
+#pragma once
+
+#include <vector>
+
+#include "footstep_planner/grid_map.h"
+#include "ode_humanoid_sim/footsteps.h"
+
+namespace footstep_planner {
+
+// A grid at `resolution` (m) covering every point of `points` with `margin` (m) around it
+// and the whole of `obstacles` (if given: then at its resolution and aligned with its cells);
+// its occupied cells stay occupied, everything else (free, unknown, unseen) is free.
+OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<ode_humanoid_sim::Pose2>& points,
+                             double margin, double resolution);
+
+}  // namespace footstep_planner

@@ -1,0 +1,76 @@
+// The route follower node's ROS interface: the follow_route action, the route through the
+// interpreter (ril/route -> ril/symbolic_route), anchors per frame, odometry and the walking
+// controller's status in; goals to the footstep planner's service out; lock-step
+// acknowledgements; around the ROS-free RouteFollower (package README: names, units, defaults).
+#pragma once
+
+#include <actionlib/server/simple_action_server.h>
+#include <nav_msgs/Odometry.h>
+#include <ril_msgs/Anchors.h>
+#include <ril_msgs/FollowRouteAction.h>
+#include <ril_msgs/FootstepPlannerStatus.h>
+#include <ril_msgs/SymbolicRoute.h>
+#include <ril_msgs/WalkingStatus.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "footstep_planner/route_follower.h"
+
+namespace footstep_planner {
+
+// Translations between ROS messages and the core (no state).
+std::vector<RouteAction> routeFromMsg(const ril_msgs::SymbolicRoute& route);
+std::vector<SeenLandmark> landmarksFromMsg(const ril_msgs::Anchors& anchors);
+
+class RouteFollowerRos {
+ public:
+  // Reads every parameter once; throws std::runtime_error for a start-up misconfiguration.
+  RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  using Server = actionlib::SimpleActionServer<ril_msgs::FollowRouteAction>;
+
+  void onGoal();
+  void onPreempt();
+  void onRoute(const ril_msgs::SymbolicRoute::ConstPtr& msg);
+  void onAnchors(const ril_msgs::Anchors::ConstPtr& msg);
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
+  void onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg);
+  void start(const ril_msgs::SymbolicRoute& route);
+  void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
+            const std::vector<ril_msgs::Anchor>& anchors);
+  bool sendGoal(const Pose2& goal, const ros::Time& stamp);
+  void end(bool success, const std::string& reason);
+  void stopWalking();
+  void acknowledge(const ros::Time& stamp);
+
+  FollowerOptions options_;
+  std::string frame_;
+  double route_timeout_;  // s, wall: waiting for the interpreter's answer
+  bool lock_step_;
+  std::string consumer_;
+
+  Server server_;
+  std::optional<RouteFollower> follower_;
+  std::string pending_text_;  // a goal's route text sent to the interpreter, not answered yet
+  ros::WallTime pending_since_;
+  ril_msgs::SymbolicRoute route_;
+  ros::Time started_;
+
+  std::optional<nav_msgs::Odometry> odom_;
+  double walked_ = 0;  // m
+  std::optional<ril_msgs::WalkingStatus> walking_;
+  ros::Time goal_sent_;
+  bool planner_failed_ = false;
+  std::string planner_reason_;
+
+  ros::Publisher route_pub_, ack_pub_;
+  ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_;
+  ros::ServiceClient plan_client_, stop_client_;
+};
+
+}  // namespace footstep_planner

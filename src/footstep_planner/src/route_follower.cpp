@@ -1,0 +1,421 @@
+#include "footstep_planner/route_follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace footstep_planner {
+
+namespace {
+
+bool isCrossroads(const RouteLandmark& l) { return l.name == "CrossRoads"; }
+bool isSide(const std::string& region) { return region == "LEFT" || region == "RIGHT"; }
+
+double turnOf(const std::string& region) {
+  if (region == "LEFT") return M_PI / 2;
+  if (region == "RIGHT") return -M_PI / 2;
+  if (region == "BACKWARD") return M_PI;
+  return 0.0;
+}
+
+template <typename... Args>
+std::string format(const char* fmt, Args... args) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, args...);
+  return buf;
+}
+
+std::string turnName(double turn) {
+  if (std::abs(turn) < 1e-9) return "keep the heading";
+  if (std::abs(std::abs(turn) - M_PI) < 1e-9) return "turn around";
+  return turn > 0 ? "turn left" : "turn right";
+}
+
+}  // namespace
+
+std::string ViewOutcome::text() const {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " %.2f", confidence);
+  return symbol + " " + name + " " + (side.empty() ? "NEAR" : side) + (confirmed ? " confirmed" + std::string(buf) : " not confirmed");
+}
+
+double RouteFollower::Line::heading() const { return std::atan2(uy, ux); }
+
+RouteFollower::RouteFollower(std::vector<RouteAction> actions, FollowerOptions options)
+    : actions_(std::move(actions)), options_(options) {
+  for (const RouteAction& a : actions_) segment_count_ = std::max(segment_count_, a.segment);
+  compile();
+}
+
+// The walk of `segment` that later actions of the segment refine: the last task if it is a
+// walk of this segment, else a new one.
+RouteFollower::Task& RouteFollower::walkFor(int segment, size_t action) {
+  if (tasks_.empty() || tasks_.back().kind != Kind::kWalk || tasks_.back().segment != segment) {
+    Task walk;
+    walk.action = action;
+    walk.segment = segment;
+    tasks_.push_back(walk);
+  }
+  return tasks_.back();
+}
+
+void RouteFollower::compile() {
+  size_t last_be_at = actions_.size();
+  for (size_t i = 0; i < actions_.size(); ++i)
+    if (actions_[i].primitive == "BE_AT") last_be_at = i;
+
+  for (size_t i = 0; i < actions_.size(); ++i) {
+    const RouteAction& a = actions_[i];
+    const RouteRelation* first = a.relations.empty() ? nullptr : &a.relations.front();
+    const RouteLandmark* lm = first && !first->landmarks.empty() ? &first->landmarks.front() : nullptr;
+    if (a.primitive == "BE_AT" && a.command == "START") {
+      // Where the robot starts: an expectation, not a motion.
+      if (lm) {
+        views_.push_back({i, lm->symbol, lm->name, isSide(first->region) ? first->region : "", false, 0});
+        start_views_.push_back(views_.size() - 1);
+      }
+      continue;
+    }
+    if (a.primitive == "GO") {
+      Task& walk = walkFor(a.segment, i);
+      walk.action = i;
+      for (const RouteRelation& r : a.relations) {
+        const RouteLandmark* l = r.landmarks.empty() ? nullptr : &r.landmarks.front();
+        if (r.relation == "VIA" && r.region == "ACROSS") {
+          walk.end = End::kAcross;
+        } else if (r.relation == "VIA" && l) {  // PAST a landmark: seen on the way
+          views_.push_back({i, l->symbol, l->name, "", false, 0});
+          walk.views.push_back(views_.size() - 1);
+        } else if (r.relation == "TO" && l && isCrossroads(*l)) {
+          walk.end = End::kCrossroads;
+          walk.count = std::max(1, r.count);
+        } else if (r.relation == "TO" && l) {
+          walk.end = End::kLandmark;
+          walk.landmark = *l;
+          walk.side = isSide(r.region) ? r.region : "";
+        } else if (r.relation == "TO" && isSide(r.region)) {
+          // "take the n-th right": to that crossroads, turn, and walk on.
+          walk.end = End::kCrossroads;
+          walk.count = std::max(1, r.count);
+          Task turn;
+          turn.kind = Kind::kTurn;
+          turn.action = i;
+          turn.segment = a.segment;
+          turn.turn = turnOf(r.region);
+          tasks_.push_back(turn);
+          walkFor(a.segment, i);  // the walk on, in the new street
+          break;
+        }
+      }
+    } else if (a.primitive == "BE_AT") {
+      Task& walk = walkFor(a.segment, i);
+      if (lm && isCrossroads(*lm)) {
+        if (walk.end == End::kUnset) walk.end = End::kCrossroads;
+      } else if (lm) {
+        walk.end = End::kLandmark;
+        walk.landmark = *lm;
+        walk.side = isSide(first->region) ? first->region : "";
+      }
+      if (i == last_be_at) walk.destination = true;
+    } else if (a.primitive == "VIEW" && lm) {
+      Task& walk = walkFor(a.segment, i);
+      views_.push_back({i, lm->symbol, lm->name, isSide(first->region) ? first->region : "", false, 0});
+      walk.views.push_back(views_.size() - 1);
+    } else if (a.primitive == "CH_ORIENT") {
+      std::string region;
+      int count = 0;
+      for (const RouteRelation& r : a.relations)
+        if (r.relation == "TO" && (isSide(r.region) || r.region == "BACKWARD")) region = r.region, count = r.count;
+      // A turn happens at a crossroads: walk to it first unless the robot is there already.
+      const bool at_crossroads = !tasks_.empty() && tasks_.back().kind == Kind::kWalk &&
+                                 (tasks_.back().end == End::kCrossroads || tasks_.back().end == End::kUnset);
+      if (!at_crossroads || count > 1) {
+        Task walk;
+        walk.action = i;
+        walk.segment = a.segment;
+        walk.end = End::kCrossroads;
+        walk.count = std::max(1, count);
+        tasks_.push_back(walk);
+      }
+      Task turn;
+      turn.kind = Kind::kTurn;
+      turn.action = i;
+      turn.segment = a.segment;
+      turn.turn = turnOf(region.empty() ? "FORWARD" : region);
+      tasks_.push_back(turn);
+    }
+  }
+  for (Task& t : tasks_)
+    if (t.kind == Kind::kWalk && t.end == End::kUnset) t.end = End::kCrossroads;
+  if (!tasks_.empty() && tasks_.back().kind == Kind::kWalk && tasks_.back().end == End::kLandmark)
+    tasks_.back().destination = true;
+}
+
+std::vector<std::string> RouteFollower::plan() const {
+  std::vector<std::string> out;
+  for (const Task& t : tasks_) {
+    std::string line = "segment " + std::to_string(t.segment) + ": ";
+    if (t.kind == Kind::kTurn) {
+      line += turnName(t.turn);
+    } else if (t.end == End::kCrossroads) {
+      line += "walk to crossroads #" + std::to_string(t.count);
+    } else if (t.end == End::kAcross) {
+      line += "walk across the crossroads";
+    } else {
+      line += "walk until " + t.landmark.name + (t.side.empty() ? "" : " on the " + t.side);
+    }
+    if (t.destination) line += " (destination)";
+    for (size_t v : t.views) line += "; expect " + views_[v].name + (views_[v].side.empty() ? "" : " " + views_[v].side);
+    out.push_back(line);
+  }
+  return out;
+}
+
+int RouteFollower::segment() const {
+  if (tasks_.empty()) return segment_count_;
+  return tasks_[std::min(current_, tasks_.size() - 1)].segment;
+}
+
+int RouteFollower::segmentsDone() const { return segments_done_; }
+
+std::string RouteFollower::actionScript() const {
+  if (tasks_.empty()) return "";
+  return actions_[tasks_[std::min(current_, tasks_.size() - 1)].action].script;
+}
+
+double RouteFollower::progress() const {
+  if (tasks_.empty()) return finished_ ? 1.0 : 0.0;
+  return std::min(1.0, double(current_) / tasks_.size());
+}
+
+void RouteFollower::note(const std::string& line) { log_.push_back(line); }
+
+void RouteFollower::finish(FollowerOutput* out, bool success, const std::string& reason) {
+  finished_ = true;
+  out->finished = true;
+  out->success = success;
+  out->reason = reason;
+  state_ = success ? "arrived" : "stopped: " + reason;
+  note(reason);
+}
+
+bool RouteFollower::send(const Pose2& goal, FollowerOutput* out) {
+  const bool same = sent_ && std::hypot(goal.x - sent_->x, goal.y - sent_->y) <= options_.goal_shift &&
+                    std::abs(ode_humanoid_sim::wrapAngle(goal.yaw - sent_->yaw)) <= options_.arrive_yaw / 2;
+  if (same && !retry_) return false;
+  retry_ = false;
+  sent_ = goal;
+  out->goal = goal;
+  return true;
+}
+
+bool RouteFollower::reached(const FollowerInput& in, const Pose2& goal, bool with_yaw) const {
+  return in.standing && std::hypot(in.robot.x - goal.x, in.robot.y - goal.y) <= options_.arrive_xy &&
+         (!with_yaw || std::abs(ode_humanoid_sim::wrapAngle(in.robot.yaw - goal.yaw)) <= options_.arrive_yaw);
+}
+
+// Crossroads anchored on the current street, ahead of where this walk began, nearest first.
+std::vector<SeenLandmark> RouteFollower::crossroadsAhead(const FollowerInput& in) const {
+  std::vector<SeenLandmark> out;
+  for (const SeenLandmark& l : in.landmarks)
+    if (l.name == "CrossRoads" && std::abs(line_.lateral(l.x, l.y)) <= options_.street_width / 2 &&
+        line_.along(l.x, l.y) > walk_start_along_ + options_.at_crossroads)
+      out.push_back(l);
+  std::sort(out.begin(), out.end(),
+            [&](const SeenLandmark& a, const SeenLandmark& b) { return line_.along(a.x, a.y) < line_.along(b.x, b.y); });
+  return out;
+}
+
+const SeenLandmark* RouteFollower::findLandmark(const FollowerInput& in, const Task& task) const {
+  const SeenLandmark* best = nullptr;
+  for (const SeenLandmark& l : in.landmarks) {
+    const bool same = (!task.landmark.symbol.empty() && l.symbol == task.landmark.symbol) ||
+                      (task.landmark.definite && l.name == task.landmark.name);
+    if (!same) continue;
+    const double lateral = line_.lateral(l.x, l.y);
+    if ((task.side == "LEFT" && lateral <= 0) || (task.side == "RIGHT" && lateral >= 0)) continue;
+    if (line_.along(l.x, l.y) < walk_start_along_ - options_.at_crossroads) continue;  // behind the walk
+    if (!best || l.confidence > best->confidence) best = &l;
+  }
+  return best;
+}
+
+void RouteFollower::checkViews(const FollowerInput& in, const std::vector<size_t>& which) {
+  for (size_t v : which) {
+    ViewOutcome& view = views_[v];
+    for (const SeenLandmark& l : in.landmarks) {
+      const bool same = (!view.symbol.empty() && l.symbol == view.symbol) || (l.name == view.name && l.definite);
+      if (!same) continue;
+      const double lateral = line_.lateral(l.x, l.y);
+      const bool side_ok = view.side.empty() || (view.side == "LEFT") == (lateral > 0);
+      if (side_ok && (!view.confirmed || l.confidence > view.confidence)) {
+        if (!view.confirmed) note("seen " + view.name + (view.side.empty() ? "" : " on the " + view.side));
+        view.confirmed = true;
+        view.confidence = l.confidence;
+      }
+    }
+  }
+}
+
+// The goal where the walk ends, once perception tells where that is.
+std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task) {
+  const double heading = line_.heading();
+  const auto onLine = [&](double along) {
+    return Pose2{line_.x + along * line_.ux, line_.y + along * line_.uy, heading};
+  };
+  const std::vector<SeenLandmark> ahead = crossroadsAhead(in);
+  if (task.end == End::kCrossroads || task.end == End::kAcross) {
+    const int n = task.end == End::kAcross ? 1 : task.count;
+    if (static_cast<int>(ahead.size()) < n) return std::nullopt;
+    const SeenLandmark& c = ahead[n - 1];
+    const double beyond = task.end == End::kAcross ? options_.street_width / 2 + options_.across_beyond : 0.0;
+    Pose2 g = onLine(line_.along(c.x, c.y) + beyond);
+    if (beyond == 0.0) g.x = c.x, g.y = c.y;  // the crossroads' centre: on this street and the other
+    return g;
+  }
+  if (const SeenLandmark* l = findLandmark(in, task)) {
+    if (fallback_noted_) note(task.landmark.name + " recognised after all");
+    fallback_noted_ = false;
+    return onLine(line_.along(l->x, l->y));
+  }
+  // Not recognised (yet): the landmark faces the street between two crossroads, so expect
+  // it midway; once the robot comes near that place without seeing it, go there.
+  const double block = measured_block_.value_or(options_.block_length);
+  double mid;
+  if (!ahead.empty() && last_crossroads_)
+    mid = (line_.along(ahead.front().x, ahead.front().y) + line_.along(last_crossroads_->x, last_crossroads_->y)) / 2;
+  else if (!ahead.empty())
+    mid = line_.along(ahead.front().x, ahead.front().y) - block / 2;
+  else if (last_crossroads_)
+    mid = line_.along(last_crossroads_->x, last_crossroads_->y) + block / 2;
+  else
+    return std::nullopt;
+  if (line_.along(in.robot.x, in.robot.y) < mid - options_.fallback_margin) return std::nullopt;
+  if (!fallback_noted_)
+    note(task.landmark.name + " not recognised: falling back on the route's topology, midway between the crossroads");
+  fallback_noted_ = true;
+  return onLine(mid);
+}
+
+void RouteFollower::startTask(const FollowerInput& in) {
+  Task& task = tasks_[current_];
+  task_started_ = true;
+  task_start_time_ = in.time;
+  sent_.reset();
+  sent_is_end_ = false;
+  retry_ = false;
+  carrot_extra_ = 0;
+  fallback_noted_ = false;
+  walk_start_along_ = line_.along(in.robot.x, in.robot.y);
+  const std::string line = plan()[current_];
+  note("start " + line + " [" + actions_[task.action].script + "]");
+  state_ = line;
+}
+
+FollowerOutput RouteFollower::update(const FollowerInput& in) {
+  FollowerOutput out;
+  if (finished_) {
+    out.finished = true;
+    return out;
+  }
+  if (!started_) {
+    started_ = true;
+    line_ = {in.robot.x, in.robot.y, std::cos(in.robot.yaw), std::sin(in.robot.yaw)};
+    for (const std::string& p : plan()) note("plan: " + p);
+  }
+  if (in.fallen) {
+    finish(&out, false, format("fallen at (%.2f, %.2f)", in.robot.x, in.robot.y));
+    return out;
+  }
+  checkViews(in, start_views_);  // where the robot starts (START on the left of ...)
+  if (current_ >= tasks_.size()) {
+    finish(&out, true, "route done");
+    return out;
+  }
+  if (!task_started_) startTask(in);
+  Task& task = tasks_[current_];
+  if (in.time - task_start_time_ > options_.segment_timeout) {
+    finish(&out, false, "lost: " + plan()[current_] +
+                            format(" not done after %.0f s, at (%.2f, %.2f)", options_.segment_timeout, in.robot.x, in.robot.y));
+    return out;
+  }
+  if (in.planner_failed && sent_) {
+    if (++planner_failures_ >= options_.max_planner_failures) {
+      finish(&out, false, "blocked: the footstep planner cannot reach the goal (" + in.planner_reason + ")" +
+                              format(" from (%.2f, %.2f)", in.robot.x, in.robot.y));
+      return out;
+    }
+    // Try again (the map may have changed); a walking goal is moved further along the street,
+    // past what may block it.
+    retry_ = true;
+    if (!sent_is_end_) carrot_extra_ += options_.lookahead / 2;
+  } else if (!in.planner_failed) {
+    planner_failures_ = 0;  // failures count when they follow one another
+  }
+
+  if (task.kind == Kind::kTurn) {
+    if (!sent_) {
+      const bool at_crossroads =
+          last_crossroads_ && std::hypot(in.robot.x - last_crossroads_->x, in.robot.y - last_crossroads_->y) <= options_.at_crossroads;
+      const Pose2 centre = at_crossroads ? *last_crossroads_ : in.robot;
+      const double c = std::cos(task.turn), s = std::sin(task.turn);
+      line_ = {centre.x, centre.y, c * line_.ux - s * line_.uy, s * line_.ux + c * line_.uy};
+      send({centre.x, centre.y, line_.heading()}, &out);
+      sent_is_end_ = true;
+      state_ = plan()[current_];
+    } else if (reached(in, *sent_, true)) {
+      note(format("turned: heading %.0f deg at (%.2f, %.2f)", line_.heading() * 180 / M_PI, in.robot.x, in.robot.y));
+      ++current_;
+      task_started_ = false;
+    }
+    return out;
+  }
+
+  // Walking: keep to the street, watch for the expectations, head for the end once known.
+  checkViews(in, task.views);
+  const std::optional<Pose2> end = walkEnd(in, task);
+  if (end) {
+    if (send(*end, &out) || !sent_is_end_) state_ = plan()[current_] + ": end in sight";
+    sent_is_end_ = true;
+    if (reached(in, *sent_, false)) {
+      if (task.end == End::kCrossroads || task.end == End::kAcross) {
+        const Pose2 here{sent_->x, sent_->y, 0};
+        if (task.end == End::kCrossroads) {
+          if (last_crossroads_) {
+            const double d = std::hypot(here.x - last_crossroads_->x, here.y - last_crossroads_->y);
+            if (d > options_.block_length / 2) {
+              measured_block_ = d;
+              // The street runs through both crossroads: take its direction from them.
+              const double ux = (here.x - last_crossroads_->x) / d, uy = (here.y - last_crossroads_->y) / d;
+              if (ux * line_.ux + uy * line_.uy > std::cos(0.2)) line_.ux = ux, line_.uy = uy;
+            }
+          }
+          last_crossroads_ = here;
+          line_.x = here.x, line_.y = here.y;
+        }
+      }
+      for (size_t v : task.views)
+        if (!views_[v].confirmed) note("expected " + views_[v].text());
+      note(format("done at (%.2f, %.2f): ", in.robot.x, in.robot.y) + plan()[current_]);
+      const bool segment_ends = current_ + 1 >= tasks_.size() || tasks_[current_ + 1].segment != task.segment;
+      if (segment_ends) ++segments_done_;
+      if (task.destination) {
+        finish(&out, true, "arrived: " + actions_[task.action].script);
+        return out;
+      }
+      ++current_;
+      task_started_ = false;
+    }
+    return out;
+  }
+  // No end in sight: a goal ahead on the street line, renewed before the robot gets there.
+  const double along = line_.along(in.robot.x, in.robot.y);
+  if (!sent_ || sent_is_end_ || retry_ || std::hypot(in.robot.x - sent_->x, in.robot.y - sent_->y) <= options_.renew_within) {
+    sent_is_end_ = false;
+    const double a = along + options_.lookahead + carrot_extra_;
+    send({line_.x + a * line_.ux, line_.y + a * line_.uy, line_.heading()}, &out);
+  }
+  return out;
+}
+
+}  // namespace footstep_planner

@@ -1,0 +1,113 @@
+// PlanExecution (which stance a re-plan starts from) and the planning canvas.
+#include <gtest/gtest.h>
+
+#include "footstep_planner/plan_execution.h"
+#include "footstep_planner/planning_map.h"
+
+namespace footstep_planner {
+namespace {
+
+Footstep step(Foot foot, double x, double y) {
+  Footstep s;
+  s.foot = foot;
+  s.target = {x, y, 0.0};
+  return s;
+}
+
+// Four steps forward from soles at y = +-0.05, left foot first.
+std::vector<Footstep> walk() {
+  return {step(Foot::kLeft, 0.06, 0.05), step(Foot::kRight, 0.12, -0.05), step(Foot::kLeft, 0.18, 0.05),
+          step(Foot::kRight, 0.18, -0.05)};
+}
+
+TEST(PlanExecution, StandingStanceIsTheMeasuredSoles) {
+  PlanExecution e;
+  EXPECT_FALSE(e.hasStance());
+  e.setStanding({0, 0.05, 0}, {0, -0.05, 0});
+  const Stance s = e.replanStance();
+  EXPECT_EQ(s.replace_from, -1);
+  EXPECT_EQ(s.first_foot, -1);
+  EXPECT_DOUBLE_EQ(s.left.y, 0.05);
+  EXPECT_DOUBLE_EQ(s.right.y, -0.05);
+}
+
+TEST(PlanExecution, WalkingStanceIsAfterTheStepsStarted) {
+  PlanExecution e;
+  e.setStanding({0, 0.05, 0}, {0, -0.05, 0});
+  e.planAccepted(walk(), -1, 1.0);
+  e.stepExecuted(0, Foot::kLeft, {0.061, 0.049, 0.0});  // measured a millimetre off
+  e.status(2, true, 1.6);                               // step 1 under way
+  const Stance s = e.replanStance();
+  EXPECT_EQ(s.replace_from, 2);
+  EXPECT_EQ(s.first_foot, int(Foot::kLeft));  // step 1 moved the right foot
+  EXPECT_DOUBLE_EQ(s.left.x, 0.061);          // executed: as measured
+  EXPECT_DOUBLE_EQ(s.right.x, 0.12);          // started, not executed: as planned
+  const Stance later = e.replanStance(1);
+  EXPECT_EQ(later.replace_from, 3);
+  EXPECT_EQ(later.first_foot, int(Foot::kRight));
+  EXPECT_DOUBLE_EQ(later.left.x, 0.18);
+}
+
+TEST(PlanExecution, ReplacingKeepsTheStepsBefore) {
+  PlanExecution e;
+  e.setStanding({0, 0.05, 0}, {0, -0.05, 0});
+  e.planAccepted(walk(), -1, 1.0);
+  e.status(1, true, 1.2);
+  e.planAccepted({step(Foot::kRight, 0.1, -0.1), step(Foot::kLeft, 0.1, 0.0)}, 1, 1.3);
+  ASSERT_EQ(e.steps().size(), 3u);
+  EXPECT_DOUBLE_EQ(e.steps()[0].target.x, 0.06);
+  EXPECT_DOUBLE_EQ(e.steps()[1].target.y, -0.1);
+}
+
+TEST(PlanExecution, AStatusFromBeforeThePlanIsIgnoredAndStandingEndsIt) {
+  PlanExecution e;
+  e.setStanding({0, 0.05, 0}, {0, -0.05, 0});
+  e.planAccepted(walk(), -1, 2.0);
+  e.status(0, false, 1.99);  // sent before the plan was taken
+  EXPECT_TRUE(e.walking());
+  for (int i = 0; i < 4; ++i) e.stepExecuted(i, walk()[i].foot, walk()[i].target);
+  e.stepExecuted(4, Foot::kLeft, {0.18, 0.051, 0.0});  // the controller closing the feet
+  e.status(4, false, 4.5);
+  EXPECT_FALSE(e.walking());
+  const Stance s = e.replanStance();
+  EXPECT_EQ(s.replace_from, -1);
+  EXPECT_DOUBLE_EQ(s.left.y, 0.051);
+  EXPECT_DOUBLE_EQ(s.right.x, 0.18);
+}
+
+TEST(PlanExecution, FirstBlockedStep) {
+  PlanExecution e;
+  e.setStanding({0, 0.05, 0}, {0, -0.05, 0});
+  e.planAccepted(walk(), -1, 1.0);
+  const auto beyond = [](const Footstep& s) { return s.target.x < 0.15; };
+  EXPECT_EQ(e.firstBlockedStep(0, beyond), 2);
+  EXPECT_EQ(e.firstBlockedStep(0, [](const Footstep&) { return true; }), -1);
+}
+
+TEST(PlanningCanvas, CoversPointsAndKeepsObstacleCellsAligned) {
+  OccupancyGrid obstacles(10, 5, 0.02, 1.01, -0.03, OccupancyGrid::kUnknown);
+  obstacles.at(3, 2) = OccupancyGrid::kOccupied;
+  const OccupancyGrid c = planningCanvas(&obstacles, {{0, 0, 0}, {3, 1, 0}}, 0.5, 0.05);
+  EXPECT_DOUBLE_EQ(c.resolution, 0.02);
+  EXPECT_LE(c.origin_x, -0.5);
+  EXPECT_LE(c.origin_y, -0.5);
+  EXPECT_GE(c.origin_x + c.width * c.resolution, 3.5 - 1e-9);
+  EXPECT_GE(c.origin_y + c.height * c.resolution, 1.5 - 1e-9);
+  int occupied = 0, ox = -1, oy = -1;
+  for (int iy = 0; iy < c.height; ++iy)
+    for (int ix = 0; ix < c.width; ++ix)
+      if (c.at(ix, iy) == OccupancyGrid::kOccupied) ++occupied, ox = ix, oy = iy;
+  ASSERT_EQ(occupied, 1);  // unknown cells became free
+  EXPECT_NEAR(c.cellCentreX(ox), obstacles.cellCentreX(3), 1e-9);
+  EXPECT_NEAR(c.cellCentreY(oy), obstacles.cellCentreY(2), 1e-9);
+}
+
+TEST(PlanningCanvas, WithoutObstaclesAllFree) {
+  const OccupancyGrid c = planningCanvas(nullptr, {{1, 1, 0}}, 0.5, 0.05);
+  EXPECT_EQ(c.width, 20);
+  EXPECT_EQ(c.height, 20);
+  for (int8_t v : c.cells) EXPECT_EQ(v, OccupancyGrid::kFree);
+}
+
+}  // namespace
+}  // namespace footstep_planner

@@ -1,0 +1,232 @@
+// The route follower's grounding of routes (Fig. 2, experiment 1, a counted turn) in a
+// kinematic stand-in for the city: the robot moves straight to each goal, perception reports
+// every landmark of CITY.md's table ahead within camera range. The routes come from the
+// interpreter, as the node gets them (ril_msgs), so this is the follower's logic on the real
+// symbolic scripts; the whole stack walks them in tests/ (rostest).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "footstep_planner/route_follower.h"
+#include "footstep_planner/route_follower_ros.h"
+#include "ril_interpreter/interpreter.h"
+#include "ril_interpreter/ros_conversions.h"
+
+namespace footstep_planner {
+namespace {
+
+constexpr double kPitch = 2.0;             // CITY.md defaults
+constexpr double kFacade = 0.4 + 0.15;     // street half-width + pavement: facades off the centre line
+
+struct Thing {
+  std::string name;
+  bool definite;
+  double x, y;  // world
+};
+
+// CITY.md's landmarks where their facades face the streets, and the 16 crossroads.
+std::vector<Thing> city() {
+  std::vector<Thing> t = {
+      {"TownHall", true, -kFacade, 0.5 * kPitch},         {"KarStadt", true, 0.5 * kPitch, kPitch - kFacade},
+      {"Lidl", true, 0.5 * kPitch, kPitch + kFacade},     {"BurgerKing", true, 1.5 * kPitch, kPitch - kFacade},
+      {"Parking", true, 2.5 * kPitch, kPitch + kFacade},  {"RailwayStation", true, 3 * kPitch + kFacade, 0.5 * kPitch},
+      {"McDonalds", true, 2 * kPitch - kFacade, 2.5 * kPitch}, {"Saturn", true, 0.5 * kPitch, 2 * kPitch + kFacade},
+      {"Building", false, 1.5 * kPitch, kPitch + kFacade},     {"Building", false, 2.5 * kPitch, kPitch - kFacade}};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) t.push_back({"CrossRoads", false, i * kPitch, j * kPitch});
+  return t;
+}
+
+std::vector<RouteAction> interpret(const std::string& text) {
+  const ril_interpreter::Interpreter interpreter(ril_interpreter::Lexicon::fromFile(RIL_LEXICON));
+  const ril_interpreter::SymbolicRoute route = interpreter.interpret(text);
+  return routeFromMsg(ril_interpreter::toMsg(route, interpreter.lexicon()));
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Walk {
+  bool finished = false, success = false;
+  std::string reason;
+  Pose2 end;  // world
+  std::vector<std::string> log;
+  std::vector<ViewOutcome> views;
+};
+
+// Walks `route` from world pose `start`. Odometry (the follower's frame) starts at the start
+// pose, as on the robot. `hidden`: a landmark perception never reports.
+Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string& hidden = "", unsigned seed = 1) {
+  RouteFollower follower(route);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.02);  // m, anchoring's error at a few metres
+  const double c = std::cos(start.yaw), s = std::sin(start.yaw);
+  const auto toOdom = [&](double x, double y) {
+    return std::pair<double, double>{c * (x - start.x) + s * (y - start.y), -s * (x - start.x) + c * (y - start.y)};
+  };
+  Pose2 robot{0, 0, 0};  // odom
+  std::optional<Pose2> goal;
+  std::vector<SeenLandmark> anchors;
+  const std::vector<Thing> things = city();
+  Walk run;
+  for (int tick = 0; tick < 20000 && !run.finished; ++tick) {
+    FollowerInput in;
+    in.time = tick * 0.1;
+    // Perception: what lies ahead within 3.5 m and 35 degrees, remembered once seen.
+    for (size_t k = 0; k < things.size(); ++k) {
+      if (things[k].name == hidden) continue;
+      const auto [x, y] = toOdom(things[k].x, things[k].y);
+      const double dx = x - robot.x, dy = y - robot.y;
+      const double bearing = ode_humanoid_sim::wrapAngle(std::atan2(dy, dx) - robot.yaw);
+      if (std::hypot(dx, dy) > 3.5 || std::abs(bearing) > 0.61) continue;
+      if (std::none_of(anchors.begin(), anchors.end(), [&](const SeenLandmark& a) { return a.id == int(k); }))
+        anchors.push_back({int(k), "", things[k].name, things[k].definite, x + noise(rng), y + noise(rng), 0.9});
+    }
+    in.robot = robot;
+    in.landmarks = anchors;
+    in.standing = !goal;
+    const FollowerOutput out = follower.update(in);
+    if (out.goal) goal = out.goal;
+    run.finished = out.finished;
+    run.success = out.success;
+    run.reason = out.reason;
+    if (goal) {  // 0.012 m and 0.05 rad per tick: about the humanoid's pace
+      const double dx = goal->x - robot.x, dy = goal->y - robot.y, d = std::hypot(dx, dy);
+      if (d > 0.012) {
+        robot.x += 0.012 * dx / d, robot.y += 0.012 * dy / d;
+      } else {
+        robot.x = goal->x, robot.y = goal->y;
+        const double e = ode_humanoid_sim::wrapAngle(goal->yaw - robot.yaw);
+        robot.yaw = std::abs(e) > 0.05 ? ode_humanoid_sim::wrapAngle(robot.yaw + std::copysign(0.05, e)) : goal->yaw;
+        if (robot.yaw == goal->yaw) goal.reset();
+      }
+    }
+  }
+  run.end = {start.x + c * robot.x - s * robot.y, start.y + s * robot.x + c * robot.y,
+             ode_humanoid_sim::wrapAngle(start.yaw + robot.yaw)};
+  run.log = follower.log();
+  run.views = follower.views();
+  return run;
+}
+
+// CITY.md's criterion for a destination facing a street along y (x = street_x).
+void expectAtFacade(const Walk& run, double street_x, double facade_y, double heading) {
+  EXPECT_NEAR(run.end.x, street_x, 0.15);
+  EXPECT_LE(std::abs(run.end.y - facade_y), 0.25 * kPitch);
+  EXPECT_NEAR(ode_humanoid_sim::wrapAngle(run.end.yaw - heading), 0.0, 0.25);
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+TEST(RouteFollower, Fig2IsGroundedIntoThePaperProcedures) {
+  const RouteFollower follower(interpret(readFile(FIG2_RIL)));
+  const std::vector<std::string> expected = {
+      "segment 2: walk to crossroads #1",
+      "segment 2: turn right",
+      "segment 3: walk to crossroads #1; expect KarStadt RIGHT; expect Lidl LEFT",
+      "segment 4: walk to crossroads #1; expect Building LEFT; expect BurgerKing RIGHT",
+      "segment 5: walk to crossroads #1; expect Building RIGHT; expect Parking LEFT",
+      "segment 5: turn right",
+      "segment 6: walk until RailwayStation on the LEFT (destination)"};
+  EXPECT_EQ(follower.plan(), expected);
+  EXPECT_EQ(follower.segmentCount(), 6);
+}
+
+TEST(RouteFollower, Fig2EndsAtTheRailwayStation) {
+  // CITY.md: start on x=0 between I(0,0) and I(0,1), heading north.
+  const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.finished) << joined(run.log);
+  EXPECT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);  // heading south, station on the left
+  int confirmed = 0;
+  for (const ViewOutcome& v : run.views)
+    if (v.name == "KarStadt" || v.name == "Lidl" || v.name == "BurgerKing" || v.name == "Parking") {
+      EXPECT_TRUE(v.confirmed) << v.text();
+      ++confirmed;
+    }
+  EXPECT_EQ(confirmed, 4);
+}
+
+TEST(RouteFollower, Experiment1EndsAtMcDonalds) {
+  // CITY.md: start on x=3 between I(3,0) and I(3,1), heading north; McDonald's on the left
+  // of street x=2 between I(2,2) and I(2,3).
+  const Walk run = walk(interpret(readFile(EXPERIMENT1_RIL)), {3 * kPitch, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  expectAtFacade(run, 2 * kPitch, 2.5 * kPitch, M_PI / 2);
+}
+
+TEST(RouteFollower, TakesTheSecondRight) {
+  const Walk run = walk(interpret("$START(LEFT, TownHall)\n$TURN(2, RIGHT)\n$GO(FORWARD)\n$STOP(LEFT, Saturn)\n"),
+                       {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  // Street y=2 (world y = 4), heading east, Saturn's facade at x = 1.
+  EXPECT_NEAR(run.end.y, 2 * kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 0.5 * kPitch), 0.25 * kPitch);
+  EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
+}
+
+TEST(RouteFollower, UnrecognisedDestinationFallsBackOnTheBlock) {
+  const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "RailwayStation");
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
+  EXPECT_NE(joined(run.log).find("RailwayStation not recognised"), std::string::npos) << joined(run.log);
+}
+
+TEST(RouteFollower, AViewOnTheWrongSideIsNotConfirmed) {
+  // KarStadt is on the right of street y=1 going east; the route says left.
+  const Walk run = walk(interpret("$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n$GO(FORWARD)\n"
+                                 "$PASS(KarStadt, LEFT)\n$STOP(LEFT, Lidl)\n"),
+                       {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  bool found = false;
+  for (const ViewOutcome& v : run.views)
+    if (v.name == "KarStadt") {
+      found = true;
+      EXPECT_FALSE(v.confirmed) << v.text();
+    }
+  EXPECT_TRUE(found);
+  // Lidl: the north side of street y=1 between I(0,1) and I(1,1), on the left going east.
+  EXPECT_NEAR(run.end.y, kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 0.5 * kPitch), 0.25 * kPitch);
+  EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
+}
+
+TEST(RouteFollower, FallingEndsTheRoute) {
+  RouteFollower follower(interpret(readFile(FIG2_RIL)));
+  FollowerInput in;
+  in.fallen = true;
+  const FollowerOutput out = follower.update(in);
+  EXPECT_TRUE(out.finished);
+  EXPECT_FALSE(out.success);
+  EXPECT_NE(out.reason.find("fallen"), std::string::npos);
+}
+
+TEST(RouteFollower, ABlockedStreetStopsTheRouteWithItsReason) {
+  RouteFollower follower(interpret(readFile(FIG2_RIL)));
+  FollowerInput in;
+  FollowerOutput out = follower.update(in);
+  ASSERT_TRUE(out.goal);
+  for (int k = 0; k < 5 && !out.finished; ++k) {
+    in.time += 0.1;
+    in.planner_failed = true;
+    in.planner_reason = "no stance at the goal is free";
+    out = follower.update(in);
+  }
+  EXPECT_TRUE(out.finished);
+  EXPECT_FALSE(out.success);
+  EXPECT_NE(out.reason.find("blocked"), std::string::npos) << out.reason;
+}
+
+}  // namespace
+}  // namespace footstep_planner
