@@ -36,6 +36,9 @@ target_include_directories(footstep_planner_maps PUBLIC include ${ode_humanoid_s
 target_link_libraries(footstep_planner_maps ${OpenCV_LIBS} yaml-cpp)
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
+add_library(footstep_planner src/footstep_set.cpp src/collision.cpp src/body_path.cpp src/footstep_search.cpp)
+target_include_directories(footstep_planner PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(footstep_planner footstep_planner_maps ${STEP_LIBRARY} ${OMPL_LIBRARIES} yaml-cpp)
 
 # ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
 
@@ -54,6 +57,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_grid_map footstep_planner_maps gtest_main)
 
   # ---- tests: search ----
+  catkin_add_gtest(test_footstep_set test/test_footstep_set.cpp)
+  target_link_libraries(test_footstep_set footstep_planner gtest_main)
+  target_compile_definitions(test_footstep_set PRIVATE STEP_LIMITS="${STEP_LIMITS}"
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  catkin_add_gtest(test_footstep_search test/test_footstep_search.cpp)
+  target_link_libraries(test_footstep_search footstep_planner gtest_main)
+  target_compile_definitions(test_footstep_search PRIVATE STEP_LIMITS="${STEP_LIMITS}"
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
   # ---- tests: obstacle model ----
 

@@ -1,11 +1,16 @@
-// The footstep planner (ROS-free): an anytime search (ARA*-style) over a discrete footstep
-// set on a DistanceMap, guided by a body path. It returns a status, never throws at a caller
-// for a planning failure.
+// The footstep planner (ROS-free): an anytime search (ARA*, Likhachev et al. 2003: weighted A*
+// with a decreasing inflation, each iteration reusing the previous one's states) over a
+// discrete footstep set on a DistanceMap. Its heuristic is a 2-D Dijkstra from the goal on a
+// coarse grid (search/heuristic_cell_size) of the places a foot's centre can be, scaled by the
+// least cost per metre the footstep set achieves; it is cached while map and goal stay the same
+// (re-planning towards the same goal). The OMPL body path (body_path.h) is planned alongside and
+// returned. It returns a status, never throws at a caller.
 //
 // Interface contract shared by the node, the CLI and the route follower; the search and the
 // footstep set implementation may add fields, not change these.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,18 +52,34 @@ struct PlanResult {
   double time_total = 0.0;        // s, wall time of the whole call
   long expansions = 0;            // states expanded over all iterations
   int solutions = 0;              // improved solutions found
-  std::vector<Pose2> body_path;   // the smoothed OMPL body path that guided the search
+  struct Iteration {
+    double time, epsilon, cost;   // s since the call began; inflation; cost of its plan
+  };
+  std::vector<Iteration> iterations;  // every completed ARA* iteration, in order
+  std::vector<Pose2> body_path;   // the smoothed OMPL body path (empty if OMPL found none)
+  std::string body_path_reason;   // why body_path is empty
+  Pose2 goal;                     // the goal body pose planned to (another one for kApproximate,
+                                  // or a free one within the goal tolerance)
   bool ok() const { return status == PlanStatus::kSolved || status == PlanStatus::kApproximate; }
 };
 
 class FootstepPlanner {
  public:
   explicit FootstepPlanner(FootstepPlannerOptions options);
+  ~FootstepPlanner();
+  FootstepPlanner(FootstepPlanner&&) noexcept;
+  FootstepPlanner& operator=(FootstepPlanner&&) noexcept;
+
   PlanResult plan(const DistanceMap& map, const PlanRequest& request);
   const FootstepPlannerOptions& options() const { return options_; }
 
+  // The sole poses of a stance standing side by side at body pose `body`.
+  Pose2 standingSole(const Pose2& body, Foot foot) const;
+
  private:
+  struct Impl;
   FootstepPlannerOptions options_;
+  std::unique_ptr<Impl> impl_;  // precomputed successors, cached heuristic
 };
 
 }  // namespace footstep_planner

@@ -1,0 +1,71 @@
+# Footstep set and planner options of our humanoid (ode_humanoid_sim), in the shape of
+# humanoid_navigation's footstep_planner configuration (footsteps_asimo.yaml, footsteps_nao.yaml
+# are its published sets). Every key the planner reads is here, with its meaning and unit
+# (metres, radians, seconds); a key left out keeps the default written after "default:".
+# Every step of the set lies inside the walking controller's limits,
+# ../../ode_humanoid_sim/config/step_limits.yaml (a gtest checks it with checkSteps).
+
+# --- cost: each step costs its length (stance sole to swing sole, m) + step_cost
+#     + diff_angle_cost * |heading change| (rad); the heuristic uses the same units. ---
+step_cost: 0.05        # default: 0.1
+diff_angle_cost: 0.02  # default: 0.0
+
+# --- footstep set: the left swing sole (x forward, y left, theta) in the frame of the right
+#     stance sole; the right foot uses it mirrored (x, -y, -theta). step_limits.yaml: forward
+#     <= 0.08, backward <= 0.04, outward <= standing 0.10 + 0.05, |yaw| <= 0.35, the feet 5 mm
+#     apart or more. Headings are multiples of the angle bin (5 degrees), lengths of the state
+#     cell (5 mm), so that a step from a stance on the grid stays exact. ---
+footsteps:
+  #       long  mid   short place back  side  diag  turn out ......  turn in .......
+  x:     [0.075,0.05, 0.02, 0.00,-0.035,0.00, 0.05, 0.00,  0.05,  0.07,  0.00,  0.05]
+  y:     [0.10, 0.10, 0.10, 0.10, 0.10, 0.145,0.13, 0.12,  0.11,  0.11,  0.13,  0.12]
+  theta: [0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.3491,0.1745,0.0873,-0.2618,-0.0873]
+
+foot:
+  size: {x: 0.16, y: 0.09}   # sole rectangle (step_limits foot_length x foot_width), m
+  separation: 0.10           # soles standing side by side (standing_separation), m
+  origin_shift: {x: 0.02, y: 0.0}  # rectangle centre in the sole frame (foot_front_offset), m
+  # Bounds of every step, in the stance sole's frame for a left swing foot: step_limits.yaml,
+  # 0.1 mm inside it (and 2 mm for the inward y) so that rounding in the controller's check
+  # never tips a step over. The set sits a little further inside: its steps are rounded to the
+  # state grid, staying within these bounds.
+  max:
+    step: {x: 0.0799, y: 0.1499, theta: 0.3499}
+    inverse:
+      step: {x: -0.0399, y: 0.097, theta: -0.3499}
+  min_separation: 0.005      # least gap between the feet (min_separation); default: unchecked
+
+# step_range: {x: [...], y: [...]}  # optional polygon of (x, y) a step may reach; default: none
+
+accuracy:
+  collision_check: 2     # 0 circumcircle, 1 incircle, 2 exact near obstacles; default: 2
+  cell_size: 0.005       # state grid, m; default: 0.01
+  num_angle_bins: 72     # heading bins (5 degrees); default: 64
+
+# --- search: ARA* (weighted A* with decreasing inflation, reusing its search) ---
+initial_epsilon: 3.0               # inflation of the first search; default: 3.0
+allocated_time: 1.0                # default time budget of a plan, s; default: 1.0
+search_until_first_solution: false # stop at the first solution; default: false
+search:
+  epsilon_decrease: 0.5            # subtracted from the inflation after each solution; default: 0.5
+  max_states: 400000               # states one search may create (memory ~80 B each); default: 400000
+  heuristic_cell_size: 0.04        # grid of the 2-D Dijkstra heuristic, m; default: 0.04
+
+# --- goal: the body pose (mid-point of the soles, heading); if its stance is not free, the
+#     nearest free stance within the tolerance stands in. ---
+goal:
+  tolerance: {xy: 0.05, yaw: 0.2}  # m, rad; default: 0.05, 0.2
+
+# --- body path: OMPL's RRT-Connect in SE(2), the standing footprint against the distance map,
+#     then shortcut and smoothed (a fixed number of simplifier steps: deterministic) ---
+body_path:
+  time: 0.05           # budget of RRT-Connect, s; default: 0.05
+  seed: 1              # OMPL RNG seed: the same inputs give the same path; default: 1
+  clearance: 0.0       # margin around the footprint, m; default: 0.0
+
+# --- step durations (step_limits.yaml: min_duration, max_foot_speed): each step lasts
+#     max(nominal, min, swing travel / max_foot_speed). ---
+duration:
+  nominal: 0.5         # s; default: 0.5
+  min: 0.3             # s; default: 0.3
+  max_foot_speed: 0.28 # m/s; default: 0.28

@@ -1,0 +1,726 @@
+#include "footstep_planner/footstep_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <queue>
+
+#include "footstep_planner/body_path.h"
+#include "footstep_planner/collision.h"
+
+namespace footstep_planner {
+
+using ode_humanoid_sim::compose;
+using ode_humanoid_sim::relative;
+using ode_humanoid_sim::wrapAngle;
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return "solved";
+    case PlanStatus::kApproximate: return "approximate";
+    case PlanStatus::kInfeasibleStart: return "infeasible start";
+    case PlanStatus::kInfeasibleGoal: return "infeasible goal";
+    case PlanStatus::kTimeout: return "timeout";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c);
+  return buf;
+}
+
+// A step seen as the left foot makes it (a right foot's step mirrored).
+StepDisplacement asLeft(const Pose2& rel, Foot swing) {
+  return swing == Foot::kLeft ? StepDisplacement{rel.x, rel.y, rel.yaw}
+                              : StepDisplacement{rel.x, -rel.y, -rel.yaw};
+}
+
+// The 2-D Dijkstra heuristic: path distance (m) from the goal's foot centres over a coarse grid
+// of the cells a foot centre may occupy (clearance >= the foot's inscribed radius: a necessary
+// condition of a free foot, so it never cuts a way off). 16-connected: within 3 % of Euclidean.
+struct DistanceField {
+  int w = 0, h = 0;
+  double ox = 0, oy = 0, cell = 1;
+  std::vector<uint8_t> open;  // cell may hold a foot centre
+  std::vector<float> dist;    // m; inf: unreachable
+
+  void build(const DistanceMap& map, double cell_size, double inscribed) {
+    const OccupancyGrid& g = map.grid();
+    cell = cell_size;
+    ox = g.origin_x, oy = g.origin_y;
+    w = std::max(1, int(std::ceil(g.width * g.resolution / cell)));
+    h = std::max(1, int(std::ceil(g.height * g.resolution / cell)));
+    open.assign(size_t(w) * h, 0);
+    // Any point of a coarse cell is within half its diagonal of the centre, whose distance is
+    // looked up at the fine cell holding it (another half fine diagonal off).
+    const double margin = cell * M_SQRT1_2 + g.resolution * M_SQRT1_2;
+    for (int iy = 0; iy < h; ++iy)
+      for (int ix = 0; ix < w; ++ix) {
+        const double x = std::min(ox + (ix + 0.5) * cell, g.origin_x + (g.width - 0.5) * g.resolution);
+        const double y = std::min(oy + (iy + 0.5) * cell, g.origin_y + (g.height - 0.5) * g.resolution);
+        open[size_t(iy) * w + ix] = map.distance(x, y) + margin >= inscribed;
+      }
+  }
+  bool cellOf(double x, double y, int* ix, int* iy) const {
+    *ix = int(std::floor((x - ox) / cell)), *iy = int(std::floor((y - oy) / cell));
+    return *ix >= 0 && *iy >= 0 && *ix < w && *iy < h;
+  }
+  // Dijkstra from the seed points (each at its exact distance to its cell's centre).
+  void run(const std::vector<std::pair<double, double>>& seeds) {
+    dist.assign(size_t(w) * h, std::numeric_limits<float>::infinity());
+    using Item = std::pair<float, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (const auto& [x, y] : seeds) {
+      int ix, iy;
+      if (!cellOf(x, y, &ix, &iy) || !open[size_t(iy) * w + ix]) continue;
+      const float d = float(std::hypot(x - (ox + (ix + 0.5) * cell), y - (oy + (iy + 0.5) * cell)));
+      if (d < dist[size_t(iy) * w + ix]) dist[size_t(iy) * w + ix] = d, queue.push({d, iy * w + ix});
+    }
+    static const int kMoves[16][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
+                                      {2, 1}, {2, -1}, {-2, 1}, {-2, -1}, {1, 2}, {1, -2}, {-1, 2}, {-1, -2}};
+    float lengths[16];
+    for (int k = 0; k < 16; ++k) lengths[k] = float(cell * std::hypot(kMoves[k][0], kMoves[k][1]));
+    while (!queue.empty()) {
+      const auto [d, i] = queue.top();
+      queue.pop();
+      if (d > dist[i]) continue;
+      const int ix = i % w, iy = i / w;
+      for (int k = 0; k < 16; ++k) {
+        const int dx = kMoves[k][0], dy = kMoves[k][1], nx = ix + dx, ny = iy + dy;
+        if (nx < 0 || ny < 0 || nx >= w || ny >= h || !open[size_t(ny) * w + nx]) continue;
+        // Diagonal and knight moves must not cut a blocked corner: the two cells they cross.
+        if (k >= 4 && k < 8 && (!open[size_t(iy) * w + nx] || !open[size_t(ny) * w + ix])) continue;
+        if (k >= 8 && (!open[size_t(iy + dy / 2) * w + ix + dx / 2] ||
+                       !open[size_t(ny - dy / 2) * w + nx - dx / 2]))
+          continue;
+        const float nd = d + lengths[k];
+        if (nd < dist[size_t(ny) * w + nx]) dist[size_t(ny) * w + nx] = nd, queue.push({nd, ny * w + nx});
+      }
+    }
+  }
+  // Bilinear between cell centres where all four are reached, else the cell's own value.
+  double at(double x, double y) const {
+    int ix, iy;
+    if (!cellOf(x, y, &ix, &iy)) return kInf;
+    const double own = dist[size_t(iy) * w + ix];
+    const double fx = (x - ox) / cell - 0.5, fy = (y - oy) / cell - 0.5;
+    const int x0 = int(std::floor(fx)), y0 = int(std::floor(fy));
+    if (x0 < 0 || y0 < 0 || x0 + 1 >= w || y0 + 1 >= h) return own;
+    const double tx = fx - x0, ty = fy - y0;
+    const double a = dist[size_t(y0) * w + x0], b = dist[size_t(y0) * w + x0 + 1];
+    const double c = dist[size_t(y0 + 1) * w + x0], d = dist[size_t(y0 + 1) * w + x0 + 1];
+    if (!std::isfinite(a + b + c + d)) return own;
+    return (1 - ty) * ((1 - tx) * a + tx * b) + ty * ((1 - tx) * c + tx * d);
+  }
+};
+
+uint64_t hashMap(const OccupancyGrid& g) {
+  uint64_t h = 1469598103934665603ull;
+  const auto mix = [&](const void* p, size_t n) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  };
+  mix(&g.width, sizeof g.width), mix(&g.height, sizeof g.height), mix(&g.resolution, sizeof g.resolution);
+  mix(&g.origin_x, sizeof g.origin_x), mix(&g.origin_y, sizeof g.origin_y);
+  mix(g.cells.data(), g.cells.size());
+  return h;
+}
+
+// Open addressing map from a state's key to its index.
+class StateTable {
+ public:
+  void clear() {
+    keys_.assign(1 << 16, kEmpty);
+    values_.assign(1 << 16, -1);
+    size_ = 0;
+  }
+  int* find(uint64_t key, bool* inserted) {
+    if (2 * (size_ + 1) > keys_.size()) grow();
+    size_t i = slot(key);
+    while (keys_[i] != kEmpty && keys_[i] != key) i = (i + 1) & (keys_.size() - 1);
+    *inserted = keys_[i] == kEmpty;
+    if (*inserted) keys_[i] = key, ++size_;
+    return &values_[i];
+  }
+  size_t bytes() const { return keys_.capacity() * sizeof(uint64_t) + values_.capacity() * sizeof(int); }
+
+ private:
+  static constexpr uint64_t kEmpty = ~0ull;
+  size_t slot(uint64_t key) const { return (key * 0x9E3779B97F4A7C15ull >> 20) & (keys_.size() - 1); }
+  void grow() {
+    std::vector<uint64_t> keys(keys_.size() * 2, kEmpty);
+    std::vector<int> values(keys.size(), -1);
+    keys.swap(keys_), values.swap(values_);
+    for (size_t j = 0; j < keys.size(); ++j) {
+      if (keys[j] == kEmpty) continue;
+      size_t i = slot(keys[j]);
+      while (keys_[i] != kEmpty) i = (i + 1) & (keys_.size() - 1);
+      keys_[i] = keys[j], values_[i] = values[j];
+    }
+  }
+  std::vector<uint64_t> keys_;
+  std::vector<int> values_;
+  size_t size_ = 0;
+};
+
+struct Successor {
+  int dix, diy, dbin;
+  double cost;
+};
+
+struct Node {
+  int ix, iy, bin;
+  Foot foot;           // the foot this state placed last: the stance of the next step
+  bool free;           // false: a colliding placement, kept so that it is not checked again
+  int start = -1;      // >= 0: a start state (its pose is the request's sole, not a cell centre)
+  double g = kInf, v = kInf, h = kInf;
+  int parent = -1;
+  int heap = -1;       // position in the open heap, -1: not in it
+  int closed = 0;      // the iteration that expanded it
+  bool incons = false;
+};
+
+}  // namespace
+
+struct FootstepPlanner::Impl {
+  const FootstepPlannerOptions& o;
+  FootChecker feet;
+  double bin_width;
+  double cost_per_metre = 1;  // least cost per metre of a foot's progress, over two steps
+  double reach;               // farthest step within the bounds (m)
+  int depth = 0;              // > 0: planning to a stand-in for an unreachable goal
+  // successors[foot][bin]: the set's steps from a stance `foot` at heading bin, in cells.
+  std::vector<Successor> successors[2];
+  std::vector<std::vector<Successor>> table[2];
+
+  // Cached heuristic: valid while the map and the goal stance stay the same.
+  DistanceField field;
+  uint64_t field_map = 0;
+  Pose2 field_goal{kInf, kInf, kInf};
+
+  // Search state.
+  const DistanceMap* map = nullptr;
+  StateTable index;
+  std::vector<Node> nodes;
+  std::vector<int> heap;
+  std::vector<Pose2> start_poses;
+  Pose2 goal_sole[2];
+  double eps = 1;
+  int iteration = 0;
+  double goal_g = kInf;
+  int goal_parent = -1;
+
+  explicit Impl(const FootstepPlannerOptions& options)
+      : o(options),
+        feet(options),
+        bin_width(2 * M_PI / options.num_angle_bins),
+        reach(std::hypot(std::max(std::abs(o.max_step.x), std::abs(o.max_inverse_step.x)),
+                         std::max(std::abs(o.max_step.y), std::abs(o.max_inverse_step.y)))) {
+    for (int f = 0; f < 2; ++f) {
+      table[f].resize(o.num_angle_bins);
+      for (int b = 0; b < o.num_angle_bins; ++b) {
+        const Pose2 stance = cellPose(0, 0, b);
+        for (const StepDisplacement& d : o.footsteps) {
+          int ix = 0, iy = 0, bin = 0;
+          const Foot swing = ode_humanoid_sim::other(Foot(f));
+          if (!snap(stance, swing, d, &ix, &iy, &bin)) continue;
+          table[f][b].push_back({ix, iy, bin - b, stepCost(stance, cellPose(ix, iy, bin))});
+        }
+      }
+    }
+    // Over two steps a foot moves from its sole to its next one: the least cost per metre of
+    // that (in straight walking, the stride) bounds the cost to go from the path distance.
+    double best = kInf;
+    for (const StepDisplacement& a : o.footsteps)
+      for (const StepDisplacement& b : o.footsteps) {
+        const Pose2 l = compose({}, {a.x, a.y, a.theta});
+        const Pose2 r = compose(l, {b.x, -b.y, -b.theta});
+        const double moved = std::hypot(r.x, r.y);
+        if (moved > 1e-6) best = std::min(best, (stepCost({}, l) + stepCost(l, r)) / moved);
+      }
+    cost_per_metre = std::isfinite(best) ? best : 1;
+  }
+
+  Pose2 cellPose(int ix, int iy, int bin) const {
+    return {(ix + 0.5) * o.cell_size, (iy + 0.5) * o.cell_size, wrapAngle(bin * bin_width)};
+  }
+  Pose2 nodePose(const Node& n) const {
+    if (n.start >= 0) return start_poses[n.start];
+    Pose2 p = cellPose(n.ix, n.iy, n.bin);
+    p.x += map->grid().origin_x, p.y += map->grid().origin_y;
+    return p;
+  }
+  double stepCost(const Pose2& stance, const Pose2& target) const {
+    return std::hypot(target.x - stance.x, target.y - stance.y) + o.step_cost +
+           o.diff_angle_cost * std::abs(wrapAngle(target.yaw - stance.yaw));
+  }
+
+  // The set's step d from `stance` (state grid coordinates, origin at the map's) for the swing
+  // foot, snapped to the state grid: of the neighbouring cells and bins, the nearest to the
+  // exact target that keeps a step inside the bounds inside them (the set may hold steps
+  // beyond foot/max, as the NAO set does: those are kept as they are).
+  bool snap(const Pose2& stance, Foot swing, const StepDisplacement& d, int* ix, int* iy, int* bin) const {
+    const Pose2 rel = swing == Foot::kLeft ? Pose2{d.x, d.y, d.theta} : Pose2{d.x, -d.y, -d.theta};
+    const Pose2 t = compose(stance, rel);
+    const bool bounded = o.withinBounds(d);
+    const double fx = t.x / o.cell_size - 0.5, fy = t.y / o.cell_size - 0.5;
+    const double fb = (stance.yaw + rel.yaw) / bin_width;
+    double best = kInf;
+    *ix = *iy = *bin = 0;
+    for (const int cb : {int(std::floor(fb)), int(std::ceil(fb))})
+      for (const int cx : {int(std::floor(fx)), int(std::ceil(fx))})
+        for (const int cy : {int(std::floor(fy)), int(std::ceil(fy))}) {
+          const Pose2 p = cellPose(cx, cy, cb);
+          const double err = std::hypot(p.x - t.x, p.y - t.y) + 0.1 * std::abs(wrapAngle(p.yaw - t.yaw));
+          if (err >= best || (bounded && !o.withinBounds(asLeft(relative(stance, p), swing)))) continue;
+          best = err, *ix = cx, *iy = cy, *bin = cb;
+        }
+    *bin = ((*bin % o.num_angle_bins) + o.num_angle_bins) % o.num_angle_bins;
+    return std::isfinite(best);
+  }
+
+  double heuristic(const Pose2& sole, Foot foot, const Pose2& goal) const {
+    const Pose2 c = feet.centre(sole, foot);
+    const double d = field.at(c.x, c.y);
+    return cost_per_metre * d + o.diff_angle_cost * std::abs(wrapAngle(goal.yaw - sole.yaw));
+  }
+
+  // --- the open list: a binary heap on f = g + eps h, ties to the larger g, then the older ---
+  bool before(int a, int b) const {
+    const Node &na = nodes[a], &nb = nodes[b];
+    const double fa = na.g + eps * na.h, fb = nb.g + eps * nb.h;
+    if (fa != fb) return fa < fb;
+    if (na.g != nb.g) return na.g > nb.g;
+    return a < b;
+  }
+  void siftUp(int i) {
+    while (i > 0) {
+      const int p = (i - 1) / 2;
+      if (!before(heap[i], heap[p])) break;
+      std::swap(heap[i], heap[p]);
+      nodes[heap[i]].heap = i, nodes[heap[p]].heap = p;
+      i = p;
+    }
+  }
+  void siftDown(int i) {
+    for (;;) {
+      const int l = 2 * i + 1, r = l + 1;
+      int m = i;
+      if (l < int(heap.size()) && before(heap[l], heap[m])) m = l;
+      if (r < int(heap.size()) && before(heap[r], heap[m])) m = r;
+      if (m == i) break;
+      std::swap(heap[i], heap[m]);
+      nodes[heap[i]].heap = i, nodes[heap[m]].heap = m;
+      i = m;
+    }
+  }
+  void push(int n) {
+    if (nodes[n].heap >= 0) return siftUp(nodes[n].heap);
+    nodes[n].heap = int(heap.size());
+    heap.push_back(n);
+    siftUp(nodes[n].heap);
+  }
+  int pop() {
+    const int top = heap.front();
+    nodes[top].heap = -1;
+    heap.front() = heap.back();
+    heap.pop_back();
+    if (!heap.empty()) nodes[heap.front()].heap = 0, siftDown(0);
+    return top;
+  }
+  void rebuildHeap() {
+    for (size_t i = 0; i < heap.size(); ++i) nodes[heap[i]].heap = int(i);
+    for (int i = int(heap.size()) / 2 - 1; i >= 0; --i) siftDown(i);
+  }
+
+  // The state a step reaches (created on first sight, with its collision check and heuristic).
+  int state(int ix, int iy, int bin, Foot foot, const Pose2& goal) {
+    if (ix < 0 || iy < 0 || ix >= (1 << 24) || iy >= (1 << 24)) return -1;
+    const uint64_t key = (uint64_t(ix) << 37) | (uint64_t(iy) << 13) | (uint64_t(bin) << 1) | uint64_t(foot);
+    bool inserted;
+    int* slot = index.find(key, &inserted);
+    if (!inserted) return *slot;
+    Node n;
+    n.ix = ix, n.iy = iy, n.bin = bin, n.foot = foot;
+    const Pose2 p = nodePose(n);
+    n.free = feet.free(*map, p, foot);
+    if (n.free) n.h = heuristic(p, foot, goal);
+    n.free = n.free && std::isfinite(n.h);
+    *slot = int(nodes.size());
+    nodes.push_back(n);
+    return *slot;
+  }
+
+  // The cost of ending the plan from a stance on `sole` (foot placed last): the other foot to
+  // its goal sole, then this one beside it (if it is not there already); kInf if out of bounds.
+  double closingCost(const Pose2& sole, Foot foot) const {
+    const Foot other = ode_humanoid_sim::other(foot);
+    const Pose2& to = goal_sole[int(other)];
+    if (std::hypot(to.x - sole.x, to.y - sole.y) > reach) return kInf;
+    if (!o.withinBounds(asLeft(relative(sole, to), other))) return kInf;
+    const Pose2& last = goal_sole[int(foot)];
+    const bool there = std::hypot(last.x - sole.x, last.y - sole.y) < 1e-6 && std::abs(wrapAngle(last.yaw - sole.yaw)) < 1e-6;
+    return stepCost(sole, to) + (there ? 0.0 : stepCost(to, last));
+  }
+
+  enum class Stop { kDone, kTime, kStates };
+
+  // One ARA* iteration (ImprovePath) at the current eps.
+  Stop improvePath(const Pose2& goal, Clock::time_point t0, double budget, long* expansions) {
+    while (!heap.empty()) {
+      {
+        const Node& top = nodes[heap.front()];
+        if (goal_g <= top.g + eps * top.h) return Stop::kDone;
+      }
+      if ((*expansions & 63) == 0 && seconds(t0) > budget) return Stop::kTime;
+      if (long(nodes.size()) >= o.max_states) return Stop::kStates;
+      const int s = pop();
+      ++*expansions;
+      nodes[s].v = nodes[s].g;
+      nodes[s].closed = iteration;
+      const Pose2 sole = nodePose(nodes[s]);
+      const Foot foot = nodes[s].foot, swing = ode_humanoid_sim::other(foot);
+      const double close = nodes[s].g + closingCost(sole, foot);
+      if (close < goal_g) goal_g = close, goal_parent = s;
+
+      const auto relax = [&](int n, double cost) {
+        if (n < 0 || !nodes[n].free) return;
+        const double g = nodes[s].g + cost;
+        if (g >= nodes[n].g) return;
+        nodes[n].g = g;
+        nodes[n].parent = s;
+        if (nodes[n].closed == iteration) {
+          nodes[n].incons = true;
+        } else {
+          push(n);
+        }
+      };
+      if (nodes[s].start >= 0) {
+        // From the request's sole (off the state grid): snap each step of the set.
+        Pose2 local = sole;
+        local.x -= map->grid().origin_x, local.y -= map->grid().origin_y;
+        for (const StepDisplacement& d : o.footsteps) {
+          int ix = 0, iy = 0, bin = 0;
+          if (!snap(local, swing, d, &ix, &iy, &bin)) continue;
+          const int n = state(ix, iy, bin, swing, goal);
+          if (n >= 0) relax(n, stepCost(sole, nodePose(nodes[n])));
+        }
+      } else {
+        const int ix = nodes[s].ix, iy = nodes[s].iy, bin = nodes[s].bin;
+        for (const Successor& d : table[int(foot)][bin]) {
+          const int nb = ((bin + d.dbin) % o.num_angle_bins + o.num_angle_bins) % o.num_angle_bins;
+          relax(state(ix + d.dix, iy + d.diy, nb, swing, goal), d.cost);
+        }
+      }
+    }
+    return Stop::kDone;
+  }
+};
+
+FootstepPlanner::FootstepPlanner(FootstepPlannerOptions options)
+    : options_(std::move(options)), impl_(std::make_unique<Impl>(options_)) {}
+FootstepPlanner::~FootstepPlanner() = default;
+FootstepPlanner::FootstepPlanner(FootstepPlanner&& other) noexcept
+    : options_(std::move(other.options_)), impl_(std::make_unique<Impl>(options_)) {}
+FootstepPlanner& FootstepPlanner::operator=(FootstepPlanner&& other) noexcept {
+  options_ = std::move(other.options_);
+  impl_ = std::make_unique<Impl>(options_);
+  return *this;
+}
+
+Pose2 FootstepPlanner::standingSole(const Pose2& body, Foot foot) const {
+  const double half = options_.foot_separation / 2;
+  return compose(body, {0, foot == Foot::kLeft ? half : -half, 0});
+}
+
+namespace {
+
+Pose2 bodyOf(const Pose2& left, const Pose2& right) {
+  return {(left.x + right.x) / 2, (left.y + right.y) / 2,
+          wrapAngle(right.yaw + wrapAngle(left.yaw - right.yaw) / 2)};
+}
+
+}  // namespace
+
+PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& request) {
+  const Clock::time_point t0 = Clock::now();
+  PlanResult result;
+  Impl& m = *impl_;
+  const FootstepPlannerOptions& o = options_;
+  const double budget = request.time_budget >= 0 ? request.time_budget : o.allocated_time;
+  const auto finish = [&](PlanStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.time_total = seconds(t0);
+    return result;
+  };
+  try {
+    const Pose2 start_sole[2] = {request.left, request.right};
+    for (const Pose2& p : {request.left, request.right, request.goal})
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
+        return finish(PlanStatus::kInfeasibleStart, "a pose of the request is not finite");
+    if (map.empty()) return finish(PlanStatus::kInfeasibleStart, "the map is empty");
+    if (request.first_foot != -1 && request.first_foot != int(Foot::kLeft) && request.first_foot != int(Foot::kRight))
+      return finish(PlanStatus::kInfeasibleStart, "first_foot must be -1, 0 (left) or 1 (right)");
+    for (const Foot f : {Foot::kLeft, Foot::kRight})
+      if (!m.feet.free(map, start_sole[int(f)], f))
+        return finish(PlanStatus::kInfeasibleStart,
+                      std::string("the ") + ode_humanoid_sim::toString(f) + " foot of the start overlaps an obstacle or leaves the map");
+
+    // The goal stance, or the nearest free one within the tolerance.
+    const auto stanceFree = [&](const Pose2& body) {
+      return m.feet.free(map, standingSole(body, Foot::kLeft), Foot::kLeft) &&
+             m.feet.free(map, standingSole(body, Foot::kRight), Foot::kRight);
+    };
+    Pose2 goal = request.goal;
+    if (!stanceFree(goal)) {
+      struct Candidate {
+        double score;
+        Pose2 pose;
+      };
+      std::vector<Candidate> candidates;
+      const int nxy = int(o.goal_tolerance_xy / o.cell_size), nyaw = int(o.goal_tolerance_yaw / m.bin_width);
+      for (int i = -nxy; i <= nxy; ++i)
+        for (int j = -nxy; j <= nxy; ++j)
+          for (int k = -nyaw; k <= nyaw; ++k) {
+            const double dx = i * o.cell_size, dy = j * o.cell_size;
+            if (std::hypot(dx, dy) > o.goal_tolerance_xy + 1e-9) continue;
+            candidates.push_back({std::hypot(dx, dy) + 0.1 * std::abs(k * m.bin_width),
+                                  {goal.x + dx, goal.y + dy, wrapAngle(goal.yaw + k * m.bin_width)}});
+          }
+      std::stable_sort(candidates.begin(), candidates.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+      const auto it = std::find_if(candidates.begin(), candidates.end(),
+                                   [&](const Candidate& c) { return stanceFree(c.pose); });
+      if (it == candidates.end())
+        return finish(PlanStatus::kInfeasibleGoal,
+                      fmt("no free stance at the goal: both feet standing within %.3f m and %.3f rad of it overlap an "
+                          "obstacle or leave the map",
+                          o.goal_tolerance_xy, o.goal_tolerance_yaw));
+      result.reason = fmt("the goal stance collides; the free stance %.3f m, %.3f rad from it is planned to",
+                          std::hypot(it->pose.x - goal.x, it->pose.y - goal.y),
+                          std::abs(wrapAngle(it->pose.yaw - goal.yaw)));
+      goal = it->pose;
+    }
+
+    // The heuristic: cached while the map and the goal stay the same.
+    const uint64_t map_hash = hashMap(map.grid());
+    const auto sameGoal = [&](const Pose2& a) { return a.x == goal.x && a.y == goal.y && a.yaw == goal.yaw; };
+    if (map_hash != m.field_map || !sameGoal(m.field_goal) || m.field.dist.empty()) {
+      m.field.build(map, std::max(o.heuristic_cell_size, map.grid().resolution), m.feet.inscribedRadius());
+      std::vector<std::pair<double, double>> seeds;
+      for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+        const Pose2 c = m.feet.centre(standingSole(goal, f), f);
+        seeds.push_back({c.x, c.y});
+      }
+      m.field.run(seeds);
+      m.field_map = map_hash;
+      m.field_goal = goal;
+    }
+    m.map = &map;
+
+    // The goal cannot be reached from the start (no way for a foot's centre): plan to the
+    // reachable stance nearest to it instead.
+    const auto reachable = [&](const Pose2& sole, Foot f) {
+      const Pose2 c = m.feet.centre(sole, f);
+      return std::isfinite(m.field.at(c.x, c.y));
+    };
+    if (!reachable(request.left, Foot::kLeft) && !reachable(request.right, Foot::kRight)) {
+      if (m.depth > 0) return finish(PlanStatus::kApproximate, "the stand-in goal cannot be reached either");
+      DistanceField from_start = m.field;
+      std::vector<std::pair<double, double>> seeds;
+      for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+        const Pose2 c = m.feet.centre(start_sole[int(f)], f);
+        seeds.push_back({c.x, c.y});
+      }
+      from_start.run(seeds);
+      std::vector<std::pair<double, int>> cells;
+      for (int i = 0; i < from_start.w * from_start.h; ++i)
+        if (std::isfinite(from_start.dist[i]))
+          cells.push_back({std::hypot(from_start.ox + (i % from_start.w + 0.5) * from_start.cell - goal.x,
+                                      from_start.oy + (i / from_start.w + 0.5) * from_start.cell - goal.y),
+                           i});
+      std::sort(cells.begin(), cells.end());
+      for (const auto& [d, i] : cells) {
+        for (int k = 0; k < 8; ++k) {
+          const Pose2 body{from_start.ox + (i % from_start.w + 0.5) * from_start.cell,
+                           from_start.oy + (i / from_start.w + 0.5) * from_start.cell,
+                           wrapAngle(goal.yaw + (k % 2 ? 1 : -1) * ((k + 1) / 2) * M_PI / 4)};
+          if (!stanceFree(body)) continue;
+          bool both = true;  // both feet of the stand-in reachable from the start
+          for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+            const Pose2 c = m.feet.centre(standingSole(body, f), f);
+            both = both && std::isfinite(from_start.at(c.x, c.y));
+          }
+          if (!both) continue;
+          PlanRequest closer = request;
+          closer.goal = body;
+          closer.time_budget = std::max(0.0, budget - seconds(t0));
+          ++m.depth;
+          PlanResult r = plan(map, closer);
+          --m.depth;
+          r.time_total = seconds(t0);
+          if (r.ok()) {
+            r.status = PlanStatus::kApproximate;
+            r.reason = fmt("the goal cannot be reached from the start (no free way for the feet); the plan ends at the "
+                           "closest reachable stance, %.3f m from the goal",
+                           d);
+          }
+          return r;
+        }
+      }
+      return finish(PlanStatus::kApproximate, "the goal cannot be reached and no other stance is free");
+    }
+    result.goal = goal;
+    // The robot already stands there.
+    {
+      const Pose2 gl = standingSole(goal, Foot::kLeft), gr = standingSole(goal, Foot::kRight);
+      if (std::hypot(gl.x - request.left.x, gl.y - request.left.y) < 1e-6 &&
+          std::hypot(gr.x - request.right.x, gr.y - request.right.y) < 1e-6 &&
+          std::abs(wrapAngle(gl.yaw - request.left.yaw)) < 1e-6 && std::abs(wrapAngle(gr.yaw - request.right.yaw)) < 1e-6) {
+        result.epsilon = 1;
+        result.solutions = 1;
+        result.time_to_first = seconds(t0);
+        return finish(PlanStatus::kSolved, "");
+      }
+    }
+
+    // The body path (OMPL), alongside.
+    result.body_path = planBodyPath(map, o, bodyOf(request.left, request.right), goal, &result.body_path_reason);
+
+    // ARA*.
+    m.index.clear();
+    m.nodes.clear();
+    m.heap.clear();
+    m.start_poses.clear();
+    m.goal_sole[0] = standingSole(goal, Foot::kLeft);
+    m.goal_sole[1] = standingSole(goal, Foot::kRight);
+    m.goal_g = kInf;
+    m.goal_parent = -1;
+    m.eps = o.initial_epsilon;
+    m.iteration = 1;
+    for (const Foot stance : {Foot::kLeft, Foot::kRight}) {
+      // The stance foot stays: the other one moves first.
+      if (request.first_foot >= 0 && int(ode_humanoid_sim::other(stance)) != request.first_foot) continue;
+      Node n;
+      n.foot = stance;
+      n.free = true;
+      n.start = int(m.start_poses.size());
+      m.start_poses.push_back(start_sole[int(stance)]);
+      n.g = 0;
+      n.h = m.heuristic(start_sole[int(stance)], stance, goal);
+      if (!std::isfinite(n.h)) continue;
+      m.nodes.push_back(n);
+      m.push(int(m.nodes.size()) - 1);
+    }
+    if (m.heap.empty())
+      return finish(PlanStatus::kApproximate, "the foot that moves first has no way to the goal");
+
+    // Steps of the path found (start state excluded), from the goal back.
+    const auto extract = [&](int last, std::vector<Footstep>* steps) {
+      std::vector<int> chain;
+      for (int n = last; n >= 0; n = m.nodes[n].parent) chain.push_back(n);
+      std::reverse(chain.begin(), chain.end());
+      steps->clear();
+      for (size_t i = 1; i < chain.size(); ++i)
+        steps->push_back({m.nodes[chain[i]].foot, m.nodePose(m.nodes[chain[i]]), 0});
+      return chain.front();
+    };
+    // Durations and the cost of the steps, as executed from the request's stance.
+    const auto finishSteps = [&](std::vector<Footstep>* steps) {
+      Pose2 feet_now[2] = {request.left, request.right};
+      double cost = 0;
+      std::vector<Footstep> kept;
+      for (Footstep s : *steps) {
+        Pose2& moving = feet_now[int(s.foot)];
+        const double travel = std::hypot(s.target.x - moving.x, s.target.y - moving.y);
+        if (travel < 1e-9 && std::abs(wrapAngle(s.target.yaw - moving.yaw)) < 1e-9) continue;
+        cost += m.stepCost(feet_now[1 - int(s.foot)], s.target);
+        s.duration = std::max({o.step_duration, o.min_duration, travel / o.max_foot_speed * (1 + 1e-6)});
+        moving = s.target;
+        kept.push_back(s);
+      }
+      steps->swap(kept);
+      return cost;
+    };
+    const auto record = [&]() {
+      std::vector<Footstep> steps;
+      extract(m.goal_parent, &steps);
+      const Foot last = m.nodes[m.goal_parent].foot, other = ode_humanoid_sim::other(last);
+      steps.push_back({other, m.goal_sole[int(other)], 0});
+      steps.push_back({last, m.goal_sole[int(last)], 0});
+      const double cost = finishSteps(&steps);
+      result.iterations.push_back({seconds(t0), m.eps, cost});
+      if (result.solutions > 0 && cost >= result.cost - 1e-9) {
+        result.epsilon = m.eps;  // the same plan, now proven within a smaller bound
+        return;
+      }
+      if (result.solutions == 0) result.time_to_first = seconds(t0);
+      result.steps = std::move(steps);
+      result.cost = cost;
+      result.epsilon = m.eps;
+      ++result.solutions;
+    };
+
+    Impl::Stop stop = m.improvePath(goal, t0, budget, &result.expansions);
+    if (stop == Impl::Stop::kDone && m.goal_parent >= 0) record();
+    while (stop == Impl::Stop::kDone && m.goal_parent >= 0 && m.eps > 1 && !o.search_until_first_solution) {
+      m.eps = std::max(1.0, m.eps - o.epsilon_decrease);
+      ++m.iteration;
+      // ARA*: the states improved after their expansion (INCONS) join OPEN; OPEN is re-keyed.
+      for (size_t i = 0; i < m.nodes.size(); ++i)
+        if (m.nodes[i].incons) {
+          m.nodes[i].incons = false;
+          if (m.nodes[i].heap < 0) m.heap.push_back(int(i));
+        }
+      m.rebuildHeap();
+      stop = m.improvePath(goal, t0, budget, &result.expansions);
+      if (stop == Impl::Stop::kDone) record();
+    }
+    if (result.solutions == 0 && m.goal_parent >= 0) {
+      record();  // found within the budget, the iteration not completed
+      result.epsilon = m.eps;
+    }
+    if (result.solutions > 0) return finish(PlanStatus::kSolved, result.reason);
+
+    if (stop == Impl::Stop::kTime)
+      return finish(PlanStatus::kTimeout, fmt("no plan within the time budget of %.3f s (%.0f states)", budget,
+                                              double(m.nodes.size())));
+    // No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
+    int best = -1;
+    for (size_t i = 0; i < m.nodes.size(); ++i)
+      if (m.nodes[i].free && std::isfinite(m.nodes[i].g) && (best < 0 || m.nodes[i].h < m.nodes[best].h)) best = int(i);
+    std::vector<Footstep> steps;
+    extract(best, &steps);
+    const Foot last = m.nodes[best].foot, other = ode_humanoid_sim::other(last);
+    const Pose2 sole = m.nodePose(m.nodes[best]);
+    const Pose2 beside = compose(sole, {0, last == Foot::kLeft ? -o.foot_separation : o.foot_separation, 0});
+    if (m.feet.free(map, beside, other)) steps.push_back({other, beside, 0});
+    result.cost = finishSteps(&steps);
+    result.steps = std::move(steps);
+    result.epsilon = m.eps;
+    result.goal = bodyOf(last == Foot::kLeft ? sole : beside, last == Foot::kLeft ? beside : sole);
+    const std::string why = stop == Impl::Stop::kStates
+                                ? fmt("the search reached its limit of %.0f states", double(o.max_states))
+                                : std::string("no footstep sequence reaches the goal");
+    return finish(PlanStatus::kApproximate,
+                  why + fmt("; the plan ends at the closest stance reached, %.3f m from the goal",
+                            std::hypot(result.goal.x - goal.x, result.goal.y - goal.y)));
+  } catch (const std::exception& e) {
+    result.steps.clear();
+    return finish(PlanStatus::kTimeout, std::string("planning failed: ") + e.what());
+  }
+}
+
+}  // namespace footstep_planner

@@ -1,0 +1,254 @@
+// The anytime footstep search on generated maps. Plans are checked independently of the
+// planner's collision code: every foot rectangle sampled every 5 mm against the grid's cells,
+// every step against the set's bounds (and the walking controller's checkSteps for our robot).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "footstep_planner/footstep_search.h"
+#include "footstep_planner/test_maps.h"
+
+namespace footstep_planner {
+namespace {
+
+using ode_humanoid_sim::compose;
+using ode_humanoid_sim::relative;
+using ode_humanoid_sim::wrapAngle;
+
+struct Query {
+  std::string map;
+  Pose2 start, goal;  // body poses
+};
+
+const std::vector<Query>& queries() {
+  static const std::vector<Query> q = {
+      {"corridor", {0.5, 0.5, M_PI / 2}, {3.5, 0.5, -M_PI / 2}},
+      {"narrow_gap", {1.0, 1.0, 0}, {1.0, 3.0, M_PI}},
+      {"clutter", {0.4, 0.4, M_PI / 4}, {3.6, 3.6, M_PI / 4}},
+      {"city_blocks", {2.8, 1.75, 0}, {5.8, 4.2, 0}},
+  };
+  return q;
+}
+
+Pose2 sole(const FootstepPlannerOptions& o, const Pose2& body, Foot f) {
+  return compose(body, {0, (f == Foot::kLeft ? 0.5 : -0.5) * o.foot_separation, 0});
+}
+
+PlanRequest request(const FootstepPlannerOptions& o, const Pose2& start, const Pose2& goal) {
+  PlanRequest r;
+  r.left = sole(o, start, Foot::kLeft);
+  r.right = sole(o, start, Foot::kRight);
+  r.goal = goal;
+  return r;
+}
+
+// An occupied (or off-map) cell under the foot rectangle, sampled every 5 mm and on its outline.
+bool footHitsObstacle(const OccupancyGrid& g, const FootstepPlannerOptions& o, const Pose2& s, Foot f) {
+  const Pose2 c = compose(s, {o.origin_shift_x, f == Foot::kLeft ? o.origin_shift_y : -o.origin_shift_y, 0});
+  const int nx = int(std::ceil(o.foot_size_x / 0.005)), ny = int(std::ceil(o.foot_size_y / 0.005));
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= ny; ++j) {
+      const Pose2 p = compose(c, {(double(i) / nx - 0.5) * o.foot_size_x, (double(j) / ny - 0.5) * o.foot_size_y, 0});
+      int ix, iy;
+      if (!g.cellOf(p.x, p.y, &ix, &iy) || OccupancyGrid::isObstacle(g.at(ix, iy))) return true;
+    }
+  return false;
+}
+
+// Every step: alternate feet, inside the set's bounds, no foot on an obstacle, a duration the
+// controller accepts; the last two stand side by side at `goal`.
+void expectValidPlan(const OccupancyGrid& g, const FootstepPlannerOptions& o, const PlanRequest& r,
+                     const PlanResult& p, const Pose2& goal) {
+  Pose2 feet[2] = {r.left, r.right};
+  for (size_t i = 0; i < p.steps.size(); ++i) {
+    const Footstep& s = p.steps[i];
+    if (i > 0) {
+      EXPECT_NE(s.foot, p.steps[i - 1].foot) << "step " << i;
+    }
+    const Pose2 rel = relative(feet[1 - int(s.foot)], s.target);
+    const double side = s.foot == Foot::kLeft ? 1 : -1;
+    const double x = rel.x, y = side * rel.y, th = side * rel.yaw;
+    // Inside foot/max/..., or one of the set's steps (which may lie beyond them) up to the
+    // state grid's rounding: half a cell's diagonal, half an angle bin.
+    bool in_set = false;
+    for (const StepDisplacement& d : o.footsteps)
+      in_set = in_set || (std::hypot(x - d.x, y - d.y) <= o.cell_size * M_SQRT1_2 + 1e-6 &&
+                          std::abs(wrapAngle(th - d.theta)) <= M_PI / o.num_angle_bins + 1e-6);
+    EXPECT_TRUE(in_set || (x <= o.max_step.x + 1e-6 && x >= o.max_inverse_step.x - 1e-6 && y <= o.max_step.y + 1e-6 &&
+                           y >= o.max_inverse_step.y - 1e-6 && th <= o.max_step.theta + 1e-6 &&
+                           th >= o.max_inverse_step.theta - 1e-6))
+        << "step " << i << " (" << x << ", " << y << ", " << th << ") out of bounds";
+    EXPECT_FALSE(footHitsObstacle(g, o, s.target, s.foot)) << "step " << i << " at " << s.target.x << ", " << s.target.y;
+    const double travel = std::hypot(s.target.x - feet[int(s.foot)].x, s.target.y - feet[int(s.foot)].y);
+    EXPECT_GE(s.duration, o.min_duration);
+    EXPECT_GE(s.duration * o.max_foot_speed, travel * (1 - 1e-9));
+    feet[int(s.foot)] = s.target;
+  }
+  for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+    const Pose2 want = sole(o, goal, f);
+    EXPECT_NEAR(feet[int(f)].x, want.x, 1e-6) << ode_humanoid_sim::toString(f);
+    EXPECT_NEAR(feet[int(f)].y, want.y, 1e-6) << ode_humanoid_sim::toString(f);
+    EXPECT_NEAR(wrapAngle(feet[int(f)].yaw - want.yaw), 0, 1e-6) << ode_humanoid_sim::toString(f);
+  }
+}
+
+class FootstepSearch : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    asimo_ = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
+    asimo_.allocated_time = 2.0;
+    humanoid_ = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_humanoid.yaml");
+    for (const std::string& name : test_maps::names()) maps_[name] = DistanceMap(test_maps::make(name));
+  }
+  static FootstepPlannerOptions asimo_, humanoid_;
+  static std::map<std::string, DistanceMap> maps_;
+};
+FootstepPlannerOptions FootstepSearch::asimo_, FootstepSearch::humanoid_;
+std::map<std::string, DistanceMap> FootstepSearch::maps_;
+
+TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImproveToEpsilonOne) {
+  FootstepPlanner planner(asimo_);
+  for (const Query& q : queries()) {
+    SCOPED_TRACE(q.map);
+    const DistanceMap& map = maps_.at(q.map);
+    const PlanRequest r = request(asimo_, q.start, q.goal);
+    const PlanResult p = planner.plan(map, r);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    ASSERT_GE(p.steps.size(), 4u);
+    expectValidPlan(map.grid(), asimo_, r, p, q.goal);
+    EXPECT_FALSE(p.body_path.empty()) << p.body_path_reason;
+    // Anytime: every iteration's plan costs no more than the one before; the first is inflated.
+    ASSERT_FALSE(p.iterations.empty());
+    EXPECT_DOUBLE_EQ(p.iterations.front().epsilon, asimo_.initial_epsilon);
+    for (size_t i = 1; i < p.iterations.size(); ++i) {
+      EXPECT_LE(p.iterations[i].cost, p.iterations[i - 1].cost + 1e-9);
+      EXPECT_LT(p.iterations[i].epsilon, p.iterations[i - 1].epsilon);
+    }
+    EXPECT_NEAR(p.cost, p.iterations.back().cost, 1e-9);
+    // The cost is the set's: each step's length from the stance sole plus step_cost.
+    double cost = 0;
+    Pose2 feet[2] = {r.left, r.right};
+    for (const Footstep& s : p.steps) {
+      cost += std::hypot(s.target.x - feet[1 - int(s.foot)].x, s.target.y - feet[1 - int(s.foot)].y) + asimo_.step_cost;
+      feet[int(s.foot)] = s.target;
+    }
+    EXPECT_NEAR(p.cost, cost, 1e-6);
+    std::printf("[ timing ] %-12s first %.2f ms (eps %.1f), final %.1f ms eps %.2f, %ld expansions, %zu steps, "
+                "cost %.3f (first %.3f)\n",
+                q.map.c_str(), 1e3 * p.time_to_first, p.iterations.front().epsilon, 1e3 * p.time_total, p.epsilon,
+                p.expansions, p.steps.size(), p.cost, p.iterations.front().cost);
+  }
+}
+
+TEST_F(FootstepSearch, HumanoidPlanPassesTheWalkingControllersCheck) {
+  FootstepPlanner planner(humanoid_);
+  const ode_humanoid_sim::StepLimits limits = ode_humanoid_sim::loadStepLimits(STEP_LIMITS);
+  const DistanceMap& map = maps_.at("narrow_gap");
+  const PlanRequest r = request(humanoid_, {2.4, 1.5, 0.3}, {3.3, 2.5, M_PI / 2});
+  const PlanResult p = planner.plan(map, r);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  expectValidPlan(map.grid(), humanoid_, r, p, r.goal);
+  const auto v = ode_humanoid_sim::checkSteps(limits, r.left, r.right, p.steps);
+  EXPECT_TRUE(v.ok()) << v.message;
+  std::printf("[ timing ] humanoid gap: first %.2f ms, final %.1f ms eps %.2f, %ld expansions, %zu steps\n",
+              1e3 * p.time_to_first, 1e3 * p.time_total, p.epsilon, p.expansions, p.steps.size());
+}
+
+TEST_F(FootstepSearch, EasyMapConvergesToEpsilonOne) {
+  OccupancyGrid room(200, 200, 0.01, 0, 0);
+  FootstepPlanner planner(asimo_);
+  const PlanRequest r = request(asimo_, {0.5, 0.5, 0}, {1.5, 1.2, 0.5});
+  const PlanResult p = planner.plan(DistanceMap(room), r);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_DOUBLE_EQ(p.epsilon, 1.0);
+  EXPECT_GE(p.iterations.size(), 2u);
+  expectValidPlan(room, asimo_, r, p, r.goal);
+  // Optimal at least against a straight line: each stride covers at most the longest step.
+  EXPECT_GE(p.steps.size(), size_t(std::floor(std::hypot(1.0, 0.7) / 0.26)));
+}
+
+TEST_F(FootstepSearch, UnreachableGoalIsApproximateWithReason) {
+  // The goal is shut in a box of walls in the middle of a room.
+  OccupancyGrid g(300, 300, 0.01, 0, 0);
+  for (int i = 150; i < 270; ++i)
+    for (int k = 0; k < 5; ++k) g.at(i, 150 + k) = g.at(i, 265 + k) = g.at(150 + k, i) = g.at(265 + k, i) = OccupancyGrid::kOccupied;
+  const DistanceMap map(g);
+  FootstepPlanner planner(asimo_);
+  const PlanRequest r = request(asimo_, {0.5, 0.5, 0}, {2.1, 2.1, 0});
+  const PlanResult p = planner.plan(map, r);
+  ASSERT_TRUE(p.status == PlanStatus::kApproximate || p.status == PlanStatus::kInfeasibleGoal) << toString(p.status);
+  EXPECT_FALSE(p.reason.empty());
+  ASSERT_EQ(p.status, PlanStatus::kApproximate) << p.reason;
+  // It ends outside the box, nearer the goal than the start, standing.
+  expectValidPlan(g, asimo_, r, p, p.goal);
+  EXPECT_LT(std::hypot(p.goal.x - 2.1, p.goal.y - 2.1), std::hypot(0.5 - 2.1, 0.5 - 2.1) - 0.5);
+  EXPECT_TRUE(p.goal.x < 1.5 || p.goal.y < 1.5);
+}
+
+TEST_F(FootstepSearch, GoalInAWallIsInfeasible) {
+  FootstepPlanner planner(asimo_);
+  const PlanResult p = planner.plan(maps_.at("narrow_gap"), request(asimo_, {1.0, 1.0, 0}, {1.0, 2.0, 0}));
+  EXPECT_EQ(p.status, PlanStatus::kInfeasibleGoal);
+  EXPECT_NE(p.reason.find("goal"), std::string::npos) << p.reason;
+  EXPECT_TRUE(p.steps.empty());
+}
+
+TEST_F(FootstepSearch, StartInAWallIsInfeasible) {
+  FootstepPlanner planner(asimo_);
+  const PlanResult p = planner.plan(maps_.at("narrow_gap"), request(asimo_, {1.0, 1.97, 0}, {1.0, 3.0, 0}));
+  EXPECT_EQ(p.status, PlanStatus::kInfeasibleStart);
+  EXPECT_NE(p.reason.find("foot"), std::string::npos) << p.reason;
+  const PlanResult off = planner.plan(maps_.at("narrow_gap"), request(asimo_, {-1.0, 1.0, 0}, {1.0, 3.0, 0}));
+  EXPECT_EQ(off.status, PlanStatus::kInfeasibleStart);
+}
+
+TEST_F(FootstepSearch, SameInputsSamePlan) {
+  const Query& q = queries()[2];
+  FootstepPlanner a(asimo_), b(asimo_);
+  const PlanRequest r = request(asimo_, q.start, q.goal);
+  const PlanResult pa = a.plan(maps_.at(q.map), r), pb = b.plan(maps_.at(q.map), r), pa2 = a.plan(maps_.at(q.map), r);
+  for (const PlanResult* p : {&pb, &pa2}) {
+    ASSERT_EQ(p->steps.size(), pa.steps.size());
+    for (size_t i = 0; i < pa.steps.size(); ++i) {
+      EXPECT_EQ(p->steps[i].foot, pa.steps[i].foot);
+      EXPECT_EQ(p->steps[i].target.x, pa.steps[i].target.x);
+      EXPECT_EQ(p->steps[i].target.y, pa.steps[i].target.y);
+      EXPECT_EQ(p->steps[i].target.yaw, pa.steps[i].target.yaw);
+    }
+    EXPECT_EQ(p->expansions, pa.expansions);
+    ASSERT_EQ(p->body_path.size(), pa.body_path.size());
+    for (size_t i = 0; i < pa.body_path.size(); ++i) EXPECT_EQ(p->body_path[i].x, pa.body_path[i].x);
+  }
+}
+
+TEST_F(FootstepSearch, FirstFootHonoured) {
+  FootstepPlanner planner(asimo_);
+  const Query& q = queries()[3];
+  for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+    PlanRequest r = request(asimo_, q.start, q.goal);
+    r.first_foot = int(f);
+    const PlanResult p = planner.plan(maps_.at(q.map), r);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    ASSERT_FALSE(p.steps.empty());
+    EXPECT_EQ(p.steps.front().foot, f);
+    expectValidPlan(maps_.at(q.map).grid(), asimo_, r, p, q.goal);
+  }
+}
+
+TEST_F(FootstepSearch, BodyPathKeepsTheStandingFootprintFree) {
+  FootstepPlanner planner(asimo_);
+  const Query& q = queries()[0];
+  const PlanResult p = planner.plan(maps_.at(q.map), request(asimo_, q.start, q.goal));
+  ASSERT_GE(p.body_path.size(), 2u);
+  EXPECT_NEAR(p.body_path.front().x, q.start.x, 1e-6);
+  EXPECT_NEAR(p.body_path.back().y, q.goal.y, 1e-6);
+  const OccupancyGrid& g = maps_.at(q.map).grid();
+  for (const Pose2& b : p.body_path)
+    for (const Foot f : {Foot::kLeft, Foot::kRight})
+      EXPECT_FALSE(footHitsObstacle(g, asimo_, sole(asimo_, b, f), f)) << b.x << ", " << b.y;
+}
+
+}  // namespace
+}  // namespace footstep_planner

@@ -1,0 +1,152 @@
+// The footstep sets: ours inside the walking controller's limits, humanoid_navigation's ASIMO
+// and NAO sets loaded as published, errors naming the file and key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "footstep_planner/footstep_set.h"
+#include "ode_humanoid_sim/input_error.h"
+
+namespace footstep_planner {
+namespace {
+
+using ode_humanoid_sim::Foot;
+using ode_humanoid_sim::Footstep;
+using ode_humanoid_sim::Pose2;
+
+TEST(FootstepSet, HumanoidStepsPassTheWalkingControllersLimitsForBothFeet) {
+  const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_humanoid.yaml");
+  const ode_humanoid_sim::StepLimits limits = ode_humanoid_sim::loadStepLimits(STEP_LIMITS);
+  EXPECT_DOUBLE_EQ(o.foot_separation, limits.standing_separation);
+  EXPECT_DOUBLE_EQ(o.foot_size_x, limits.foot_length);
+  EXPECT_DOUBLE_EQ(o.foot_size_y, limits.foot_width);
+  EXPECT_DOUBLE_EQ(o.origin_shift_x, limits.foot_front_offset);
+  EXPECT_DOUBLE_EQ(o.min_duration, limits.min_duration);
+  EXPECT_DOUBLE_EQ(o.max_foot_speed, limits.max_foot_speed);
+  ASSERT_GE(o.footsteps.size(), 8u);
+  // From a standing stance, at some heading: each step of the set, by either foot.
+  const Pose2 body{1.3, -0.4, 0.7};
+  const Pose2 left = ode_humanoid_sim::compose(body, {0, limits.standing_separation / 2, 0});
+  const Pose2 right = ode_humanoid_sim::compose(body, {0, -limits.standing_separation / 2, 0});
+  for (size_t i = 0; i < o.footsteps.size(); ++i) {
+    const StepDisplacement& d = o.footsteps[i];
+    for (const Foot swing : {Foot::kLeft, Foot::kRight}) {
+      const Pose2& stance = swing == Foot::kLeft ? right : left;
+      const Pose2& from = swing == Foot::kLeft ? left : right;
+      const double side = swing == Foot::kLeft ? 1 : -1;
+      Footstep step{swing, ode_humanoid_sim::compose(stance, {d.x, side * d.y, side * d.theta}), 0};
+      const double travel = std::hypot(step.target.x - from.x, step.target.y - from.y);
+      step.duration = std::max(o.step_duration, travel / limits.max_foot_speed * 1.0001);
+      const auto v = ode_humanoid_sim::checkSteps(limits, left, right, {step});
+      EXPECT_TRUE(v.ok()) << "entry " << i << ": " << v.message;
+    }
+  }
+  // The bounds of the planner's own (closing) steps: at their corners, still inside.
+  for (const double x : {o.max_inverse_step.x, o.max_step.x})
+    for (const double y : {o.max_inverse_step.y, o.max_step.y}) {
+      Footstep step{Foot::kLeft, ode_humanoid_sim::compose(right, {x, y, 0}), 3.0};
+      EXPECT_TRUE(ode_humanoid_sim::checkSteps(limits, left, right, {step}).ok()) << x << ", " << y;
+    }
+  EXPECT_LE(o.max_step.theta, limits.max_yaw);
+  EXPECT_GE(o.max_inverse_step.theta, -limits.max_yaw);
+}
+
+TEST(FootstepSet, LoadsHumanoidNavigationsAsimoSet) {
+  const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
+  ASSERT_EQ(o.footsteps.size(), 14u);
+  EXPECT_DOUBLE_EQ(o.footsteps[1].x, 0.22);
+  EXPECT_DOUBLE_EQ(o.footsteps[3].theta, 0.70);
+  EXPECT_DOUBLE_EQ(o.footsteps[13].theta, -0.25);
+  EXPECT_DOUBLE_EQ(o.foot_size_x, 0.16);
+  EXPECT_DOUBLE_EQ(o.foot_size_y, 0.10);
+  EXPECT_DOUBLE_EQ(o.foot_separation, 0.14);
+  EXPECT_DOUBLE_EQ(o.max_step.y, 0.28);
+  EXPECT_DOUBLE_EQ(o.max_inverse_step.theta, -0.4);
+  EXPECT_DOUBLE_EQ(o.step_cost, 0.1);
+  EXPECT_EQ(o.num_angle_bins, 64);
+  EXPECT_EQ(o.step_range_x.size(), 4u);
+  EXPECT_LT(o.min_separation, 0);  // not in the file: unchecked
+  // The bounds (foot/max, step_range): the long step inside, one beyond them not; its set
+  // holds steps outside them too (0.15, 0.11, -0.4), as humanoid_navigation allows.
+  EXPECT_TRUE(o.withinBounds(o.footsteps[1]));
+  EXPECT_FALSE(o.withinBounds(o.footsteps[5]));
+  EXPECT_FALSE(o.withinBounds({0.25, 0.14, 0}));
+  EXPECT_FALSE(o.withinBounds({0.0, 0.10, 0}));
+}
+
+TEST(FootstepSet, LoadsHumanoidNavigationsNaoSet) {
+  const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_nao.yaml");
+  ASSERT_EQ(o.footsteps.size(), 12u);
+  EXPECT_DOUBLE_EQ(o.footsteps[6].x, 0.015);
+  EXPECT_DOUBLE_EQ(o.foot_size_y, 0.088);
+  EXPECT_DOUBLE_EQ(o.origin_shift_y, 0.006);
+  EXPECT_DOUBLE_EQ(o.cell_size, 0.005);
+  EXPECT_EQ(o.num_angle_bins, 128);
+  ASSERT_EQ(o.step_range_x.size(), 12u);
+  // The step_range polygon: (0.07, 0.10) is inside, (0.07, 0.15) beyond its slanted front.
+  EXPECT_TRUE(o.withinBounds({0.07, 0.10, 0}));
+  EXPECT_FALSE(o.withinBounds({0.07, 0.15, 0}));
+}
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) : path_(::testing::TempDir() + "fp_set_" + std::to_string(counter_++) + ".yaml") {
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { std::remove(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  static int counter_;
+  std::string path_;
+};
+int TempFile::counter_ = 0;
+
+std::string loadError(const std::string& text) {
+  const TempFile f(text);
+  try {
+    loadFootstepPlannerOptions(f.path());
+  } catch (const ode_humanoid_sim::InputError& e) {
+    EXPECT_EQ(e.source(), f.path());
+    return e.reason();
+  }
+  return "(no error)";
+}
+
+TEST(FootstepSet, FlatSlashKeysAsRosparamReadsThem) {
+  // humanoid_navigation's older files spell the keys flat.
+  const TempFile f(
+      "footsteps/x: [0.0, 0.1]\nfootsteps/y: [0.14, 0.14]\nfootsteps/theta: [0.0, 0.0]\n"
+      "foot/separation: 0.14\nfoot:\n  max:\n    step/x: 0.15\n");
+  const FootstepPlannerOptions o = loadFootstepPlannerOptions(f.path());
+  ASSERT_EQ(o.footsteps.size(), 2u);
+  EXPECT_DOUBLE_EQ(o.footsteps[1].x, 0.1);
+  EXPECT_DOUBLE_EQ(o.max_step.x, 0.15);
+}
+
+TEST(FootstepSet, ErrorsNameTheFileAndKey) {
+  const std::string steps = "footsteps: {x: [0.0, 0.1], y: [0.14, 0.14], theta: [0.0, 0.0]}\n";
+  EXPECT_NE(loadError("step_cost: 0.1\n").find("footsteps/x"), std::string::npos);
+  EXPECT_NE(loadError("").find("expected a map"), std::string::npos);
+  EXPECT_NE(loadError("footsteps: {x: [0.0, 0.1], y: [0.14], theta: [0.0, 0.0]}\n").find("'footsteps/y'"),
+            std::string::npos);
+  EXPECT_NE(loadError(steps + "foot: {size: {x: wide}}\n").find("'foot/size/x' is not a number"), std::string::npos);
+  EXPECT_NE(loadError(steps + "accuracy: {num_angle_bins: 2}\n").find("'accuracy/num_angle_bins'"), std::string::npos);
+  EXPECT_NE(loadError(steps + "foot: {separation: 0.5}\n").find("'foot/separation'"), std::string::npos);
+  EXPECT_NE(loadError("footsteps: [").find("line"), std::string::npos);
+  // A set entry closer than foot/min_separation.
+  EXPECT_NE(loadError("footsteps: {x: [0.0], y: [0.10], theta: [0.0]}\nfoot: {min_separation: 0.01}\n")
+                .find("entry 0"),
+            std::string::npos);
+  try {
+    loadFootstepPlannerOptions("/nonexistent/footsteps.yaml");
+    ADD_FAILURE() << "no error";
+  } catch (const ode_humanoid_sim::InputError& e) {
+    EXPECT_EQ(e.source(), "/nonexistent/footsteps.yaml");
+  }
+}
+
+}  // namespace
+}  // namespace footstep_planner
