@@ -93,6 +93,8 @@ std::vector<Pose2> planBodyPath(const DistanceMap& map, const FootstepPlannerOpt
   s->setYaw(start.yaw);
   e->setXY(goal.x, goal.y);
   e->setYaw(goal.yaw);
+  space->enforceBounds(s.get());
+  space->enforceBounds(e.get());
   if (!footprint.free(map, centre(start.x, start.y, start.yaw))) {
     *reason = "the standing footprint at the start collides";
     return {};

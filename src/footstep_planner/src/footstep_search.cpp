@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -179,16 +180,19 @@ struct Successor {
   double cost;
 };
 
+// 40 bytes: the search's memory is mostly these.
 struct Node {
-  int ix, iy, bin;
-  Foot foot;           // the foot this state placed last: the stance of the next step
-  bool free;           // false: a colliding placement, kept so that it is not checked again
-  int start = -1;      // >= 0: a start state (its pose is the request's sole, not a cell centre)
-  double g = kInf, v = kInf, h = kInf;
-  int parent = -1;
-  int heap = -1;       // position in the open heap, -1: not in it
-  int closed = 0;      // the iteration that expanded it
-  bool incons = false;
+  int32_t ix = 0, iy = 0;
+  int16_t bin = 0;
+  int8_t start = -1;   // >= 0: a start state (its pose is the request's sole, not a cell centre)
+  Foot foot = Foot::kLeft;  // the foot this state placed last: the stance of the next step
+  bool free = false;   // false: a colliding placement, kept so that it is not checked again
+  bool incons = false; // improved after its expansion in this iteration (ARA*'s INCONS)
+  float h = std::numeric_limits<float>::infinity();
+  double g = kInf;
+  int32_t parent = -1;
+  int32_t heap = -1;   // position in the open heap, -1: not in it
+  int32_t closed = 0;  // the iteration that expanded it
 };
 
 }  // namespace
@@ -352,10 +356,10 @@ struct FootstepPlanner::Impl {
     int* slot = index.find(key, &inserted);
     if (!inserted) return *slot;
     Node n;
-    n.ix = ix, n.iy = iy, n.bin = bin, n.foot = foot;
+    n.ix = ix, n.iy = iy, n.bin = int16_t(bin), n.foot = foot;
     const Pose2 p = nodePose(n);
     n.free = feet.free(*map, p, foot);
-    if (n.free) n.h = heuristic(p, foot, goal);
+    if (n.free) n.h = float(heuristic(p, foot, goal));
     n.free = n.free && std::isfinite(n.h);
     *slot = int(nodes.size());
     nodes.push_back(n);
@@ -387,7 +391,6 @@ struct FootstepPlanner::Impl {
       if (long(nodes.size()) >= o.max_states) return Stop::kStates;
       const int s = pop();
       ++*expansions;
-      nodes[s].v = nodes[s].g;
       nodes[s].closed = iteration;
       const Pose2 sole = nodePose(nodes[s]);
       const Foot foot = nodes[s].foot, swing = ode_humanoid_sim::other(foot);
@@ -602,6 +605,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     // ARA*.
     m.index.clear();
     m.nodes.clear();
+    m.nodes.reserve(size_t(o.max_states) + 64);  // no reallocation peak
     m.heap.clear();
     m.start_poses.clear();
     m.goal_sole[0] = standingSole(goal, Foot::kLeft);
@@ -616,10 +620,10 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
       Node n;
       n.foot = stance;
       n.free = true;
-      n.start = int(m.start_poses.size());
+      n.start = int8_t(m.start_poses.size());
       m.start_poses.push_back(start_sole[int(stance)]);
       n.g = 0;
-      n.h = m.heuristic(start_sole[int(stance)], stance, goal);
+      n.h = float(m.heuristic(start_sole[int(stance)], stance, goal));
       if (!std::isfinite(n.h)) continue;
       m.nodes.push_back(n);
       m.push(int(m.nodes.size()) - 1);

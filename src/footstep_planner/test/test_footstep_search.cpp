@@ -108,7 +108,7 @@ class FootstepSearch : public ::testing::Test {
 FootstepPlannerOptions FootstepSearch::asimo_, FootstepSearch::humanoid_;
 std::map<std::string, DistanceMap> FootstepSearch::maps_;
 
-TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImproveToEpsilonOne) {
+TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImprove) {
   FootstepPlanner planner(asimo_);
   for (const Query& q : queries()) {
     SCOPED_TRACE(q.map);

@@ -55,7 +55,7 @@ struct PlanResult {
   struct Iteration {
     double time, epsilon, cost;   // s since the call began; inflation; cost of its plan
   };
-  std::vector<Iteration> iterations;  // every completed ARA* iteration, in order
+  std::vector<Iteration> iterations;  // every ARA* iteration that ended with a plan, in order
   std::vector<Pose2> body_path;   // the smoothed OMPL body path (empty if OMPL found none)
   std::string body_path_reason;   // why body_path is empty
   Pose2 goal;                     // the goal body pose planned to (another one for kApproximate,
