@@ -17,7 +17,7 @@ find_package(ompl REQUIRED)
 find_package(octomap REQUIRED)
 
 catkin_package(INCLUDE_DIRS include
-  LIBRARIES footstep_planner_maps footstep_planner footstep_planner_obstacles footstep_planner_navigation
+  LIBRARIES footstep_planner_maps footstep_planner footstep_planner_obstacles footstep_planner_navigation footstep_planner_ros
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # The walking controller's step library (ROS-free) from ode_humanoid_sim: its target when built
@@ -36,6 +36,9 @@ target_include_directories(footstep_planner_maps PUBLIC include ${ode_humanoid_s
 target_link_libraries(footstep_planner_maps ${OpenCV_LIBS} yaml-cpp)
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
+add_library(footstep_planner src/footstep_set.cpp src/collision.cpp src/body_path.cpp src/footstep_search.cpp)
+target_include_directories(footstep_planner PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
+target_link_libraries(footstep_planner footstep_planner_maps ${STEP_LIBRARY} ${OMPL_LIBRARIES} yaml-cpp)
 
 # ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
 
@@ -45,24 +48,30 @@ target_include_directories(footstep_planner_navigation PUBLIC include ${ode_huma
 target_link_libraries(footstep_planner_navigation footstep_planner_maps ${STEP_LIBRARY})
 
 # ---- ROS interface and nodes ----
-add_library(footstep_planner_follower_ros src/route_follower_ros.cpp)
-target_include_directories(footstep_planner_follower_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(footstep_planner_follower_ros footstep_planner_navigation ${catkin_LIBRARIES})
-add_dependencies(footstep_planner_follower_ros ${catkin_EXPORTED_TARGETS})
+add_library(footstep_planner_ros src/footstep_planner_ros.cpp src/route_follower_ros.cpp)
+target_include_directories(footstep_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_ros footstep_planner footstep_planner_navigation ${catkin_LIBRARIES})
+add_dependencies(footstep_planner_ros ${catkin_EXPORTED_TARGETS})
+add_executable(footstep_planner_node src/nodes/footstep_planner_node.cpp)
+target_link_libraries(footstep_planner_node footstep_planner_ros)
 add_executable(route_follower_node src/nodes/route_follower_node.cpp)
-target_link_libraries(route_follower_node footstep_planner_follower_ros)
+target_link_libraries(route_follower_node footstep_planner_ros)
+catkin_install_python(PROGRAMS scripts/ril_follow DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS footstep_planner_maps footstep_planner footstep_planner_navigation footstep_planner_ros
+  footstep_planner_node route_follower_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- Tools ----
 add_executable(make_test_maps src/tools/make_test_maps.cpp)
 target_link_libraries(make_test_maps footstep_planner_maps)
 find_package(nlohmann_json 3 REQUIRED)
-if(TARGET footstep_planner)  # TODO(fp-maps): unconditional once the search library is merged
-  add_executable(plan_footsteps src/tools/plan_footsteps.cpp)
-  target_link_libraries(plan_footsteps footstep_planner nlohmann_json::nlohmann_json)
-  # The default footstep set: the ASIMO-like one of humanoid_navigation (the benchmark's).
-  target_compile_definitions(plan_footsteps PRIVATE
-    FOOTSTEP_DEFAULT_SET="${CMAKE_CURRENT_SOURCE_DIR}/config/footsteps_asimo.yaml")
-endif()
+add_executable(plan_footsteps src/tools/plan_footsteps.cpp)
+target_link_libraries(plan_footsteps footstep_planner nlohmann_json::nlohmann_json)
+# The default footstep set: the ASIMO-like one of humanoid_navigation (the benchmark's).
+target_compile_definitions(plan_footsteps PRIVATE
+  FOOTSTEP_DEFAULT_SET="${CMAKE_CURRENT_SOURCE_DIR}/config/footsteps_asimo.yaml")
 
 install(DIRECTORY include/footstep_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -73,6 +82,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_grid_map footstep_planner_maps gtest_main)
 
   # ---- tests: search ----
+  catkin_add_gtest(test_footstep_set test/test_footstep_set.cpp)
+  target_link_libraries(test_footstep_set footstep_planner gtest_main)
+  target_compile_definitions(test_footstep_set PRIVATE STEP_LIMITS="${STEP_LIMITS}"
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  catkin_add_gtest(test_footstep_search test/test_footstep_search.cpp)
+  target_link_libraries(test_footstep_search footstep_planner gtest_main)
+  target_compile_definitions(test_footstep_search PRIVATE STEP_LIMITS="${STEP_LIMITS}"
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
   # ---- tests: obstacle model ----
 
@@ -90,7 +107,7 @@ if(CATKIN_ENABLE_TESTING)
   endif()
   set(RIL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
   catkin_add_gtest(test_route_follower test/test_route_follower.cpp)
-  target_link_libraries(test_route_follower footstep_planner_follower_ros ${RIL_INTERPRETER_ROS} gtest_main)
+  target_link_libraries(test_route_follower footstep_planner_ros ${RIL_INTERPRETER_ROS} gtest_main)
   target_compile_definitions(test_route_follower PRIVATE
     RIL_LEXICON="${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml"
     FIG2_RIL="${RIL_ROOT}/tests/data/golden/fig2_townhall_to_railway.ril"

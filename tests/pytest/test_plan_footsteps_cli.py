@@ -16,10 +16,6 @@ import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DEVEL = ROOT / "devel" / "lib" / "footstep_planner"
-# plan_footsteps is built only with the search library (CMakeLists.txt "Tools"); make_test_maps
-# always is, and its absence fails.
-pytestmark = pytest.mark.skipif(not (DEVEL / "plan_footsteps").exists() and (DEVEL / "make_test_maps").exists(),
-                                reason="plan_footsteps not built: the footstep search library is not in this tree")
 QUERIES = {q["name"]: q for q in yaml.safe_load(
     (ROOT / "src" / "footstep_planner" / "bench" / "queries.yaml").read_text())["queries"]}
 
@@ -81,6 +77,12 @@ def check_plan(result, map_yaml, footsteps_yaml, goal):
     shift = (setting(doc, "foot/origin_shift/x"), setting(doc, "foot/origin_shift/y"))
     max_step = [setting(doc, "foot/max/step/" + k) for k in "x y theta".split()]
     min_step = [setting(doc, "foot/max/inverse/step/" + k) for k in "x y theta".split()]
+    # The published sets hold steps outside their own bounds box (ASIMO's (0.15, 0.11, -0.4)
+    # against an inverse y of 0.12): a step of the set itself is valid too, as in
+    # humanoid_navigation; its pose is snapped to the state grid (cell_size, angle bins).
+    members = list(zip(*(setting(doc, "footsteps/" + k) for k in "x y theta".split())))
+    cell = setting(doc, "accuracy/cell_size")
+    angle_bin = math.tau / setting(doc, "accuracy/num_angle_bins")
     occupied, res, origin = occupied_cells(map_yaml)
 
     feet = {"left": result["start_left"], "right": result["start_right"]}
@@ -94,8 +96,11 @@ def check_plan(result, map_yaml, footsteps_yaml, goal):
         d = relative(stance, pose)
         if foot == "right":  # the set is given for the left foot; the right one is its mirror
             d = [d[0], -d[1], -d[2]]
+        in_set = any(abs(d[0] - m[0]) <= 1.5 * cell and abs(d[1] - m[1]) <= 1.5 * cell and
+                     abs(math.remainder(d[2] - m[2], math.tau)) <= angle_bin for m in members)
         for v, lo, hi, what in zip(d, min_step, max_step, "x y theta".split()):
-            assert lo - 1e-6 <= v <= hi + 1e-6, "step %d (%s): %s %.3f outside [%g, %g]" % (k, foot, what, v, lo, hi)
+            assert in_set or lo - 1e-6 <= v <= hi + 1e-6, \
+                "step %d (%s): %s %.3f outside [%g, %g] and not a step of the set" % (k, foot, what, v, lo, hi)
         feet[foot] = pose
         # no occupied cell under the foot: samples every half cell, 1 mm inside the edges (a
         # foot may touch a cell's side without overlapping it)
