@@ -1,0 +1,103 @@
+// The footstep planner node's ROS interface: goals (topic and service), the obstacle grid,
+// the walking controller's status and executed steps, the plan handed to the controller
+// (its execute_plan service), re-planning, and lock-step acknowledgements; around the
+// ROS-free FootstepPlanner and PlanExecution (package README: names, units, defaults).
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <ril_msgs/ExecutedStep.h>
+#include <ril_msgs/FootstepPlan.h>
+#include <ril_msgs/FootstepPlannerStatus.h>
+#include <ril_msgs/PlanFootsteps.h>
+#include <ril_msgs/WalkingStatus.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "footstep_planner/collision.h"
+#include "footstep_planner/footstep_search.h"
+#include "footstep_planner/plan_execution.h"
+
+namespace footstep_planner {
+
+// Translations between ROS messages and the core (no state). gridFromMsg throws
+// std::invalid_argument naming the field at fault (size, resolution, a rotated origin).
+OccupancyGrid gridFromMsg(const nav_msgs::OccupancyGrid& msg);
+ril_msgs::FootstepPlan planToMsg(const std::vector<Footstep>& steps, int replace_from, const ros::Time& stamp,
+                                 const std::string& frame);
+nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp, const std::string& frame);
+Pose2 poseFromMsg(const geometry_msgs::Pose& pose);
+uint8_t statusCode(PlanStatus status);
+
+class FootstepPlannerRos {
+ public:
+  // Reads every parameter once; throws std::runtime_error (or InputError naming the file) for
+  // a start-up misconfiguration, which the node reports as FATAL.
+  FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  struct Outcome {
+    PlanResult result;
+    uint8_t code = ril_msgs::FootstepPlannerStatus::NO_MAP;
+    std::string reason;
+    int replace_from = -1;
+  };
+
+  void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  bool onPlanService(ril_msgs::PlanFootsteps::Request& req, ril_msgs::PlanFootsteps::Response& res);
+  void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
+  void onExecutedStep(const ril_msgs::ExecutedStep::ConstPtr& msg);
+  void onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg);
+
+  // The goal in the planning frame, or nothing (with the reason) if tf cannot say.
+  std::optional<Pose2> goalInFrame(const geometry_msgs::PoseStamped& goal, std::string* why);
+  // Plans to goal_ from where the feet are (or will be), hands the plan to the controller if
+  // `execute`, publishes path, plan and status.
+  Outcome plan(const std::string& trigger, bool execute);
+  // The plan still avoids the obstacles of the current map; if not, re-plans.
+  void checkPlanAgainstMap();
+  bool ensureStance(std::string* why);
+  const DistanceMap* distanceMap(const Pose2& start, const Pose2& goal);
+  ril_msgs::FootstepPlannerStatus statusMsg(const Outcome& outcome, const std::string& trigger) const;
+  void acknowledgeFrames();
+
+  // Parameters.
+  std::string frame_;
+  double goal_tolerance_xy_, goal_tolerance_yaw_;  // m, rad: a goal this close is the same goal
+  double canvas_margin_, canvas_resolution_;       // m
+  bool execute_approximate_;
+  bool lock_step_, wait_for_map_;
+  std::string consumer_;
+
+  FootstepPlanner planner_;
+  FootChecker feet_;
+  PlanExecution execution_;
+  std::optional<Pose2> goal_;
+  geometry_msgs::PoseStamped goal_msg_;
+  int replans_ = 0;
+
+  nav_msgs::OccupancyGrid::ConstPtr grid_msg_;
+  std::optional<OccupancyGrid> grid_;
+  DistanceMap distance_;
+  bool distance_valid_ = false;  // distance_ is of grid_ and covers the last start and goal
+  ros::Time frame_pending_;      // lock-step: the newest frame not acknowledged yet
+  ros::Time last_frame_;         // the newest frame seen (time going back: a reset)
+  bool has_frame_pending_ = false;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber goal_sub_, grid_sub_, status_sub_, executed_sub_, frame_sub_;
+  ros::Publisher plan_pub_, path_pub_, status_pub_, ack_pub_;
+  ros::ServiceServer plan_srv_;
+  ros::ServiceClient execute_client_;
+};
+
+}  // namespace footstep_planner

@@ -1,0 +1,349 @@
+#include "footstep_planner/footstep_planner_ros.h"
+
+#include <ril_msgs/ExecutePlan.h>
+#include <ril_msgs/FrameAck.h>
+#include <ros/package.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "footstep_planner/planning_map.h"
+
+namespace footstep_planner {
+
+using Status = ril_msgs::FootstepPlannerStatus;
+
+OccupancyGrid gridFromMsg(const nav_msgs::OccupancyGrid& msg) {
+  const auto& info = msg.info;
+  if (!(info.resolution > 0)) throw std::invalid_argument("info.resolution must be > 0");
+  if (msg.data.size() != size_t(info.width) * info.height)
+    throw std::invalid_argument("data has " + std::to_string(msg.data.size()) + " cells, info.width x info.height is " +
+                                std::to_string(size_t(info.width) * info.height));
+  if (std::abs(tf2::getYaw(info.origin.orientation)) > 1e-6)
+    throw std::invalid_argument("info.origin is rotated; expected a grid aligned with its frame");
+  OccupancyGrid grid(int(info.width), int(info.height), info.resolution, info.origin.position.x, info.origin.position.y);
+  for (size_t i = 0; i < msg.data.size(); ++i)
+    grid.cells[i] = msg.data[i] < 0 ? OccupancyGrid::kUnknown
+                                     : (msg.data[i] >= 50 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree);
+  return grid;
+}
+
+ril_msgs::FootstepPlan planToMsg(const std::vector<Footstep>& steps, int replace_from, const ros::Time& stamp,
+                                 const std::string& frame) {
+  ril_msgs::FootstepPlan msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.replace_from = replace_from;
+  for (const Footstep& s : steps) {
+    ril_msgs::Footstep f;
+    f.foot = s.foot == Foot::kLeft ? ril_msgs::Footstep::LEFT : ril_msgs::Footstep::RIGHT;
+    f.x = s.target.x;
+    f.y = s.target.y;
+    f.yaw = s.target.yaw;
+    f.duration = s.duration;
+    msg.steps.push_back(f);
+  }
+  return msg;
+}
+
+nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp, const std::string& frame) {
+  nav_msgs::Path msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  for (const Pose2& p : path) {
+    geometry_msgs::PoseStamped pose;
+    pose.header = msg.header;
+    pose.pose.position.x = p.x;
+    pose.pose.position.y = p.y;
+    pose.pose.orientation.z = std::sin(p.yaw / 2);
+    pose.pose.orientation.w = std::cos(p.yaw / 2);
+    msg.poses.push_back(pose);
+  }
+  return msg;
+}
+
+Pose2 poseFromMsg(const geometry_msgs::Pose& pose) {
+  return {pose.position.x, pose.position.y, tf2::getYaw(pose.orientation)};
+}
+
+uint8_t statusCode(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kSolved: return Status::SOLVED;
+    case PlanStatus::kApproximate: return Status::APPROXIMATE;
+    case PlanStatus::kInfeasibleStart: return Status::INFEASIBLE_START;
+    case PlanStatus::kInfeasibleGoal: return Status::INFEASIBLE_GOAL;
+    case PlanStatus::kTimeout: return Status::TIMEOUT;
+  }
+  return Status::TIMEOUT;
+}
+
+namespace {
+
+FootstepPlannerOptions readOptions(ros::NodeHandle& pnh) {
+  const std::string share = ros::package::getPath("footstep_planner");
+  FootstepPlannerOptions options =
+      loadFootstepPlannerOptions(pnh.param<std::string>("footsteps", share + "/config/footsteps_humanoid.yaml"));
+  options.allocated_time = pnh.param("time_budget", options.allocated_time);
+  if (!(options.allocated_time > 0)) throw std::runtime_error("~time_budget must be > 0");
+  return options;
+}
+
+double nonNegative(ros::NodeHandle& pnh, const std::string& name, double fallback) {
+  const double v = pnh.param(name, fallback);
+  if (!(v >= 0)) throw std::runtime_error("~" + name + " must be >= 0, got " + std::to_string(v));
+  return v;
+}
+
+Pose2 midpoint(const Pose2& a, const Pose2& b) {
+  return {(a.x + b.x) / 2, (a.y + b.y) / 2, std::atan2(std::sin(a.yaw) + std::sin(b.yaw), std::cos(a.yaw) + std::cos(b.yaw))};
+}
+
+}  // namespace
+
+FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : frame_(pnh.param<std::string>("frame_id", "odom")),
+      goal_tolerance_xy_(nonNegative(pnh, "goal_tolerance_xy", 0.05)),
+      goal_tolerance_yaw_(nonNegative(pnh, "goal_tolerance_yaw", 0.1)),
+      canvas_margin_(nonNegative(pnh, "map_margin", 1.5)),
+      canvas_resolution_(nonNegative(pnh, "map_resolution", 0.02)),
+      execute_approximate_(pnh.param("execute_approximate", false)),
+      lock_step_(pnh.param("lock_step", false)),
+      wait_for_map_(pnh.param("wait_for_map", false)),
+      consumer_(ros::this_node::getName()),
+      planner_(readOptions(pnh)),
+      feet_(planner_.options()),
+      tf_listener_(tf_buffer_) {
+  if (!(canvas_resolution_ > 0)) throw std::runtime_error("~map_resolution must be > 0");
+  plan_pub_ = pnh.advertise<ril_msgs::FootstepPlan>("plan", 1, true);
+  path_pub_ = pnh.advertise<nav_msgs::Path>("body_path", 1, true);
+  status_pub_ = pnh.advertise<Status>("status", 10, true);
+  execute_client_ = nh.serviceClient<ril_msgs::ExecutePlan>("execute_plan");
+  goal_sub_ = nh.subscribe("goal", 10, &FootstepPlannerRos::onGoal, this);
+  // Queue of one: a map that changes faster than it can be used is taken at its newest.
+  grid_sub_ = nh.subscribe("obstacle_grid", 1, &FootstepPlannerRos::onGrid, this);
+  status_sub_ = nh.subscribe("walking_status", 10, &FootstepPlannerRos::onWalkingStatus, this);
+  executed_sub_ = nh.subscribe("executed_steps", 100, &FootstepPlannerRos::onExecutedStep, this);
+  plan_srv_ = pnh.advertiseService("plan_footsteps", &FootstepPlannerRos::onPlanService, this);
+  if (lock_step_) {
+    // Latched: a simulator that connects after an acknowledgement still gets it.
+    ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "footstep_planner/frame_ack"), 10, true);
+    frame_sub_ = nh.subscribe("stereo/left/camera_info", 10, &FootstepPlannerRos::onFrame, this);
+  }
+}
+
+std::optional<Pose2> FootstepPlannerRos::goalInFrame(const geometry_msgs::PoseStamped& goal, std::string* why) {
+  if (goal.header.frame_id.empty() || goal.header.frame_id == frame_) return poseFromMsg(goal.pose);
+  try {
+    geometry_msgs::PoseStamped out;
+    tf_buffer_.transform(goal, out, frame_, ros::Duration(0.0));
+    return poseFromMsg(out.pose);
+  } catch (const tf2::TransformException& e) {
+    *why = "goal in frame '" + goal.header.frame_id + "': " + e.what();
+    return std::nullopt;
+  }
+}
+
+void FootstepPlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  std::string why;
+  const std::optional<Pose2> goal = goalInFrame(*msg, &why);
+  if (!goal) {
+    ROS_WARN("goal ignored: %s", why.c_str());
+    return;
+  }
+  if (goal_ && execution_.walking() && std::hypot(goal->x - goal_->x, goal->y - goal_->y) <= goal_tolerance_xy_ &&
+      std::abs(ode_humanoid_sim::wrapAngle(goal->yaw - goal_->yaw)) <= goal_tolerance_yaw_)
+    return;  // the goal it walks to already
+  goal_ = goal;
+  goal_msg_ = *msg;
+  replans_ = 0;
+  status_pub_.publish(statusMsg(plan("goal", true), "goal"));
+}
+
+bool FootstepPlannerRos::onPlanService(ril_msgs::PlanFootsteps::Request& req, ril_msgs::PlanFootsteps::Response& res) {
+  std::string why;
+  const std::optional<Pose2> goal = goalInFrame(req.goal, &why);
+  Outcome out;
+  if (goal) {
+    goal_ = goal;
+    goal_msg_ = req.goal;
+    replans_ = 0;
+    out = plan("service", req.execute);
+  } else {
+    out.reason = why;
+  }
+  res.status = statusMsg(out, "service");
+  status_pub_.publish(res.status);
+  res.plan = planToMsg(out.result.steps, out.replace_from, ros::Time::now(), frame_);
+  res.body_path = pathToMsg(out.result.body_path, ros::Time::now(), frame_);
+  return true;
+}
+
+bool FootstepPlannerRos::ensureStance(std::string* why) {
+  if (execution_.hasStance()) return true;
+  try {
+    geometry_msgs::Pose feet[2];
+    const char* frames[2] = {"l_sole", "r_sole"};
+    for (int f = 0; f < 2; ++f) {
+      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0)).transform;
+      feet[f].position.x = t.translation.x;
+      feet[f].position.y = t.translation.y;
+      feet[f].orientation = t.rotation;
+    }
+    execution_.setStanding(poseFromMsg(feet[0]), poseFromMsg(feet[1]));
+    return true;
+  } catch (const tf2::TransformException& e) {
+    *why = std::string("no stance: ") + e.what();
+    return false;
+  }
+}
+
+const DistanceMap* FootstepPlannerRos::distanceMap(const Pose2& start, const Pose2& goal) {
+  const double m = canvas_margin_;
+  const auto covers = [&](const Pose2& p) {
+    const OccupancyGrid& g = distance_.grid();
+    return p.x - m >= g.origin_x && p.y - m >= g.origin_y && p.x + m <= g.origin_x + g.width * g.resolution &&
+           p.y + m <= g.origin_y + g.height * g.resolution;
+  };
+  if (!distance_valid_ || distance_.empty() || !covers(start) || !covers(goal)) {
+    distance_ = DistanceMap(planningCanvas(grid_ ? &*grid_ : nullptr, {start, goal}, m, canvas_resolution_));
+    distance_valid_ = true;
+  }
+  return &distance_;
+}
+
+FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger, bool execute) {
+  Outcome out;
+  std::string why;
+  if (!goal_) {
+    out.reason = "no goal";
+    return out;
+  }
+  if (!ensureStance(&why)) {
+    out.reason = why;
+    return out;
+  }
+  // A step may start between the controller's last status and the plan: then the plan is
+  // refused and made again from one step later.
+  for (int lead = 0; lead < 2; ++lead) {
+    const Stance stance = execution_.replanStance(lead);
+    PlanRequest request;
+    request.left = stance.left;
+    request.right = stance.right;
+    request.goal = *goal_;
+    request.first_foot = stance.first_foot;
+    out.result = planner_.plan(*distanceMap(midpoint(stance.left, stance.right), *goal_), request);
+    out.code = statusCode(out.result.status);
+    out.reason = out.result.reason;
+    out.replace_from = stance.replace_from;
+    const bool walkable = out.result.status == PlanStatus::kSolved ||
+                          (out.result.status == PlanStatus::kApproximate && execute_approximate_);
+    if (!execute || !walkable) break;
+    ril_msgs::ExecutePlan call;
+    call.request.plan = planToMsg(out.result.steps, stance.replace_from, ros::Time::now(), frame_);
+    if (!execute_client_.call(call)) {
+      out.code = Status::REFUSED;
+      out.reason = "service " + execute_client_.getService() + " is not available";
+      break;
+    }
+    if (call.response.accepted) {
+      execution_.planAccepted(out.result.steps, stance.replace_from, ros::Time::now().toSec());
+      plan_pub_.publish(planToMsg(execution_.steps(), -1, ros::Time::now(), frame_));
+      break;
+    }
+    out.code = Status::REFUSED;
+    out.reason = "the walking controller refused the plan: " + call.response.message;
+    if (call.response.step >= 0 || !execution_.walking()) break;  // a step breaks a limit: not a timing matter
+  }
+  path_pub_.publish(pathToMsg(out.result.body_path, ros::Time::now(), frame_));
+  ROS_INFO("%s: %s%s%s (%zu steps, %.1f ms)", trigger.c_str(), toString(out.result.status),
+           out.reason.empty() ? "" : ": ", out.reason.c_str(), out.result.steps.size(), out.result.time_total * 1e3);
+  return out;
+}
+
+void FootstepPlannerRos::checkPlanAgainstMap() {
+  if (!goal_ || !execution_.walking()) return;
+  const Stance stance = execution_.replanStance();
+  const DistanceMap* map = distanceMap(midpoint(stance.left, stance.right), *goal_);
+  const int blocked = execution_.firstBlockedStep(
+      execution_.nextStep(), [&](const Footstep& s) { return feet_.free(*map, s.target, s.foot); });
+  if (blocked < 0) return;
+  ROS_INFO("step %d of the plan is blocked in the new map: re-planning", blocked);
+  ++replans_;
+  status_pub_.publish(statusMsg(plan("map", true), "map"));
+}
+
+void FootstepPlannerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != frame_) {
+    ROS_WARN_THROTTLE(5.0, "obstacle_grid in frame '%s' ignored: expected '%s'", msg->header.frame_id.c_str(),
+                      frame_.c_str());
+    return;
+  }
+  try {
+    grid_ = gridFromMsg(*msg);
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN_THROTTLE(5.0, "obstacle_grid ignored: %s", e.what());
+    return;
+  }
+  grid_msg_ = msg;
+  distance_valid_ = false;
+  checkPlanAgainstMap();
+  acknowledgeFrames();
+}
+
+void FootstepPlannerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
+  const bool walking = msg->state == ril_msgs::WalkingStatus::WALKING || msg->state == ril_msgs::WalkingStatus::STOPPING;
+  execution_.status(msg->next_step, walking, msg->header.stamp.toSec());
+}
+
+void FootstepPlannerRos::onExecutedStep(const ril_msgs::ExecutedStep::ConstPtr& msg) {
+  execution_.stepExecuted(msg->index, msg->commanded.foot == ril_msgs::Footstep::LEFT ? Foot::kLeft : Foot::kRight,
+                          {msg->x, msg->y, msg->yaw});
+}
+
+void FootstepPlannerRos::onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+  if (msg->header.stamp < last_frame_) {
+    // Time went back (the simulator was reset): forget the walk.
+    execution_ = PlanExecution();
+    goal_.reset();
+    grid_.reset();
+    grid_msg_.reset();
+    distance_valid_ = false;
+  }
+  frame_pending_ = last_frame_ = msg->header.stamp;
+  has_frame_pending_ = true;
+  acknowledgeFrames();
+}
+
+void FootstepPlannerRos::acknowledgeFrames() {
+  if (!lock_step_ || !has_frame_pending_) return;
+  if (wait_for_map_ && !(grid_msg_ && grid_msg_->header.stamp >= frame_pending_)) return;
+  ril_msgs::FrameAck ack;
+  ack.stamp = frame_pending_;
+  ack.consumer = consumer_;
+  ack_pub_.publish(ack);
+  has_frame_pending_ = false;
+}
+
+ril_msgs::FootstepPlannerStatus FootstepPlannerRos::statusMsg(const Outcome& outcome, const std::string& trigger) const {
+  Status msg;
+  msg.header.stamp = ros::Time::now();
+  msg.header.frame_id = frame_;
+  msg.goal = goal_msg_;
+  msg.status = outcome.code;
+  msg.reason = outcome.reason;
+  msg.trigger = trigger;
+  msg.replace_from = outcome.replace_from;
+  msg.steps = int(outcome.result.steps.size());
+  msg.cost = outcome.result.cost;
+  msg.epsilon = outcome.result.epsilon;
+  msg.time_to_first = outcome.result.time_to_first;
+  msg.time_total = outcome.result.time_total;
+  msg.expansions = outcome.result.expansions;
+  msg.solutions = outcome.result.solutions;
+  msg.replans = replans_;
+  return msg;
+}
+
+}  // namespace footstep_planner
