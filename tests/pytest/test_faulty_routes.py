@@ -3,7 +3,6 @@ as their metadata says: one wrong instruction is executed with its default and r
 consecutive wrong instructions refuse the route before the robot moves (DESIGN.md, the
 paper's robustness rules)."""
 import json
-import pathlib
 import subprocess
 
 import yaml

@@ -2,7 +2,6 @@
 landmark made unrecognisable" differs from the world only in that landmark's facade material
 (an ordinary Building facade texture and its colour), loads in the simulator, and no longer
 shows the logo."""
-import pathlib
 import subprocess
 import sys
 
