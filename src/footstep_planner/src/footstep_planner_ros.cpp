@@ -108,6 +108,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       goal_tolerance_yaw_(nonNegative(pnh, "goal_tolerance_yaw", 0.1)),
       canvas_margin_(nonNegative(pnh, "map_margin", 1.5)),
       canvas_resolution_(nonNegative(pnh, "map_resolution", 0.02)),
+      foot_clearance_(nonNegative(pnh, "foot_clearance", 0.05)),
       execute_approximate_(pnh.param("execute_approximate", false)),
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
@@ -116,6 +117,10 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       feet_(planner_.options()),
       tf_listener_(tf_buffer_) {
   if (!(canvas_resolution_ > 0)) throw std::runtime_error("~map_resolution must be > 0");
+  // By default as many steps as a plan's time budget may take, none in lock-step.
+  const auto& o = planner_.options();
+  replan_lead_ = pnh.param("replan_lead", lock_step_ ? 0 : 1 + int(std::ceil(o.allocated_time / o.step_duration)));
+  if (replan_lead_ < 0) throw std::runtime_error("~replan_lead must be >= 0");
   plan_pub_ = pnh.advertise<ril_msgs::FootstepPlan>("plan", 1, true);
   path_pub_ = pnh.advertise<nav_msgs::Path>("body_path", 1, true);
   status_pub_ = pnh.advertise<Status>("status", 10, true);
@@ -186,7 +191,8 @@ bool FootstepPlannerRos::ensureStance(std::string* why) {
     geometry_msgs::Pose feet[2];
     const char* frames[2] = {"l_sole", "r_sole"};
     for (int f = 0; f < 2; ++f) {
-      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0)).transform;
+      // The latest, waiting a little: right after start-up the soles' frames may not be there.
+      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0), ros::Duration(1.0)).transform;
       feet[f].position.x = t.translation.x;
       feet[f].position.y = t.translation.y;
       feet[f].orientation = t.rotation;
@@ -207,7 +213,7 @@ const DistanceMap* FootstepPlannerRos::distanceMap(const Pose2& start, const Pos
            p.y + m <= g.origin_y + g.height * g.resolution;
   };
   if (!distance_valid_ || distance_.empty() || !covers(start) || !covers(goal)) {
-    distance_ = DistanceMap(planningCanvas(grid_ ? &*grid_ : nullptr, {start, goal}, m, canvas_resolution_));
+    distance_ = DistanceMap(planningCanvas(grid_ ? &*grid_ : nullptr, {start, goal}, m, canvas_resolution_, foot_clearance_));
     distance_valid_ = true;
   }
   return &distance_;
@@ -224,9 +230,10 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     out.reason = why;
     return out;
   }
-  // A step may start between the controller's last status and the plan: then the plan is
-  // refused and made again from one step later.
-  for (int lead = 0; lead < 2; ++lead) {
+  // Walking, the plan takes over `replan_lead_` steps after the next one not started: the
+  // robot walks on while the plan is made (not in lock-step). If a step started meanwhile
+  // all the same, the plan is refused and made again from one step later.
+  for (int lead = replan_lead_; lead < replan_lead_ + 2; ++lead) {
     const Stance stance = execution_.replanStance(lead);
     PlanRequest request;
     request.left = stance.left;
@@ -257,8 +264,11 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     if (call.response.step >= 0 || !execution_.walking()) break;  // a step breaks a limit: not a timing matter
   }
   path_pub_.publish(pathToMsg(out.result.body_path, ros::Time::now(), frame_));
-  ROS_INFO("%s: %s%s%s (%zu steps, %.1f ms)", trigger.c_str(), toString(out.result.status),
-           out.reason.empty() ? "" : ": ", out.reason.c_str(), out.result.steps.size(), out.result.time_total * 1e3);
+  const Stance from = execution_.replanStance();
+  ROS_INFO("%s: %s%s%s (%zu steps, %.1f ms; from left (%.3f, %.3f), right (%.3f, %.3f) to (%.3f, %.3f, %.2f))",
+           trigger.c_str(), toString(out.result.status), out.reason.empty() ? "" : ": ", out.reason.c_str(),
+           out.result.steps.size(), out.result.time_total * 1e3, from.left.x, from.left.y, from.right.x, from.right.y,
+           goal_->x, goal_->y, goal_->yaw);
   return out;
 }
 

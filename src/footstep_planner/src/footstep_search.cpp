@@ -651,7 +651,9 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
         const double travel = std::hypot(s.target.x - moving.x, s.target.y - moving.y);
         if (travel < 1e-9 && std::abs(wrapAngle(s.target.yaw - moving.yaw)) < 1e-9) continue;
         cost += m.stepCost(feet_now[1 - int(s.foot)], s.target);
-        s.duration = std::max({o.step_duration, o.min_duration, travel / o.max_foot_speed * (1 + 1e-6)});
+        // 5 % below the speed limit: the controller measures the swing from its own estimate
+        // of where the feet are, a few millimetres off the stance planned from.
+        s.duration = std::max({o.step_duration, o.min_duration, travel / o.max_foot_speed * 1.05});
         moving = s.target;
         kept.push_back(s);
       }

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <opencv2/imgproc.hpp>
 
 namespace footstep_planner {
 
 OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<ode_humanoid_sim::Pose2>& points,
-                             double margin, double resolution) {
+                             double margin, double resolution, double clearance) {
   const bool has_grid = obstacles && obstacles->width > 0 && obstacles->height > 0;
   const double r = has_grid ? obstacles->resolution : resolution;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -33,6 +34,17 @@ OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<o
   for (int iy = 0; iy < obstacles->height; ++iy)
     for (int ix = 0; ix < obstacles->width; ++ix)
       if (obstacles->at(ix, iy) == OccupancyGrid::kOccupied) canvas.at(int(ix - ix0), int(iy - iy0)) = OccupancyGrid::kOccupied;
+  if (clearance > 0) {
+    // Grown by a disc of the clearance's radius (cell centres within it).
+    const int k = int(std::floor(clearance / r + 1e-9));
+    cv::Mat disc(2 * k + 1, 2 * k + 1, CV_8U);
+    for (int v = -k; v <= k; ++v)
+      for (int u = -k; u <= k; ++u) disc.at<uint8_t>(v + k, u + k) = std::hypot(u, v) * r <= clearance + 1e-9;
+    cv::Mat cells(canvas.height, canvas.width, CV_8S, canvas.cells.data());
+    cv::Mat occupied = cells == OccupancyGrid::kOccupied, grown;
+    cv::dilate(occupied, grown, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+    cells.setTo(OccupancyGrid::kOccupied, grown);
+  }
   return canvas;
 }
 

@@ -1,6 +1,8 @@
 // PlanExecution (which stance a re-plan starts from) and the planning canvas.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "footstep_planner/plan_execution.h"
 #include "footstep_planner/planning_map.h"
 
@@ -100,6 +102,21 @@ TEST(PlanningCanvas, CoversPointsAndKeepsObstacleCellsAligned) {
   ASSERT_EQ(occupied, 1);  // unknown cells became free
   EXPECT_NEAR(c.cellCentreX(ox), obstacles.cellCentreX(3), 1e-9);
   EXPECT_NEAR(c.cellCentreY(oy), obstacles.cellCentreY(2), 1e-9);
+}
+
+TEST(PlanningCanvas, ClearanceGrowsObstacles) {
+  OccupancyGrid obstacles(20, 20, 0.01, 0.0, 0.0);
+  obstacles.at(10, 10) = OccupancyGrid::kOccupied;
+  const OccupancyGrid c = planningCanvas(&obstacles, {}, 0.0, 0.01, 0.03);
+  int occupied = 0;
+  for (int iy = 0; iy < c.height; ++iy)
+    for (int ix = 0; ix < c.width; ++ix) {
+      const double d = std::hypot(ix - 10, iy - 10) * 0.01;  // between cell centres
+      if (d < 0.0299) EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kOccupied) << ix << "," << iy;
+      if (d > 0.0301) EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kFree) << ix << "," << iy;
+      occupied += c.at(ix, iy) == OccupancyGrid::kOccupied;
+    }
+  EXPECT_GT(occupied, 20);
 }
 
 TEST(PlanningCanvas, WithoutObstaclesAllFree) {

@@ -13,8 +13,11 @@ namespace footstep_planner {
 
 // A grid at `resolution` (m) covering every point of `points` with `margin` (m) around it
 // and the whole of `obstacles` (if given: then at its resolution and aligned with its cells);
-// its occupied cells stay occupied, everything else (free, unknown, unseen) is free.
+// its occupied cells stay occupied, everything else (free, unknown, unseen) is free. With
+// `clearance` > 0 (m), every cell whose centre lies within it of an occupied cell's centre is
+// occupied too: the feet then keep that far from obstacles (the legs and arms swing beyond
+// the soles' outline).
 OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<ode_humanoid_sim::Pose2>& points,
-                             double margin, double resolution);
+                             double margin, double resolution, double clearance = 0.0);
 
 }  // namespace footstep_planner

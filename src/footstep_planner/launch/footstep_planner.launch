@@ -1,0 +1,18 @@
+<launch>
+  <!-- footstep_planner_node for the simulated humanoid (parameters: the package README). It
+       hands its plans to sim_node's walking controller (/sim/execute_plan). Add
+       /footstep_planner/frame_ack to sim_node's ~lock_step_topics and set lock_step to run
+       lock-stepped. -->
+  <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"/>
+  <arg name="time_budget" default="0.2" doc="s of wall time per plan"/>
+  <arg name="lock_step" default="false"/>
+  <arg name="wait_for_map" default="false" doc="lock-step: acknowledge a frame only once its obstacle grid came"/>
+  <arg name="output" default="screen"/>
+  <node pkg="footstep_planner" type="footstep_planner_node" name="footstep_planner" output="$(arg output)" required="true">
+    <param name="footsteps" value="$(arg footsteps)"/>
+    <param name="time_budget" value="$(arg time_budget)"/>
+    <param name="lock_step" value="$(arg lock_step)"/>
+    <param name="wait_for_map" value="$(arg wait_for_map)"/>
+    <remap from="execute_plan" to="/sim/execute_plan"/>
+  </node>
+</launch>
