@@ -28,12 +28,26 @@ else()
   set(STEP_LIBRARY ${ode_humanoid_sim_LIBRARIES})
 endif()
 set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limits.yaml)
+set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
 
 # ---- ROS-free core: 2-D maps (occupancy grid, map_server files, distance map) ----
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
 
 # ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
+# Needs only grid_map.h's inline OccupancyGrid (not footstep_planner_maps).
+add_library(footstep_planner_obstacles src/stereo_points.cpp src/obstacle_map.cpp)
+target_include_directories(footstep_planner_obstacles PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
+  ${OCTOMAP_INCLUDE_DIRS} ${ode_humanoid_sim_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_obstacles PUBLIC ${OCTOMAP_LIBRARIES} opencv_core opencv_imgproc opencv_calib3d)
+# Matcher quality and insertion rate on the simulator's rendering of the city (not a test;
+# docs/benchmarks.md "OctoMap"): devel/lib/footstep_planner/obstacle_bench
+if(TARGET ode_humanoid_sim_render)
+  add_executable(obstacle_bench bench/obstacle_bench.cpp)
+  target_include_directories(obstacle_bench PRIVATE ../landmark_anchoring/include ../landmark_anchoring/test)
+  target_link_libraries(obstacle_bench footstep_planner_obstacles ode_humanoid_sim_world ode_humanoid_sim_render)
+  target_compile_definitions(obstacle_bench PRIVATE CITY_WORLD="${CITY_WORLD}")
+endif()
 
 # ---- ROS interface and nodes ----
 
@@ -48,6 +62,17 @@ if(CATKIN_ENABLE_TESTING)
   # ---- tests: search ----
 
   # ---- tests: obstacle model ----
+  catkin_add_gtest(obstacle_map_test test/test_obstacle_map.cpp)
+  target_link_libraries(obstacle_map_test footstep_planner_obstacles gtest_main)
+  # Stereo points on the simulator's rendering of the city, against its geometry (the
+  # renderer and the ray-casting judge of landmark_anchoring's test views).
+  if(TARGET ode_humanoid_sim_render)
+    catkin_add_gtest(stereo_points_test test/test_stereo_points.cpp)
+    target_include_directories(stereo_points_test PRIVATE ../landmark_anchoring/include ../landmark_anchoring/test)
+    target_link_libraries(stereo_points_test footstep_planner_obstacles ode_humanoid_sim_world ode_humanoid_sim_render
+      gtest_main)
+    target_compile_definitions(stereo_points_test PRIVATE CITY_WORLD="${CITY_WORLD}")
+  endif()
 
   # ---- tests: ROS ----
 endif()

@@ -1,0 +1,240 @@
+// The obstacle model on synthetic points whose geometry is known: a box in front of the
+// sensor, the ground, a far wall beyond the maximum range; the projection to a grid; the .bt
+// file and the binary message payload; the triangulation of a disparity image.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "footstep_planner/obstacle_map.h"
+#include "footstep_planner/stereo_points.h"
+#include "ode_humanoid_sim/input_error.h"
+
+using footstep_planner::ObstacleMap;
+using footstep_planner::ObstacleMapOptions;
+using footstep_planner::OccupancyGrid;
+using octomap::point3d;
+
+namespace {
+
+constexpr double kRes = 0.02;
+const point3d kSensor(0.0f, 0.0f, 0.5f);
+// The box: x in [1.0, 1.2], y in [-0.2, 0.2], z in [0, 0.4]; the sensor sees its front face.
+constexpr double kFront = 1.0, kHalfWidth = 0.2, kTop = 0.4;
+
+// What the sensor sees: the box's front face and top (1 cm apart) and the ground between it
+// and the box (the ground behind the box is hidden by it).
+octomap::Pointcloud boxScene() {
+  octomap::Pointcloud pc;
+  for (double y = -kHalfWidth + 0.005; y < kHalfWidth; y += 0.01) {
+    for (double z = 0.005; z < kTop; z += 0.01) pc.push_back(kFront, y, z);
+    for (double x = kFront + 0.005; x < 1.2; x += 0.01) pc.push_back(x, y, kTop);
+  }
+  for (double x = 0.3; x < kFront; x += 0.01)
+    for (double y = -0.3; y <= 0.3; y += 0.01) pc.push_back(x, y, 0.0);
+  return pc;
+}
+
+// -1 unknown, 0 free, 1 occupied.
+int stateAt(const octomap::OcTree& t, double x, double y, double z) {
+  const octomap::OcTreeNode* n = t.search(x, y, z);
+  return n ? (t.isNodeOccupied(n) ? 1 : 0) : -1;
+}
+
+int cellAt(const OccupancyGrid& g, double x, double y) {
+  const int ix = static_cast<int>(std::floor((x - g.origin_x) / g.resolution));
+  const int iy = static_cast<int>(std::floor((y - g.origin_y) / g.resolution));
+  return g.contains(ix, iy) ? g.at(ix, iy) : -2;
+}
+
+std::string tempPath(const std::string& name) {
+  return "/tmp/obstacle_map_test_" + std::to_string(::getpid()) + "_" + name;
+}
+
+}  // namespace
+
+TEST(ObstacleMap, BoxIsOccupiedWhereItIsAndTheRaysInFrontAreFree) {
+  ObstacleMap map(ObstacleMapOptions{});
+  const footstep_planner::InsertStats s = map.insert(boxScene(), kSensor);
+  EXPECT_GT(s.obstacle_points, 0u);
+  EXPECT_GT(s.ground_points, 0u);
+  const octomap::OcTree& t = map.tree();
+  EXPECT_DOUBLE_EQ(t.getResolution(), kRes);
+  // Every occupied voxel lies in the box, within one voxel of its surface seen.
+  size_t occupied = 0;
+  for (auto it = t.begin_leafs(); it != t.end_leafs(); ++it) {
+    if (!t.isNodeOccupied(*it)) continue;
+    ++occupied;
+    EXPECT_GE(it.getX(), kFront - kRes);
+    EXPECT_LE(it.getX(), 1.2 + kRes);
+    EXPECT_LE(std::abs(it.getY()), kHalfWidth + kRes);
+    EXPECT_GT(it.getZ(), ObstacleMapOptions{}.ground_height - kRes) << "ground-height points are not obstacles";
+    EXPECT_LE(it.getZ(), kTop + kRes);
+  }
+  EXPECT_GT(occupied, 0u);
+  // The front face at several heights and across, and the top.
+  for (double y : {-0.15, 0.0, 0.15}) {
+    for (double z : {0.1, 0.2, 0.35}) EXPECT_EQ(stateAt(t, kFront + 0.01, y, z), 1) << "front face at y " << y << " z " << z;
+    EXPECT_EQ(stateAt(t, 1.1, y, kTop + 0.005), 1) << "top at y " << y;
+  }
+  // Free along the rays in front of the box and above the ground, the ground itself free.
+  for (double x : {0.3, 0.6, 0.9}) {
+    EXPECT_EQ(stateAt(t, x, 0.0, 0.3), 0) << "in front at x " << x;
+    EXPECT_EQ(stateAt(t, x, 0.1, 0.005), 0) << "ground at x " << x;
+  }
+  // Hidden behind the box: unknown.
+  EXPECT_EQ(stateAt(t, 1.5, 0.0, 0.1), -1);
+  EXPECT_EQ(stateAt(t, 1.1, 0.0, 0.2), -1) << "inside the box";
+}
+
+TEST(ObstacleMap, PointsUpToGroundHeightAreGroundAboveAreObstacles) {
+  ObstacleMapOptions o;
+  o.ground_height = 0.05;
+  ObstacleMap map(o);
+  octomap::Pointcloud pc;
+  // Ground seen with stereo noise up to kerb height (the city's kerbs are flat lines).
+  for (double x = 0.5; x < 1.5; x += 0.01)
+    for (double y = -0.2; y < 0.2; y += 0.01) pc.push_back(x, y, 0.049 * (0.5 + 0.5 * std::sin(37 * x + 11 * y)));
+  map.insert(pc, kSensor);
+  for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it)
+    ASSERT_FALSE(map.tree().isNodeOccupied(*it)) << "at " << it.getCoordinate();
+  EXPECT_EQ(stateAt(map.tree(), 1.0, 0.0, 0.01), 0);
+  // A point 2 cm above the band is an obstacle (inside a voxel, not on its faces).
+  octomap::Pointcloud one;
+  one.push_back(1.01, 0.31, 0.07);
+  map.insert(one, kSensor);
+  EXPECT_EQ(stateAt(map.tree(), 1.01, 0.31, 0.07), 1);
+}
+
+TEST(ObstacleMap, PointsBeyondMaxRangeOnlyClearTheirRayUpToIt) {
+  ObstacleMapOptions o;
+  o.max_range = 2.0;
+  ObstacleMap map(o);
+  octomap::Pointcloud pc;
+  pc.push_back(3.0, 0.0, 0.5);  // a wall 3 m ahead at the sensor's height
+  map.insert(pc, kSensor);
+  EXPECT_EQ(stateAt(map.tree(), 3.0, 0.0, 0.5), -1);
+  EXPECT_EQ(stateAt(map.tree(), 1.9, 0.0, 0.5), 0);
+  EXPECT_EQ(stateAt(map.tree(), 2.2, 0.0, 0.5), -1);
+}
+
+TEST(ObstacleMap, ProjectionMarksTheBoxBetweenTheHeightsFreeGroundAndUnknown) {
+  ObstacleMap map;
+  map.insert(boxScene(), kSensor);
+  const OccupancyGrid g = map.project({0.05, 0.7});
+  ASSERT_GT(g.width, 0);
+  ASSERT_GT(g.height, 0);
+  EXPECT_DOUBLE_EQ(g.resolution, kRes);
+  // Cells aligned with the voxels: the origin on a multiple of the resolution.
+  EXPECT_NEAR(std::remainder(g.origin_x, kRes), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(g.origin_y, kRes), 0.0, 1e-9);
+  // The box's footprint (front row and top) occupied; a cell well off it never.
+  for (double y = -0.19; y < 0.19; y += 0.02) {
+    EXPECT_EQ(cellAt(g, kFront + 0.01, y), OccupancyGrid::kOccupied) << "front at y " << y;
+    EXPECT_EQ(cellAt(g, 1.1, y), OccupancyGrid::kOccupied) << "top at y " << y;
+  }
+  for (int iy = 0; iy < g.height; ++iy)
+    for (int ix = 0; ix < g.width; ++ix)
+      if (g.at(ix, iy) == OccupancyGrid::kOccupied) {
+        EXPECT_GE(g.cellCentreX(ix), kFront - kRes);
+        EXPECT_LE(std::abs(g.cellCentreY(iy)), kHalfWidth + kRes);
+      }
+  // The ground seen in front: free; behind the box (no voxel at all): outside or unknown.
+  EXPECT_EQ(cellAt(g, 0.5, 0.0), OccupancyGrid::kFree);
+  EXPECT_EQ(cellAt(g, 0.8, 0.25), OccupancyGrid::kFree);
+  const int behind = cellAt(g, 1.3, 0.0);
+  EXPECT_TRUE(behind == OccupancyGrid::kUnknown || behind == -2) << behind;
+
+  // A band above the box's top: nothing occupied, the box's cells are still known (free).
+  const OccupancyGrid high = map.project({0.45, 0.7});
+  for (int8_t c : high.cells) EXPECT_NE(c, OccupancyGrid::kOccupied);
+  // A band below its top edge (robot shorter than the box's top layer only): the front face.
+  const OccupancyGrid low = map.project({0.05, 0.2});
+  EXPECT_EQ(cellAt(low, kFront + 0.01, 0.0), OccupancyGrid::kOccupied);
+  EXPECT_NE(cellAt(low, 1.1, 0.0), OccupancyGrid::kOccupied) << "the top (z 0.4) is above the band";
+  EXPECT_EQ(ObstacleMap().project().width, 0) << "an empty tree";
+}
+
+TEST(ObstacleMap, BtFileAndMessagePayloadRoundTrip) {
+  ObstacleMap map;
+  map.insert(boxScene(), kSensor);
+  const std::string path = tempPath("box.bt");
+  std::string error;
+  ASSERT_TRUE(map.save(path, &error)) << error;
+  ObstacleMap back;
+  back.load(path);
+  EXPECT_DOUBLE_EQ(back.tree().getResolution(), map.tree().getResolution());
+  size_t leaves = 0;
+  for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it, ++leaves) {
+    const octomap::OcTreeNode* n = back.tree().search(it.getKey());
+    ASSERT_NE(n, nullptr) << it.getCoordinate();
+    EXPECT_EQ(back.tree().isNodeOccupied(n), map.tree().isNodeOccupied(*it)) << it.getCoordinate();
+  }
+  EXPECT_GT(leaves, 100u);
+  EXPECT_EQ(back.project().cells, map.project().cells);
+
+  // The payload is the .bt file's data part (OcTree binary format: a text header, then the
+  // bytes of writeBinaryData), and reads back as the same tree.
+  const std::vector<int8_t> data = map.binaryData();
+  std::ifstream in(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(file.compare(0, 28, "# Octomap OcTree binary file"), 0);
+  ASSERT_GT(file.size(), data.size());
+  EXPECT_EQ(file.substr(file.size() - data.size()), std::string(data.begin(), data.end()));
+  const auto tree = ObstacleMap::fromBinaryData(data, map.tree().getResolution());
+  ASSERT_NE(tree, nullptr);
+  EXPECT_EQ(tree->size(), back.tree().size());
+  std::remove(path.c_str());
+}
+
+TEST(ObstacleMap, LoadingWhatIsNotABtFileNamesTheFile) {
+  const std::string path = tempPath("not.bt");
+  std::ofstream(path) << "P2\n2 2\n255\n0 0 0 0\n";
+  ObstacleMap map;
+  try {
+    map.load(path);
+    FAIL() << "no error";
+  } catch (const ode_humanoid_sim::InputError& e) {
+    EXPECT_EQ(e.source(), path);
+  }
+  EXPECT_THROW(map.load(tempPath("missing.bt")), ode_humanoid_sim::InputError);
+  std::remove(path.c_str());
+  EXPECT_THROW(ObstacleMap(ObstacleMapOptions{-1.0}), std::invalid_argument);
+}
+
+TEST(StereoPoints, DisparityIsTriangulatedAndMovedIntoOdom) {
+  footstep_planner::StereoCamera cam;
+  cam.width = 40;
+  cam.height = 30;
+  cam.fx = 50;
+  cam.fy = 40;
+  cam.cx = 19.5;
+  cam.cy = 14.5;
+  cam.baseline = 0.1;
+  footstep_planner::StereoOptions o;
+  o.stride = 2;
+  footstep_planner::StereoPoints stereo(o);
+  cv::Mat d(cam.height, cam.width, CV_32F, cv::Scalar(2.5f));  // Z = 50 * 0.1 / 2.5 = 2 m
+  d.at<float>(0, 0) = -1.0f;                                      // no match
+  d.at<float>(0, 2) = 0.1f;                                       // 50 m: beyond max_depth
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(1, 2, 3);
+  const octomap::Pointcloud pc = stereo.points(d, cam, pose);
+  EXPECT_EQ(pc.size(), size_t(20 * 15 - 2));
+  // Row v = 0 starts at u = 4 (u = 0, 2 dropped); row v = 2 at u = 0.
+  auto expectPixel = [&](const point3d& p, double u, double v) {
+    EXPECT_NEAR(p.x(), 1 + (u - 19.5) * 2 / 50.0, 1e-5) << u << ", " << v;
+    EXPECT_NEAR(p.y(), 2 + (v - 14.5) * 2 / 40.0, 1e-5) << u << ", " << v;
+    EXPECT_NEAR(p.z(), 3 + 2.0, 1e-5) << u << ", " << v;
+  };
+  expectPixel(pc[0], 4, 0);
+  expectPixel(pc[18 + 1], 2, 2);
+  EXPECT_THROW(stereo.points(cv::Mat(5, 5, CV_32F), cam), std::invalid_argument);
+  EXPECT_THROW(stereo.disparity(cv::Mat(5, 5, CV_8UC1), cv::Mat(6, 5, CV_8UC1)), std::invalid_argument);
+  o.num_disparities = 20;
+  EXPECT_THROW(footstep_planner::StereoPoints{o}, std::invalid_argument);
+}

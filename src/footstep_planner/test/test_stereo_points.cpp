@@ -1,0 +1,118 @@
+// Stereo points on the simulator's rendering of the city (its renderer, the sim_node camera
+// defaults) against the world's geometry: the view of the barrier O1 from its street, and
+// the OctoMap built from that one frame holding the barrier where the world file has it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "city_views.h"
+#include "footstep_planner/obstacle_map.h"
+#include "footstep_planner/stereo_points.h"
+
+namespace la = landmark_anchoring;
+namespace fp = footstep_planner;
+
+namespace {
+
+fp::StereoCamera toCamera(const la::StereoCamera& c) {
+  fp::StereoCamera out;
+  out.width = c.width;
+  out.height = c.height;
+  out.fx = c.fx;
+  out.fy = c.fy;
+  out.cx = c.cx;
+  out.cy = c.cy;
+  out.baseline = c.baseline;
+  return out;
+}
+
+// Eyes 1.5 m before the barrier's west face, on its centre line, looking east and a little down.
+Eigen::Isometry3d o1View(const ode_humanoid_sim::Obstacle& o1) {
+  return la::testing::heading(o1.bounds.min().x() - 1.5, o1.bounds.center().y(), 0.0, 0.15);
+}
+
+}  // namespace
+
+TEST(StereoPointsOnTheCity, DepthOfMatchedPixelsIsTheGeometrysWithinHalfAPixelOfDisparity) {
+  const ode_humanoid_sim::Obstacle* o1 = la::testing::city().obstacle("O1");
+  ASSERT_NE(o1, nullptr);
+  la::testing::CityCamera camera;
+  const Eigen::Isometry3d pose = o1View(*o1);
+  const la::StereoFrame f = camera.shoot(pose);
+  const fp::StereoCamera cam = toCamera(f.camera);
+  const fp::StereoPoints stereo;
+  const cv::Mat d = stereo.disparity(f.left, f.right);
+  const la::testing::Judge judge;
+  size_t truth = 0, matched = 0, within = 0;
+  for (int v = 0; v < cam.height; v += 2)
+    for (int u = 0; u < cam.width; u += 2) {
+      const la::testing::Hit h = judge.cast(pose, f.camera, u, v);
+      const Eigen::Vector3d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+      if (!h.valid() || h.range / ray.norm() > 3.0 || u < stereo.options().num_disparities) continue;
+      const double z_true = h.range / ray.norm();
+      ++truth;
+      if (!(d.at<float>(v, u) > 0)) continue;
+      ++matched;
+      // Half a pixel of disparity error at the true depth: dZ = Z^2 / (fx b) * 0.5.
+      const double z = cam.fx * cam.baseline / d.at<float>(v, u);
+      within += std::abs(z - z_true) <= z_true * z_true / (cam.fx * cam.baseline) * 0.5;
+    }
+  ASSERT_GT(truth, 1000u);
+  EXPECT_GT(double(matched) / truth, 0.7) << matched << " of " << truth;
+  EXPECT_GT(double(within) / matched, 0.9) << within << " of " << matched;
+}
+
+TEST(StereoPointsOnTheCity, OneFrameOfTheBarrierGivesItsOccupiedVoxelsAndTheStreetInFrontFree) {
+  const ode_humanoid_sim::Obstacle* o1 = la::testing::city().obstacle("O1");
+  ASSERT_NE(o1, nullptr);
+  la::testing::CityCamera camera;
+  const Eigen::Isometry3d pose = o1View(*o1);
+  const la::StereoFrame f = camera.shoot(pose);
+  const fp::StereoPoints stereo;
+  fp::ObstacleMap map;
+  const Eigen::Vector3d eye = pose.translation();
+  map.insert(stereo.points(stereo.disparity(f.left, f.right), toCamera(f.camera), pose),
+             octomap::point3d(eye.x(), eye.y(), eye.z()));
+  const double r = map.tree().getResolution();
+  // Occupied voxels within the street's width around the barrier (x up to its far side): 95 %
+  // in its box grown by 2 voxels, 97 % in it grown by the depth error of a 1 px disparity error
+  // (Z^2 / (fx b) at 1.5 m: 0.12 m, 6 voxels); its west face covered. (The rest: the barrier's
+  // diagonal stripes matched one period off, 0.9 m nearer; known weakness, README.)
+  const Eigen::AlignedBox3d box = o1->bounds;
+  Eigen::AlignedBox3d near_box(Eigen::Vector3d(box.min().x() - 1.0, box.min().y() - 0.2, 0.0),
+                               Eigen::Vector3d(box.max().x(), box.max().y(), 1.0));
+  Eigen::AlignedBox3d grown(box.min() - Eigen::Vector3d::Constant(2 * r), box.max() + Eigen::Vector3d::Constant(2 * r));
+  const double one_px = 1.5 * 1.5 / (f.camera.fx * f.camera.baseline);
+  Eigen::AlignedBox3d wide(box.min() - Eigen::Vector3d::Constant(one_px), box.max() + Eigen::Vector3d::Constant(one_px));
+  size_t occupied = 0, outside = 0, far = 0;
+  for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it) {
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    if (!map.tree().isNodeOccupied(*it) || !near_box.contains(c)) continue;
+    ++occupied;
+    outside += !grown.contains(c);
+    far += !wide.contains(c);
+  }
+  EXPECT_GT(occupied, 100u);
+  EXPECT_LE(outside, occupied / 20) << outside << " of " << occupied << " occupied voxels off the barrier";
+  EXPECT_LE(far, occupied * 3 / 100) << far << " of " << occupied << " occupied voxels far off the barrier";
+  const fp::OccupancyGrid g = map.project();
+  auto cell = [&](double x, double y) {
+    const int ix = static_cast<int>(std::floor((x - g.origin_x) / g.resolution));
+    const int iy = static_cast<int>(std::floor((y - g.origin_y) / g.resolution));
+    return g.contains(ix, iy) ? g.at(ix, iy) : fp::OccupancyGrid::kUnknown;
+  };
+  int face = 0, face_cells = 0;
+  for (double y = box.min().y() + r; y < box.max().y() - r; y += r, ++face_cells) {
+    bool hit = false;
+    for (double x = box.min().x() - 2 * r; x <= box.min().x() + 2 * r; x += r) hit |= cell(x, y) == fp::OccupancyGrid::kOccupied;
+    face += hit;
+  }
+  EXPECT_GE(face, face_cells * 9 / 10) << face << " of " << face_cells << " cells along the west face";
+  // The street between the eyes' ground view and the barrier: free.
+  int free_cells = 0, cells = 0;
+  for (double x = box.min().x() - 0.7; x < box.min().x() - 3 * r; x += r)
+    for (double y = box.min().y(); y < box.max().y(); y += r, ++cells) free_cells += cell(x, y) == fp::OccupancyGrid::kFree;
+  EXPECT_GE(free_cells, cells * 9 / 10) << free_cells << " of " << cells;
+}
