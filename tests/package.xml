@@ -14,5 +14,6 @@
   <test_depend>ril_interpreter</test_depend>
   <test_depend>ode_humanoid_sim</test_depend>
   <test_depend>landmark_anchoring</test_depend>
+  <test_depend>footstep_planner</test_depend>
   <test_depend>python3-selenium</test_depend>
 </package>

@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2_ros ril_msgs ode_humanoid_sim)
+set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2_ros message_filters ril_msgs ode_humanoid_sim)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -50,6 +50,17 @@ if(TARGET ode_humanoid_sim_render)
 endif()
 
 # ---- ROS interface and nodes ----
+# obstacle_map_node: stereo -> OctoMap -> obstacle grid (ROS layer in obstacle_map_ros.cpp).
+add_library(footstep_planner_obstacles_ros src/obstacle_map_ros.cpp)
+target_include_directories(footstep_planner_obstacles_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_obstacles_ros footstep_planner_obstacles ${catkin_LIBRARIES})
+add_dependencies(footstep_planner_obstacles_ros ${catkin_EXPORTED_TARGETS})
+add_executable(obstacle_map_node src/nodes/obstacle_map_node.cpp)
+target_link_libraries(obstacle_map_node footstep_planner_obstacles_ros)
+install(TARGETS footstep_planner_obstacles footstep_planner_obstacles_ros obstacle_map_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- Tools ----
 

@@ -17,6 +17,7 @@
   <depend>sensor_msgs</depend>
   <depend>std_srvs</depend>
   <depend>tf2_ros</depend>
+  <depend>message_filters</depend>
   <depend>ril_msgs</depend>
   <depend>ode_humanoid_sim</depend>
   <depend>eigen</depend>

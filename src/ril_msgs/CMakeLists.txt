@@ -12,6 +12,7 @@ add_message_files(FILES
   FootstepPlan.msg
   FrameAck.msg
   LandmarkRef.msg
+  Octomap.msg
   Percept.msg
   Percepts.msg
   SketchDiagnostic.msg
@@ -23,7 +24,7 @@ add_message_files(FILES
   TopologicalNode.msg
   WalkingStatus.msg
 )
-add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv QueryLandmark.srv StepSimulation.srv)
+add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv QueryLandmark.srv SaveOctomap.srv StepSimulation.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs)

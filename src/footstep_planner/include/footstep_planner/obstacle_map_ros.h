@@ -1,0 +1,76 @@
+// obstacle_map_node's ROS interface: the exactly synchronised stereo pair, the camera's pose
+// in odom from tf at the frame's stamp, lock-step acknowledgements, the OctoMap and its 2-D
+// projection published latched, the save service; around the ROS-free StereoPoints and
+// ObstacleMap (package README, "obstacle_map_node": every name, unit and default).
+#pragma once
+
+#include <message_filters/subscriber.h>
+#include <message_filters/sync_policies/exact_time.h>
+#include <message_filters/synchronizer.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <ril_msgs/FrameAck.h>
+#include <ril_msgs/Octomap.h>
+#include <ril_msgs/SaveOctomap.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <string>
+
+#include "footstep_planner/obstacle_map.h"
+#include "footstep_planner/stereo_points.h"
+
+namespace footstep_planner {
+
+// Translation between ROS messages and the core (no state). cameraFromInfo: the rectified
+// pair's K/P (invalid, i.e. !valid(), if the infos do not describe one).
+StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& left, const sensor_msgs::CameraInfo& right);
+// The image as a cv::Mat sharing the message's data (rgb8, bgr8 as RGB copy, mono8);
+// std::invalid_argument naming the encoding or the size at fault.
+cv::Mat imageOf(const sensor_msgs::Image& msg);
+ril_msgs::Octomap toMsg(const ObstacleMap& map, const std::string& frame, const ros::Time& stamp);
+nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid, const std::string& frame, const ros::Time& stamp);
+
+class ObstacleMapRos {
+ public:
+  // Reads every parameter once; throws std::invalid_argument / InputError for a start-up
+  // misconfiguration (the node reports it as FATAL).
+  ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  using Policy = message_filters::sync_policies::ExactTime<sensor_msgs::Image, sensor_msgs::Image,
+                                                           sensor_msgs::CameraInfo, sensor_msgs::CameraInfo>;
+
+  void onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
+               const sensor_msgs::CameraInfoConstPtr& left_info, const sensor_msgs::CameraInfoConstPtr& right_info);
+  // The camera's pose in odom at `stamp`, waiting up to ~tf_timeout of wall time (sim time stands
+  // still in lock-step), else the latest one if within ~tf_tolerance of it.
+  bool cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose);
+  void publish(const ros::TimerEvent&);
+  bool onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res);
+  void acknowledge(const ros::Time& stamp);
+
+  std::string odom_frame_, consumer_;
+  double tf_timeout_ = 0.5, tf_tolerance_ = 0.02;  // s (wall, sim)
+  int insert_every_ = 1;
+  long frames_ = 0;
+  bool changed_ = true;
+  ros::Time last_stamp_;
+  ProjectionOptions projection_;
+  std::unique_ptr<StereoPoints> stereo_;
+  std::unique_ptr<ObstacleMap> map_;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  message_filters::Subscriber<sensor_msgs::Image> left_sub_, right_sub_;
+  message_filters::Subscriber<sensor_msgs::CameraInfo> left_info_sub_, right_info_sub_;
+  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  ros::Publisher octomap_pub_, grid_pub_, ack_pub_;
+  ros::ServiceServer save_srv_;
+  ros::Timer publish_timer_;
+};
+
+}  // namespace footstep_planner

@@ -1,0 +1,13 @@
+<launch>
+  <!-- obstacle_map_node on the simulator's stereo pair (parameters: the package README). Add
+       /obstacle_map/frame_ack to sim_node's ~lock_step_topics to run lock-stepped. -->
+  <arg name="prior_map" default="" doc="a .bt file to start from; empty: none"/>
+  <arg name="resolution" default="0.02"/>
+  <arg name="insert_every" default="1"/>
+  <arg name="output" default="screen"/>
+  <node pkg="footstep_planner" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="true">
+    <param name="prior_map" value="$(arg prior_map)"/>
+    <param name="resolution" value="$(arg resolution)"/>
+    <param name="insert_every" value="$(arg insert_every)"/>
+  </node>
+</launch>

@@ -1,0 +1,214 @@
+#include "footstep_planner/obstacle_map_ros.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace footstep_planner {
+namespace {
+
+Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
+  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  return out;
+}
+
+template <typename T>
+T positive(ros::NodeHandle& pnh, const std::string& name, T fallback) {
+  const T v = pnh.param(name, fallback);
+  if (!(v > 0)) throw std::invalid_argument("~" + name + " must be > 0");
+  return v;
+}
+
+}  // namespace
+
+StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& l, const sensor_msgs::CameraInfo& r) {
+  StereoCamera c;
+  c.width = static_cast<int>(l.width);
+  c.height = static_cast<int>(l.height);
+  c.fx = l.P[0] != 0 ? l.P[0] : l.K[0];
+  c.fy = l.P[5] != 0 ? l.P[5] : l.K[4];
+  c.cx = l.P[0] != 0 ? l.P[2] : l.K[2];
+  c.cy = l.P[5] != 0 ? l.P[6] : l.K[5];
+  c.baseline = r.P[0] != 0 ? -r.P[3] / r.P[0] : 0.0;
+  if (r.width != l.width || r.height != l.height || !std::isfinite(c.baseline)) c.baseline = 0;  // not a pair
+  return c;
+}
+
+cv::Mat imageOf(const sensor_msgs::Image& msg) {
+  const bool colour = msg.encoding == "rgb8" || msg.encoding == "bgr8";
+  if (!colour && msg.encoding != "mono8")
+    throw std::invalid_argument("image encoding '" + msg.encoding + "' (expected rgb8, bgr8 or mono8)");
+  const size_t channels = colour ? 3 : 1;
+  if (msg.width == 0 || msg.height == 0 || msg.step < msg.width * channels || msg.data.size() < size_t(msg.step) * msg.height)
+    throw std::invalid_argument("image of " + std::to_string(msg.width) + "x" + std::to_string(msg.height) + ", step " +
+                                std::to_string(msg.step) + " holds " + std::to_string(msg.data.size()) + " bytes");
+  cv::Mat wrapped(static_cast<int>(msg.height), static_cast<int>(msg.width), colour ? CV_8UC3 : CV_8UC1,
+                  const_cast<uint8_t*>(msg.data.data()), msg.step);
+  if (msg.encoding != "bgr8") return wrapped;
+  cv::Mat rgb;
+  cv::cvtColor(wrapped, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+ril_msgs::Octomap toMsg(const ObstacleMap& map, const std::string& frame, const ros::Time& stamp) {
+  ril_msgs::Octomap m;
+  m.header.frame_id = frame;
+  m.header.stamp = stamp;
+  m.binary = true;
+  m.id = map.tree().getTreeType();
+  m.resolution = map.tree().getResolution();
+  m.data = map.binaryData();
+  return m;
+}
+
+nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& g, const std::string& frame, const ros::Time& stamp) {
+  nav_msgs::OccupancyGrid m;
+  m.header.frame_id = frame;
+  m.header.stamp = stamp;
+  m.info.map_load_time = stamp;
+  m.info.resolution = static_cast<float>(g.resolution);
+  m.info.width = static_cast<uint32_t>(g.width);
+  m.info.height = static_cast<uint32_t>(g.height);
+  m.info.origin.position.x = g.origin_x;
+  m.info.origin.position.y = g.origin_y;
+  m.info.origin.orientation.w = 1.0;
+  m.data = g.cells;  // the same layout: row-major from the lowest y
+  return m;
+}
+
+ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
+  odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
+  consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
+  tf_timeout_ = positive(pnh, "tf_timeout", 0.5);
+  tf_tolerance_ = pnh.param("tf_tolerance", 0.02);
+  insert_every_ = positive(pnh, "insert_every", 1);
+
+  StereoOptions so;
+  so.num_disparities = pnh.param("num_disparities", so.num_disparities);
+  so.block_size = pnh.param("block_size", so.block_size);
+  so.uniqueness_ratio = pnh.param("uniqueness_ratio", so.uniqueness_ratio);
+  so.min_texture = pnh.param("min_texture", so.min_texture);
+  so.min_depth = pnh.param("min_depth", so.min_depth);
+  so.max_depth = pnh.param("max_depth", so.max_depth);
+  so.stride = pnh.param("stride", so.stride);
+  stereo_ = std::make_unique<StereoPoints>(so);  // validates
+
+  ObstacleMapOptions mo;
+  mo.resolution = pnh.param("resolution", mo.resolution);
+  mo.max_range = pnh.param("max_range", mo.max_range);
+  mo.ground_height = pnh.param("ground_height", mo.ground_height);
+  mo.discretize = pnh.param("discretize", mo.discretize);
+  mo.prob_hit = pnh.param("prob_hit", mo.prob_hit);
+  mo.prob_miss = pnh.param("prob_miss", mo.prob_miss);
+  map_ = std::make_unique<ObstacleMap>(mo);
+  const std::string prior = pnh.param<std::string>("prior_map", "");
+  if (!prior.empty()) {
+    map_->load(prior);
+    ROS_INFO("obstacle_map: prior map %s (%zu nodes, %.3f m)", prior.c_str(), map_->tree().size(),
+             map_->tree().getResolution());
+  }
+  projection_.min_height = pnh.param("min_obstacle_height", projection_.min_height);
+  projection_.max_height = pnh.param("max_obstacle_height", projection_.max_height);
+  if (!(projection_.max_height > projection_.min_height))
+    throw std::invalid_argument("~max_obstacle_height must be above ~min_obstacle_height");
+
+  const int queue = pnh.param("queue_size", 10);
+  left_sub_.subscribe(nh, "stereo/left/image_raw", queue);
+  right_sub_.subscribe(nh, "stereo/right/image_raw", queue);
+  left_info_sub_.subscribe(nh, "stereo/left/camera_info", queue);
+  right_info_sub_.subscribe(nh, "stereo/right/camera_info", queue);
+  sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(Policy(queue), left_sub_, right_sub_, left_info_sub_,
+                                                                    right_info_sub_);
+  sync_->registerCallback(&ObstacleMapRos::onFrame, this);
+  octomap_pub_ = nh.advertise<ril_msgs::Octomap>("octomap_binary", 1, true);
+  grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_grid", 1, true);
+  // Latched: a simulator that connects after an acknowledgement still gets it (lock-step).
+  ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "obstacle_map/frame_ack"), 10, true);
+  save_srv_ = pnh.advertiseService("save_octomap", &ObstacleMapRos::onSave, this);
+  publish_timer_ = nh.createTimer(ros::Duration(1.0 / positive(pnh, "publish_rate", 2.0)), &ObstacleMapRos::publish, this);
+  if (!prior.empty()) publish(ros::TimerEvent());
+}
+
+bool ObstacleMapRos::cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
+  std::string error;
+  while (!tf_buffer_.canTransform(odom_frame_, frame, stamp, &error)) {
+    if (ros::WallTime::now() > until || !ros::ok()) {
+      // The latest transform, if close enough (the robot's state published just before the frame).
+      try {
+        const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(odom_frame_, frame, ros::Time(0));
+        if (std::abs((t.header.stamp - stamp).toSec()) <= tf_tolerance_) {
+          *pose = fromMsg(t.transform);
+          return true;
+        }
+        error = "latest at " + std::to_string(t.header.stamp.toSec()) + " s";
+      } catch (const tf2::TransformException& e) {
+        error = e.what();
+      }
+      ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s at %.3f s (%s); frame skipped", odom_frame_.c_str(),
+                        frame.c_str(), stamp.toSec(), error.c_str());
+      return false;
+    }
+    ros::WallDuration(0.001).sleep();
+  }
+  *pose = fromMsg(tf_buffer_.lookupTransform(odom_frame_, frame, stamp).transform);
+  return true;
+}
+
+void ObstacleMapRos::acknowledge(const ros::Time& stamp) {
+  ril_msgs::FrameAck ack;
+  ack.stamp = stamp;
+  ack.consumer = consumer_;
+  ack_pub_.publish(ack);
+}
+
+void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
+                             const sensor_msgs::CameraInfoConstPtr& left_info,
+                             const sensor_msgs::CameraInfoConstPtr& right_info) {
+  const ros::Time stamp = left->header.stamp;
+  if (frames_++ % insert_every_ != 0) {
+    acknowledge(stamp);
+    return;
+  }
+  try {
+    const StereoCamera cam = cameraFromInfo(*left_info, *right_info);
+    const cv::Mat l = imageOf(*left), r = imageOf(*right);
+    if (!cam.valid() || l.cols != cam.width || l.rows != cam.height)
+      throw std::invalid_argument("camera_info does not describe a rectified pair of these images");
+    Eigen::Isometry3d pose;
+    if (cameraPose(left->header.frame_id, stamp, &pose)) {
+      const octomap::Pointcloud points = stereo_->points(stereo_->disparity(l, r), cam, pose);
+      const Eigen::Vector3d o = pose.translation();
+      const InsertStats s = map_->insert(points, octomap::point3d(o.x(), o.y(), o.z()));
+      ROS_DEBUG("obstacle_map: %zu obstacle and %zu ground points at %.3f s", s.obstacle_points, s.ground_points,
+                stamp.toSec());
+      changed_ = true;
+      last_stamp_ = stamp;
+    }
+  } catch (const std::exception& e) {
+    ROS_ERROR_THROTTLE(5.0, "obstacle_map: %s; frame skipped", e.what());
+  }
+  acknowledge(stamp);
+}
+
+void ObstacleMapRos::publish(const ros::TimerEvent&) {
+  if (!changed_) return;
+  changed_ = false;
+  const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
+  octomap_pub_.publish(toMsg(*map_, odom_frame_, stamp));
+  grid_pub_.publish(toMsg(map_->project(projection_), odom_frame_, stamp));
+}
+
+bool ObstacleMapRos::onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res) {
+  std::string error;
+  res.success = !req.path.empty() && map_->save(req.path, &error);
+  res.message = res.success ? "wrote " + req.path + " (" + std::to_string(map_->tree().size()) + " nodes, " +
+                                  std::to_string(map_->tree().getResolution()) + " m)"
+                            : (req.path.empty() ? "empty path" : error);
+  return true;
+}
+
+}  // namespace footstep_planner
