@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2 tf2_ros actionlib actionlib_msgs ril_msgs ode_humanoid_sim)
+set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2 tf2_ros message_filters actionlib actionlib_msgs
+  ril_msgs ode_humanoid_sim)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -28,6 +29,7 @@ else()
   set(STEP_LIBRARY ${ode_humanoid_sim_LIBRARIES})
 endif()
 set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limits.yaml)
+set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
 
 # ---- ROS-free core: 2-D maps (occupancy grid, map_server files, distance map) ----
 add_library(footstep_planner_maps src/grid_map.cpp src/test_maps.cpp)
@@ -41,6 +43,19 @@ target_include_directories(footstep_planner PUBLIC include ${ode_humanoid_sim_IN
 target_link_libraries(footstep_planner footstep_planner_maps ${STEP_LIBRARY} ${OMPL_LIBRARIES} yaml-cpp)
 
 # ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
+# Needs only grid_map.h's inline OccupancyGrid (not footstep_planner_maps).
+add_library(footstep_planner_obstacles src/stereo_points.cpp src/obstacle_map.cpp)
+target_include_directories(footstep_planner_obstacles PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
+  ${OCTOMAP_INCLUDE_DIRS} ${ode_humanoid_sim_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_obstacles PUBLIC ${OCTOMAP_LIBRARIES} opencv_core opencv_imgproc opencv_calib3d)
+# Matcher quality and insertion rate on the simulator's rendering of the city (not a test;
+# docs/benchmarks.md "OctoMap"): devel/lib/footstep_planner/obstacle_bench
+if(TARGET ode_humanoid_sim_render)
+  add_executable(obstacle_bench bench/obstacle_bench.cpp)
+  target_include_directories(obstacle_bench PRIVATE ../landmark_anchoring/include ../landmark_anchoring/test)
+  target_link_libraries(obstacle_bench footstep_planner_obstacles ode_humanoid_sim_world ode_humanoid_sim_render)
+  target_compile_definitions(obstacle_bench PRIVATE CITY_WORLD="${CITY_WORLD}")
+endif()
 
 # ---- ROS-free core: plan execution, the planning canvas, route following (action anchoring) ----
 add_library(footstep_planner_navigation src/plan_execution.cpp src/planning_map.cpp src/route_follower.cpp)
@@ -48,6 +63,13 @@ target_include_directories(footstep_planner_navigation PUBLIC include ${ode_huma
 target_link_libraries(footstep_planner_navigation footstep_planner_maps ${STEP_LIBRARY})
 
 # ---- ROS interface and nodes ----
+# obstacle_map_node: stereo -> OctoMap -> obstacle grid (ROS layer in obstacle_map_ros.cpp).
+add_library(footstep_planner_obstacles_ros src/obstacle_map_ros.cpp)
+target_include_directories(footstep_planner_obstacles_ros PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(footstep_planner_obstacles_ros footstep_planner_obstacles ${catkin_LIBRARIES})
+add_dependencies(footstep_planner_obstacles_ros ${catkin_EXPORTED_TARGETS})
+add_executable(obstacle_map_node src/nodes/obstacle_map_node.cpp)
+target_link_libraries(obstacle_map_node footstep_planner_obstacles_ros)
 add_library(footstep_planner_ros src/footstep_planner_ros.cpp src/route_follower_ros.cpp)
 target_include_directories(footstep_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(footstep_planner_ros footstep_planner footstep_planner_navigation ${catkin_LIBRARIES})
@@ -58,7 +80,7 @@ add_executable(route_follower_node src/nodes/route_follower_node.cpp)
 target_link_libraries(route_follower_node footstep_planner_ros)
 catkin_install_python(PROGRAMS scripts/ril_follow DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS footstep_planner_maps footstep_planner footstep_planner_navigation footstep_planner_ros
-  footstep_planner_node route_follower_node
+  footstep_planner_node route_follower_node footstep_planner_obstacles footstep_planner_obstacles_ros obstacle_map_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -92,6 +114,17 @@ if(CATKIN_ENABLE_TESTING)
     CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
   # ---- tests: obstacle model ----
+  catkin_add_gtest(obstacle_map_test test/test_obstacle_map.cpp)
+  target_link_libraries(obstacle_map_test footstep_planner_obstacles gtest_main)
+  # Stereo points on the simulator's rendering of the city, against its geometry (the
+  # renderer and the ray-casting judge of landmark_anchoring's test views).
+  if(TARGET ode_humanoid_sim_render)
+    catkin_add_gtest(stereo_points_test test/test_stereo_points.cpp)
+    target_include_directories(stereo_points_test PRIVATE ../landmark_anchoring/include ../landmark_anchoring/test)
+    target_link_libraries(stereo_points_test footstep_planner_obstacles ode_humanoid_sim_world ode_humanoid_sim_render
+      gtest_main)
+    target_compile_definitions(stereo_points_test PRIVATE CITY_WORLD="${CITY_WORLD}")
+  endif()
 
   # ---- tests: ROS ----
   # Plan execution and canvas (core).

@@ -13,6 +13,7 @@ add_message_files(FILES
   FootstepPlannerStatus.msg
   FrameAck.msg
   LandmarkRef.msg
+  Octomap.msg
   Percept.msg
   Percepts.msg
   SketchDiagnostic.msg
@@ -24,7 +25,8 @@ add_message_files(FILES
   TopologicalNode.msg
   WalkingStatus.msg
 )
-add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv PlanFootsteps.srv QueryLandmark.srv StepSimulation.srv)
+add_service_files(FILES ConvertSketch.srv ExecutePlan.srv ParseRoute.srv PlaceRobot.srv PlanFootsteps.srv QueryLandmark.srv SaveOctomap.srv
+  StepSimulation.srv)
 add_action_files(FILES FollowRoute.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
