@@ -4,10 +4,12 @@
   <arg name="prior_map" default="" doc="a .bt file to start from; empty: none"/>
   <arg name="resolution" default="0.02"/>
   <arg name="insert_every" default="1"/>
+  <arg name="grid_every_frame" default="false" doc="lock-step: obstacle_grid after every frame"/>
   <arg name="output" default="screen"/>
   <node pkg="footstep_planner" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="true">
     <param name="prior_map" value="$(arg prior_map)"/>
     <param name="resolution" value="$(arg resolution)"/>
     <param name="insert_every" value="$(arg insert_every)"/>
+    <param name="grid_every_frame" value="$(arg grid_every_frame)"/>
   </node>
 </launch>

@@ -83,8 +83,9 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
   consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
   tf_timeout_ = positive(pnh, "tf_timeout", 0.5);
-  tf_tolerance_ = pnh.param("tf_tolerance", 0.02);
+  base_frame_ = pnh.param<std::string>("base_frame", "base_link");
   insert_every_ = positive(pnh, "insert_every", 1);
+  grid_every_frame_ = pnh.param("grid_every_frame", false);
 
   StereoOptions so;
   so.num_disparities = pnh.param("num_disparities", so.num_disparities);
@@ -133,29 +134,27 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
 }
 
 bool ObstacleMapRos::cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose) {
+  // The robot's pose at the frame's stamp (the simulator publishes it before the frame), and
+  // the camera on the robot at its latest joint frames: robot_state_publisher throttles them,
+  // so there may be none at exactly this stamp.
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
   std::string error;
-  while (!tf_buffer_.canTransform(odom_frame_, frame, stamp, &error)) {
+  while (!tf_buffer_.canTransform(odom_frame_, base_frame_, stamp, &error)) {
     if (ros::WallTime::now() > until || !ros::ok()) {
-      // The latest transform, if close enough (the robot's state published just before the frame).
-      try {
-        const geometry_msgs::TransformStamped t = tf_buffer_.lookupTransform(odom_frame_, frame, ros::Time(0));
-        if (std::abs((t.header.stamp - stamp).toSec()) <= tf_tolerance_) {
-          *pose = fromMsg(t.transform);
-          return true;
-        }
-        error = "latest at " + std::to_string(t.header.stamp.toSec()) + " s";
-      } catch (const tf2::TransformException& e) {
-        error = e.what();
-      }
       ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s at %.3f s (%s); frame skipped", odom_frame_.c_str(),
-                        frame.c_str(), stamp.toSec(), error.c_str());
+                        base_frame_.c_str(), stamp.toSec(), error.c_str());
       return false;
     }
     ros::WallDuration(0.001).sleep();
   }
-  *pose = fromMsg(tf_buffer_.lookupTransform(odom_frame_, frame, stamp).transform);
-  return true;
+  try {
+    *pose = fromMsg(tf_buffer_.lookupTransform(odom_frame_, stamp, frame, ros::Time(0), base_frame_).transform);
+    return true;
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s (%s); frame skipped", base_frame_.c_str(), frame.c_str(),
+                      e.what());
+    return false;
+  }
 }
 
 void ObstacleMapRos::acknowledge(const ros::Time& stamp) {
@@ -170,6 +169,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
                              const sensor_msgs::CameraInfoConstPtr& right_info) {
   const ros::Time stamp = left->header.stamp;
   if (frames_++ % insert_every_ != 0) {
+    publishFrameGrid(stamp);
     acknowledge(stamp);
     return;
   }
@@ -185,13 +185,24 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
       const InsertStats s = map_->insert(points, octomap::point3d(o.x(), o.y(), o.z()));
       ROS_DEBUG("obstacle_map: %zu obstacle and %zu ground points at %.3f s", s.obstacle_points, s.ground_points,
                 stamp.toSec());
-      changed_ = true;
+      changed_ = frame_grid_changed_ = true;
       last_stamp_ = stamp;
     }
   } catch (const std::exception& e) {
     ROS_ERROR_THROTTLE(5.0, "obstacle_map: %s; frame skipped", e.what());
   }
+  publishFrameGrid(stamp);
   acknowledge(stamp);
+}
+
+void ObstacleMapRos::publishFrameGrid(const ros::Time& stamp) {
+  if (!grid_every_frame_) return;
+  // Before the frame's acknowledgement, so that a planner waiting for the grid of this frame
+  // gets one for every frame; projected again only when the tree changed.
+  if (frame_grid_changed_ || frame_grid_.data.empty()) frame_grid_ = toMsg(map_->project(projection_), odom_frame_, stamp);
+  frame_grid_changed_ = false;
+  frame_grid_.header.stamp = stamp;
+  grid_pub_.publish(frame_grid_);
 }
 
 void ObstacleMapRos::publish(const ros::TimerEvent&) {

@@ -342,7 +342,9 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
     pm.percepts.push_back(toMsg(p, frame.has_pose ? anchors_.sideOf(anchors_.bearingOf(p.position)) : ""));
   pm.processing_ms = ms;
   percepts_pub_.publish(pm);
-  if (frame.has_pose) {
+  {
+    // Every frame, with or without a pose (then the anchors as they were): a consumer in
+    // lock-step reads one Anchors message per frame.
     ril_msgs::Anchors am;
     am.header.stamp = stamp;
     am.header.frame_id = odom_frame_;

@@ -195,6 +195,9 @@ void SimRos::run() {
 
 bool SimRos::advance() {
   if (sim_->frameDue() && !sim_->lockStep().holding()) {
+    // The robot's state at the frame's very stamp first: a consumer looks the camera up in tf
+    // at that stamp, and in lock-step no later state comes until it has acknowledged.
+    publishState();
     publishFrame();
     sim_->frameTaken();
   }

@@ -46,18 +46,22 @@ class ObstacleMapRos {
 
   void onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
                const sensor_msgs::CameraInfoConstPtr& left_info, const sensor_msgs::CameraInfoConstPtr& right_info);
-  // The camera's pose in odom at `stamp`, waiting up to ~tf_timeout of wall time (sim time stands
-  // still in lock-step), else the latest one if within ~tf_tolerance of it.
+  // The camera's pose in odom at `stamp`: the robot's at the stamp (waiting up to ~tf_timeout of
+  // wall time: sim time stands still in lock-step), the camera's on the robot the latest.
   bool cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose);
   void publish(const ros::TimerEvent&);
   bool onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res);
   void acknowledge(const ros::Time& stamp);
+  void publishFrameGrid(const ros::Time& stamp);
 
-  std::string odom_frame_, consumer_;
-  double tf_timeout_ = 0.5, tf_tolerance_ = 0.02;  // s (wall, sim)
+  std::string odom_frame_, base_frame_, consumer_;
+  double tf_timeout_ = 0.5;  // s, wall
   int insert_every_ = 1;
   long frames_ = 0;
   bool changed_ = true;
+  bool grid_every_frame_ = false;   // lock-step: obstacle_grid after every frame, stamped with it
+  bool frame_grid_changed_ = true;
+  nav_msgs::OccupancyGrid frame_grid_;
   ros::Time last_stamp_;
   ProjectionOptions projection_;
   std::unique_ptr<StereoPoints> stereo_;
