@@ -31,6 +31,7 @@ const char* toString(PlanStatus status) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kGridStraightness = std::cos(std::atan(0.5) / 2);
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
@@ -201,15 +202,17 @@ struct FootstepPlanner::Impl {
   const FootstepPlannerOptions& o;
   FootChecker feet;
   double bin_width;
-  double cost_per_metre = 1;  // least cost per metre of a foot's progress, over two steps
+  struct Line {
+    double a, b, excess;
+  };
+  std::vector<Line> lines;  // see boundLines()
   double reach;               // farthest step within the bounds (m)
   int depth = 0;              // > 0: planning to a stand-in for an unreachable goal
-  // successors[foot][bin]: the set's steps from a stance `foot` at heading bin, in cells.
-  std::vector<Successor> successors[2];
+  // table[foot][bin]: the set's steps from a stance `foot` at heading bin, in cells.
   std::vector<std::vector<Successor>> table[2];
 
   // Cached heuristic: valid while the map and the goal stance stay the same.
-  DistanceField field;
+  DistanceField field[2];  // per foot: to its own goal centre
   uint64_t field_map = 0;
   Pose2 field_goal{kInf, kInf, kInf};
 
@@ -243,18 +246,72 @@ struct FootstepPlanner::Impl {
         }
       }
     }
-    // Over two steps a foot moves from its sole to its next one: the least cost per metre of
-    // that (in straight walking, the stride) bounds the cost to go from the path distance.
-    double best = kInf;
-    for (const StepDisplacement& a : o.footsteps)
-      for (const StepDisplacement& b : o.footsteps) {
-        const Pose2 l = compose({}, {a.x, a.y, a.theta});
-        const Pose2 r = compose(l, {b.x, -b.y, -b.theta});
-        const double moved = std::hypot(r.x, r.y);
-        if (moved > 1e-6) best = std::min(best, (stepCost({}, l) + stepCost(l, r)) / moved);
-      }
-    cost_per_metre = std::isfinite(best) ? best : 1;
+    boundLines();
   }
+
+  // The lines (a, b) of the heuristic. Two steps (the other foot, then the one placed last
+  // again) move the latter's centre by some distance d and turn it by t: every such pair of the
+  // lattice (each heading bin's snapped steps) and every closing pair (any step within the bounds
+  // to the goal, then the feet side by side; sampled over the bounds) costs at least a d + b t.
+  // The cost to go from a state is at least a (path distance of its foot's centre to that foot's
+  // goal centre) + b |heading error to the goal|, for each line: its heading-aware heuristic.
+  void boundLines() {
+    struct Pair {
+      double d, t, cost;
+    };
+    std::vector<Pair> pairs, closings;
+    const auto add = [&](std::vector<Pair>* to_list, Foot last, const Pose2& from, const Pose2& mid, const Pose2& to) {
+      const Pose2 a = feet.centre(from, last), b = feet.centre(to, last);
+      to_list->push_back({std::hypot(b.x - a.x, b.y - a.y), std::abs(wrapAngle(to.yaw - from.yaw)),
+                          stepCost(from, mid) + stepCost(mid, to)});
+    };
+    // Closing steps: a grid over the bounds box (the step_range polygon and foot/min_separation
+    // checked), corners included.
+    std::vector<StepDisplacement> closing;
+    const int kSamples = 8;
+    for (int i = 0; i <= kSamples; ++i)
+      for (int j = 0; j <= kSamples; ++j)
+        for (int k = 0; k <= kSamples; ++k) {
+          const auto lerp = [&](double lo, double hi, int n) { return lo + (hi - lo) * n / kSamples; };
+          const StepDisplacement d{lerp(o.max_inverse_step.x, o.max_step.x, i), lerp(o.max_inverse_step.y, o.max_step.y, j),
+                                   lerp(o.max_inverse_step.theta, o.max_step.theta, k)};
+          if (o.withinBounds(d)) closing.push_back(d);
+        }
+    for (int f = 0; f < 2; ++f) {
+      const Foot last = Foot(f), other = ode_humanoid_sim::other(last);
+      const double side = last == Foot::kLeft ? 1 : -1;  // the last foot stands on this side of the other
+      for (int b = 0; b < o.num_angle_bins; ++b) {
+        const Pose2 from = cellPose(0, 0, b);
+        for (const Successor& s1 : table[f][b]) {
+          const int b1 = wrapBin(b + s1.dbin);
+          const Pose2 mid = cellPose(s1.dix, s1.diy, b1);
+          for (const Successor& s2 : table[int(other)][b1])
+            add(&pairs, last, from, mid, cellPose(s1.dix + s2.dix, s1.diy + s2.diy, wrapBin(b1 + s2.dbin)));
+        }
+        for (const StepDisplacement& d : closing) {
+          const StepDisplacement m = last == Foot::kLeft ? FootstepPlannerOptions::mirrored(d) : d;
+          const Pose2 mid = compose(from, {m.x, m.y, m.theta});
+          add(&closings, last, from, mid, compose(mid, {0, side * o.foot_separation, 0}));
+        }
+      }
+    }
+    double a_max = kInf;
+    for (const Pair& p : pairs)
+      if (p.d > 1e-9) a_max = std::min(a_max, p.cost / p.d);
+    if (!std::isfinite(a_max)) a_max = 0;
+    lines.clear();
+    for (const double f : {1.0, 0.9, 0.75, 0.5, 0.0}) {
+      const double a = f * a_max;
+      double b = kInf;
+      for (const Pair& p : pairs)
+        if (p.t > 1e-9) b = std::min(b, (p.cost - a * p.d) / p.t);
+      b = std::isfinite(b) ? std::max(0.0, b) : 0.0;
+      double excess = 0;  // the last pair may be a closing one: allowed to beat the line by this
+      for (const Pair& p : closings) excess = std::max(excess, a * p.d + b * p.t - p.cost);
+      lines.push_back({a, b, excess});
+    }
+  }
+  int wrapBin(int b) const { return ((b % o.num_angle_bins) + o.num_angle_bins) % o.num_angle_bins; }
 
   Pose2 cellPose(int ix, int iy, int bin) const {
     return {(ix + 0.5) * o.cell_size, (iy + 0.5) * o.cell_size, wrapAngle(bin * bin_width)};
@@ -294,10 +351,19 @@ struct FootstepPlanner::Impl {
     return std::isfinite(best);
   }
 
+  // Admissible: below the cost to go (see boundLines()); the path distance is shrunk by the
+  // 16-connected grid's largest overestimate of a straight line (half the 26.6 degrees between
+  // its neighbouring moves: 2.7 %) and by one coarse cell (seeding, interpolation).
   double heuristic(const Pose2& sole, Foot foot, const Pose2& goal) const {
     const Pose2 c = feet.centre(sole, foot);
-    const double d = field.at(c.x, c.y);
-    return cost_per_metre * d + o.diff_angle_cost * std::abs(wrapAngle(goal.yaw - sole.yaw));
+    const DistanceField& f = field[int(foot)];
+    const double raw = f.at(c.x, c.y);
+    if (!std::isfinite(raw)) return kInf;
+    const double d = std::max(0.0, raw * kGridStraightness - f.cell);
+    const double t = std::abs(wrapAngle(goal.yaw - sole.yaw));
+    double h = 0;
+    for (const Line& l : lines) h = std::max(h, l.a * d + l.b * t - l.excess);
+    return h;
   }
 
   // --- the open list: a binary heap on f = g + eps h, ties to the larger g, then the older ---
@@ -378,7 +444,7 @@ struct FootstepPlanner::Impl {
     return stepCost(sole, to) + (there ? 0.0 : stepCost(to, last));
   }
 
-  enum class Stop { kDone, kTime, kStates };
+  enum class Stop { kDone, kTime, kStates, kExpansions };
 
   // One ARA* iteration (ImprovePath) at the current eps.
   Stop improvePath(const Pose2& goal, Clock::time_point t0, double budget, long* expansions) {
@@ -387,6 +453,7 @@ struct FootstepPlanner::Impl {
         const Node& top = nodes[heap.front()];
         if (goal_g <= top.g + eps * top.h) return Stop::kDone;
       }
+      if (o.max_expansions > 0 && *expansions >= o.max_expansions) return Stop::kExpansions;
       if ((*expansions & 63) == 0 && seconds(t0) > budget) return Stop::kTime;
       if (long(nodes.size()) >= o.max_states) return Stop::kStates;
       const int s = pop();
@@ -403,7 +470,10 @@ struct FootstepPlanner::Impl {
         if (g >= nodes[n].g) return;
         nodes[n].g = g;
         nodes[n].parent = s;
-        if (nodes[n].closed == iteration) {
+        // ARA* defers a state improved after its expansion to the next iteration; the last one
+        // (epsilon 1) re-opens it, so that the plan is optimal on the lattice with a heuristic
+        // that is admissible but not consistent.
+        if (nodes[n].closed == iteration && eps > 1) {
           nodes[n].incons = true;
         } else {
           push(n);
@@ -520,14 +590,13 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     // The heuristic: cached while the map and the goal stay the same.
     const uint64_t map_hash = hashMap(map.grid());
     const auto sameGoal = [&](const Pose2& a) { return a.x == goal.x && a.y == goal.y && a.yaw == goal.yaw; };
-    if (map_hash != m.field_map || !sameGoal(m.field_goal) || m.field.dist.empty()) {
-      m.field.build(map, std::max(o.heuristic_cell_size, map.grid().resolution), m.feet.inscribedRadius());
-      std::vector<std::pair<double, double>> seeds;
+    if (map_hash != m.field_map || !sameGoal(m.field_goal) || m.field[0].dist.empty()) {
+      m.field[0].build(map, std::max(o.heuristic_cell_size, map.grid().resolution), m.feet.inscribedRadius());
+      m.field[1] = m.field[0];
       for (const Foot f : {Foot::kLeft, Foot::kRight}) {
         const Pose2 c = m.feet.centre(standingSole(goal, f), f);
-        seeds.push_back({c.x, c.y});
+        m.field[int(f)].run({{c.x, c.y}});
       }
-      m.field.run(seeds);
       m.field_map = map_hash;
       m.field_goal = goal;
     }
@@ -537,11 +606,11 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     // reachable stance nearest to it instead.
     const auto reachable = [&](const Pose2& sole, Foot f) {
       const Pose2 c = m.feet.centre(sole, f);
-      return std::isfinite(m.field.at(c.x, c.y));
+      return std::isfinite(m.field[int(f)].at(c.x, c.y));
     };
     if (!reachable(request.left, Foot::kLeft) && !reachable(request.right, Foot::kRight)) {
       if (m.depth > 0) return finish(PlanStatus::kApproximate, "the stand-in goal cannot be reached either");
-      DistanceField from_start = m.field;
+      DistanceField from_start = m.field[0];
       std::vector<std::pair<double, double>> seeds;
       for (const Foot f : {Foot::kLeft, Foot::kRight}) {
         const Pose2 c = m.feet.centre(start_sole[int(f)], f);
@@ -701,6 +770,9 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     if (stop == Impl::Stop::kTime)
       return finish(PlanStatus::kTimeout, fmt("no plan within the time budget of %.3f s (%.0f states)", budget,
                                               double(m.nodes.size())));
+    if (stop == Impl::Stop::kExpansions)
+      return finish(PlanStatus::kTimeout, fmt("no plan within the limit of %.0f expansions (search/max_expansions)",
+                                              double(o.max_expansions)));
     // No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
     int best = -1;
     for (size_t i = 0; i < m.nodes.size(); ++i)

@@ -181,6 +181,8 @@ FootstepPlannerOptions loadFootstepPlannerOptions(const std::string& yaml_path) 
   r.get("search_until_first_solution", &o.search_until_first_solution);
   r.get("search/max_states", &o.max_states);
   if (o.max_states < 1000) r.fail("search/max_states", "must be >= 1000");
+  r.get("search/max_expansions", &o.max_expansions);
+  if (o.max_expansions < 0) r.fail("search/max_expansions", "must be >= 0 (0: unlimited)");
   r.positive("search/heuristic_cell_size", &o.heuristic_cell_size);
   r.get("goal/tolerance/xy", &o.goal_tolerance_xy);
   r.get("goal/tolerance/yaw", &o.goal_tolerance_yaw);

@@ -223,6 +223,47 @@ TEST_F(FootstepSearch, SameInputsSamePlan) {
   }
 }
 
+// search/max_expansions: a budget in expansions ends the search at the same state whatever the
+// wall-clock budget (when it binds first), so that a caller in lock-step gets the same plan on
+// any machine.
+TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
+  const Query& q = queries()[2];  // clutter: far from converged after the limit
+  FootstepPlannerOptions o = asimo_;
+  o.max_expansions = 6000;
+  FootstepPlanner planner(o);
+  PlanRequest r = request(o, q.start, q.goal);
+  std::vector<PlanResult> results;
+  for (const double budget : {2.0, 1000.0}) {
+    r.time_budget = budget;
+    results.push_back(planner.plan(maps_.at(q.map), r));
+    const PlanResult& p = results.back();
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    EXPECT_EQ(p.expansions, o.max_expansions) << "budget " << budget;
+    EXPECT_GT(p.epsilon, 1.0);
+    expectValidPlan(maps_.at(q.map).grid(), o, r, p, q.goal);
+  }
+  const PlanResult &a = results[0], &b = results[1];
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.cost, b.cost);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].foot, b.steps[i].foot);
+    EXPECT_EQ(a.steps[i].target.x, b.steps[i].target.x);
+    EXPECT_EQ(a.steps[i].target.y, b.steps[i].target.y);
+    EXPECT_EQ(a.steps[i].target.yaw, b.steps[i].target.yaw);
+  }
+  // Unlimited expansions, the same time: the search goes on past the limit.
+  r.time_budget = 2.0;
+  const PlanResult unlimited = FootstepPlanner(asimo_).plan(maps_.at(q.map), r);
+  EXPECT_GT(unlimited.expansions, o.max_expansions);
+  // Too few expansions for any plan: a timeout naming the limit, no steps.
+  o.max_expansions = 5;
+  const PlanResult starved = FootstepPlanner(o).plan(maps_.at(q.map), r);
+  EXPECT_EQ(starved.status, PlanStatus::kTimeout);
+  EXPECT_NE(starved.reason.find("max_expansions"), std::string::npos) << starved.reason;
+  EXPECT_TRUE(starved.steps.empty());
+}
+
 TEST_F(FootstepSearch, FirstFootHonoured) {
   FootstepPlanner planner(asimo_);
   const Query& q = queries()[3];

@@ -1,9 +1,11 @@
 // The footstep planner (ROS-free): an anytime search (ARA*, Likhachev et al. 2003: weighted A*
 // with a decreasing inflation, each iteration reusing the previous one's states) over a
-// discrete footstep set on a DistanceMap. Its heuristic is a 2-D Dijkstra from the goal on a
-// coarse grid (search/heuristic_cell_size) of the places a foot's centre can be, scaled by the
-// least cost per metre the footstep set achieves; it is cached while map and goal stay the same
-// (re-planning towards the same goal). The OMPL body path (body_path.h) is planned alongside and
+// discrete footstep set on a DistanceMap. Its heuristic is a 2-D Dijkstra from each goal foot on
+// a coarse grid (search/heuristic_cell_size) of the places a foot's centre can be: the path
+// distance of the state's foot to its own goal foot and its heading error, weighted by the lower
+// bounds a d + b t that every pair of the lattice's steps obeys (admissible; cached while map and
+// goal stay the same, i.e. when re-planning towards the same goal). Bounded by a time budget and,
+// deterministically, by search/max_expansions. The OMPL body path (body_path.h) is planned alongside and
 // returned. It returns a status, never throws at a caller.
 //
 // Interface contract shared by the node, the CLI and the route follower; the search and the

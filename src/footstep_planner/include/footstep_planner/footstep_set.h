@@ -46,6 +46,7 @@ struct FootstepPlannerOptions {
   double allocated_time = 1.0;      // allocated_time: default time budget of a call (s)
   bool search_until_first_solution = false;  // search_until_first_solution
   long max_states = 400000;         // search/max_states: memory bound of one search
+  long max_expansions = 0;          // search/max_expansions: expansions of one call; 0: unlimited
   double heuristic_cell_size = 0.04;  // search/heuristic_cell_size: 2-D Dijkstra grid (m)
   // --- goal (own keys) ---
   double goal_tolerance_xy = 0.05;    // goal/tolerance/xy: a free stance this near may stand in (m)
