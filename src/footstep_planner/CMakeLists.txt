@@ -10,6 +10,8 @@ add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_srvs tf2 tf2_ros actionlib actionlib_msgs ril_msgs ode_humanoid_sim)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
+# The Python module (src/footstep_planner: city_world, report) for the report node and the tests.
+catkin_python_setup()
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(yaml-cpp REQUIRED)
@@ -57,6 +59,7 @@ target_link_libraries(footstep_planner_node footstep_planner_ros)
 add_executable(route_follower_node src/nodes/route_follower_node.cpp)
 target_link_libraries(route_follower_node footstep_planner_ros)
 catkin_install_python(PROGRAMS scripts/ril_follow DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/route_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS footstep_planner_maps footstep_planner footstep_planner_navigation footstep_planner_ros
   footstep_planner_node route_follower_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -29,6 +29,13 @@
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
   <depend>tf2</depend>
+  <!-- route_report (Python): the report node and its module footstep_planner.report -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>rospkg</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>python3-opencv</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>ril_interpreter</exec_depend>
   <!-- the route follower tests read routes with the interpreter core -->
   <build_depend>ril_interpreter</build_depend>
   <test_depend>ril_interpreter</test_depend>
