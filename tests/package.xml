@@ -14,5 +14,7 @@
   <test_depend>ril_interpreter</test_depend>
   <test_depend>ode_humanoid_sim</test_depend>
   <test_depend>landmark_anchoring</test_depend>
+  <!-- city_judge.py reads the world with footstep_planner.city_world -->
+  <test_depend>footstep_planner</test_depend>
   <test_depend>python3-selenium</test_depend>
 </package>

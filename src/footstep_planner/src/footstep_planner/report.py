@@ -169,9 +169,8 @@ def missing_items(record):
 def summary(record, wall_time=None, missing=()):
     """The summary.json document."""
     res = record.result or {}
-    sim_time = res.get("sim_time")
-    if sim_time is None and record.first_time is not None:
-        sim_time = record.last_time - record.first_time
+    observed = None if record.first_time is None else record.last_time - record.first_time
+    sim_time = res.get("sim_time", observed)
     final = record.trajectory[-1] if record.trajectory else None
     start = record.trajectory[0] if record.trajectory else None
     pose = (lambda p: None if p is None else {"frame": "world", "x": p[1], "y": p[2], "yaw": p[3], "t": p[0]})
@@ -186,7 +185,8 @@ def summary(record, wall_time=None, missing=()):
         "success": bool(res.get("success", False)),
         "reason": res.get("reason", "no follow_route result"),
         "result_status": res.get("status"),
-        "sim_time": sim_time,
+        "sim_time": sim_time,                    # the follower's, from the goal; else observed
+        "sim_time_observed": observed,           # from the first to the last stamp received
         "wall_time": wall_time,
         "steps_executed": len(record.steps),
         "distance_walked": distance_walked(record.trajectory),
@@ -346,7 +346,7 @@ def _draw_grid(cv, record):
     cv.image[sel] = (cv.image[sel] * (1 - GRID_ALPHA) + np.array(GRID) * GRID_ALPHA).astype(np.uint8)
 
 
-def render(record, city=None, title=None, ppm=PIXELS_PER_METRE):
+def render(record, city=None, ppm=PIXELS_PER_METRE):
     """The top-down report image (BGR numpy array) and the Canvas it was drawn on, at ppm
     pixels per metre."""
     legend = [("ground-truth trajectory (base_link)", TRAJECTORY), ("left sole", FOOT[LEFT]),
@@ -390,7 +390,7 @@ def render(record, city=None, title=None, ppm=PIXELS_PER_METRE):
         cv.text(ex + 0.12, ey + 0.12, "end", END, 0.5)
     # Title above, legend below.
     res = record.result
-    head = title or ("ARRIVED" if res and res.get("success") else "FAILED" if res else "NO RESULT")
+    head = ("ARRIVED" if res and res.get("success") else "FAILED" if res else "NO RESULT")
     reason = res.get("reason", "") if res else "the route did not end (no follow_route result)"
     cv2.rectangle(cv.image, (0, 0), (cv.map_w, BANNER - 1), (255, 255, 255), -1)
     cv2.putText(cv.image, ascii_text(head), (8, 24), cv2.FONT_HERSHEY_SIMPLEX, 0.7,
