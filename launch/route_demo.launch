@@ -1,21 +1,66 @@
 <launch>
-  <!-- The route demo (README.md, first command). For now the interpreter stage of the stack:
-       the interpreter node reads the route that the client publishes on /ril/route, the
-       client prints the symbolic script and writes the topological map (DOT, PNG, SVG).
-       The simulator, anchoring and planner nodes join this file in later issues. -->
+  <!-- The route demo (README.md, first command): the whole stack of the paper's Fig. 1,
+       headless. The simulator walks the humanoid through the city; the interpreter reads the
+       route; anchoring and the OctoMap see the city through the stereo pair; the route
+       follower grounds each symbolic action into goals for the footstep planner. ril_follow
+       sends the route and shows the progress; route_report writes the report into
+       output_dir when the route ends, and the launch ends with it. Every frame consumer is
+       lock-stepped with the simulator: the same seed gives the same run on any machine. -->
   <arg name="route" default="$(dirname)/../worlds/routes/fig2_townhall_to_railway.ril"
        doc="route file, RIL or controlled English"/>
-  <arg name="output_dir" default="$(dirname)/../output/demo" doc="where the results go"/>
-  <arg name="lexicon" default="$(find ril_interpreter)/config/lexicon.yaml"/>
+  <arg name="world" default="$(dirname)/../worlds/miniature_city.world"/>
+  <arg name="seed" default="1"/>
+  <arg name="rtf" default="0" doc="real-time factor of the simulation; 0: as fast as it goes"/>
+  <arg name="record" default="false" doc="record the run to output_dir/run.bag"/>
+  <arg name="output_dir" default="$(dirname)/../output/demo" doc="where the report goes"/>
+  <!-- The Fig. 2 start (CITY.md): street x=0 between I(0,0) and I(0,1), heading north. -->
+  <arg name="start_x" default="0.0"/>
+  <arg name="start_y" default="1.0"/>
+  <arg name="start_yaw" default="1.570796"/>
+  <arg name="output" default="log" doc="screen: every node's log on the console"/>
 
+  <include file="$(find ode_humanoid_sim)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="real_time_factor" value="$(arg rtf)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <!-- The walking controller measures the feet from where odometry started; odom must not
+         drift from that, or perception and stepping disagree (ode_humanoid_sim README). -->
+    <arg name="exact_odometry" value="true"/>
+    <arg name="lock_step_topics"
+         value="[/anchoring/frame_ack, /obstacle_map/frame_ack, /footstep_planner/frame_ack, /route_follower/frame_ack]"/>
+  </include>
   <group ns="ril">
-    <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="screen">
-      <param name="lexicon" value="$(arg lexicon)"/>
-    </node>
-    <node pkg="ril_interpreter" type="route_client_node" name="route_client" output="screen"
-          required="true">
-      <param name="route_file" value="$(arg route)"/>
-      <param name="output_dir" value="$(arg output_dir)"/>
-    </node>
+    <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)"/>
   </group>
+  <include file="$(find landmark_anchoring)/launch/anchoring.launch">
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <include file="$(find footstep_planner)/launch/obstacle_map.launch">
+    <arg name="grid_every_frame" value="true"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <include file="$(find footstep_planner)/launch/footstep_planner.launch">
+    <arg name="lock_step" value="true"/>
+    <arg name="wait_for_map" value="true"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <include file="$(find footstep_planner)/launch/route_follower.launch">
+    <arg name="lock_step" value="true"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+  <node pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
+        args="$(arg route) --result-json $(arg output_dir)/result.json"/>
+  <node pkg="footstep_planner" type="route_report" name="route_report" output="screen" required="true">
+    <param name="world_file" value="$(arg world)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-O $(arg output_dir)/run.bag /clock /tf /tf_static /odom /ground_truth/pose /joint_states
+              /walking_status /executed_steps /stereo/left/image_raw /stereo/left/camera_info
+              /stereo/right/image_raw /stereo/right/camera_info /ril/route /ril/symbolic_route
+              /ril/topological_map /anchoring/anchors /obstacle_grid /footstep_planner/status
+              /footstep_planner/plan /follow_route/goal /follow_route/feedback /follow_route/result"/>
 </launch>

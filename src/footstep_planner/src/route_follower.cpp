@@ -257,6 +257,36 @@ void RouteFollower::checkViews(const FollowerInput& in, const std::vector<size_t
   }
 }
 
+void RouteFollower::centreOnStreet(const FollowerInput& in) {
+  const OccupancyGrid* g = in.obstacles;
+  if (!g || g->width == 0) return;
+  const auto occupied = [&](double x, double y) {
+    int ix, iy;
+    return g->cellOf(x, y, &ix, &iy) && g->at(ix, iy) == OccupancyGrid::kOccupied;
+  };
+  // Distance from the line's point at `along` to the first obstacle on one side (+1 left).
+  const auto front = [&](double along, int side) {
+    const double px = line_.x + along * line_.ux, py = line_.y + along * line_.uy;
+    for (double d = 0; d <= options_.front_search; d += g->resolution)
+      if (occupied(px - side * d * line_.uy, py + side * d * line_.ux)) return d;
+    return -1.0;
+  };
+  std::vector<double> offsets;
+  const double here = line_.along(in.robot.x, in.robot.y);
+  for (double a = here + options_.centre_from; a <= here + options_.centre_to + 1e-9; a += 0.2) {
+    const double left = front(a, 1), right = front(a, -1);
+    if (left < 0 || right < 0 || left + right < options_.front_gap_min || left + right > options_.front_gap_max) continue;
+    offsets.push_back((left - right) / 2);  // the middle, left of the line positive
+  }
+  if (offsets.size() < 3) return;
+  std::sort(offsets.begin(), offsets.end());
+  if (offsets.back() - offsets.front() > 0.1) return;  // not one straight street
+  const double off = offsets[offsets.size() / 2];
+  if (std::abs(off) < 0.02) return;
+  line_.x -= off * line_.uy;
+  line_.y += off * line_.ux;
+}
+
 // The goal where the walk ends, once perception tells where that is.
 std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task) {
   const double heading = line_.heading();
@@ -269,9 +299,8 @@ std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task)
     if (static_cast<int>(ahead.size()) < n) return std::nullopt;
     const SeenLandmark& c = ahead[n - 1];
     const double beyond = task.end == End::kAcross ? options_.street_width / 2 + options_.across_beyond : 0.0;
-    Pose2 g = onLine(line_.along(c.x, c.y) + beyond);
-    if (beyond == 0.0) g.x = c.x, g.y = c.y;  // the crossroads' centre: on this street and the other
-    return g;
+    // On the street line (kept in the middle of the street), where the crossroads lies along it.
+    return onLine(line_.along(c.x, c.y) + beyond);
   }
   if (const SeenLandmark* l = findLandmark(in, task)) {
     if (fallback_noted_) note(task.landmark.name + " recognised after all");
@@ -372,6 +401,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   }
 
   // Walking: keep to the street, watch for the expectations, head for the end once known.
+  centreOnStreet(in);
   checkViews(in, task.views);
   const std::optional<Pose2> end = walkEnd(in, task);
   if (end) {

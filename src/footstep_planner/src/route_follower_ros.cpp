@@ -1,5 +1,7 @@
 #include "footstep_planner/route_follower_ros.h"
 
+#include "footstep_planner/footstep_planner_ros.h"
+
 #include <ril_msgs/FrameAck.h>
 #include <ril_msgs/PlanFootsteps.h>
 #include <std_msgs/String.h>
@@ -83,6 +85,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   odom_sub_ = nh.subscribe("odom", 10, &RouteFollowerRos::onOdometry, this);
   walking_sub_ = nh.subscribe("walking_status", 10, &RouteFollowerRos::onWalkingStatus, this);
   planner_sub_ = nh.subscribe("footstep_planner/status", 10, &RouteFollowerRos::onPlannerStatus, this);
+  grid_sub_ = nh.subscribe("obstacle_grid", 1, &RouteFollowerRos::onGrid, this);
   plan_client_ = nh.serviceClient<ril_msgs::PlanFootsteps>("footstep_planner/plan_footsteps");
   stop_client_ = nh.serviceClient<std_srvs::Trigger>("stop_walking");
   if (lock_step_)
@@ -165,6 +168,14 @@ void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::Co
   }
 }
 
+void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  try {
+    grid_ = gridFromMsg(*msg);
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN_THROTTLE(5.0, "obstacle_grid ignored: %s", e.what());
+  }
+}
+
 void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
   if (!pending_text_.empty() && (ros::WallTime::now() - pending_since_).toSec() > route_timeout_) {
     pending_text_.clear();
@@ -187,6 +198,7 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   in.standing = walking_ && walking_->state == ril_msgs::WalkingStatus::STANDING && walking_->header.stamp >= goal_sent_;
   in.fallen = walking_ && walking_->state == ril_msgs::WalkingStatus::FALLEN;
   in.landmarks = landmarks;
+  in.obstacles = grid_ ? &*grid_ : nullptr;
   in.planner_failed = planner_failed_;
   in.planner_reason = planner_reason_;
   planner_failed_ = false;
@@ -204,7 +216,8 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
     if (!a.symbol.empty()) feedback.anchors.push_back(a);
   for (const ViewOutcome& v : follower_->views()) feedback.views.push_back(v.text());
   server_.publishFeedback(feedback);
-  if (out.finished) end(out.success, out.reason);
+  if (out.finished)
+    end(out.success, out.reason + (in.fallen && !walking_->fall_reason.empty() ? " (" + walking_->fall_reason + ")" : ""));
 }
 
 bool RouteFollowerRos::sendGoal(const Pose2& goal, const ros::Time& stamp) {

@@ -202,6 +202,27 @@ TEST(RouteFollower, AViewOnTheWrongSideIsNotConfirmed) {
   EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
 }
 
+TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {
+  // The robot stands 0.3 m right of the middle of a street along x whose building fronts
+  // (the obstacle grid) stand 0.55 m either side of y = 0.3; a crossroads is anchored ahead.
+  OccupancyGrid grid(400, 200, 0.02, -1.0, -1.8);
+  for (int iy = 0; iy < grid.height; ++iy)
+    for (int ix = 0; ix < grid.width; ++ix)
+      if (std::abs(grid.cellCentreY(iy) - 0.3) >= 0.55) grid.at(ix, iy) = OccupancyGrid::kOccupied;
+  const auto goalY = [&](const OccupancyGrid* obstacles) {
+    RouteFollower follower(interpret("$GO(FORWARD, CrossRoads)\n"));
+    FollowerInput in;
+    in.obstacles = obstacles;
+    in.landmarks = {{7, "", "CrossRoads", false, 2.5, 0.27, 0.9}};
+    const FollowerOutput out = follower.update(in);
+    EXPECT_TRUE(out.goal);
+    EXPECT_NEAR(out.goal ? out.goal->x : 0, 2.5, 0.01);
+    return out.goal ? out.goal->y : 1e9;
+  };
+  EXPECT_NEAR(goalY(&grid), 0.3, 0.03);  // the middle between the fronts
+  EXPECT_NEAR(goalY(nullptr), 0.0, 1e-9);  // nothing seen: the line it started on
+}
+
 TEST(RouteFollower, FallingEndsTheRoute) {
   RouteFollower follower(interpret(readFile(FIG2_RIL)));
   FollowerInput in;

@@ -167,14 +167,20 @@ void AnchorManager::fuse(Anchor& a, const Percept& p, double t) {
     a.state = AnchorState::kTracked;
   }
   // A static landmark seen again: information fusion of the two positions, the anchor's
-  // uncertainty grown by odometry drift since it was last seen.
+  // uncertainty grown by odometry drift since it was last seen. Not for a ground patch cut by
+  // the image border (near the robot's feet, out of view): the centre of its visible part is
+  // not the patch's, and it is the closest, most certain view.
   const double dt = std::max(0.0, t - a.last_seen);
   const Eigen::Matrix3d prior = a.covariance + options_.drift_rate * options_.drift_rate * dt * Eigen::Matrix3d::Identity();
-  const double e = extentSigma(p.feature_class);
-  const Eigen::Matrix3d meas = p.covariance + e * e * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d pi = prior.inverse(), mi = meas.inverse();
-  a.covariance = (pi + mi).inverse();
-  a.position = a.covariance * (pi * a.position + mi * p.position);
+  if (!(p.truncated && p.feature_class == FeatureClass::kColor)) {
+    const double e = extentSigma(p.feature_class);
+    const Eigen::Matrix3d meas = p.covariance + e * e * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d pi = prior.inverse(), mi = meas.inverse();
+    a.covariance = (pi + mi).inverse();
+    a.position = a.covariance * (pi * a.position + mi * p.position);
+  } else {
+    a.covariance = prior;
+  }
   // The signature gamma follows the landmark's appearance.
   const double alpha = std::max(options_.signature_rate, 1.0 / (a.observations + 1));
   for (int i = 0; i < kQualityCount; ++i) {

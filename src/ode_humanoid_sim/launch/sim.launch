@@ -11,6 +11,7 @@
   <arg name="start_x" default="0"/>
   <arg name="start_y" default="0"/>
   <arg name="start_yaw" default="0"/>
+  <arg name="exact_odometry" default="false" doc="odom without drift (the package README)"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find ode_humanoid_sim)/urdf/humanoid.urdf"/>
@@ -24,6 +25,7 @@
     <param name="start_x" value="$(arg start_x)"/>
     <param name="start_y" value="$(arg start_y)"/>
     <param name="start_yaw" value="$(arg start_yaw)"/>
+    <param name="exact_odometry" value="$(arg exact_odometry)"/>
     <rosparam param="lock_step_topics" subst_value="true">$(arg lock_step_topics)</rosparam>
   </node>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>

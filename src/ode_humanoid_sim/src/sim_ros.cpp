@@ -66,6 +66,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   options.odometry.seed = static_cast<unsigned>(seed);
   options.odometry.step_scale_sigma = pnh.param("odometry_step_scale_sigma", 0.01);
   options.odometry.step_yaw_sigma = pnh.param("odometry_step_yaw_sigma", 0.002);
+  options.exact_odometry = pnh.param("exact_odometry", false);
   options.start_x = pnh.param("start_x", 0.0);
   options.start_y = pnh.param("start_y", 0.0);
   options.start_yaw = pnh.param("start_yaw", 0.0);

@@ -51,6 +51,8 @@ void Simulator::build(double x, double y, double yaw) {
   root.translation() = Eigen::Vector3d(x, y, -poses[foot_link_[0]].translation().z());
   robot_ = std::make_unique<OdeRobot>(*world_, model_, root, q0, options_.servo);
   odometry_ = std::make_unique<KinematicOdometry>(model_, q0, options_.odometry);
+  world_to_odom_ = odometry_->baseInOdom() * robot_->linkPose(model_.root()).inverse();
+  exact_base_ = odometry_->baseInOdom();
 }
 
 bool Simulator::step() {
@@ -59,6 +61,7 @@ bool Simulator::step() {
   world_->step();
   ++step_count_;
   odometry_->update(robot_->positions(), soleForce(0), soleForce(1));
+  if (options_.exact_odometry) exact_base_ = world_to_odom_ * robot_->linkPose(model_.root());
   return true;
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "footstep_planner/grid_map.h"
 #include "ode_humanoid_sim/footsteps.h"
 
 namespace footstep_planner {
@@ -61,6 +62,11 @@ struct FollowerOptions {
   double across_beyond = 0.25;    // m: CROSS ends this far beyond the crossroads' far edge
   double fallback_margin = 0.5;   // m: landmark not seen this close to where it should be: fall back
   double segment_timeout = 240;   // s (sim): a segment not done by then: lost
+  // Keeping to the middle of the street: building fronts on both sides in the obstacle grid,
+  // looked for up to front_search (m) to either side, at samples every 0.2 m from centre_from
+  // to centre_to (m) ahead; a pair whose fronts are front_gap_min..max (m) apart counts.
+  double front_search = 1.0, centre_from = 0.3, centre_to = 1.7;
+  double front_gap_min = 0.9, front_gap_max = 1.4;
   int max_planner_failures = 3;   // plans failed one after the other: the route is blocked
 };
 
@@ -72,6 +78,7 @@ struct FollowerInput {
   std::vector<SeenLandmark> landmarks;
   bool planner_failed = false;      // the planner could not reach the last goal sent
   std::string planner_reason;
+  const OccupancyGrid* obstacles = nullptr;  // the obstacle grid (odom), if any
 };
 
 struct FollowerOutput {
@@ -136,6 +143,8 @@ class RouteFollower {
   void finish(FollowerOutput* out, bool success, const std::string& reason);
   void note(const std::string& line);
   void checkViews(const FollowerInput& in, const std::vector<size_t>& which);
+  // Moves the street line sideways onto the middle between the building fronts ahead.
+  void centreOnStreet(const FollowerInput& in);
   std::vector<SeenLandmark> crossroadsAhead(const FollowerInput& in) const;
   const SeenLandmark* findLandmark(const FollowerInput& in, const Task& task) const;
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);

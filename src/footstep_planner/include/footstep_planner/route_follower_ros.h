@@ -5,6 +5,7 @@
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ril_msgs/Anchors.h>
 #include <ril_msgs/FollowRouteAction.h>
@@ -40,6 +41,7 @@ class RouteFollowerRos {
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
   void onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg);
+  void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   void start(const ril_msgs::SymbolicRoute& route);
   void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
             const std::vector<ril_msgs::Anchor>& anchors);
@@ -64,12 +66,13 @@ class RouteFollowerRos {
   std::optional<nav_msgs::Odometry> odom_;
   double walked_ = 0;  // m
   std::optional<ril_msgs::WalkingStatus> walking_;
+  std::optional<OccupancyGrid> grid_;  // the obstacle grid (odom)
   ros::Time goal_sent_;
   bool planner_failed_ = false;
   std::string planner_reason_;
 
   ros::Publisher route_pub_, ack_pub_;
-  ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_;
+  ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_;
   ros::ServiceClient plan_client_, stop_client_;
 };
 

@@ -39,6 +39,10 @@ struct SimulatorOptions {
   // Where the robot starts, standing in its zero posture (world frame, on the ground).
   double start_x = 0.0, start_y = 0.0, start_yaw = 0.0;  // m, m, rad
   std::vector<std::string> lock_step_consumers;         // empty: no lock-step
+  // true: odom is the ground truth seen from where odometry started (no drift), instead of
+  // the kinematic odometry. The walking controller measures the feet that way too, so with it
+  // what the robot perceives (in odom) and where it steps agree exactly.
+  bool exact_odometry = false;
 };
 
 class Simulator {
@@ -60,7 +64,7 @@ class Simulator {
   OdeRobot& robot() { return *robot_; }
   const OdeRobot& robot() const { return *robot_; }
   Eigen::Isometry3d linkInWorld(int link) const { return robot_->linkPose(link); }
-  const Eigen::Isometry3d& baseInOdom() const { return odometry_->baseInOdom(); }
+  const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : odometry_->baseInOdom(); }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N
 
   void setTargets(const std::vector<double>& q) { robot_->setTargets(q); }
@@ -84,6 +88,8 @@ class Simulator {
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<OdeRobot> robot_;
   std::unique_ptr<KinematicOdometry> odometry_;
+  Eigen::Isometry3d world_to_odom_ = Eigen::Isometry3d::Identity();  // at the start (exact_odometry)
+  Eigen::Isometry3d exact_base_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace ode_humanoid_sim

@@ -1,0 +1,12 @@
+<launch>
+  <!-- route_follower_node: the follow_route action (parameters: the package README). It needs
+       the interpreter (ril/), anchoring and footstep_planner_node. Add
+       /route_follower/frame_ack to sim_node's ~lock_step_topics and set lock_step to run
+       lock-stepped. -->
+  <arg name="lock_step" default="false"/>
+  <arg name="output" default="screen"/>
+  <node pkg="footstep_planner" type="route_follower_node" name="route_follower" output="$(arg output)" required="true">
+    <param name="lock_step" value="$(arg lock_step)"/>
+    <remap from="stop_walking" to="/sim/stop_walking"/>
+  </node>
+</launch>
