@@ -191,8 +191,12 @@ bool FootstepPlannerRos::ensureStance(std::string* why) {
     geometry_msgs::Pose feet[2];
     const char* frames[2] = {"l_sole", "r_sole"};
     for (int f = 0; f < 2; ++f) {
-      // The latest, waiting a little: right after start-up the soles' frames may not be there.
-      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0), ros::Duration(1.0)).transform;
+      // The latest, waiting a little in wall time (in lock-step sim time stands still): right
+      // after start-up the soles' frames may not be there yet.
+      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(0.5);
+      while (!tf_buffer_.canTransform(frame_, frames[f], ros::Time(0)) && ros::WallTime::now() < until && ros::ok())
+        ros::WallDuration(0.005).sleep();
+      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0)).transform;
       feet[f].position.x = t.translation.x;
       feet[f].position.y = t.translation.y;
       feet[f].orientation = t.rotation;

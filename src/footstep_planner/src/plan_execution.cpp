@@ -22,6 +22,7 @@ void PlanExecution::planAccepted(const std::vector<Footstep>& steps, int replace
     steps_.insert(steps_.end(), steps.begin(), steps.end());
   }
   walking_ = !steps_.empty();
+  seen_walking_ = false;
   accepted_time_ = time;
 }
 
@@ -36,8 +37,9 @@ void PlanExecution::stepExecuted(int index, Foot foot, const Pose2& measured) {
 void PlanExecution::status(int next_step, bool walking, double time) {
   if (time < accepted_time_) return;
   if (walking) {
+    seen_walking_ = true;
     next_step_ = std::max(next_step_, next_step);
-  } else if (walking_) {
+  } else if (walking_ && seen_walking_) {
     // Done (or stopped): the feet stand where the executed steps put them.
     steps_.clear();
     executed_ = next_step_ = 0;

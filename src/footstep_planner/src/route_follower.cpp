@@ -368,7 +368,9 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
                             format(" not done after %.0f s, at (%.2f, %.2f)", options_.segment_timeout, in.robot.x, in.robot.y));
     return out;
   }
-  if (in.planner_failed && sent_) {
+  if (in.planner_not_ready && sent_) {
+    retry_ = true;
+  } else if (in.planner_failed && sent_) {
     if (++planner_failures_ >= options_.max_planner_failures) {
       finish(&out, false, "blocked: the footstep planner cannot reach the goal (" + in.planner_reason + ")" +
                               format(" from (%.2f, %.2f)", in.robot.x, in.robot.y));

@@ -200,8 +200,9 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   in.landmarks = landmarks;
   in.obstacles = grid_ ? &*grid_ : nullptr;
   in.planner_failed = planner_failed_;
+  in.planner_not_ready = planner_not_ready_;
   in.planner_reason = planner_reason_;
-  planner_failed_ = false;
+  planner_failed_ = planner_not_ready_ = false;
   const FollowerOutput out = follower_->update(in);
   if (out.goal) sendGoal(*out.goal, stamp);
 
@@ -233,6 +234,10 @@ bool RouteFollowerRos::sendGoal(const Pose2& goal, const ros::Time& stamp) {
   if (!plan_client_.call(call)) {
     planner_failed_ = true;
     planner_reason_ = "service " + plan_client_.getService() + " is not available";
+    return false;
+  }
+  if (call.response.status.status == FootstepPlannerStatus::NO_MAP) {
+    planner_not_ready_ = true;  // e.g. the soles not on tf yet, right after start-up
     return false;
   }
   if (call.response.status.status != FootstepPlannerStatus::SOLVED) {

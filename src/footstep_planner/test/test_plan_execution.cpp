@@ -67,6 +67,9 @@ TEST(PlanExecution, AStatusFromBeforeThePlanIsIgnoredAndStandingEndsIt) {
   e.planAccepted(walk(), -1, 2.0);
   e.status(0, false, 1.99);  // sent before the plan was taken
   EXPECT_TRUE(e.walking());
+  e.status(0, false, 2.001);  // sent before the controller took it, stamped after the planner's clock
+  EXPECT_TRUE(e.walking());
+  e.status(0, true, 2.01);
   for (int i = 0; i < 4; ++i) e.stepExecuted(i, walk()[i].foot, walk()[i].target);
   e.stepExecuted(4, Foot::kLeft, {0.18, 0.051, 0.0});  // the controller closing the feet
   e.status(4, false, 4.5);

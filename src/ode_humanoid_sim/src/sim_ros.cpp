@@ -147,7 +147,8 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     }
   }
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  // Latched: robot_state_publisher starting while lock-step holds still gets the joints.
+  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10, true);
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
   truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 10);
   for (int side = 0; side < 2; ++side)

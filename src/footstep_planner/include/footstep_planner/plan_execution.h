@@ -36,7 +36,9 @@ class PlanExecution {
   // `measured` (steps it adds itself, such as closing the feet, have indices past the plan).
   void stepExecuted(int index, Foot foot, const Pose2& measured);
   // The controller's status at `time` (s): the first step not started, and whether it walks
-  // (a plan under way) or stands. A status from before the last plan was taken is ignored.
+  // (a plan under way) or stands. A status from before the last plan was taken is ignored, and
+  // so is "standing" until the controller has been seen walking the plan (a status sent just
+  // before it took the plan may be stamped a little after the time the planner saw).
   void status(int next_step, bool walking, double time);
 
   bool walking() const { return walking_; }
@@ -59,6 +61,7 @@ class PlanExecution {
   int executed_ = 0;       // steps of the plan executed (and measured into sole_)
   int next_step_ = 0;      // the first step not started, as the controller last said
   bool walking_ = false;
+  bool seen_walking_ = false;  // a status has said "walking" since the plan was taken
   double accepted_time_ = -1e300;
 };
 

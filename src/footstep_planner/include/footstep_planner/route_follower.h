@@ -56,7 +56,7 @@ struct FollowerOptions {
   double renew_within = 0.6;      // m: a new walking goal when the robot is this close to the last
   double arrive_xy = 0.10;        // m: a goal is reached when the robot stands this close
   double arrive_yaw = 0.20;       // rad
-  double goal_shift = 0.05;       // m: an end goal moves (new anchor position) by more: sent again
+  double goal_shift = 0.10;       // m: an end goal moves (new anchor position) by more: sent again
   double block_length = 2.0;      // m: crossroads spacing assumed until two have been seen
   double at_crossroads = 0.35;    // m: a crossroads this close is the one the robot stands at
   double across_beyond = 0.25;    // m: CROSS ends this far beyond the crossroads' far edge
@@ -77,6 +77,7 @@ struct FollowerInput {
   bool fallen = false;
   std::vector<SeenLandmark> landmarks;
   bool planner_failed = false;      // the planner could not reach the last goal sent
+  bool planner_not_ready = false;   // it could not plan yet (no stance or map): send again
   std::string planner_reason;
   const OccupancyGrid* obstacles = nullptr;  // the obstacle grid (odom), if any
 };

@@ -68,7 +68,7 @@ class RouteFollowerRos {
   std::optional<ril_msgs::WalkingStatus> walking_;
   std::optional<OccupancyGrid> grid_;  // the obstacle grid (odom)
   ros::Time goal_sent_;
-  bool planner_failed_ = false;
+  bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
 
   ros::Publisher route_pub_, ack_pub_;
