@@ -117,9 +117,11 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       feet_(planner_.options()),
       tf_listener_(tf_buffer_) {
   if (!(canvas_resolution_ > 0)) throw std::runtime_error("~map_resolution must be > 0");
-  // By default as many steps as a plan's time budget may take, none in lock-step.
+  // By default two steps (the walking controller's ZMP preview looks ahead over them: changing
+  // them under way upsets its balance), more if a plan's time budget may take longer
+  // (not in lock-step, where the simulation waits for the plan).
   const auto& o = planner_.options();
-  replan_lead_ = pnh.param("replan_lead", lock_step_ ? 0 : 1 + int(std::ceil(o.allocated_time / o.step_duration)));
+  replan_lead_ = pnh.param("replan_lead", lock_step_ ? 2 : std::max(2, 1 + int(std::ceil(o.allocated_time / o.step_duration))));
   if (replan_lead_ < 0) throw std::runtime_error("~replan_lead must be >= 0");
   plan_pub_ = pnh.advertise<ril_msgs::FootstepPlan>("plan", 1, true);
   path_pub_ = pnh.advertise<nav_msgs::Path>("body_path", 1, true);
