@@ -40,9 +40,11 @@
   </include>
   <include file="$(find footstep_planner)/launch/obstacle_map.launch">
     <arg name="grid_every_frame" value="true"/>
+    <arg name="occupancy_threshold" value="0.8"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
+    <arg name="failure_dir" value="$(arg output_dir)"/>
     <arg name="lock_step" value="true"/>
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>

@@ -109,6 +109,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       canvas_margin_(nonNegative(pnh, "map_margin", 1.5)),
       canvas_resolution_(nonNegative(pnh, "map_resolution", 0.02)),
       foot_clearance_(nonNegative(pnh, "foot_clearance", 0.05)),
+      failure_dir_(pnh.param<std::string>("failure_dir", "")),
       execute_approximate_(pnh.param("execute_approximate", false)),
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
@@ -241,6 +242,7 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
   // all the same, the plan is refused and made again from one step later.
   for (int lead = replan_lead_; lead < replan_lead_ + 2; ++lead) {
     const Stance stance = execution_.replanStance(lead);
+    stance_used_ = stance;
     PlanRequest request;
     request.left = stance.left;
     request.right = stance.right;
@@ -270,6 +272,18 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     if (call.response.step >= 0 || !execution_.walking()) break;  // a step breaks a limit: not a timing matter
   }
   path_pub_.publish(pathToMsg(out.result.body_path, ros::Time::now(), frame_));
+  if (!out.result.ok() && !failure_dir_.empty() && !distance_.empty()) {
+    // The map and the request of a failed plan, to replay it with plan_footsteps.
+    const std::string stem = failure_dir_ + "/failed_plan_" + std::to_string(++failures_saved_);
+    try {
+      saveMapServerMap(distance_.grid(), stem + ".yaml");
+      ROS_WARN("saved %s.yaml: plan_footsteps --map %s.yaml --start %.3f,%.3f,%.3f --goal %.3f,%.3f,%.3f", stem.c_str(),
+               stem.c_str(), (stance_used_.left.x + stance_used_.right.x) / 2, (stance_used_.left.y + stance_used_.right.y) / 2,
+               stance_used_.left.yaw, goal_->x, goal_->y, goal_->yaw);
+    } catch (const std::exception& e) {
+      ROS_WARN("cannot save the failed plan's map: %s", e.what());
+    }
+  }
   const Stance from = execution_.replanStance();
   ROS_INFO("%s: %s%s%s (%zu steps, %.1f ms; from left (%.3f, %.3f), right (%.3f, %.3f) to (%.3f, %.3f, %.2f))",
            trigger.c_str(), toString(out.result.status), out.reason.empty() ? "" : ": ", out.reason.c_str(),

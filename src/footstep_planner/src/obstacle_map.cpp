@@ -16,6 +16,8 @@ void validate(const ObstacleMapOptions& o) {
     throw std::invalid_argument("prob_hit must be in (0.5, 1) and prob_miss in (0, 0.5)");
   if (!(o.clamping_min > 0 && o.clamping_min < 0.5 && o.clamping_max > 0.5 && o.clamping_max < 1))
     throw std::invalid_argument("clamping_min must be in (0, 0.5) and clamping_max in (0.5, 1)");
+  if (!(o.occupancy_threshold > 0 && o.occupancy_threshold < 1))
+    throw std::invalid_argument("occupancy_threshold must be in (0, 1)");
   if (!std::isfinite(o.ground_height) || !std::isfinite(o.max_range))
     throw std::invalid_argument("ground_height and max_range must be finite");
 }
@@ -31,6 +33,7 @@ void ObstacleMap::applySensorModel() {
   tree_->setProbMiss(options_.prob_miss);
   tree_->setClampingThresMin(options_.clamping_min);
   tree_->setClampingThresMax(options_.clamping_max);
+  tree_->setOccupancyThres(options_.occupancy_threshold);
 }
 
 InsertStats ObstacleMap::insert(const octomap::Pointcloud& points, const octomap::point3d& origin) {

@@ -104,6 +104,7 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   mo.discretize = pnh.param("discretize", mo.discretize);
   mo.prob_hit = pnh.param("prob_hit", mo.prob_hit);
   mo.prob_miss = pnh.param("prob_miss", mo.prob_miss);
+  mo.occupancy_threshold = pnh.param("occupancy_threshold", mo.occupancy_threshold);
   map_ = std::make_unique<ObstacleMap>(mo);
   const std::string prior = pnh.param<std::string>("prior_map", "");
   if (!prior.empty()) {

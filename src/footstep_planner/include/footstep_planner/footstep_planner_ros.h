@@ -74,6 +74,9 @@ class FootstepPlannerRos {
   double goal_tolerance_xy_, goal_tolerance_yaw_;  // m, rad: a goal this close is the same goal
   double canvas_margin_, canvas_resolution_;       // m
   double foot_clearance_;                          // m: obstacles grown by this for the feet
+  std::string failure_dir_;                        // where a failed plan's map goes ("": nowhere)
+  int failures_saved_ = 0;
+  Stance stance_used_;                             // of the last plan
   bool execute_approximate_;
   bool lock_step_, wait_for_map_;
   int replan_lead_;  // steps between the next one not started and where a re-plan takes over

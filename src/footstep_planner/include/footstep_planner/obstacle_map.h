@@ -33,6 +33,9 @@ struct ObstacleMapOptions {
   // octomap's sensor model (its defaults): probability of a hit / a miss, clamping bounds.
   double prob_hit = 0.7, prob_miss = 0.4;
   double clamping_min = 0.1192, clamping_max = 0.971;
+  // A voxel is occupied above this probability (octomap's default 0.5: one hit). 0.8 takes
+  // two hits more than misses: the single false matches of stereo do not make obstacles.
+  double occupancy_threshold = 0.5;
 };
 
 // Throws std::invalid_argument naming the option at fault.
