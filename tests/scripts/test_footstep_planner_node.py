@@ -20,7 +20,7 @@ from ril_msgs.srv import PlanFootsteps
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import city_judge  # noqa: E402
 
-WAIT = 240.0       # s, wall time for the walk
+WAIT = 120.0       # s, wall time for the walk
 RES = 0.02         # m, cells of the test's obstacle grid
 SOLE_FRONT = 0.02  # m, the foot's middle ahead of the sole frame (step_limits.yaml)
 
@@ -83,7 +83,9 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         return to_odom, to_world, yaw
 
     def grid_with_o3(self, to_odom):
-        """An obstacle grid in odom, 3 m x 2 m around the street, with O3's box occupied."""
+        """An obstacle grid in odom, 3 m x 2 m around the street, with what the cameras would
+        have seen there: O3's box and the fronts of the buildings along the street (their
+        footprints, axis-aligned in this city)."""
         x0, y0 = to_odom(3.7, 3.0)
         grid = OccupancyGrid()
         grid.header.frame_id = "odom"
@@ -92,15 +94,17 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         grid.info.width, grid.info.height = int(3.0 / RES), int(2.0 / RES)
         grid.info.origin.position.x, grid.info.origin.position.y = x0, y0
         grid.info.origin.orientation.w = 1.0
-        xmin, ymin, xmax, ymax = self.o3.box
-        (ax, ay), (bx, by) = to_odom(xmin, ymin), to_odom(xmax, ymax)
+        boxes = [self.o3.box] + [(b.lo[0], b.lo[1], b.hi[0], b.hi[1]) for b in city_judge.city().buildings]
         data = [0] * (grid.info.width * grid.info.height)
-        for iy in range(grid.info.height):
-            for ix in range(grid.info.width):
-                cx, cy = x0 + (ix + 0.5) * RES, y0 + (iy + 0.5) * RES
-                # a cell holding any part of the box is occupied
-                if min(ax, bx) - RES / 2 <= cx <= max(ax, bx) + RES / 2 and min(ay, by) - RES / 2 <= cy <= max(ay, by) + RES / 2:
-                    data[iy * grid.info.width + ix] = 100
+        for xmin, ymin, xmax, ymax in boxes:
+            (ax, ay), (bx, by) = to_odom(xmin, ymin), to_odom(xmax, ymax)
+            lo_x, hi_x, lo_y, hi_y = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
+            for iy in range(max(0, int((lo_y - y0) / RES) - 1), min(grid.info.height, int((hi_y - y0) / RES) + 2)):
+                for ix in range(max(0, int((lo_x - x0) / RES) - 1), min(grid.info.width, int((hi_x - x0) / RES) + 2)):
+                    cx, cy = x0 + (ix + 0.5) * RES, y0 + (iy + 0.5) * RES
+                    # a cell holding any part of the box is occupied
+                    if lo_x - RES / 2 <= cx <= hi_x + RES / 2 and lo_y - RES / 2 <= cy <= hi_y + RES / 2:
+                        data[iy * grid.info.width + ix] = 100
         grid.data = data
         return grid
 
@@ -134,7 +138,8 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         with self.cond:
             done = self.cond.wait_for(lambda: self.walking is not None and self.walking.state == WalkingStatus.STANDING
                                       and len(self.executed) > executed_before + 4, WAIT)
-            self.assertTrue(done, "the walk did not end")
+            self.assertTrue(done, "the walk did not end: %s; %d steps executed; statuses: %s" % (
+                self.walking, len(self.executed), [(st.trigger, st.status, st.replace_from, st.steps) for st in self.statuses]))
             self.assertNotEqual(self.walking.state, WalkingStatus.FALLEN, self.walking.fall_reason)
             steps = list(self.executed)
             path = list(self.truth)
@@ -149,6 +154,58 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         self.assertEqual(near_o3, [], "the body came within %.2f m of O3" % city_judge.ROBOT_RADIUS)
         end = path[-1]
         self.assertLess(math.hypot(end[0] - 5.8, end[1] - 4.0), 0.12, "ended at %s, goal (5.8, 4.0)" % (end,))
+
+    def test_zz_a_map_changing_at_40_hz_never_stops_the_node(self):
+        """humanoid_navigation's users report its planner crashing on a map that changes while
+        it plans: grids at 40 Hz (some malformed) while plans are asked for."""
+        import random
+        rng = random.Random(7)
+        goal = PoseStamped()
+        goal.header.frame_id = "odom"
+        goal.pose.orientation.w = 1.0
+        stop = threading.Event()
+        sent = [0]
+
+        def hammer():
+            rate = rospy.Rate(40)
+            while not stop.is_set() and not rospy.is_shutdown():
+                g = OccupancyGrid()
+                g.header.frame_id = "odom"
+                g.header.stamp = rospy.Time.now()
+                g.info.resolution = 0.02
+                g.info.width, g.info.height = rng.randint(10, 150), rng.randint(10, 150)
+                g.info.origin.position.x, g.info.origin.position.y = rng.uniform(-2, 0), rng.uniform(-2, 0)
+                g.info.origin.orientation.w = 1.0
+                n = g.info.width * g.info.height
+                g.data = [100 if rng.random() < 0.02 else 0 for _ in range(n)]
+                kind = sent[0] % 10
+                if kind == 3:
+                    g.data = g.data[:-5]               # data shorter than the size says
+                elif kind == 6:
+                    g.info.origin.orientation.z, g.info.origin.orientation.w = 0.38, 0.92  # rotated
+                elif kind == 8:
+                    g.info.resolution = 0.0
+                self.grid_pub.publish(g)
+                sent[0] += 1
+                rate.sleep()
+
+        thread = threading.Thread(target=hammer)
+        thread.start()
+        answers = 0
+        try:
+            deadline = time.time() + 10.0
+            while time.time() < deadline:
+                goal.pose.position.x = rng.uniform(-0.5, 0.5)
+                goal.pose.position.y = rng.uniform(-0.5, 0.5)
+                answer = self.plan(goal=goal, execute=False)
+                self.assertIn(answer.status.status, range(0, 7))
+                answers += 1
+        finally:
+            stop.set()
+            thread.join()
+        self.assertGreater(sent[0], 200)
+        self.assertGreater(answers, 5)
+        rospy.wait_for_service("/footstep_planner/plan_footsteps", 5.0)  # still there
 
 
 if __name__ == "__main__":

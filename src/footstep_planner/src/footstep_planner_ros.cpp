@@ -108,7 +108,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       goal_tolerance_yaw_(nonNegative(pnh, "goal_tolerance_yaw", 0.1)),
       canvas_margin_(nonNegative(pnh, "map_margin", 1.5)),
       canvas_resolution_(nonNegative(pnh, "map_resolution", 0.02)),
-      foot_clearance_(nonNegative(pnh, "foot_clearance", 0.05)),
+      foot_clearance_(nonNegative(pnh, "foot_clearance", 0.08)),
       failure_dir_(pnh.param<std::string>("failure_dir", "")),
       execute_approximate_(pnh.param("execute_approximate", false)),
       lock_step_(pnh.param("lock_step", false)),
