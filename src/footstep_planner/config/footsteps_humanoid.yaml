@@ -13,14 +13,13 @@ diff_angle_cost: 0.02  # default: 0.0
 # --- footstep set: the left swing sole (x forward, y left, theta) in the frame of the right
 #     stance sole; the right foot uses it mirrored (x, -y, -theta). step_limits.yaml: forward
 #     <= 0.08, backward <= 0.04, outward <= standing 0.10 + 0.05, |yaw| <= 0.35, the feet 5 mm
-#     apart or more; turns here stay within 15 degrees out and 10 in (turning steps at the yaw
-#     limit, with the feet close, made the robot fall). Headings are multiples of the angle bin (5 degrees), lengths of the state
+#     apart or more. Headings are multiples of the angle bin (5 degrees), lengths of the state
 #     cell (5 mm), so that a step from a stance on the grid stays exact. ---
 footsteps:
   #       long  mid   short place back  side  diag  turn out ......  turn in .......
   x:     [0.075,0.05, 0.02, 0.00,-0.035,0.00, 0.05, 0.00,  0.05,  0.07,  0.00,  0.05]
-  y:     [0.10, 0.10, 0.10, 0.10, 0.10, 0.14, 0.13, 0.12,  0.11,  0.11,  0.13,  0.12]
-  theta: [0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.2618,0.1745,0.0873,-0.1745,-0.0873]
+  y:     [0.10, 0.10, 0.10, 0.10, 0.10, 0.145,0.13, 0.12,  0.11,  0.11,  0.13,  0.12]
+  theta: [0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.3491,0.1745,0.0873,-0.2618,-0.0873]
 
 foot:
   size: {x: 0.16, y: 0.09}   # sole rectangle (step_limits foot_length x foot_width), m
@@ -31,12 +30,10 @@ foot:
   # never tips a step over. The set sits a little further inside: its steps are rounded to the
   # state grid, staying within these bounds.
   max:
-    step: {x: 0.0799, y: 0.1499, theta: 0.2618}
+    step: {x: 0.0799, y: 0.1499, theta: 0.3499}
     inverse:
-      step: {x: -0.0399, y: 0.097, theta: -0.2618}
-  # least gap between the feet (m; default: unchecked): 1 cm (as standing side by side), not the
-  # controller's 5 mm limit: a swing foot turning in close to the stance foot trips over it
-  min_separation: 0.01
+      step: {x: -0.0399, y: 0.097, theta: -0.3499}
+  min_separation: 0.005      # least gap between the feet (min_separation); default: unchecked
 
 # step_range: {x: [...], y: [...]}  # optional polygon of (x, y) a step may reach; default: none
 
