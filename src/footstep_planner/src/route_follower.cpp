@@ -218,7 +218,7 @@ bool RouteFollower::reached(const FollowerInput& in, const Pose2& goal, bool wit
 std::vector<SeenLandmark> RouteFollower::crossroadsAhead(const FollowerInput& in) const {
   std::vector<SeenLandmark> out;
   for (const SeenLandmark& l : in.landmarks)
-    if (l.name == "CrossRoads" && std::abs(line_.lateral(l.x, l.y)) <= options_.street_width / 2 &&
+    if (l.name == "CrossRoads" && std::abs(line_.lateral(l.x, l.y)) <= 0.75 * options_.street_width &&
         line_.along(l.x, l.y) > walk_start_along_ + options_.at_crossroads)
       out.push_back(l);
   std::sort(out.begin(), out.end(),
@@ -440,8 +440,15 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
     }
     return out;
   }
-  // No end in sight: a goal ahead on the street line, renewed before the robot gets there.
+  // No end in sight: a goal ahead on the street line, renewed before the robot gets there;
+  // but not for ever (past the city's last crossroads, say).
   const double along = line_.along(in.robot.x, in.robot.y);
+  const double block = measured_block_.value_or(options_.block_length);
+  if (along - walk_start_along_ > options_.walk_limit * block * task.count) {
+    finish(&out, false, "lost: " + plan()[current_] + format(": its end not found after %.1f m, at (%.2f, %.2f)",
+                                                             along - walk_start_along_, in.robot.x, in.robot.y));
+    return out;
+  }
   if (!sent_ || sent_is_end_ || retry_ || std::hypot(in.robot.x - sent_->x, in.robot.y - sent_->y) <= options_.renew_within) {
     sent_is_end_ = false;
     const double a = along + options_.lookahead + carrot_extra_;

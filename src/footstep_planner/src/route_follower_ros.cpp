@@ -64,6 +64,7 @@ FollowerOptions readOptions(ros::NodeHandle& pnh) {
   positive("across_beyond", &o.across_beyond);
   positive("fallback_margin", &o.fallback_margin);
   positive("segment_timeout", &o.segment_timeout);
+  positive("walk_limit", &o.walk_limit);
   o.max_planner_failures = pnh.param("max_planner_failures", o.max_planner_failures);
   if (o.max_planner_failures < 1) throw std::runtime_error("~max_planner_failures must be >= 1");
   return o;

@@ -223,6 +223,16 @@ TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {
   EXPECT_NEAR(goalY(nullptr), 0.0, 1e-9);  // nothing seen: the line it started on
 }
 
+TEST(RouteFollower, AWalkThatFindsNoCrossroadsStopsLost) {
+  // No crossroads is ever seen: the walk to the first one would go on for ever.
+  const Walk run = walk(interpret("$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n"), {0.0, 0.5 * kPitch, M_PI / 2},
+                        "CrossRoads");
+  ASSERT_TRUE(run.finished);
+  EXPECT_FALSE(run.success);
+  EXPECT_NE(run.reason.find("lost"), std::string::npos) << run.reason;
+  EXPECT_LT(run.end.y - 0.5 * kPitch, 1.5 * kPitch + 1.5);  // within the limit and a lookahead
+}
+
 TEST(RouteFollower, FallingEndsTheRoute) {
   RouteFollower follower(interpret(readFile(FIG2_RIL)));
   FollowerInput in;

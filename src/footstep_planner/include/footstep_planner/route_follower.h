@@ -51,7 +51,7 @@ struct SeenLandmark {
 };
 
 struct FollowerOptions {
-  double street_width = 0.8;      // m: a crossroads within half of it of the street line is on it
+  double street_width = 0.8;      // m: a crossroads within 0.75 of it of the street line is on it
   double lookahead = 1.0;         // m: walking goal this far ahead while no end is in sight
   double renew_within = 0.6;      // m: a new walking goal when the robot is this close to the last
   double arrive_xy = 0.10;        // m: a goal is reached when the robot stands this close
@@ -62,6 +62,7 @@ struct FollowerOptions {
   double across_beyond = 0.25;    // m: CROSS ends this far beyond the crossroads' far edge
   double fallback_margin = 0.5;   // m: landmark not seen this close to where it should be: fall back
   double segment_timeout = 240;   // s (sim): a segment not done by then: lost
+  double walk_limit = 1.5;        // a walk (to the n-th crossroads) longer than this times (n) blocks: lost
   // Keeping to the middle of the street: building fronts on both sides in the obstacle grid,
   // looked for up to front_search (m) to either side, at samples every 0.2 m from centre_from
   // to centre_to (m) ahead; a pair whose fronts are front_gap_min..max (m) apart counts.
