@@ -45,6 +45,9 @@
   </include>
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
     <arg name="failure_dir" value="$(arg output_dir)"/>
+    <!-- bounded by expansions, not wall time: the same plans on any machine -->
+    <arg name="max_expansions" value="30000"/>
+    <arg name="time_budget" value="2.0"/>
     <arg name="lock_step" value="true"/>
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>

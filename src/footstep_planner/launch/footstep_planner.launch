@@ -5,6 +5,7 @@
        lock-stepped. -->
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"/>
   <arg name="time_budget" default="0.2" doc="s of wall time per plan"/>
+  <arg name="max_expansions" default="0" doc="bound by expansions (deterministic plans); 0: none"/>
   <arg name="lock_step" default="false"/>
   <arg name="wait_for_map" default="false" doc="lock-step: acknowledge a frame only once its obstacle grid came"/>
   <arg name="failure_dir" default="" doc="save the map of every failed plan there"/>
@@ -12,6 +13,7 @@
   <node pkg="footstep_planner" type="footstep_planner_node" name="footstep_planner" output="$(arg output)" required="true">
     <param name="footsteps" value="$(arg footsteps)"/>
     <param name="time_budget" value="$(arg time_budget)"/>
+    <param name="max_expansions" value="$(arg max_expansions)"/>
     <param name="lock_step" value="$(arg lock_step)"/>
     <param name="wait_for_map" value="$(arg wait_for_map)"/>
     <param name="failure_dir" value="$(arg failure_dir)"/>

@@ -87,6 +87,9 @@ FootstepPlannerOptions readOptions(ros::NodeHandle& pnh) {
       loadFootstepPlannerOptions(pnh.param<std::string>("footsteps", share + "/config/footsteps_humanoid.yaml"));
   options.allocated_time = pnh.param("time_budget", options.allocated_time);
   if (!(options.allocated_time > 0)) throw std::runtime_error("~time_budget must be > 0");
+  // A bound by expansions instead of time gives the same plan on any machine (lock-step).
+  options.max_expansions = pnh.param("max_expansions", static_cast<int>(options.max_expansions));
+  if (options.max_expansions < 0) throw std::runtime_error("~max_expansions must be >= 0");
   return options;
 }
 
