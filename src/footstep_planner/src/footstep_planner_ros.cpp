@@ -55,13 +55,19 @@ nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp,
   for (const Pose2& p : path) {
     geometry_msgs::PoseStamped pose;
     pose.header = msg.header;
-    pose.pose.position.x = p.x;
-    pose.pose.position.y = p.y;
-    pose.pose.orientation.z = std::sin(p.yaw / 2);
-    pose.pose.orientation.w = std::cos(p.yaw / 2);
+    pose.pose = poseToMsg(p);
     msg.poses.push_back(pose);
   }
   return msg;
+}
+
+geometry_msgs::Pose poseToMsg(const Pose2& p) {
+  geometry_msgs::Pose pose;
+  pose.position.x = p.x;
+  pose.position.y = p.y;
+  pose.orientation.z = std::sin(p.yaw / 2);
+  pose.orientation.w = std::cos(p.yaw / 2);
+  return pose;
 }
 
 Pose2 poseFromMsg(const geometry_msgs::Pose& pose) {
@@ -287,7 +293,7 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
       ROS_WARN("cannot save the failed plan's map: %s", e.what());
     }
   }
-  const Stance from = execution_.replanStance();
+  const Stance& from = stance_used_;
   ROS_INFO("%s: %s%s%s (%zu steps, %.1f ms; from left (%.3f, %.3f), right (%.3f, %.3f) to (%.3f, %.3f, %.2f))",
            trigger.c_str(), toString(out.result.status), out.reason.empty() ? "" : ": ", out.reason.c_str(),
            out.result.steps.size(), out.result.time_total * 1e3, from.left.x, from.left.y, from.right.x, from.right.y,
@@ -319,7 +325,7 @@ void FootstepPlannerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     ROS_WARN_THROTTLE(5.0, "obstacle_grid ignored: %s", e.what());
     return;
   }
-  grid_msg_ = msg;
+  grid_stamp_ = msg->header.stamp;
   distance_valid_ = false;
   checkPlanAgainstMap();
   acknowledgeFrames();
@@ -341,7 +347,7 @@ void FootstepPlannerRos::onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg) {
     execution_ = PlanExecution();
     goal_.reset();
     grid_.reset();
-    grid_msg_.reset();
+    grid_stamp_.reset();
     distance_valid_ = false;
   }
   frame_pending_ = last_frame_ = msg->header.stamp;
@@ -351,7 +357,7 @@ void FootstepPlannerRos::onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg) {
 
 void FootstepPlannerRos::acknowledgeFrames() {
   if (!lock_step_ || !has_frame_pending_) return;
-  if (wait_for_map_ && !(grid_msg_ && grid_msg_->header.stamp >= frame_pending_)) return;
+  if (wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= frame_pending_)) return;
   ril_msgs::FrameAck ack;
   ack.stamp = frame_pending_;
   ack.consumer = consumer_;

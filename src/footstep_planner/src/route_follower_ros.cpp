@@ -226,10 +226,7 @@ bool RouteFollowerRos::sendGoal(const Pose2& goal, const ros::Time& stamp) {
   ril_msgs::PlanFootsteps call;
   call.request.goal.header.stamp = stamp;
   call.request.goal.header.frame_id = frame_;
-  call.request.goal.pose.position.x = goal.x;
-  call.request.goal.pose.position.y = goal.y;
-  call.request.goal.pose.orientation.z = std::sin(goal.yaw / 2);
-  call.request.goal.pose.orientation.w = std::cos(goal.yaw / 2);
+  call.request.goal.pose = poseToMsg(goal);
   call.request.execute = true;
   goal_sent_ = stamp;
   if (!plan_client_.call(call)) {

@@ -34,6 +34,7 @@ ril_msgs::FootstepPlan planToMsg(const std::vector<Footstep>& steps, int replace
                                  const std::string& frame);
 nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp, const std::string& frame);
 Pose2 poseFromMsg(const geometry_msgs::Pose& pose);
+geometry_msgs::Pose poseToMsg(const Pose2& pose);  // on the ground, heading yaw
 uint8_t statusCode(PlanStatus status);
 
 class FootstepPlannerRos {
@@ -89,7 +90,7 @@ class FootstepPlannerRos {
   geometry_msgs::PoseStamped goal_msg_;
   int replans_ = 0;
 
-  nav_msgs::OccupancyGrid::ConstPtr grid_msg_;
+  std::optional<ros::Time> grid_stamp_;  // of the latest grid taken
   std::optional<OccupancyGrid> grid_;
   DistanceMap distance_;
   bool distance_valid_ = false;  // distance_ is of grid_ and covers the last start and goal
