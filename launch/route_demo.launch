@@ -18,6 +18,7 @@
   <arg name="start_y" default="1.0"/>
   <arg name="start_yaw" default="1.570796"/>
   <arg name="output" default="log" doc="screen: every node's log on the console"/>
+  <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
 
   <include file="$(find ode_humanoid_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -36,11 +37,16 @@
     <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)"/>
   </group>
   <include file="$(find landmark_anchoring)/launch/anchoring.launch">
+    <!-- the camera at each frame's exact pose: the same anchors in every run (waiting for its
+         transforms however loaded the machine is) -->
+    <arg name="reproducible" value="true"/>
+    <arg name="tf_timeout" value="5.0"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find footstep_planner)/launch/obstacle_map.launch">
     <arg name="grid_every_frame" value="true"/>
     <arg name="occupancy_threshold" value="0.8"/>
+    <arg name="tf_timeout" value="5.0"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
@@ -54,11 +60,12 @@
   </include>
   <include file="$(find footstep_planner)/launch/route_follower.launch">
     <arg name="lock_step" value="true"/>
+    <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <node pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
         args="$(arg route) --result-json $(arg output_dir)/result.json"/>
-  <node pkg="footstep_planner" type="route_report" name="route_report" output="screen" required="true">
+  <node pkg="footstep_planner" type="route_report" name="route_report" output="screen" required="$(arg end_with_report)">
     <param name="world_file" value="$(arg world)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
   </node>

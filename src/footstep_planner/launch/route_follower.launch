@@ -4,9 +4,11 @@
        /route_follower/frame_ack to sim_node's ~lock_step_topics and set lock_step to run
        lock-stepped. -->
   <arg name="lock_step" default="false"/>
+  <arg name="wait_for_map" default="false" doc="lock-step: act on a frame with its obstacle grid"/>
   <arg name="output" default="screen"/>
   <node pkg="footstep_planner" type="route_follower_node" name="route_follower" output="$(arg output)" required="true">
     <param name="lock_step" value="$(arg lock_step)"/>
+    <param name="wait_for_map" value="$(arg wait_for_map)"/>
     <remap from="stop_walking" to="/sim/stop_walking"/>
   </node>
 </launch>

@@ -138,8 +138,13 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   status_pub_ = pnh.advertise<Status>("status", 10, true);
   execute_client_ = nh.serviceClient<ril_msgs::ExecutePlan>("execute_plan");
   goal_sub_ = nh.subscribe("goal", 10, &FootstepPlannerRos::onGoal, this);
-  // Queue of one: a map that changes faster than it can be used is taken at its newest.
-  grid_sub_ = nh.subscribe("obstacle_grid", 1, &FootstepPlannerRos::onGrid, this);
+  // Queue of one: a map that changes faster than it can be used is taken at its newest. Its
+  // own callback queue, served from the node's, so that a plan asked for at a frame can wait
+  // for that frame's grid (~wait_for_map): every lock-stepped run plans on the same grids.
+  ros::NodeHandle grid_nh(nh);
+  grid_nh.setCallbackQueue(&grid_queue_);
+  grid_sub_ = grid_nh.subscribe("obstacle_grid", 1, &FootstepPlannerRos::onGrid, this);
+  grid_timer_ = nh.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { grid_queue_.callAvailable(); });
   status_sub_ = nh.subscribe("walking_status", 10, &FootstepPlannerRos::onWalkingStatus, this);
   executed_sub_ = nh.subscribe("executed_steps", 100, &FootstepPlannerRos::onExecutedStep, this);
   plan_srv_ = pnh.advertiseService("plan_footsteps", &FootstepPlannerRos::onPlanService, this);
@@ -183,6 +188,7 @@ bool FootstepPlannerRos::onPlanService(ril_msgs::PlanFootsteps::Request& req, ri
   const std::optional<Pose2> goal = goalInFrame(req.goal, &why);
   Outcome out;
   if (goal) {
+    if (wait_for_map_) waitForGrid(req.goal.header.stamp);
     goal_ = goal;
     goal_msg_ = req.goal;
     replans_ = 0;
@@ -195,6 +201,15 @@ bool FootstepPlannerRos::onPlanService(ril_msgs::PlanFootsteps::Request& req, ri
   res.plan = planToMsg(out.result.steps, out.replace_from, ros::Time::now(), frame_);
   res.body_path = pathToMsg(out.result.body_path, ros::Time::now(), frame_);
   return true;
+}
+
+void FootstepPlannerRos::waitForGrid(const ros::Time& stamp) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(2.0);
+  while (!(grid_stamp_ && *grid_stamp_ >= stamp) && ros::WallTime::now() < until && ros::ok())
+    grid_queue_.callAvailable(ros::WallDuration(0.01));
+  if (!(grid_stamp_ && *grid_stamp_ >= stamp))
+    ROS_WARN("goal of %.3f s: no obstacle grid of its frame within 2 s of wall time; planned on the last one",
+             stamp.toSec());
 }
 
 bool FootstepPlannerRos::ensureStance(std::string* why) {

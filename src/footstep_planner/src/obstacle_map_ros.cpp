@@ -83,7 +83,6 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
   consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
   tf_timeout_ = positive(pnh, "tf_timeout", 0.5);
-  base_frame_ = pnh.param<std::string>("base_frame", "base_link");
   insert_every_ = positive(pnh, "insert_every", 1);
   grid_every_frame_ = pnh.param("grid_every_frame", false);
 
@@ -135,27 +134,21 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
 }
 
 bool ObstacleMapRos::cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose) {
-  // The robot's pose at the frame's stamp (the simulator publishes it before the frame), and
-  // the camera on the robot at its latest joint frames: robot_state_publisher throttles them,
-  // so there may be none at exactly this stamp.
+  // The camera at the frame's very stamp: the simulator publishes the robot's state at it
+  // before the frame (robot_state_publisher passes it on, sim.launch), so every run inserts
+  // the frame from the same pose. Waits in wall time: in lock-step sim time stands still.
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
   std::string error;
-  while (!tf_buffer_.canTransform(odom_frame_, base_frame_, stamp, &error)) {
+  while (!tf_buffer_.canTransform(odom_frame_, frame, stamp, &error)) {
     if (ros::WallTime::now() > until || !ros::ok()) {
       ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s at %.3f s (%s); frame skipped", odom_frame_.c_str(),
-                        base_frame_.c_str(), stamp.toSec(), error.c_str());
+                        frame.c_str(), stamp.toSec(), error.c_str());
       return false;
     }
     ros::WallDuration(0.001).sleep();
   }
-  try {
-    *pose = fromMsg(tf_buffer_.lookupTransform(odom_frame_, stamp, frame, ros::Time(0), base_frame_).transform);
-    return true;
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s (%s); frame skipped", base_frame_.c_str(), frame.c_str(),
-                      e.what());
-    return false;
-  }
+  *pose = fromMsg(tf_buffer_.lookupTransform(odom_frame_, frame, stamp).transform);
+  return true;
 }
 
 void ObstacleMapRos::acknowledge(const ros::Time& stamp) {

@@ -257,9 +257,9 @@ void RouteFollower::checkViews(const FollowerInput& in, const std::vector<size_t
   }
 }
 
-void RouteFollower::centreOnStreet(const FollowerInput& in) {
+bool RouteFollower::centreOnStreet(const FollowerInput& in) {
   const OccupancyGrid* g = in.obstacles;
-  if (!g || g->width == 0) return;
+  if (!g || g->width == 0) return false;
   const auto occupied = [&](double x, double y) {
     int ix, iy;
     return g->cellOf(x, y, &ix, &iy) && g->at(ix, iy) == OccupancyGrid::kOccupied;
@@ -278,13 +278,53 @@ void RouteFollower::centreOnStreet(const FollowerInput& in) {
     if (left < 0 || right < 0 || left + right < options_.front_gap_min || left + right > options_.front_gap_max) continue;
     offsets.push_back((left - right) / 2);  // the middle, left of the line positive
   }
-  if (offsets.size() < 3) return;
+  if (offsets.size() < 3) return false;
   std::sort(offsets.begin(), offsets.end());
-  if (offsets.back() - offsets.front() > 0.1) return;  // not one straight street
-  const double off = offsets[offsets.size() / 2];
-  if (std::abs(off) < 0.02) return;
-  line_.x -= off * line_.uy;
-  line_.y += off * line_.ux;
+  if (offsets.back() - offsets.front() > 0.1) return false;  // not one straight street
+  shiftLine(offsets[offsets.size() / 2]);
+  return true;
+}
+
+void RouteFollower::shiftLine(double left) {
+  if (std::abs(left) < 0.02) return;
+  line_.x -= left * line_.uy;
+  line_.y += left * line_.ux;
+}
+
+// The street's middle is where the crossroads ahead lies across it: a patch's anchor is good
+// sideways (the bearing) though not along the view (the depth). False if none is near enough.
+bool RouteFollower::centreOnCrossroads(const FollowerInput& in) {
+  const double here = line_.along(in.robot.x, in.robot.y);
+  const std::vector<SeenLandmark> ahead = crossroadsAhead(in);
+  if (ahead.empty() || line_.along(ahead.front().x, ahead.front().y) - here > options_.crossroads_range) return false;
+  shiftLine(line_.lateral(ahead.front().x, ahead.front().y));
+  return true;
+}
+
+// The goal moved sideways, as little as it takes, to where the obstacle grid has nothing within
+// ~goal_clearance of it (the planner finds no stance otherwise): the walking goals ahead of a
+// line a little off the middle, or beside an obstacle on the street.
+Pose2 RouteFollower::clearOf(const FollowerInput& in, const Pose2& goal) const {
+  const OccupancyGrid* g = in.obstacles;
+  if (!g || g->width == 0) return goal;
+  const double r = options_.goal_clearance;
+  const auto free = [&](double x, double y) {
+    for (double dy = -r; dy <= r + 1e-9; dy += g->resolution)
+      for (double dx = -r; dx <= r + 1e-9; dx += g->resolution) {
+        int ix, iy;
+        if (dx * dx + dy * dy <= r * r && g->cellOf(x + dx, y + dy, &ix, &iy) && OccupancyGrid::isObstacle(g->at(ix, iy)))
+          return false;
+      }
+    return true;
+  };
+  const double nx = -std::sin(goal.yaw), ny = std::cos(goal.yaw);  // left of the goal's heading
+  for (double d = 0; d <= options_.goal_sidestep + 1e-9; d += 0.05)
+    for (const double side : {1.0, -1.0}) {
+      const double x = goal.x + side * d * nx, y = goal.y + side * d * ny;
+      if (free(x, y)) return {x, y, goal.yaw};
+      if (d == 0) break;
+    }
+  return goal;
 }
 
 // The goal where the walk ends, once perception tells where that is.
@@ -403,31 +443,35 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   }
 
   // Walking: keep to the street, watch for the expectations, head for the end once known.
-  centreOnStreet(in);
+  // The crossroads first: the fronts' middle moves with what stands on the street (a barrier
+  // on one half), and the two taking turns would send the planner a new goal every frame.
+  if (!centreOnCrossroads(in)) centreOnStreet(in);
   checkViews(in, task.views);
   const std::optional<Pose2> end = walkEnd(in, task);
   if (end) {
-    if (send(*end, &out) || !sent_is_end_) state_ = plan()[current_] + ": end in sight";
+    if (send(clearOf(in, *end), &out) || !sent_is_end_) state_ = plan()[current_] + ": end in sight";
     sent_is_end_ = true;
     if (reached(in, *sent_, false)) {
       if (task.end == End::kCrossroads || task.end == End::kAcross) {
         const Pose2 here{sent_->x, sent_->y, 0};
         if (task.end == End::kCrossroads) {
+          // The street's direction stays as the turns made it: the anchors of crossroads lie up
+          // to a third of a street width off along the view, so a direction taken through two
+          // of them would lead the robot off the street within a block.
           if (last_crossroads_) {
             const double d = std::hypot(here.x - last_crossroads_->x, here.y - last_crossroads_->y);
-            if (d > options_.block_length / 2) {
-              measured_block_ = d;
-              // The street runs through both crossroads: take its direction from them.
-              const double ux = (here.x - last_crossroads_->x) / d, uy = (here.y - last_crossroads_->y) / d;
-              if (ux * line_.ux + uy * line_.uy > std::cos(0.2)) line_.ux = ux, line_.uy = uy;
-            }
+            if (d > options_.block_length / 2) measured_block_ = d;
           }
           last_crossroads_ = here;
           line_.x = here.x, line_.y = here.y;
         }
       }
+      // An expectation not met does not stop the walk: its end is the route's topology (the
+      // crossroads counted, the landmark it ends at), and the log says the walk fell back on it.
       for (size_t v : task.views)
-        if (!views_[v].confirmed) note("expected " + views_[v].text());
+        if (!views_[v].confirmed)
+          note("expected " + views_[v].text() + ": " + views_[v].name + " not recognised, falling back on the route's topology (" +
+               (task.end == End::kLandmark ? "the segment's end landmark" : "the crossroads count") + ")");
       note(format("done at (%.2f, %.2f): ", in.robot.x, in.robot.y) + plan()[current_]);
       const bool segment_ends = current_ + 1 >= tasks_.size() || tasks_[current_ + 1].segment != task.segment;
       if (segment_ends) ++segments_done_;
@@ -452,7 +496,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   if (!sent_ || sent_is_end_ || retry_ || std::hypot(in.robot.x - sent_->x, in.robot.y - sent_->y) <= options_.renew_within) {
     sent_is_end_ = false;
     const double a = along + options_.lookahead + carrot_extra_;
-    send({line_.x + a * line_.ux, line_.y + a * line_.uy, line_.heading()}, &out);
+    send(clearOf(in, {line_.x + a * line_.ux, line_.y + a * line_.uy, line_.heading()}), &out);
   }
   return out;
 }

@@ -65,6 +65,9 @@ FollowerOptions readOptions(ros::NodeHandle& pnh) {
   positive("fallback_margin", &o.fallback_margin);
   positive("segment_timeout", &o.segment_timeout);
   positive("walk_limit", &o.walk_limit);
+  positive("crossroads_range", &o.crossroads_range);
+  positive("goal_clearance", &o.goal_clearance);
+  positive("goal_sidestep", &o.goal_sidestep);
   o.max_planner_failures = pnh.param("max_planner_failures", o.max_planner_failures);
   if (o.max_planner_failures < 1) throw std::runtime_error("~max_planner_failures must be >= 1");
   return o;
@@ -77,6 +80,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       frame_(pnh.param<std::string>("frame_id", "odom")),
       route_timeout_(pnh.param("route_timeout", 10.0)),
       lock_step_(pnh.param("lock_step", false)),
+      wait_for_map_(pnh.param("wait_for_map", false)),
       consumer_(ros::this_node::getName()),
       server_(nh, "follow_route", false) {
   // Latched: the interpreter gets the route even if it subscribes after the goal came.
@@ -91,6 +95,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   stop_client_ = nh.serviceClient<std_srvs::Trigger>("stop_walking");
   if (lock_step_)
     ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "route_follower/frame_ack"), 10, true);
+  interpreter_timer_ = nh.createWallTimer(ros::WallDuration(0.2), &RouteFollowerRos::checkInterpreter, this);
   server_.registerGoalCallback([this] { onGoal(); });
   server_.registerPreemptCallback([this] { onPreempt(); });
   server_.start();
@@ -150,6 +155,7 @@ void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route) {
   walked_ = 0;
   planner_failed_ = false;
   ROS_INFO("following a route of %d segments", follower_->segmentCount());
+  onFrameData();  // the frame lock-step held for the route
 }
 
 void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -174,18 +180,38 @@ void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     grid_ = gridFromMsg(*msg);
   } catch (const std::invalid_argument& e) {
     ROS_WARN_THROTTLE(5.0, "obstacle_grid ignored: %s", e.what());
+    return;
   }
+  grid_stamp_ = msg->header.stamp;
+  onFrameData();
 }
 
 void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
-  if (!pending_text_.empty() && (ros::WallTime::now() - pending_since_).toSec() > route_timeout_) {
-    pending_text_.clear();
-    ril_msgs::FollowRouteResult result;
-    result.reason = "the interpreter did not answer on ril/symbolic_route";
-    server_.setAborted(result, result.reason);
-  }
-  if (follower_ && server_.isActive()) step(msg->header.stamp, landmarksFromMsg(*msg), msg->anchors);
-  acknowledge(msg->header.stamp);
+  frame_anchors_ = msg;
+  onFrameData();
+}
+
+// A frame is acted on when its anchors are in (with ~wait_for_map, its obstacle grid too). In
+// lock-step the simulation waits for that, and also while no route is under way (none given
+// yet, or its text still at the interpreter), so that a run starts at the same sim time and
+// sees the same frames however long start-up took.
+void RouteFollowerRos::onFrameData() {
+  if (!frame_anchors_) return;
+  const ros::Time stamp = frame_anchors_->header.stamp;
+  const bool following = follower_ && server_.isActive();
+  if (lock_step_ && (!following || (wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= stamp)))) return;
+  const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
+  frame_anchors_.reset();
+  if (following) step(stamp, landmarksFromMsg(*anchors), anchors->anchors);
+  acknowledge(stamp);
+}
+
+void RouteFollowerRos::checkInterpreter(const ros::WallTimerEvent&) {
+  if (pending_text_.empty() || (ros::WallTime::now() - pending_since_).toSec() <= route_timeout_) return;
+  pending_text_.clear();
+  ril_msgs::FollowRouteResult result;
+  result.reason = "the interpreter did not answer on ril/symbolic_route";
+  server_.setAborted(result, result.reason);
 }
 
 void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,

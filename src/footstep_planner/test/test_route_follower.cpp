@@ -62,8 +62,12 @@ struct Walk {
 };
 
 // Walks `route` from world pose `start`. Odometry (the follower's frame) starts at the start
-// pose, as on the robot. `hidden`: a landmark perception never reports.
-Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string& hidden = "", unsigned seed = 1) {
+// pose, as on the robot. `hidden`: a landmark perception never reports. `crossroads_bias`: the
+// crossroads' anchors lie this far beyond their centres along the ray they were last seen on
+// (m), as anchoring's do
+// (up to 0.35 m in the simulated city).
+Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string& hidden = "", unsigned seed = 1,
+          double crossroads_bias = 0) {
   RouteFollower follower(route);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.02);  // m, anchoring's error at a few metres
@@ -75,19 +79,28 @@ Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string&
   std::optional<Pose2> goal;
   std::vector<SeenLandmark> anchors;
   const std::vector<Thing> things = city();
+  std::vector<std::pair<double, double>> offsets(things.size());  // each anchor's own error
   Walk run;
   for (int tick = 0; tick < 20000 && !run.finished; ++tick) {
     FollowerInput in;
     in.time = tick * 0.1;
-    // Perception: what lies ahead within 3.5 m and 35 degrees, remembered once seen.
+    // Perception: what lies ahead within 3.5 m and 35 degrees; anchors are kept once seen.
     for (size_t k = 0; k < things.size(); ++k) {
       if (things[k].name == hidden) continue;
       const auto [x, y] = toOdom(things[k].x, things[k].y);
       const double dx = x - robot.x, dy = y - robot.y;
       const double bearing = ode_humanoid_sim::wrapAngle(std::atan2(dy, dx) - robot.yaw);
       if (std::hypot(dx, dy) > 3.5 || std::abs(bearing) > 0.61) continue;
-      if (std::none_of(anchors.begin(), anchors.end(), [&](const SeenLandmark& a) { return a.id == int(k); }))
-        anchors.push_back({int(k), "", things[k].name, things[k].definite, x + noise(rng), y + noise(rng), 0.9});
+      // Seen again: re-estimated, off along the latest ray (anchoring fuses every view).
+      const double bias = things[k].name == "CrossRoads" ? crossroads_bias / std::hypot(dx, dy) : 0.0;
+      auto a = std::find_if(anchors.begin(), anchors.end(), [&](const SeenLandmark& l) { return l.id == int(k); });
+      if (a == anchors.end()) {
+        anchors.push_back({int(k), "", things[k].name, things[k].definite, 0, 0, 0.9});
+        a = anchors.end() - 1;
+        offsets[k] = {noise(rng), noise(rng)};
+      }
+      a->x = x + bias * dx + offsets[k].first;
+      a->y = y + bias * dy + offsets[k].second;
     }
     in.robot = robot;
     in.landmarks = anchors;
@@ -158,6 +171,14 @@ TEST(RouteFollower, Fig2EndsAtTheRailwayStation) {
   EXPECT_EQ(confirmed, 4);
 }
 
+TEST(RouteFollower, Fig2EndsAtTheRailwayStationWithCrossroadsAnchoredTooFar) {
+  // Each crossroads 0.35 m beyond its centre: the robot turns off the middle of each crossroads
+  // and must find the middle of the new street again (from the next crossroads, sideways).
+  const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "", 1, 0.35);
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
+}
+
 TEST(RouteFollower, Experiment1EndsAtMcDonalds) {
   // CITY.md: start on x=3 between I(3,0) and I(3,1), heading north; McDonald's on the left
   // of street x=2 between I(2,2) and I(2,3).
@@ -183,6 +204,15 @@ TEST(RouteFollower, UnrecognisedDestinationFallsBackOnTheBlock) {
   EXPECT_NE(joined(run.log).find("RailwayStation not recognised"), std::string::npos) << joined(run.log);
 }
 
+TEST(RouteFollower, AnUnrecognisedLandmarkOnTheWayFallsBackOnTheCrossroadsCount) {
+  const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "BurgerKing");
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
+  EXPECT_NE(joined(run.log).find("BurgerKing not recognised, falling back on the route's topology (the crossroads count)"),
+            std::string::npos)
+      << joined(run.log);
+}
+
 TEST(RouteFollower, AViewOnTheWrongSideIsNotConfirmed) {
   // KarStadt is on the right of street y=1 going east; the route says left.
   const Walk run = walk(interpret("$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n$GO(FORWARD)\n"
@@ -204,23 +234,50 @@ TEST(RouteFollower, AViewOnTheWrongSideIsNotConfirmed) {
 
 TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {
   // The robot stands 0.3 m right of the middle of a street along x whose building fronts
-  // (the obstacle grid) stand 0.55 m either side of y = 0.3; a crossroads is anchored ahead.
-  OccupancyGrid grid(400, 200, 0.02, -1.0, -1.8);
+  // (the obstacle grid) stand 0.55 m either side of y = 0.3.
+  OccupancyGrid grid(600, 200, 0.02, -1.0, -1.8);
   for (int iy = 0; iy < grid.height; ++iy)
     for (int ix = 0; ix < grid.width; ++ix)
       if (std::abs(grid.cellCentreY(iy) - 0.3) >= 0.55) grid.at(ix, iy) = OccupancyGrid::kOccupied;
-  const auto goalY = [&](const OccupancyGrid* obstacles) {
+  const auto goal = [&](const OccupancyGrid* obstacles, std::vector<SeenLandmark> landmarks) {
     RouteFollower follower(interpret("$GO(FORWARD, CrossRoads)\n"));
     FollowerInput in;
     in.obstacles = obstacles;
-    in.landmarks = {{7, "", "CrossRoads", false, 2.5, 0.27, 0.9}};
+    in.landmarks = landmarks;
     const FollowerOutput out = follower.update(in);
     EXPECT_TRUE(out.goal);
-    EXPECT_NEAR(out.goal ? out.goal->x : 0, 2.5, 0.01);
-    return out.goal ? out.goal->y : 1e9;
+    return out.goal.value_or(Pose2{1e9, 1e9, 0});
   };
-  EXPECT_NEAR(goalY(&grid), 0.3, 0.03);  // the middle between the fronts
-  EXPECT_NEAR(goalY(nullptr), 0.0, 1e-9);  // nothing seen: the line it started on
+  // No crossroads in sight: the walking goal 1 m ahead, between the fronts.
+  EXPECT_NEAR(goal(&grid, {}).x, 1.0, 1e-9);
+  EXPECT_NEAR(goal(&grid, {}).y, 0.3, 0.03);
+  // A crossroads anchored 2.5 m ahead: the goal is there, across it (its anchor is better
+  // sideways than the fronts' middle, which a barrier on one half of the street would move).
+  EXPECT_NEAR(goal(&grid, {{7, "", "CrossRoads", false, 2.5, 0.22, 0.9}}).x, 2.5, 1e-9);
+  EXPECT_NEAR(goal(&grid, {{7, "", "CrossRoads", false, 2.5, 0.22, 0.9}}).y, 0.22, 1e-9);
+  // One beyond ~crossroads_range: the fronts again.
+  EXPECT_NEAR(goal(&grid, {{7, "", "CrossRoads", false, 3.5, 0.22, 0.9}}).y, 0.3, 0.03);
+  // Nothing seen: the line it started on.
+  EXPECT_NEAR(goal(nullptr, {}).y, 0.0, 1e-9);
+}
+
+TEST(RouteFollower, WalkingGoalsStepAsideFromWhatTheGridShows) {
+  // A box on the middle of the street 1 m ahead (y -0.15..0.1): the walking goal there moves
+  // to the nearest side with 0.2 m free around it, the left (the box reaches less far left).
+  OccupancyGrid grid(300, 200, 0.02, -1.0, -2.0);
+  for (int iy = 0; iy < grid.height; ++iy)
+    for (int ix = 0; ix < grid.width; ++ix) {
+      const double x = grid.cellCentreX(ix), y = grid.cellCentreY(iy);
+      if (x > 0.8 && x < 1.2 && y > -0.15 && y < 0.1) grid.at(ix, iy) = OccupancyGrid::kOccupied;
+    }
+  RouteFollower follower(interpret("$GO(FORWARD, CrossRoads)\n"));
+  FollowerInput in;
+  in.obstacles = &grid;
+  const FollowerOutput out = follower.update(in);
+  ASSERT_TRUE(out.goal);
+  EXPECT_NEAR(out.goal->x, 1.0, 1e-9);
+  EXPECT_NEAR(out.goal->y, 0.3, 0.026);  // the first free one of 0.05 m steps: 0.1 + 0.2 clearance
+  EXPECT_NEAR(out.goal->yaw, 0.0, 1e-9);
 }
 
 TEST(RouteFollower, AWalkThatFindsNoCrossroadsStopsLost) {

@@ -5,11 +5,13 @@
   <arg name="models_dir" default="$(find landmark_anchoring)/models"/>
   <arg name="lost_after" default="1.0"/>
   <arg name="reproducible" default="false" doc="wait for the robot's pose and joint frames of each frame (bags replayed exactly)"/>
+  <arg name="tf_timeout" default="0.5" doc="s of wall time to wait for a frame's transforms"/>
   <arg name="output" default="screen"/>
   <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="true">
     <param name="lexicon" value="$(arg lexicon)"/>
     <param name="models_dir" value="$(arg models_dir)"/>
     <param name="lost_after" value="$(arg lost_after)"/>
     <param name="reproducible" value="$(arg reproducible)"/>
+    <param name="tf_timeout" value="$(arg tf_timeout)"/>
   </node>
 </launch>

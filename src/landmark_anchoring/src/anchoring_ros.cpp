@@ -326,6 +326,9 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
   frame.has_pose = !pose_time.isZero() && lookup(odom_frame_, base_frame_, pose_time, &base);
   if (frame.has_pose) {
     const bool exact = reproducible_ && lookup(base_frame_, left->header.frame_id, pose_time, &camera_in_base, tf_timeout_);
+    if (reproducible_ && !exact)
+      ROS_WARN("anchoring: no joint frames at %.3f s within %.1f s of wall time; the camera from the latest ones (not "
+               "reproducible)", pose_time.toSec(), tf_timeout_);
     frame.has_pose = exact || lookup(base_frame_, left->header.frame_id, poseTime(joint_stamps_, pose_time, ros::Time(0)),
                                      &camera_in_base);
   }

@@ -28,5 +28,9 @@
     <param name="exact_odometry" value="$(arg exact_odometry)"/>
     <rosparam param="lock_step_topics" subst_value="true">$(arg lock_step_topics)</rosparam>
   </node>
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
+  <!-- Every joint state on tf (its default 50 Hz would drop some of sim_node's 100 Hz, among
+       them the one at a frame's stamp, which the frame consumers look the cameras up at). -->
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="1000"/>
+  </node>
 </launch>

@@ -8,6 +8,7 @@
 #include <ros/package.h>
 #include <rosgraph_msgs/Clock.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <thread>
 
@@ -75,6 +76,9 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   if (real_time_factor_ < 0) throw std::runtime_error("~real_time_factor must be >= 0 (0: as fast as possible)");
   state_period_ns_ = std::llround(1e9 / positive(pnh, "state_rate", 100.0));
   paused_ = pnh.param("paused", false);
+  startup_settle_ = pnh.param("startup_settle", startup_settle_);
+  if (!(startup_settle_ >= 0)) throw std::runtime_error("~startup_settle must be >= 0");
+  consumers_ready_ = options.lock_step_consumers.empty();
 
   for (int side = 0; side < 2; ++side) {
     optical_link_[side] = model.linkIndex(std::string("stereo_") + kSides[side] + "_optical_frame");
@@ -195,7 +199,25 @@ void SimRos::run() {
   }
 }
 
+// In lock-step the first frame waits until every consumer is up (its acknowledgements have a
+// publisher) and robot_state_publisher takes the joints, and then ~startup_settle of wall time
+// for the consumers' tf subscriptions to connect: one that missed the first frame's transforms
+// would skip the frame, and the run would depend on how start-up went.
+bool SimRos::consumersReady() {
+  if (consumers_ready_) return true;
+  const bool up = joints_pub_.getNumSubscribers() > 0 &&
+                  std::all_of(ack_subs_.begin(), ack_subs_.end(), [](const ros::Subscriber& s) { return s.getNumPublishers() > 0; });
+  if (!up) {
+    consumers_up_since_ = ros::WallTime();
+    return false;
+  }
+  if (consumers_up_since_.isZero()) consumers_up_since_ = ros::WallTime::now();
+  consumers_ready_ = (ros::WallTime::now() - consumers_up_since_).toSec() >= startup_settle_;
+  return consumers_ready_;
+}
+
 bool SimRos::advance() {
+  if (!consumersReady()) return false;
   if (sim_->frameDue() && !sim_->lockStep().holding()) {
     // The robot's state at the frame's very stamp first: a consumer looks the camera up in tf
     // at that stamp, and in lock-step no later state comes until it has acknowledged.

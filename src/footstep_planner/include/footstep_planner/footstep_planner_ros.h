@@ -12,6 +12,7 @@
 #include <ril_msgs/FootstepPlannerStatus.h>
 #include <ril_msgs/PlanFootsteps.h>
 #include <ril_msgs/WalkingStatus.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <tf2_ros/buffer.h>
@@ -65,6 +66,8 @@ class FootstepPlannerRos {
   Outcome plan(const std::string& trigger, bool execute);
   // The plan still avoids the obstacles of the current map; if not, re-plans.
   void checkPlanAgainstMap();
+  // ~wait_for_map: takes obstacle grids until one of the frame `stamp` (or later) is in.
+  void waitForGrid(const ros::Time& stamp);
   bool ensureStance(std::string* why);
   const DistanceMap* distanceMap(const Pose2& start, const Pose2& goal);
   ril_msgs::FootstepPlannerStatus statusMsg(const Outcome& outcome, const std::string& trigger) const;
@@ -101,6 +104,8 @@ class FootstepPlannerRos {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber goal_sub_, grid_sub_, status_sub_, executed_sub_, frame_sub_;
+  ros::CallbackQueue grid_queue_;  // obstacle_grid alone: a plan can wait for its frame's grid
+  ros::WallTimer grid_timer_;      // serves grid_queue_ from the node's queue
   ros::Publisher plan_pub_, path_pub_, status_pub_, ack_pub_;
   ros::ServiceServer plan_srv_;
   ros::ServiceClient execute_client_;

@@ -54,7 +54,7 @@ class ObstacleMapRos {
   void acknowledge(const ros::Time& stamp);
   void publishFrameGrid(const ros::Time& stamp);
 
-  std::string odom_frame_, base_frame_, consumer_;
+  std::string odom_frame_, consumer_;
   double tf_timeout_ = 0.5;  // s, wall
   int insert_every_ = 1;
   long frames_ = 0;

@@ -68,6 +68,9 @@ struct FollowerOptions {
   // to centre_to (m) ahead; a pair whose fronts are front_gap_min..max (m) apart counts.
   double front_search = 1.0, centre_from = 0.3, centre_to = 1.7;
   double front_gap_min = 0.9, front_gap_max = 1.4;
+  double crossroads_range = 3.0;  // m: centred on a crossroads this near ahead (else on the fronts)
+  double goal_clearance = 0.2;    // m: a goal is moved sideways until the grid is free this far around it
+  double goal_sidestep = 0.3;     // m: by this much at most
   int max_planner_failures = 3;   // plans failed one after the other: the route is blocked
 };
 
@@ -145,8 +148,12 @@ class RouteFollower {
   void finish(FollowerOutput* out, bool success, const std::string& reason);
   void note(const std::string& line);
   void checkViews(const FollowerInput& in, const std::vector<size_t>& which);
-  // Moves the street line sideways onto the middle between the building fronts ahead.
-  void centreOnStreet(const FollowerInput& in);
+  // Moves the street line sideways onto the middle between the building fronts ahead; false
+  // if the grid does not show them.
+  bool centreOnStreet(const FollowerInput& in);
+  bool centreOnCrossroads(const FollowerInput& in);
+  void shiftLine(double left);  // m, left positive
+  Pose2 clearOf(const FollowerInput& in, const Pose2& goal) const;
   std::vector<SeenLandmark> crossroadsAhead(const FollowerInput& in) const;
   const SeenLandmark* findLandmark(const FollowerInput& in, const Task& task) const;
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);

@@ -42,6 +42,8 @@ class RouteFollowerRos {
   void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
   void onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg);
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onFrameData();
+  void checkInterpreter(const ros::WallTimerEvent&);
   void start(const ril_msgs::SymbolicRoute& route);
   void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
             const std::vector<ril_msgs::Anchor>& anchors);
@@ -54,6 +56,7 @@ class RouteFollowerRos {
   std::string frame_;
   double route_timeout_;  // s, wall: waiting for the interpreter's answer
   bool lock_step_;
+  bool wait_for_map_;  // lock-step: a frame's anchors are acted on with the same frame's grid
   std::string consumer_;
 
   Server server_;
@@ -67,6 +70,8 @@ class RouteFollowerRos {
   double walked_ = 0;  // m
   std::optional<ril_msgs::WalkingStatus> walking_;
   std::optional<OccupancyGrid> grid_;  // the obstacle grid (odom)
+  std::optional<ros::Time> grid_stamp_;
+  ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
@@ -74,6 +79,7 @@ class RouteFollowerRos {
   ros::Publisher route_pub_, ack_pub_;
   ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_;
   ros::ServiceClient plan_client_, stop_client_;
+  ros::WallTimer interpreter_timer_;
 };
 
 }  // namespace footstep_planner

@@ -35,6 +35,8 @@ class SimRos {
   void run();
 
  private:
+  // Lock-step: whether the first frame may go out (see sim_ros.cpp).
+  bool consumersReady();
   bool advance();  // one physics step if not held; publishes what is due
   void publishClock();
   void publishState();
@@ -71,6 +73,9 @@ class SimRos {
   sensor_msgs::CameraInfo info_[2];
   sensor_msgs::Image image_[2];
   bool frames_published_ = false;  // image_ and info_ hold the last frame
+  double startup_settle_ = 1.0;     // s, wall: lock-step's first frame, after the consumers are up
+  bool consumers_ready_ = false;
+  ros::WallTime consumers_up_since_;
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
   ros::Publisher walking_pub_, executed_pub_;
