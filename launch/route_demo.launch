@@ -19,6 +19,8 @@
   <arg name="start_yaw" default="1.570796"/>
   <arg name="output" default="log" doc="screen: every node's log on the console"/>
   <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
+  <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"
+       doc="the footstep planner's footstep set and options"/>
 
   <include file="$(find ode_humanoid_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -47,9 +49,13 @@
     <arg name="grid_every_frame" value="true"/>
     <arg name="occupancy_threshold" value="0.8"/>
     <arg name="tf_timeout" value="5.0"/>
+    <!-- a quarter of the points: 13 mm apart at 2 m, finer than the 2 cm voxels, and the
+         insertion (which sets the run's pace) four times as fast -->
+    <arg name="stride" value="2"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
+    <arg name="footsteps" value="$(arg footsteps)"/>
     <arg name="failure_dir" value="$(arg output_dir)"/>
     <!-- bounded by expansions, not wall time: the same plans on any machine -->
     <arg name="max_expansions" value="30000"/>

@@ -15,4 +15,21 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(footstep_planner.test)
   add_rostest(obstacle_map.test)
   add_rostest(sketch_page.test ARGS artifact_dir:=${CATKIN_TEST_RESULTS_DIR}/ril_system_tests/sketch_page)
+
+  # Issue 7's acceptance runs: routes walked by the whole stack (launch/route_demo.launch), each
+  # run's report kept with the test results.
+  set(route_runs ${CATKIN_TEST_RESULTS_DIR}/ril_system_tests/route_runs)
+  foreach(run fig2 experiment1 townhall_to_saturn saturn_to_mcdonalds mcdonalds_to_station
+          lidl_around_to_saturn station_to_lidl one_wrong_instruction two_wrong_instructions)
+    add_rostest(route_${run}.test ARGS output_dir:=${route_runs}/${run})
+  endforeach()
+  # The city with Burger King's logo swapped for a facade (station_to_lidl.yaml, unrecognisable).
+  set(unrecognisable_world ${CMAKE_CURRENT_BINARY_DIR}/unrecognisable/miniature_city.world)
+  add_custom_command(OUTPUT ${unrecognisable_world}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_unrecognisable_world.py
+            --landmark BurgerKing --texture facade_3 --out ${unrecognisable_world}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_unrecognisable_world.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/../worlds/miniature_city.world)
+  add_custom_target(unrecognisable_world ALL DEPENDS ${unrecognisable_world})
+  add_rostest(route_unrecognisable.test ARGS output_dir:=${route_runs}/unrecognisable world:=${unrecognisable_world})
 endif()

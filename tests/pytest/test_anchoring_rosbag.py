@@ -8,14 +8,13 @@ Needs the workspace built and sourced (ROS_PACKAGE_PATH with landmark_anchoring,
 Each phase has its own ROS master on a free port.
 """
 import json
-import os
 import pathlib
-import signal
-import socket
 import subprocess
 import time
 
 import pytest
+
+from ros_phases import Ros, ros_available
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data" / "anchoring_rosbag"
@@ -26,57 +25,6 @@ RECORDED = ["/stereo/left/image_raw", "/stereo/left/camera_info", "/stereo/right
 # Played back: everything but the recorded /clock (rosbag play --clock publishes the bag's
 # own clock; two clocks would fight).
 PLAYED = [t for t in RECORDED if t != "/clock"]
-
-
-def ros_available():
-    try:
-        subprocess.run(["rospack", "find", "landmark_anchoring"], check=True, capture_output=True, timeout=30)
-        subprocess.run(["rospack", "find", "ode_humanoid_sim"], check=True, capture_output=True, timeout=30)
-        return True
-    except (OSError, subprocess.SubprocessError):
-        return False
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-class Ros:
-    """A ROS master of our own and the processes started under it (stopped by their ids)."""
-
-    def __init__(self, log_dir):
-        self.port = free_port()
-        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % self.port, ROS_LOG_DIR=str(log_dir))
-        self.procs = []
-        self.log_dir = log_dir
-
-    def start(self, name, args):
-        log = open(self.log_dir / (name + ".log"), "w")
-        p = subprocess.Popen(args, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
-        self.procs.append(p)
-        return p
-
-    def run(self, name, args, timeout):
-        log = self.log_dir / (name + ".log")
-        with open(log, "w") as f:
-            r = subprocess.run(args, env=self.env, stdout=f, stderr=subprocess.STDOUT, timeout=timeout)
-        assert r.returncode == 0, "%s failed:\n%s" % (name, log.read_text()[-3000:])
-
-    @staticmethod
-    def stop(p, timeout=20):
-        if p.poll() is None:
-            os.killpg(p.pid, signal.SIGINT)  # its own process group: the launch and its nodes
-            try:
-                p.wait(timeout)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
-                p.wait()
-
-    def close(self):
-        for p in reversed(self.procs):
-            self.stop(p)
 
 
 def anchors(path):

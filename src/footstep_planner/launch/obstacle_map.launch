@@ -6,6 +6,7 @@
   <arg name="insert_every" default="1"/>
   <arg name="grid_every_frame" default="false" doc="lock-step: obstacle_grid after every frame"/>
   <arg name="occupancy_threshold" default="0.5" doc="probability above which a voxel is occupied"/>
+  <arg name="stride" default="1" doc="px: every n-th pixel of every n-th row"/>
   <arg name="tf_timeout" default="0.5" doc="s of wall time to wait for a frame's camera pose"/>
   <arg name="output" default="screen"/>
   <node pkg="footstep_planner" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="true">
@@ -15,5 +16,6 @@
     <param name="grid_every_frame" value="$(arg grid_every_frame)"/>
     <param name="occupancy_threshold" value="$(arg occupancy_threshold)"/>
     <param name="tf_timeout" value="$(arg tf_timeout)"/>
+    <param name="stride" value="$(arg stride)"/>
   </node>
 </launch>

@@ -5,10 +5,12 @@
        lock-stepped. -->
   <arg name="lock_step" default="false"/>
   <arg name="wait_for_map" default="false" doc="lock-step: act on a frame with its obstacle grid"/>
+  <arg name="replay" default="false" doc="a recorded run played back: no goals sent"/>
   <arg name="output" default="screen"/>
   <node pkg="footstep_planner" type="route_follower_node" name="route_follower" output="$(arg output)" required="true">
     <param name="lock_step" value="$(arg lock_step)"/>
     <param name="wait_for_map" value="$(arg wait_for_map)"/>
+    <param name="replay" value="$(arg replay)"/>
     <remap from="stop_walking" to="/sim/stop_walking"/>
   </node>
 </launch>

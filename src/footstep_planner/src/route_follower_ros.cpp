@@ -81,6 +81,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       route_timeout_(pnh.param("route_timeout", 10.0)),
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
+      replay_(pnh.param("replay", false)),
       consumer_(ros::this_node::getName()),
       server_(nh, "follow_route", false) {
   // Latched: the interpreter gets the route even if it subscribes after the goal came.
@@ -159,13 +160,16 @@ void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route) {
 }
 
 void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
-  if (odom_ && follower_)
-    walked_ += std::hypot(msg->pose.pose.position.x - odom_->pose.pose.position.x,
-                          msg->pose.pose.position.y - odom_->pose.pose.position.y);
-  odom_ = *msg;
+  const nav_msgs::Odometry* last = odom_.latest();
+  if (last && follower_)
+    walked_ += std::hypot(msg->pose.pose.position.x - last->pose.pose.position.x,
+                          msg->pose.pose.position.y - last->pose.pose.position.y);
+  odom_.add(msg->header.stamp, *msg);
 }
 
-void RouteFollowerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) { walking_ = *msg; }
+void RouteFollowerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
+  walking_.add(msg->header.stamp, *msg);
+}
 
 void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg) {
   // Re-plans the planner made by itself (the map changed) and could not solve.
@@ -177,12 +181,11 @@ void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::Co
 
 void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   try {
-    grid_ = gridFromMsg(*msg);
+    grids_.add(msg->header.stamp, gridFromMsg(*msg));
   } catch (const std::invalid_argument& e) {
     ROS_WARN_THROTTLE(5.0, "obstacle_grid ignored: %s", e.what());
     return;
   }
-  grid_stamp_ = msg->header.stamp;
   onFrameData();
 }
 
@@ -199,7 +202,8 @@ void RouteFollowerRos::onFrameData() {
   if (!frame_anchors_) return;
   const ros::Time stamp = frame_anchors_->header.stamp;
   const bool following = follower_ && server_.isActive();
-  if (lock_step_ && (!following || (wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= stamp)))) return;
+  if (wait_for_map_ && !(grids_.latestStamp() && *grids_.latestStamp() >= stamp)) return;
+  if (lock_step_ && !following) return;
   const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
   frame_anchors_.reset();
   if (following) step(stamp, landmarksFromMsg(*anchors), anchors->anchors);
@@ -216,16 +220,19 @@ void RouteFollowerRos::checkInterpreter(const ros::WallTimerEvent&) {
 
 void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
                             const std::vector<ril_msgs::Anchor>& anchors) {
-  if (!odom_) return;
+  // The robot as it was at the frame (the simulator publishes its state at each frame's stamp).
+  const nav_msgs::Odometry* odom = odom_.at(stamp);
+  const ril_msgs::WalkingStatus* walking = walking_.at(stamp);
+  if (!odom) return;
   FollowerInput in;
   in.time = stamp.toSec();
-  const auto& p = odom_->pose.pose;
+  const auto& p = odom->pose.pose;
   in.robot = {p.position.x, p.position.y, tf2::getYaw(p.orientation)};
   // A status older than the last goal may not know of its plan yet.
-  in.standing = walking_ && walking_->state == ril_msgs::WalkingStatus::STANDING && walking_->header.stamp >= goal_sent_;
-  in.fallen = walking_ && walking_->state == ril_msgs::WalkingStatus::FALLEN;
+  in.standing = walking && walking->state == ril_msgs::WalkingStatus::STANDING && walking->header.stamp >= goal_sent_;
+  in.fallen = walking && walking->state == ril_msgs::WalkingStatus::FALLEN;
   in.landmarks = landmarks;
-  in.obstacles = grid_ ? &*grid_ : nullptr;
+  in.obstacles = grids_.at(stamp);
   in.planner_failed = planner_failed_;
   in.planner_not_ready = planner_not_ready_;
   in.planner_reason = planner_reason_;
@@ -245,7 +252,7 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   for (const ViewOutcome& v : follower_->views()) feedback.views.push_back(v.text());
   server_.publishFeedback(feedback);
   if (out.finished)
-    end(out.success, out.reason + (in.fallen && !walking_->fall_reason.empty() ? " (" + walking_->fall_reason + ")" : ""));
+    end(out.success, out.reason + (in.fallen && !walking->fall_reason.empty() ? " (" + walking->fall_reason + ")" : ""));
 }
 
 bool RouteFollowerRos::sendGoal(const Pose2& goal, const ros::Time& stamp) {
@@ -255,6 +262,7 @@ bool RouteFollowerRos::sendGoal(const Pose2& goal, const ros::Time& stamp) {
   call.request.goal.pose = poseToMsg(goal);
   call.request.execute = true;
   goal_sent_ = stamp;
+  if (replay_) return true;  // a recorded run: the bag's walk is what came of it
   if (!plan_client_.call(call)) {
     planner_failed_ = true;
     planner_reason_ = "service " + plan_client_.getService() + " is not available";
@@ -278,9 +286,9 @@ void RouteFollowerRos::end(bool success, const std::string& reason) {
   ril_msgs::FollowRouteResult result;
   result.success = success;
   result.reason = reason;
-  if (odom_) {
-    result.final_pose.header = odom_->header;
-    result.final_pose.pose = odom_->pose.pose;
+  if (const nav_msgs::Odometry* odom = odom_.latest()) {
+    result.final_pose.header = odom->header;
+    result.final_pose.pose = odom->pose.pose;
   }
   result.segments_done = follower_->segmentsDone();
   result.distance_walked = walked_;
@@ -297,6 +305,7 @@ void RouteFollowerRos::end(bool success, const std::string& reason) {
 }
 
 void RouteFollowerRos::stopWalking() {
+  if (replay_) return;
   std_srvs::Trigger stop;
   if (!stop_client_.call(stop)) ROS_WARN("could not stop the walk: %s is not available", stop_client_.getService().c_str());
 }

@@ -30,6 +30,7 @@ const WalkingOptions& checked(const WalkingOptions& o) {
   positive(o.preview_time, "preview_time");
   positive(o.servo_gain, "servo_gain");
   nonneg(o.attitude_gain, "attitude_gain");
+  nonneg(o.heading_gain, "heading_gain");
   nonneg(o.cop_gain, "cop_gain");
   positive(o.max_tilt, "max_tilt");
   nonneg(o.min_base_height, "min_base_height");
@@ -637,6 +638,16 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
       out_[legs_[s].jointIndices()[4]] += options_.attitude_gain * pitch;
       out_[legs_[s].jointIndices()[5]] += options_.attitude_gain * roll;
     }
+  }
+
+  // Torso heading: the swing foot is placed from the torso, so a torso turned away from its
+  // reference (the stance foot twisting on the ground, the swing leg's reaction) would set the
+  // foot down turned as much; its hip yaw turns the other way.
+  if (options_.heading_gain > 0 && phase_ == Phase::kSingle) {
+    const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
+    const double error = wrapAngle(std::atan2(r(1, 0), r(0, 0)) - yaw);
+    out_[legs_[static_cast<int>(steps_[step_].foot)].jointIndices()[0]] +=
+        std::clamp(options_.heading_gain * error, -0.3, 0.3);
   }
 
   // Foot damping control on the stance foot in single support: its measured centre of

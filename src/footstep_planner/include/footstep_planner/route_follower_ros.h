@@ -14,6 +14,7 @@
 #include <ril_msgs/WalkingStatus.h>
 #include <ros/ros.h>
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,31 @@ namespace footstep_planner {
 // Translations between ROS messages and the core (no state).
 std::vector<RouteAction> routeFromMsg(const ril_msgs::SymbolicRoute& route);
 std::vector<SeenLandmark> landmarksFromMsg(const ril_msgs::Anchors& anchors);
+
+// The last `capacity` messages of a topic by stamp: the follower takes each at its frame's
+// stamp, so that a frame is decided on the same inputs live and from a bag.
+template <typename T>
+class StampedHistory {
+ public:
+  explicit StampedHistory(size_t capacity) : capacity_(capacity) {}
+  void add(const ros::Time& stamp, T value) {
+    if (!items_.empty() && stamp < items_.back().first) items_.clear();  // time went back (reset)
+    items_.emplace_back(stamp, std::move(value));
+    if (items_.size() > capacity_) items_.pop_front();
+  }
+  // The newest at or before `stamp`, else nullptr.
+  const T* at(const ros::Time& stamp) const {
+    for (auto it = items_.rbegin(); it != items_.rend(); ++it)
+      if (it->first <= stamp) return &it->second;
+    return nullptr;
+  }
+  const T* latest() const { return items_.empty() ? nullptr : &items_.back().second; }
+  const ros::Time* latestStamp() const { return items_.empty() ? nullptr : &items_.back().first; }
+
+ private:
+  size_t capacity_;
+  std::deque<std::pair<ros::Time, T>> items_;
+};
 
 class RouteFollowerRos {
  public:
@@ -56,7 +82,8 @@ class RouteFollowerRos {
   std::string frame_;
   double route_timeout_;  // s, wall: waiting for the interpreter's answer
   bool lock_step_;
-  bool wait_for_map_;  // lock-step: a frame's anchors are acted on with the same frame's grid
+  bool wait_for_map_;  // a frame's anchors are acted on with the same frame's grid
+  bool replay_;        // a recorded run played back: no goals sent, nothing stopped
   std::string consumer_;
 
   Server server_;
@@ -66,11 +93,10 @@ class RouteFollowerRos {
   ril_msgs::SymbolicRoute route_;
   ros::Time started_;
 
-  std::optional<nav_msgs::Odometry> odom_;
+  StampedHistory<nav_msgs::Odometry> odom_{300};            // 3 s at sim_node's 100 Hz
   double walked_ = 0;  // m
-  std::optional<ril_msgs::WalkingStatus> walking_;
-  std::optional<OccupancyGrid> grid_;  // the obstacle grid (odom)
-  std::optional<ros::Time> grid_stamp_;
+  StampedHistory<ril_msgs::WalkingStatus> walking_{300};
+  StampedHistory<OccupancyGrid> grids_{8};                  // the obstacle grid (odom)
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;

@@ -1,0 +1,30 @@
+<launch>
+  <!-- One acceptance run of issue 7 (tests/route_*.test): the whole stack of
+       launch/route_demo.launch on a route of tests/data/routes, judged by
+       tests/scripts/test_route_run.py from the ground truth and the world file. The start pose
+       must be the metadata's (the judge checks). -->
+  <arg name="name"/>
+  <arg name="route" doc="route file (RIL or English), as the metadata's 'route'"/>
+  <arg name="meta" doc="the route's metadata, tests/data/routes/NAME.yaml"/>
+  <arg name="start_x"/>
+  <arg name="start_y"/>
+  <arg name="start_yaw"/>
+  <arg name="world" default="$(dirname)/../../worlds/miniature_city.world"/>
+  <arg name="unrecognisable" default="false" doc="judge by the metadata's 'unrecognisable' run"/>
+  <arg name="output_dir" default="/tmp/route_run_$(arg name)" doc="the run's report"/>
+  <arg name="time_limit" default="1200"/>
+  <include file="$(dirname)/../../launch/route_demo.launch">
+    <arg name="route" value="$(arg route)"/>
+    <arg name="world" value="$(arg world)"/>
+    <arg name="start_x" value="$(arg start_x)"/>
+    <arg name="start_y" value="$(arg start_y)"/>
+    <arg name="start_yaw" value="$(arg start_yaw)"/>
+    <arg name="output_dir" value="$(arg output_dir)"/>
+    <!-- the test, not the report, ends the run -->
+    <arg name="end_with_report" value="false"/>
+  </include>
+  <test test-name="$(arg name)" pkg="ril_system_tests" type="test_route_run.py" time-limit="$(arg time_limit)">
+    <param name="route_meta" value="$(arg meta)"/>
+    <param name="unrecognisable" value="$(arg unrecognisable)"/>
+  </test>
+</launch>

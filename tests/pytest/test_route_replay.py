@@ -1,0 +1,70 @@
+"""The route follower's decisions from a bag: a short route walked by the whole stack
+(launch/route_demo.launch, record:=true), then the bag played back (rosbag play --clock) into
+anchoring and the route follower alone (tests/launch/route_replay.launch, the follower's
+~replay): the same segment decisions, in the same order (each procedure started and done,
+every expectation seen, the arrival), at the same places within 5 cm, and the same outcome.
+
+Needs the workspace built and sourced. Each phase has its own ROS master on a free port.
+"""
+import json
+import pathlib
+import re
+
+import pytest
+
+from ros_phases import Ros, ros_available
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DRIVER = ROOT / "tests" / "scripts" / "route_replay_driver.py"
+# townhall_to_saturn (tests/data/routes): a counted turn, 4 m.
+ROUTE = ROOT / "tests" / "data" / "routes" / "townhall_to_saturn.ril"
+START = ["start_x:=0.0", "start_y:=1.0", "start_yaw:=1.570796"]
+# What the follower reads in the replay; anchors come from anchoring anew, the route from the
+# interpreter, /clock from rosbag play.
+PLAYED = ["/tf", "/tf_static", "/odom", "/walking_status", "/stereo/left/image_raw", "/stereo/left/camera_info",
+          "/stereo/right/image_raw", "/stereo/right/camera_info", "/obstacle_grid", "/footstep_planner/status"]
+NUMBER = re.compile(r"-?\d+\.\d+")
+
+
+def decisions(log):
+    """The follower's log without its plan (the same by construction) and its numbers apart."""
+    out = []
+    for line in log:
+        if line.startswith("plan: "):
+            continue
+        out.append((NUMBER.sub("#", line), [float(x) for x in NUMBER.findall(line)]))
+    return out
+
+
+@pytest.mark.skipif(not ros_available(), reason="the catkin workspace is not sourced")
+def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
+    live = Ros(tmp_path)
+    try:
+        live.run("live_launch", ["roslaunch", "-p", str(live.port), str(ROOT / "launch" / "route_demo.launch"),
+                                 "route:=%s" % ROUTE, "output_dir:=%s" % tmp_path, "record:=true"] + START,
+                 timeout=1200)
+    finally:
+        live.close()
+    bag = tmp_path / "run.bag"
+    assert bag.exists(), "the route demo recorded no bag: %s" % sorted(p.name for p in tmp_path.iterdir())
+
+    replay = Ros(tmp_path)
+    out = tmp_path / "replay.json"
+    try:
+        replay.start("replay_launch", ["roslaunch", "-p", str(replay.port), str(ROOT / "tests" / "launch" /
+                                                                              "route_replay.launch")])
+        replay.run("replay_driver", ["/usr/bin/python3", str(DRIVER), str(bag), str(out), "0.5"] + PLAYED,
+                   timeout=1200)
+    finally:
+        replay.close()
+
+    runs = json.loads(out.read_text())
+    live_run, replayed = runs["live"], runs["replay"]
+    assert live_run["success"], "the live run did not arrive: %s" % live_run["reason"]
+    assert replayed is not None, "the replayed follower gave no result"
+    a, b = decisions(live_run["log"]), decisions(replayed["log"])
+    assert [text for text, _ in a] == [text for text, _ in b], "\n".join(
+        ["live:"] + live_run["log"] + ["replay:"] + replayed["log"])
+    for (text, x), (_, y) in zip(a, b):
+        assert len(x) == len(y) and all(abs(p - q) <= 0.05 for p, q in zip(x, y)), (text, x, y)
+    assert (replayed["success"], replayed["reason"]) == (live_run["success"], live_run["reason"])

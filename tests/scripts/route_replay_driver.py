@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""Driver of tests/pytest/test_route_replay.py, phase two: with tests/launch/route_replay.launch
+running, gives route_follower_node the recorded run's goal, waits until the interpreter has
+answered (anchoring and the follower have the route, as live before the first frame), plays
+the bag with rosbag play --clock and writes the follower's result and the live one to OUT.json.
+
+    route_replay_driver.py BAG OUT.json RATE TOPIC...
+"""
+import json
+import subprocess
+import sys
+import threading
+import time
+
+import actionlib
+import rosbag
+import rospy
+from ril_msgs.msg import FollowRouteAction, FollowRouteGoal, SymbolicRoute
+
+WAIT = 60.0  # s of wall time for the nodes and the interpreter
+
+
+def live_run(bag_path):
+    """The recorded run's goal and result."""
+    goal = result = None
+    with rosbag.Bag(bag_path) as bag:
+        for topic, msg, _ in bag.read_messages(topics=["/follow_route/goal", "/follow_route/result"]):
+            if topic == "/follow_route/goal" and goal is None:
+                goal = msg.goal
+            elif topic == "/follow_route/result":
+                result = msg.result
+    if goal is None or result is None:
+        raise SystemExit("route_replay_driver: %s holds no follow_route goal and result" % bag_path)
+    return goal, result
+
+
+def main():
+    bag_path, out, rate, topics = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
+    live_goal, live_result = live_run(bag_path)
+    rospy.init_node("route_replay_driver")
+    routes = threading.Event()
+    rospy.Subscriber("/ril/symbolic_route", SymbolicRoute, lambda m: routes.set())
+    client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
+    if not client.wait_for_server(rospy.Duration(WAIT)):
+        raise SystemExit("route_replay_driver: no /follow_route server")
+    client.send_goal(FollowRouteGoal(route_text=live_goal.route_text, route=live_goal.route))
+    if not routes.wait(WAIT):
+        raise SystemExit("route_replay_driver: the interpreter did not answer")
+    time.sleep(1.0)  # anchoring and the follower take the route, as live before the first frame
+    play = subprocess.run(["rosbag", "play", "--clock", "-q", "-r", rate, bag_path, "--topics"] + topics)
+    if play.returncode != 0:
+        raise SystemExit("route_replay_driver: rosbag play failed")
+    # The bag ends with the live result; the last frames may still be on their way. (Wall time:
+    # sim time stands still once the bag's clock has ended.)
+    until = time.monotonic() + 20.0
+    while client.get_result() is None and time.monotonic() < until:
+        time.sleep(0.2)
+    result = client.get_result()
+    json.dump({"live": {"success": live_result.success, "reason": live_result.reason, "log": list(live_result.log)},
+               "replay": None if result is None else
+               {"success": result.success, "reason": result.reason, "log": list(result.log)}},
+              open(out, "w"), indent=1)
+
+
+if __name__ == "__main__":
+    main()

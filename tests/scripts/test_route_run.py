@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""rostest: one route of issue 7's acceptance runs, walked by the whole stack
+(launch/route_demo.launch) and judged independently of it, from the simulator's ground truth
+and the world file (tests/scripts/city_judge.py): the robot ends at the destination by
+CITY.md's criterion, never falls, its trajectory and its soles touch no building or obstacle,
+and the follower reports what the route's metadata says it must (a fallback, a wrong
+instruction). A route to be refused must be refused before the robot moves.
+
+Private parameters: ~route_meta (tests/data/routes/NAME.yaml, from the repository root or
+absolute), ~unrecognisable (the metadata's `unrecognisable` run: its expectations), ~timeout
+(s of wall time for the result)."""
+import math
+import os
+import sys
+import threading
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped
+from ril_msgs.msg import ExecutedStep, FollowRouteActionResult, WalkingStatus
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import city_judge  # noqa: E402
+
+def reported(report, result, expect):
+    """Whether the follower's result makes the report the metadata names (and why not)."""
+    text = "\n".join([result.reason] + list(result.log))
+    if report == "fallback":
+        return ("not recognised" in text and "fall" in text), "no fallback reported"
+    if report == "wrong_instruction":
+        said = [(d.line, d.message) for d in result.diagnostics]
+        missing = [w for w in expect.get("wrong_instructions", [])
+                   if not any(line == w["line"] and w["message"] in message for line, message in said)]
+        return not missing, "diagnostics %s lack %s" % (said, missing)
+    if report == "refused":
+        return expect["refusal"]["message"] in result.reason, "not refused as %r" % expect["refusal"]["message"]
+    raise ValueError("unknown report %r in the route's metadata" % report)
+
+
+def yaw_of(q):
+    return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+
+
+class RouteRunTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("route_run_test")
+        path = rospy.get_param("~route_meta")
+        if not os.path.isabs(path):
+            path = os.path.join(str(city_judge.ROOT), path)
+        cls.meta = city_judge.load_route_meta(path)
+        cls.expect = dict(cls.meta)
+        if rospy.get_param("~unrecognisable", False):
+            cls.expect.update(cls.meta["unrecognisable"])
+        cls.timeout = rospy.get_param("~timeout", 900.0)
+        cls.cond = threading.Condition()
+        cls.truth, cls.soles, cls.result, cls.fell = [], [], None, None
+        cls.subs = [
+            rospy.Subscriber("/ground_truth/pose", PoseStamped, cls.on_truth, queue_size=200),
+            rospy.Subscriber("/executed_steps", ExecutedStep, cls.on_step, queue_size=100),
+            rospy.Subscriber("/walking_status", WalkingStatus, cls.on_walking, queue_size=50),
+            rospy.Subscriber("/follow_route/result", FollowRouteActionResult, cls.on_result, queue_size=1),
+        ]
+        with cls.cond:
+            cls.cond.wait_for(lambda: cls.result is not None or rospy.is_shutdown(), cls.timeout)
+
+    @classmethod
+    def on_truth(cls, msg):
+        p = msg.pose
+        with cls.cond:
+            cls.truth.append((p.position.x, p.position.y, yaw_of(p.orientation)))
+
+    @classmethod
+    def on_step(cls, msg):
+        # Where the sole landed, measured in odom; the route demo's odometry is exact (ground
+        # truth from the start pose), so the world pose is the start composed with it.
+        s = cls.meta["start"]
+        c, n = math.cos(s["yaw"]), math.sin(s["yaw"])
+        with cls.cond:
+            cls.soles.append({"x": s["x"] + c * msg.x - n * msg.y, "y": s["y"] + n * msg.x + c * msg.y,
+                              "yaw": s["yaw"] + msg.yaw})
+
+    @classmethod
+    def on_walking(cls, msg):
+        with cls.cond:
+            cls.walking = msg
+            if msg.state == WalkingStatus.FALLEN and cls.fell is None:
+                cls.fell = msg.fall_reason or "fallen"
+
+    @classmethod
+    def on_result(cls, msg):
+        with cls.cond:
+            cls.result = msg.result
+            cls.cond.notify_all()
+
+    def text(self):
+        r = self.result
+        return "\n".join([r.reason] + list(r.log) + ["line %d: %s" % (d.line, d.message) for d in r.diagnostics])
+
+    def test_route(self):
+        self.assertIsNotNone(self.result, "no follow_route result within %.0f s" % self.timeout)
+        with self.cond:
+            truth, soles = list(self.truth), list(self.soles)
+        self.assertTrue(truth, "no ground truth came")
+        s = self.meta["start"]
+        self.assertLess(math.hypot(truth[0][0] - s["x"], truth[0][1] - s["y"]), 0.05,
+                        "the run did not start at the metadata's start %s: %s" % (s, truth[0]))
+        self.assertIsNone(self.fell, "the robot fell: %s" % self.fell)
+        if self.expect["expect"] == "refuse":
+            self.assertFalse(self.result.success, self.text())
+            moved = math.hypot(truth[-1][0] - truth[0][0], truth[-1][1] - truth[0][1])
+            self.assertLess(moved, 0.02, "the robot moved %.3f m before the route was refused" % moved)
+        else:
+            self.assertTrue(self.result.success, self.text())
+            x, y, yaw = truth[-1]
+            reached, why = city_judge.destination_check(self.meta, x, y, yaw, standing=True)
+            self.assertTrue(reached, "ends at (%.2f, %.2f, %.0f deg): %s\n%s" % (
+                x, y, math.degrees(yaw), "; ".join(why), self.text()))
+        touched = city_judge.collisions([(x, y) for x, y, _ in truth]) + city_judge.collisions(soles)
+        self.assertEqual(touched, [], "touched: %s" % touched)
+        for report in self.expect.get("reports", []):
+            ok, why = reported(report, self.result, self.expect)
+            self.assertTrue(ok, "%s: %s\n%s" % (report, why, self.text()))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("ril_system_tests", "route_run", RouteRunTest)
