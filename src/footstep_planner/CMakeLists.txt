@@ -14,7 +14,9 @@ find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 # The Python module (src/footstep_planner: city_world, report) for the report node and the tests.
 catkin_python_setup()
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+# Map images and the tools' PNGs: libpng, not OpenCV's imgcodecs (image_io.h says why).
+find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(ompl REQUIRED)
 find_package(octomap REQUIRED)
@@ -23,10 +25,10 @@ catkin_package(INCLUDE_DIRS include
   LIBRARIES footstep_planner_maps footstep_planner footstep_planner_obstacles footstep_planner_navigation footstep_planner_ros
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
-# The walking controller's step library (ROS-free) from ode_humanoid_sim: its target when built
-# in this workspace.
-if(TARGET ode_humanoid_sim_walking)
-  set(STEP_LIBRARY ode_humanoid_sim_walking)
+# The footstep types and step limits (ROS-free) of ode_humanoid_sim, without the simulator and the
+# walking controller: its target when built in this workspace.
+if(TARGET ode_humanoid_sim_footsteps)
+  set(STEP_LIBRARY ode_humanoid_sim_footsteps)
 else()
   set(STEP_LIBRARY ${ode_humanoid_sim_LIBRARIES})
 endif()
@@ -34,10 +36,10 @@ set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limi
 set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
 
 # ---- ROS-free core: 2-D maps (occupancy grid, map_server files, distance map) ----
-add_library(footstep_planner_maps src/grid_map.cpp src/test_maps.cpp)
+add_library(footstep_planner_maps src/grid_map.cpp src/image_io.cpp src/test_maps.cpp)
 target_include_directories(footstep_planner_maps PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS}
   ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(footstep_planner_maps ${OpenCV_LIBS} yaml-cpp)
+target_link_libraries(footstep_planner_maps opencv_core opencv_imgproc PNG::PNG yaml-cpp)
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
 add_library(footstep_planner src/footstep_set.cpp src/collision.cpp src/body_path.cpp src/footstep_search.cpp)
@@ -105,6 +107,8 @@ if(CATKIN_ENABLE_TESTING)
   # ---- tests: maps ----
   catkin_add_gtest(test_grid_map test/test_grid_map.cpp)
   target_link_libraries(test_grid_map footstep_planner_maps gtest_main)
+  catkin_add_gtest(test_image_io test/test_image_io.cpp)
+  target_link_libraries(test_image_io footstep_planner_maps gtest_main)
 
   # ---- tests: search ----
   catkin_add_gtest(test_footstep_set test/test_footstep_set.cpp)

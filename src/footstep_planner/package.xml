@@ -22,6 +22,7 @@
   <depend>ode_humanoid_sim</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>
+  <depend>libpng-dev</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
   <depend>ompl</depend>

@@ -17,7 +17,7 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim_footsteps ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
@@ -47,16 +47,21 @@ install(TARGETS ode_humanoid_sim_world
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-# ROS-free core: the walking controller (leg IK, ZMP preview control, footsteps, state machine).
+# ROS-free core: footstep plans and step limits (footsteps.h, input_error.h) alone, without ODE
+# or urdfdom: what the footstep planner needs of this package.
 find_package(yaml-cpp REQUIRED)
+add_library(ode_humanoid_sim_footsteps src/footsteps.cpp)
+target_include_directories(ode_humanoid_sim_footsteps PUBLIC include)
+target_link_libraries(ode_humanoid_sim_footsteps yaml-cpp)
+
+# ROS-free core: the walking controller (leg IK, ZMP preview control, state machine).
 add_library(ode_humanoid_sim_walking
   src/leg_ik.cpp
   src/preview_control.cpp
-  src/footsteps.cpp
   src/walking_controller.cpp
 )
-target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
-install(TARGETS ode_humanoid_sim_walking
+target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim ode_humanoid_sim_footsteps yaml-cpp)
+install(TARGETS ode_humanoid_sim_footsteps ode_humanoid_sim_walking
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 

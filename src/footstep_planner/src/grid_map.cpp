@@ -8,9 +8,9 @@
 #include <limits>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "footstep_planner/image_io.h"
 #include "ode_humanoid_sim/input_error.h"
 
 namespace footstep_planner {
@@ -179,19 +179,19 @@ OccupancyGrid loadMapServerMap(const std::string& yaml_path) {
 
   const std::string image_path = image.front() == '/' ? image : folderOf(yaml_path) + image;
   if (!std::ifstream(image_path)) throw yaml.error("image", "cannot open '" + image_path + "'");
-  cv::Mat img = cv::imread(image_path, cv::IMREAD_UNCHANGED);
-  if (img.empty())
-    throw yaml.error("image", "cannot read '" + image_path + "' as an image (expected a PGM or PNG)");
-  if (img.depth() == CV_16U) img.convertTo(img, CV_8U, 1.0 / 257.0);
-  if (img.depth() != CV_8U)
-    throw yaml.error("image", "'" + image_path + "': expected 8 or 16 bits per channel");
+  Image8 img;
+  try {
+    img = readImage(image_path);
+  } catch (const InputError& e) {
+    throw yaml.error("image", "cannot read '" + image_path + "' as an image: " + e.reason());
+  }
 
-  OccupancyGrid grid(img.cols, img.rows, resolution, ox, oy);
-  const int channels = img.channels();
-  for (int row = 0; row < img.rows; ++row) {
-    const uint8_t* px = img.ptr<uint8_t>(row);
-    const int iy = img.rows - 1 - row;  // image row 0 is the top: the highest y
-    for (int ix = 0; ix < img.cols; ++ix, px += channels)
+  OccupancyGrid grid(img.width, img.height, resolution, ox, oy);
+  const int channels = img.channels;
+  for (int row = 0; row < img.height; ++row) {
+    const uint8_t* px = img.row(row);
+    const int iy = img.height - 1 - row;  // image row 0 is the top: the highest y
+    for (int ix = 0; ix < img.width; ++ix, px += channels)
       grid.at(ix, iy) = cellValue(px, channels, negate, occupied_thresh, free_thresh, mode);
   }
   return grid;
@@ -201,22 +201,16 @@ void saveMapServerMap(const OccupancyGrid& grid, const std::string& yaml_path) {
   if (grid.width <= 0 || grid.height <= 0 || grid.cells.size() != size_t(grid.width) * grid.height)
     throw InputError(yaml_path, "cannot save an empty or malformed grid");
   // map_saver's classes: free up to 25, occupied from 65 (percent), the rest unknown.
-  cv::Mat img(grid.height, grid.width, CV_8UC1);
+  Image8 img(grid.width, grid.height, 1);
   for (int iy = 0; iy < grid.height; ++iy) {
-    uint8_t* px = img.ptr<uint8_t>(grid.height - 1 - iy);
+    uint8_t* px = img.row(grid.height - 1 - iy);
     for (int ix = 0; ix < grid.width; ++ix) {
       const int v = grid.at(ix, iy);
       px[ix] = v >= 0 && v <= 25 ? 254 : v >= 65 ? 0 : 205;
     }
   }
   const std::string image = stemOf(yaml_path) + ".pgm";
-  const std::string image_path = folderOf(yaml_path) + image;
-  bool written = false;
-  try {
-    written = cv::imwrite(image_path, img, {cv::IMWRITE_PXM_BINARY, 1});
-  } catch (const cv::Exception&) {
-  }
-  if (!written) throw InputError(image_path, "cannot write the map image");
+  writePgm(folderOf(yaml_path) + image, img);
 
   std::ofstream out(yaml_path);
   out.precision(std::numeric_limits<double>::max_digits10);

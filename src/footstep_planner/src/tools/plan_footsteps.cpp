@@ -20,11 +20,11 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "footstep_planner/footstep_search.h"
 #include "footstep_planner/grid_map.h"
+#include "footstep_planner/image_io.h"
 #include "ode_humanoid_sim/input_error.h"
 
 namespace fp = footstep_planner;
@@ -166,7 +166,9 @@ void drawPlan(const std::string& path, const fp::OccupancyGrid& grid, const fp::
   cv::circle(img, g, 5, kGoal, 2, cv::LINE_AA);
   cv::line(img, g, g + cv::Point2f(float(15 * std::cos(request.goal.yaw)), float(-15 * std::sin(request.goal.yaw))),
            kGoal, 2, cv::LINE_AA);
-  if (!cv::imwrite(path, img)) throw ode_humanoid_sim::InputError(path, "cannot write the PNG");
+  fp::Image8 png(img.cols, img.rows, 3);
+  std::copy(img.datastart, img.dataend, png.pixels.begin());  // continuous, BGR
+  fp::writePng(path, png, /*bgr=*/true);
 }
 
 nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.yaw}; }
