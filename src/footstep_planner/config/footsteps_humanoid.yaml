@@ -48,12 +48,15 @@ allocated_time: 1.0                # default time budget of a plan, s; default: 
 search_until_first_solution: false # stop at the first solution; default: false
 search:
   epsilon_decrease: 0.5            # subtracted from the inflation after each solution; default: 0.5
-  max_states: 400000               # states one search may create (memory ~80 B each); default: 400000
+  max_states: 400000               # states one search may create (memory ~55 B each); default: 400000
   # expansions one call may make, over all its iterations; 0: unlimited. A deterministic budget
   # (same inputs, same plan on any machine) for callers in lock-step with a simulation: it ends
   # the search like the time budget, whichever binds first; default: 0
   max_expansions: 0
   heuristic_cell_size: 0.04        # grid of the 2-D Dijkstra heuristic, m; default: 0.04
+  # false: search without a heuristic (Dijkstra; exact, slow: for tests and for measuring the
+  # heuristic); default: true
+  heuristic: true
 
 # --- goal: the body pose (mid-point of the soles, heading); if its stance is not free, the
 #     nearest free stance within the tolerance stands in. ---

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <array>
 #include <queue>
 
 #include "footstep_planner/body_path.h"
@@ -139,62 +141,85 @@ uint64_t hashMap(const OccupancyGrid& g) {
   return h;
 }
 
-// Open addressing map from a state's key to its index.
-class StateTable {
- public:
-  void clear() {
-    keys_.assign(1 << 16, kEmpty);
-    values_.assign(1 << 16, -1);
-    size_ = 0;
-  }
-  int* find(uint64_t key, bool* inserted) {
-    if (2 * (size_ + 1) > keys_.size()) grow();
-    size_t i = slot(key);
-    while (keys_[i] != kEmpty && keys_[i] != key) i = (i + 1) & (keys_.size() - 1);
-    *inserted = keys_[i] == kEmpty;
-    if (*inserted) keys_[i] = key, ++size_;
-    return &values_[i];
-  }
-  size_t bytes() const { return keys_.capacity() * sizeof(uint64_t) + values_.capacity() * sizeof(int); }
-
- private:
-  static constexpr uint64_t kEmpty = ~0ull;
-  size_t slot(uint64_t key) const { return (key * 0x9E3779B97F4A7C15ull >> 20) & (keys_.size() - 1); }
-  void grow() {
-    std::vector<uint64_t> keys(keys_.size() * 2, kEmpty);
-    std::vector<int> values(keys.size(), -1);
-    keys.swap(keys_), values.swap(values_);
-    for (size_t j = 0; j < keys.size(); ++j) {
-      if (keys[j] == kEmpty) continue;
-      size_t i = slot(keys[j]);
-      while (keys_[i] != kEmpty) i = (i + 1) & (keys_.size() - 1);
-      keys_[i] = keys[j], values_[i] = values[j];
-    }
-  }
-  std::vector<uint64_t> keys_;
-  std::vector<int> values_;
-  size_t size_ = 0;
-};
-
 struct Successor {
   int dix, diy, dbin;
   double cost;
 };
 
-// 40 bytes: the search's memory is mostly these.
+// 24 bytes: the search's memory is mostly these (and 4-byte slots of the state index, 16-byte
+// open list entries).
 struct Node {
-  int32_t ix = 0, iy = 0;
-  int16_t bin = 0;
-  int8_t start = -1;   // >= 0: a start state (its pose is the request's sole, not a cell centre)
-  Foot foot = Foot::kLeft;  // the foot this state placed last: the stance of the next step
-  bool free = false;   // false: a colliding placement, kept so that it is not checked again
-  bool incons = false; // improved after its expansion in this iteration (ARA*'s INCONS)
-  float h = std::numeric_limits<float>::infinity();
+  enum Flag : uint8_t { kRight = 1, kFree = 2, kOpen = 4, kClosed = 8, kIncons = 16 };
   double g = kInf;
+  float h = std::numeric_limits<float>::infinity();
   int32_t parent = -1;
-  int32_t heap = -1;   // position in the open heap, -1: not in it
-  int32_t closed = 0;  // the iteration that expanded it
+  uint16_t ix = 0, iy = 0, bin = 0;
+  int8_t start = -1;  // >= 0: a start state (its pose is the request's sole, not a cell centre)
+  // kRight: the foot this state placed last (the stance of the next step) is the right one;
+  // kFree: not a colliding placement (those are kept so that they are not checked again);
+  // kOpen: in OPEN; kClosed: expanded in this iteration; kIncons: improved after that (INCONS).
+  uint8_t flags = 0;
+
+  Foot foot() const { return flags & kRight ? Foot::kRight : Foot::kLeft; }
+  bool is(Flag f) const { return flags & f; }
+  void set(Flag f, bool on) { flags = on ? uint8_t(flags | f) : uint8_t(flags & ~f); }
 };
+static_assert(sizeof(Node) == 24, "Node grew");
+
+uint64_t stateKey(int ix, int iy, int bin, Foot foot) {
+  return (uint64_t(ix) << 29) | (uint64_t(iy) << 13) | (uint64_t(bin) << 1) | uint64_t(foot);
+}
+
+// Open addressing map from a lattice state's key to its node, holding only the node's index
+// (the key is the node's own: comparing it touches the node, which the caller reads next).
+class StateTable {
+ public:
+  void clear() {
+    slots_.assign(1 << 16, -1);
+    size_ = 0;
+  }
+  // The slot of `key`: the index of its node, or -1 (then the caller stores one: inserted).
+  template <typename KeyOf>
+  int32_t* find(uint64_t key, const KeyOf& key_of) {
+    if (2 * (size_ + 1) > slots_.size()) grow(key_of);
+    size_t i = slot(key);
+    while (slots_[i] >= 0 && key_of(slots_[i]) != key) i = (i + 1) & (slots_.size() - 1);
+    if (slots_[i] < 0) ++size_;
+    return &slots_[i];
+  }
+
+ private:
+  size_t slot(uint64_t key) const { return (key * 0x9E3779B97F4A7C15ull >> 20) & (slots_.size() - 1); }
+  template <typename KeyOf>
+  void grow(const KeyOf& key_of) {
+    std::vector<int32_t> old(slots_.size() * 2, -1);
+    old.swap(slots_);
+    for (const int32_t v : old) {
+      if (v < 0) continue;
+      size_t i = slot(key_of(v));
+      while (slots_[i] >= 0) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = v;
+    }
+  }
+  std::vector<int32_t> slots_;
+  size_t size_ = 0;
+};
+
+// An entry of the open list: f = g + eps h when pushed, g (ties go to the larger), the node
+// (then to the older). A node improved again gets a new entry; the old one, popped later, is
+// skipped (the node is no longer open): no decrease-key, and the heap holds its keys itself
+// instead of reading scattered nodes at every comparison.
+struct OpenEntry {
+  double f;
+  float g;
+  int32_t node;
+};
+// std::push_heap keeps the largest on top: "less" is "comes later".
+bool later(const OpenEntry& a, const OpenEntry& b) {
+  if (a.f != b.f) return a.f > b.f;
+  if (a.g != b.g) return a.g < b.g;
+  return a.node > b.node;
+}
 
 }  // namespace
 
@@ -206,6 +231,9 @@ struct FootstepPlanner::Impl {
     double a, b, excess;
   };
   std::vector<Line> lines;  // see boundLines()
+  static constexpr double kCoverCell = 0.01, kCoverDistance = 15.0;  // m: the cover table's cells, extent
+  int cover_nd = 0, cover_nt = 0;
+  std::vector<float> cover;   // see buildCover()
   double reach;               // farthest step within the bounds (m)
   int depth = 0;              // > 0: planning to a stand-in for an unreachable goal
   // table[foot][bin]: the set's steps from a stance `foot` at heading bin, in cells.
@@ -220,11 +248,11 @@ struct FootstepPlanner::Impl {
   const DistanceMap* map = nullptr;
   StateTable index;
   std::vector<Node> nodes;
-  std::vector<int> heap;
+  std::vector<OpenEntry> heap;
   std::vector<Pose2> start_poses;
   Pose2 goal_sole[2];
+  Pose2 goal_centre[2];  // the goal soles' foot centres
   double eps = 1;
-  int iteration = 0;
   double goal_g = kInf;
   int goal_parent = -1;
 
@@ -310,6 +338,124 @@ struct FootstepPlanner::Impl {
       for (const Pair& p : closings) excess = std::max(excess, a * p.d + b * p.t - p.cost);
       lines.push_back({a, b, excess});
     }
+    buildCover(pairs);
+  }
+
+  // The cover table: cover[D][T] (D in cover_cell, T in heading bins) is a lower bound of the
+  // cost of every step sequence that ends the plan from a state whose last foot's centre is at
+  // least D from its goal centre and must turn at least T. Such a sequence is k >= 0 pairs of
+  // the lattice (the other foot, then this one: their displacements d_i and turns t_i add up to
+  // at least D and T) and then either
+  //   - a closing pair (the other foot to its goal sole, this one beside it), moving this foot by
+  //     d_c <= its reach, turning it by t_c <= the bounds' largest turn, at a cost of at least
+  //     2 step_cost + separation + max(r_min, d_c - 2 |shift| sin(t_c / 2) - separation): the
+  //     first step is at least r_min long (the bounds' nearest point) and, by the triangle
+  //     inequality, at least the sole's travel less the separation, which is at least the centre's
+  //     travel less the turned origin shift; or
+  //   - if the pairs brought this foot exactly onto its goal sole, one step of the other foot
+  //     beside it: exactly separation + step_cost.
+  // A dynamic programme over the pairs' (d_i, t_i) rounded up to the table's cells gives the
+  // least cost of covering (D, T); looked up at (D, T) rounded down, it stays a lower bound.
+  // This captures what the lines miss: steps come whole (the last metre costs a whole pair)
+  // and a plan ends with a closing pair.
+  template <typename Pair>
+  void buildCover(const std::vector<Pair>& pairs) {
+    cover_nt = o.num_angle_bins / 2 + 1;  // |heading error| <= pi
+    cover_nd = int(std::ceil(kCoverDistance / kCoverCell)) + 1;
+    // Pair classes (d, t) rounded up, the cheapest of each, dominated ones dropped.
+    std::vector<std::array<double, 3>> classes;
+    {
+      std::map<std::pair<int, int>, double> best;
+      for (const Pair& p : pairs) {
+        const int dd = int(std::ceil(p.d / kCoverCell - 1e-9)), dt = int(std::ceil(p.t / bin_width - 1e-9));
+        if (dd <= 0 && dt <= 0) continue;  // moves and turns nothing: never helps to cover
+        auto it = best.find({dd, dt});
+        if (it == best.end()) best[{dd, dt}] = p.cost;
+        else it->second = std::min(it->second, p.cost);
+      }
+      for (const auto& [k, c] : best) {
+        bool dominated = false;
+        for (const auto& [k2, c2] : best)
+          if ((k2 != k) && k2.first >= k.first && k2.second >= k.second && c2 <= c) { dominated = true; break; }
+        if (!dominated) classes.push_back({double(k.first), double(k.second), c});
+      }
+    }
+    const int nd = cover_nd, nt = cover_nt;
+    std::vector<double> psi(size_t(nd) * nt, kInf);  // regular pairs only
+    psi[0] = 0;
+    for (int d = 0; d < nd; ++d)
+      for (int t = 0; t < nt; ++t) {
+        if (d == 0 && t == 0) continue;
+        double v = kInf;
+        for (const auto& c : classes)
+          v = std::min(v, c[2] + psi[size_t(std::max(0, d - int(c[0]))) * nt + std::max(0, t - int(c[1]))]);
+        psi[size_t(d) * nt + t] = v;
+      }
+    // The closing steps' bounds (left swing box; the right foot's is its mirror image) and the
+    // lattice's step lengths (sole to sole).
+    const double xlo = o.max_inverse_step.x, xhi = o.max_step.x, ylo = o.max_inverse_step.y, yhi = o.max_step.y;
+    const double tmax = std::max(std::abs(o.max_step.theta), std::abs(o.max_inverse_step.theta));
+    const double sep = o.foot_separation, sc = o.step_cost, shift = std::hypot(o.origin_shift_x, o.origin_shift_y);
+    const auto gap = [](double lo, double hi) { return lo > 0 ? lo : hi < 0 ? -hi : 0.0; };
+    const double r_min = std::hypot(gap(xlo, xhi), gap(ylo, yhi));
+    double r_max = 0, reach_a = 0;  // longest bounded step; sole travel of closing A (below)
+    for (const double x : {xlo, xhi})
+      for (const double y : {ylo, yhi})
+        r_max = std::max(r_max, std::hypot(x, y)), reach_a = std::max(reach_a, std::hypot(x, y - sep));
+    reach_a += 2 * sep * std::sin(std::min(tmax, M_PI) / 2);
+    double l_min = kInf, l_max = 0, turn_max = 0;  // the lattice's steps: length, |turn|
+    for (int f = 0; f < 2; ++f)
+      for (const auto& steps : table[f])
+        for (const Successor& st : steps) {
+          const double l = std::hypot(st.dix, st.diy) * o.cell_size;
+          l_min = std::min(l_min, l), l_max = std::max(l_max, l);
+          turn_max = std::max(turn_max, std::abs(wrapAngle(st.dbin * bin_width)));
+        }
+    if (!std::isfinite(l_min)) l_min = 0;
+    // The end of a plan moves this foot's centre by dc and turns it by at most a turn of its
+    // kind; its cost is at least (sr: the origin shift turned by that much, a centre travels at
+    // most its sole's travel + sr):
+    //  A  the closing pair from a state whose last foot is this one: the other foot to its goal
+    //     (a step within the bounds, >= r_min long and, by the triangle inequality, >= this sole's
+    //     travel - separation), this one beside it (exactly separation); turn <= tmax;
+    //  B' the closing from the state one step later, the other foot placed last by a lattice step
+    //     (length >= l_min) exactly on its goal: this foot beside it, nothing follows; the sole
+    //     travels <= that step + separation, turns <= turn_max;
+    //  B  as B', the other foot placed anywhere: this foot to its goal (a bounded step, <= r_max),
+    //     the other beside it; the sole travels <= l_max + r_max, turns <= turn_max + tmax.
+    struct Ending {
+      double turn, fixed, minimum, less, reach;  // cost >= fixed + max(minimum, dc - sr - less)
+    };
+    const Ending endings[3] = {{tmax, 2 * sc + sep, r_min, sep, reach_a},
+                               {turn_max, 2 * sc + sep, l_min, sep, l_max + sep},
+                               {turn_max + tmax, 3 * sc + sep, l_min + r_min, 0, l_max + r_max}};
+    const int dc_max = int(std::ceil((l_max + r_max + 2 * shift) / kCoverCell)) + 1;
+    cover.assign(size_t(nd) * nt, 0.0f);
+    for (int d = 0; d < nd; ++d)
+      for (int t = 0; t < nt; ++t) {
+        // Pairs that bring this foot exactly onto its goal sole, then the other foot beside it.
+        double v = psi[size_t(d) * nt + t] + sep + sc;
+        for (const Ending& e : endings) {
+          // Its bound shrinks and psi's part does not grow with the turn: at its largest turn.
+          const int tc = int(std::ceil(e.turn / bin_width - 1e-9));
+          const double sr = 2 * shift * std::sin(std::min(M_PI, tc * bin_width) / 2);
+          for (int dc = 0; dc <= std::min(d, dc_max); ++dc) {
+            // The least cost over the cell (dc - 1, dc] (the pairs' part is rounded up above); an
+            // ending may travel farther than d is left, but its bound only grows with dc.
+            const double dl = std::max(0, dc - 1) * kCoverCell;
+            if (dl > e.reach + sr) break;
+            v = std::min(v, psi[size_t(d - dc) * nt + std::max(0, t - tc)] + e.fixed + std::max(e.minimum, dl - sr - e.less));
+          }
+        }
+        cover[size_t(d) * nt + t] = float(v * (1 - 1e-6));  // float rounding stays below
+      }
+  }
+  // The cover table's bound at distance d (m) and heading error t (rad); beyond the table its
+  // last row (the bound is monotone in d).
+  double coverBound(double d, double t) const {
+    const int id = std::min(cover_nd - 1, int(std::floor(std::max(0.0, d) / kCoverCell)));
+    const int it = std::min(cover_nt - 1, int(std::floor(std::max(0.0, t) / bin_width + 1e-9)));
+    return cover[size_t(id) * cover_nt + it];
   }
   int wrapBin(int b) const { return ((b % o.num_angle_bins) + o.num_angle_bins) % o.num_angle_bins; }
 
@@ -351,83 +497,81 @@ struct FootstepPlanner::Impl {
     return std::isfinite(best);
   }
 
-  // Admissible: below the cost to go (see boundLines()); the path distance is shrunk by the
-  // 16-connected grid's largest overestimate of a straight line (half the 26.6 degrees between
-  // its neighbouring moves: 2.7 %) and by one coarse cell (seeding, interpolation).
+  // Admissible: below the cost to go. d bounds the path distance of the last foot's centre to
+  // its goal centre from below: the 2-D Dijkstra's distance shrunk by the 16-connected grid's
+  // largest overestimate of a straight line (half the 26.6 degrees between its neighbouring
+  // moves: 2.7 %) and by one coarse cell (seeding, interpolation), or the straight line, whichever
+  // is longer; t is the heading error. The bound is the larger of the cover table's (buildCover())
+  // and the lines' (boundLines()). search/heuristic false: 0 (Dijkstra), for tests and benchmarks.
+  // Like the reference planner, the lattice lets a foot step over an obstacle too thin to stand
+  // on; the 2-D distance goes around it, so it is a lower bound only where no such obstacle lies
+  // across every shorter way (a band the feet could straddle: a few centimetres with these sets).
   double heuristic(const Pose2& sole, Foot foot, const Pose2& goal) const {
     const Pose2 c = feet.centre(sole, foot);
     const DistanceField& f = field[int(foot)];
     const double raw = f.at(c.x, c.y);
     if (!std::isfinite(raw)) return kInf;
-    const double d = std::max(0.0, raw * kGridStraightness - f.cell);
+    if (!o.use_heuristic) return 0;
+    const Pose2& g = goal_centre[int(foot)];
+    const double d = std::max({0.0, raw * kGridStraightness - f.cell, std::hypot(g.x - c.x, g.y - c.y)});
     const double t = std::abs(wrapAngle(goal.yaw - sole.yaw));
-    double h = 0;
+    double h = coverBound(d, t);
     for (const Line& l : lines) h = std::max(h, l.a * d + l.b * t - l.excess);
     return h;
   }
 
-  // --- the open list: a binary heap on f = g + eps h, ties to the larger g, then the older ---
-  bool before(int a, int b) const {
-    const Node &na = nodes[a], &nb = nodes[b];
-    const double fa = na.g + eps * na.h, fb = nb.g + eps * nb.h;
-    if (fa != fb) return fa < fb;
-    if (na.g != nb.g) return na.g > nb.g;
-    return a < b;
-  }
-  void siftUp(int i) {
-    while (i > 0) {
-      const int p = (i - 1) / 2;
-      if (!before(heap[i], heap[p])) break;
-      std::swap(heap[i], heap[p]);
-      nodes[heap[i]].heap = i, nodes[heap[p]].heap = p;
-      i = p;
-    }
-  }
-  void siftDown(int i) {
-    for (;;) {
-      const int l = 2 * i + 1, r = l + 1;
-      int m = i;
-      if (l < int(heap.size()) && before(heap[l], heap[m])) m = l;
-      if (r < int(heap.size()) && before(heap[r], heap[m])) m = r;
-      if (m == i) break;
-      std::swap(heap[i], heap[m]);
-      nodes[heap[i]].heap = i, nodes[heap[m]].heap = m;
-      i = m;
-    }
-  }
+  // --- the open list: a binary heap of OpenEntry ---
   void push(int n) {
-    if (nodes[n].heap >= 0) return siftUp(nodes[n].heap);
-    nodes[n].heap = int(heap.size());
-    heap.push_back(n);
-    siftUp(nodes[n].heap);
+    Node& node = nodes[n];
+    node.set(Node::kOpen, true);
+    heap.push_back({node.g + eps * node.h, float(node.g), n});
+    std::push_heap(heap.begin(), heap.end(), later);
+  }
+  // Drops entries of nodes no longer open (expanded, or re-entered with a smaller g) from the
+  // top; false: OPEN is empty.
+  bool liveTop() {
+    while (!heap.empty() && !nodes[heap.front().node].is(Node::kOpen)) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      heap.pop_back();
+    }
+    return !heap.empty();
   }
   int pop() {
-    const int top = heap.front();
-    nodes[top].heap = -1;
-    heap.front() = heap.back();
+    const int top = heap.front().node;
+    std::pop_heap(heap.begin(), heap.end(), later);
     heap.pop_back();
-    if (!heap.empty()) nodes[heap.front()].heap = 0, siftDown(0);
+    nodes[top].set(Node::kOpen, false);
     return top;
   }
-  void rebuildHeap() {
-    for (size_t i = 0; i < heap.size(); ++i) nodes[heap[i]].heap = int(i);
-    for (int i = int(heap.size()) / 2 - 1; i >= 0; --i) siftDown(i);
+  // A new iteration (ARA*): nothing expanded yet; INCONS joins OPEN; OPEN re-keyed with eps.
+  void nextIteration() {
+    heap.clear();
+    for (size_t i = 0; i < nodes.size(); ++i) {
+      Node& n = nodes[i];
+      n.set(Node::kClosed, false);
+      if (n.is(Node::kIncons)) n.set(Node::kIncons, false), n.set(Node::kOpen, true);
+      if (n.is(Node::kOpen)) heap.push_back({n.g + eps * n.h, float(n.g), int32_t(i)});
+    }
+    std::make_heap(heap.begin(), heap.end(), later);
   }
 
   // The state a step reaches (created on first sight, with its collision check and heuristic).
   int state(int ix, int iy, int bin, Foot foot, const Pose2& goal) {
-    if (ix < 0 || iy < 0 || ix >= (1 << 24) || iy >= (1 << 24)) return -1;
-    const uint64_t key = (uint64_t(ix) << 37) | (uint64_t(iy) << 13) | (uint64_t(bin) << 1) | uint64_t(foot);
-    bool inserted;
-    int* slot = index.find(key, &inserted);
-    if (!inserted) return *slot;
+    if (ix < 0 || iy < 0 || ix > 0xFFFF || iy > 0xFFFF) return -1;  // 655 m at 1 cm: not planned
+    const uint64_t key = stateKey(ix, iy, bin, foot);
+    int32_t* slot = index.find(key, [this](int32_t i) {
+      const Node& n = nodes[i];
+      return stateKey(n.ix, n.iy, n.bin, n.foot());
+    });
+    if (*slot >= 0) return *slot;
     Node n;
-    n.ix = ix, n.iy = iy, n.bin = int16_t(bin), n.foot = foot;
+    n.ix = uint16_t(ix), n.iy = uint16_t(iy), n.bin = uint16_t(bin);
+    n.set(Node::kRight, foot == Foot::kRight);
     const Pose2 p = nodePose(n);
-    n.free = feet.free(*map, p, foot);
-    if (n.free) n.h = float(heuristic(p, foot, goal));
-    n.free = n.free && std::isfinite(n.h);
-    *slot = int(nodes.size());
+    bool free = feet.free(*map, p, foot);
+    if (free) n.h = float(heuristic(p, foot, goal));
+    n.set(Node::kFree, free && std::isfinite(n.h));
+    *slot = int32_t(nodes.size());
     nodes.push_back(n);
     return *slot;
   }
@@ -448,24 +592,21 @@ struct FootstepPlanner::Impl {
 
   // One ARA* iteration (ImprovePath) at the current eps.
   Stop improvePath(const Pose2& goal, Clock::time_point t0, double budget, long* expansions) {
-    while (!heap.empty()) {
-      {
-        const Node& top = nodes[heap.front()];
-        if (goal_g <= top.g + eps * top.h) return Stop::kDone;
-      }
+    while (liveTop()) {
+      if (goal_g <= heap.front().f) return Stop::kDone;
       if (o.max_expansions > 0 && *expansions >= o.max_expansions) return Stop::kExpansions;
       if ((*expansions & 63) == 0 && seconds(t0) > budget) return Stop::kTime;
       if (long(nodes.size()) >= o.max_states) return Stop::kStates;
       const int s = pop();
       ++*expansions;
-      nodes[s].closed = iteration;
+      nodes[s].set(Node::kClosed, true);
       const Pose2 sole = nodePose(nodes[s]);
-      const Foot foot = nodes[s].foot, swing = ode_humanoid_sim::other(foot);
+      const Foot foot = nodes[s].foot(), swing = ode_humanoid_sim::other(foot);
       const double close = nodes[s].g + closingCost(sole, foot);
       if (close < goal_g) goal_g = close, goal_parent = s;
 
       const auto relax = [&](int n, double cost) {
-        if (n < 0 || !nodes[n].free) return;
+        if (n < 0 || !nodes[n].is(Node::kFree)) return;
         const double g = nodes[s].g + cost;
         if (g >= nodes[n].g) return;
         nodes[n].g = g;
@@ -473,8 +614,8 @@ struct FootstepPlanner::Impl {
         // ARA* defers a state improved after its expansion to the next iteration; the last one
         // (epsilon 1) re-opens it, so that the plan is optimal on the lattice with a heuristic
         // that is admissible but not consistent.
-        if (nodes[n].closed == iteration && eps > 1) {
-          nodes[n].incons = true;
+        if (nodes[n].is(Node::kClosed) && eps > 1) {
+          nodes[n].set(Node::kIncons, true);
         } else {
           push(n);
         }
@@ -679,16 +820,16 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     m.start_poses.clear();
     m.goal_sole[0] = standingSole(goal, Foot::kLeft);
     m.goal_sole[1] = standingSole(goal, Foot::kRight);
+    for (const Foot f : {Foot::kLeft, Foot::kRight}) m.goal_centre[int(f)] = m.feet.centre(m.goal_sole[int(f)], f);
     m.goal_g = kInf;
     m.goal_parent = -1;
     m.eps = o.initial_epsilon;
-    m.iteration = 1;
     for (const Foot stance : {Foot::kLeft, Foot::kRight}) {
       // The stance foot stays: the other one moves first.
       if (request.first_foot >= 0 && int(ode_humanoid_sim::other(stance)) != request.first_foot) continue;
       Node n;
-      n.foot = stance;
-      n.free = true;
+      n.set(Node::kRight, stance == Foot::kRight);
+      n.set(Node::kFree, true);
       n.start = int8_t(m.start_poses.size());
       m.start_poses.push_back(start_sole[int(stance)]);
       n.g = 0;
@@ -707,7 +848,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
       std::reverse(chain.begin(), chain.end());
       steps->clear();
       for (size_t i = 1; i < chain.size(); ++i)
-        steps->push_back({m.nodes[chain[i]].foot, m.nodePose(m.nodes[chain[i]]), 0});
+        steps->push_back({m.nodes[chain[i]].foot(), m.nodePose(m.nodes[chain[i]]), 0});
       return chain.front();
     };
     // Durations and the cost of the steps, as executed from the request's stance.
@@ -732,7 +873,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     const auto record = [&]() {
       std::vector<Footstep> steps;
       extract(m.goal_parent, &steps);
-      const Foot last = m.nodes[m.goal_parent].foot, other = ode_humanoid_sim::other(last);
+      const Foot last = m.nodes[m.goal_parent].foot(), other = ode_humanoid_sim::other(last);
       steps.push_back({other, m.goal_sole[int(other)], 0});
       steps.push_back({last, m.goal_sole[int(last)], 0});
       const double cost = finishSteps(&steps);
@@ -752,14 +893,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     if (stop == Impl::Stop::kDone && m.goal_parent >= 0) record();
     while (stop == Impl::Stop::kDone && m.goal_parent >= 0 && m.eps > 1 && !o.search_until_first_solution) {
       m.eps = std::max(1.0, m.eps - o.epsilon_decrease);
-      ++m.iteration;
-      // ARA*: the states improved after their expansion (INCONS) join OPEN; OPEN is re-keyed.
-      for (size_t i = 0; i < m.nodes.size(); ++i)
-        if (m.nodes[i].incons) {
-          m.nodes[i].incons = false;
-          if (m.nodes[i].heap < 0) m.heap.push_back(int(i));
-        }
-      m.rebuildHeap();
+      m.nextIteration();
       stop = m.improvePath(goal, t0, budget, &result.expansions);
       if (stop == Impl::Stop::kDone) record();
     }
@@ -778,10 +912,10 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     // No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
     int best = -1;
     for (size_t i = 0; i < m.nodes.size(); ++i)
-      if (m.nodes[i].free && std::isfinite(m.nodes[i].g) && (best < 0 || m.nodes[i].h < m.nodes[best].h)) best = int(i);
+      if (m.nodes[i].is(Node::kFree) && std::isfinite(m.nodes[i].g) && (best < 0 || m.nodes[i].h < m.nodes[best].h)) best = int(i);
     std::vector<Footstep> steps;
     extract(best, &steps);
-    const Foot last = m.nodes[best].foot, other = ode_humanoid_sim::other(last);
+    const Foot last = m.nodes[best].foot(), other = ode_humanoid_sim::other(last);
     const Pose2 sole = m.nodePose(m.nodes[best]);
     const Pose2 beside = compose(sole, {0, last == Foot::kLeft ? -o.foot_separation : o.foot_separation, 0});
     if (m.feet.free(map, beside, other)) steps.push_back({other, beside, 0});

@@ -184,6 +184,7 @@ FootstepPlannerOptions loadFootstepPlannerOptions(const std::string& yaml_path) 
   r.get("search/max_expansions", &o.max_expansions);
   if (o.max_expansions < 0) r.fail("search/max_expansions", "must be >= 0 (0: unlimited)");
   r.positive("search/heuristic_cell_size", &o.heuristic_cell_size);
+  r.get("search/heuristic", &o.use_heuristic);
   r.get("goal/tolerance/xy", &o.goal_tolerance_xy);
   r.get("goal/tolerance/yaw", &o.goal_tolerance_yaw);
   if (o.goal_tolerance_xy < 0) r.fail("goal/tolerance/xy", "must be >= 0");

@@ -48,6 +48,7 @@ struct FootstepPlannerOptions {
   long max_states = 400000;         // search/max_states: memory bound of one search
   long max_expansions = 0;          // search/max_expansions: expansions of one call; 0: unlimited
   double heuristic_cell_size = 0.04;  // search/heuristic_cell_size: 2-D Dijkstra grid (m)
+  bool use_heuristic = true;          // search/heuristic: false searches without one (Dijkstra)
   // --- goal (own keys) ---
   double goal_tolerance_xy = 0.05;    // goal/tolerance/xy: a free stance this near may stand in (m)
   double goal_tolerance_yaw = 0.2;    // goal/tolerance/yaw (rad)
