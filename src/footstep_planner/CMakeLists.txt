@@ -115,6 +115,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_footstep_set footstep_planner gtest_main)
   target_compile_definitions(test_footstep_set PRIVATE STEP_LIMITS="${STEP_LIMITS}"
     CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  catkin_add_gtest(test_footstep_heuristic test/test_footstep_heuristic.cpp)
+  target_link_libraries(test_footstep_heuristic footstep_planner gtest_main)
+  target_compile_definitions(test_footstep_heuristic PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   catkin_add_gtest(test_footstep_search test/test_footstep_search.cpp)
   target_link_libraries(test_footstep_search footstep_planner gtest_main)
   target_compile_definitions(test_footstep_search PRIVATE STEP_LIMITS="${STEP_LIMITS}"

@@ -497,6 +497,20 @@ struct FootstepPlanner::Impl {
     return std::isfinite(best);
   }
 
+  // The heuristic's 2-D fields (cached while the map and the goal stay the same) and goal centres.
+  void prepareHeuristic(const DistanceMap& on, const Pose2& goal) {
+    const uint64_t map_hash = hashMap(on.grid());
+    const bool same_goal = goal.x == field_goal.x && goal.y == field_goal.y && goal.yaw == field_goal.yaw;
+    for (const Foot f : {Foot::kLeft, Foot::kRight})
+      goal_centre[int(f)] = feet.centre(compose(goal, {0, (f == Foot::kLeft ? 0.5 : -0.5) * o.foot_separation, 0}), f);
+    if (map_hash == field_map && same_goal && !field[0].dist.empty()) return;
+    field[0].build(on, std::max(o.heuristic_cell_size, on.grid().resolution), feet.inscribedRadius());
+    field[1] = field[0];
+    for (const Foot f : {Foot::kLeft, Foot::kRight}) field[int(f)].run({{goal_centre[int(f)].x, goal_centre[int(f)].y}});
+    field_map = map_hash;
+    field_goal = goal;
+  }
+
   // Admissible: below the cost to go. d bounds the path distance of the last foot's centre to
   // its goal centre from below: the 2-D Dijkstra's distance shrunk by the 16-connected grid's
   // largest overestimate of a straight line (half the 26.6 degrees between its neighbouring
@@ -653,6 +667,11 @@ FootstepPlanner& FootstepPlanner::operator=(FootstepPlanner&& other) noexcept {
   return *this;
 }
 
+double FootstepPlanner::costToGoBound(const DistanceMap& map, const Pose2& goal, const Pose2& sole, Foot last) {
+  impl_->prepareHeuristic(map, goal);
+  return impl_->heuristic(sole, last, goal);
+}
+
 Pose2 FootstepPlanner::standingSole(const Pose2& body, Foot foot) const {
   const double half = options_.foot_separation / 2;
   return compose(body, {0, foot == Foot::kLeft ? half : -half, 0});
@@ -728,19 +747,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
       goal = it->pose;
     }
 
-    // The heuristic: cached while the map and the goal stay the same.
-    const uint64_t map_hash = hashMap(map.grid());
-    const auto sameGoal = [&](const Pose2& a) { return a.x == goal.x && a.y == goal.y && a.yaw == goal.yaw; };
-    if (map_hash != m.field_map || !sameGoal(m.field_goal) || m.field[0].dist.empty()) {
-      m.field[0].build(map, std::max(o.heuristic_cell_size, map.grid().resolution), m.feet.inscribedRadius());
-      m.field[1] = m.field[0];
-      for (const Foot f : {Foot::kLeft, Foot::kRight}) {
-        const Pose2 c = m.feet.centre(standingSole(goal, f), f);
-        m.field[int(f)].run({{c.x, c.y}});
-      }
-      m.field_map = map_hash;
-      m.field_goal = goal;
-    }
+    m.prepareHeuristic(map, goal);
     m.map = &map;
 
     // The goal cannot be reached from the start (no way for a foot's centre): plan to the
@@ -820,7 +827,6 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     m.start_poses.clear();
     m.goal_sole[0] = standingSole(goal, Foot::kLeft);
     m.goal_sole[1] = standingSole(goal, Foot::kRight);
-    for (const Foot f : {Foot::kLeft, Foot::kRight}) m.goal_centre[int(f)] = m.feet.centre(m.goal_sole[int(f)], f);
     m.goal_g = kInf;
     m.goal_parent = -1;
     m.eps = o.initial_epsilon;

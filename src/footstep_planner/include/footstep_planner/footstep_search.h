@@ -75,6 +75,11 @@ class FootstepPlanner {
   PlanResult plan(const DistanceMap& map, const PlanRequest& request);
   const FootstepPlannerOptions& options() const { return options_; }
 
+  // The search's heuristic: a lower bound of the cost of any plan to body goal `goal` (as
+  // planned to, not replaced by a free stand-in) from a stance whose foot placed last, `last`,
+  // is at `sole` on the state grid (kInf: no way for its centre). For tests and benchmarks.
+  double costToGoBound(const DistanceMap& map, const Pose2& goal, const Pose2& sole, Foot last);
+
   // The sole poses of a stance standing side by side at body pose `body`.
   Pose2 standingSole(const Pose2& body, Foot foot) const;
 

@@ -1,0 +1,103 @@
+// The search's heuristic against the optimum of the lattice found without one (Dijkstra,
+// search/heuristic false) on small maps: epsilon 1 with the heuristic finds a plan as cheap, and
+// the heuristic never exceeds the cost that remains along the optimal plan (its suffix is an
+// upper bound of the optimal cost to go of every state on it). A 2 cm / 32-bin lattice keeps
+// Dijkstra fast; the heuristic's tables are built from whatever lattice the options give.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "footstep_planner/footstep_search.h"
+
+namespace footstep_planner {
+namespace {
+
+using ode_humanoid_sim::compose;
+
+FootstepPlannerOptions latticeOptions(bool heuristic) {
+  FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
+  o.cell_size = 0.02;
+  o.num_angle_bins = 32;
+  o.initial_epsilon = 1;
+  o.max_states = 5000000;
+  o.allocated_time = 60;
+  o.use_heuristic = heuristic;
+  return o;
+}
+
+// 1.6 m x 1.6 m, 1 cm cells, a border and one box.
+DistanceMap smallMap() {
+  OccupancyGrid g(160, 160, 0.01, 0, 0);
+  for (int iy = 0; iy < g.height; ++iy)
+    for (int ix = 0; ix < g.width; ++ix) {
+      const bool border = ix < 3 || iy < 3 || ix >= g.width - 3 || iy >= g.height - 3;
+      const bool box = ix >= 70 && ix < 100 && iy >= 60 && iy < 95;
+      if (border || box) g.at(ix, iy) = OccupancyGrid::kOccupied;
+    }
+  return DistanceMap(g);
+}
+
+// The cost of a step as the planner defines it (humanoid_navigation's): the swing sole's
+// distance from the stance sole + step_cost + diff_angle_cost |turn|.
+double stepCost(const FootstepPlannerOptions& o, const Pose2& stance, const Pose2& target) {
+  return std::hypot(target.x - stance.x, target.y - stance.y) + o.step_cost +
+         o.diff_angle_cost * std::abs(ode_humanoid_sim::wrapAngle(target.yaw - stance.yaw));
+}
+
+TEST(FootstepHeuristic, BelowTheOptimalCostToGoAndEpsilonOneIsOptimal) {
+  const DistanceMap map = smallMap();
+  struct Query {
+    Pose2 start, goal;
+  };
+  const std::vector<Query> queries = {
+      {{0.3, 0.3, 0.0}, {1.3, 0.4, 0.0}},            // straight ahead
+      {{0.3, 0.8, M_PI / 2}, {1.3, 0.8, M_PI / 2}},   // sideways, past the box
+      {{0.3, 0.3, M_PI / 4}, {1.3, 1.3, -M_PI / 2}},  // diagonal around the box, turning
+      {{1.2, 0.3, 0.0}, {0.4, 0.35, 0.0}},            // backwards
+      {{0.4, 1.3, 0.0}, {0.5, 1.3, M_PI}},            // turn on the spot
+  };
+  FootstepPlanner dijkstra(latticeOptions(false)), astar(latticeOptions(true));
+  const FootstepPlannerOptions& o = astar.options();
+  for (const Query& q : queries) {
+    PlanRequest r;
+    r.left = astar.standingSole(q.start, Foot::kLeft);
+    r.right = astar.standingSole(q.start, Foot::kRight);
+    r.goal = q.goal;
+    const PlanResult best = dijkstra.plan(map, r);
+    ASSERT_EQ(best.status, PlanStatus::kSolved) << best.reason;
+    ASSERT_EQ(best.epsilon, 1.0);
+    const PlanResult found = astar.plan(map, r);
+    ASSERT_EQ(found.status, PlanStatus::kSolved) << found.reason;
+    EXPECT_EQ(found.epsilon, 1.0);
+    EXPECT_NEAR(found.cost, best.cost, 1e-9) << "epsilon 1 with the heuristic is not optimal";
+    EXPECT_LT(found.expansions, best.expansions);
+
+    // Along the optimal plan: the stance after each step but the closing two (whose poses are the
+    // goal's, off the state grid), against the cost of the steps after it.
+    std::vector<double> costs;
+    Pose2 feet[2] = {r.left, r.right};
+    for (const Footstep& s : best.steps) {
+      costs.push_back(stepCost(o, feet[1 - int(s.foot)], s.target));
+      feet[int(s.foot)] = s.target;
+    }
+    double total = 0;
+    for (const double c : costs) total += c;
+    EXPECT_NEAR(total, best.cost, 1e-9);
+    for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+      const double h = astar.costToGoBound(map, q.goal, f == Foot::kLeft ? r.left : r.right, f);
+      EXPECT_LE(h, best.cost + 1e-9);
+      // Not a trivial bound: it knows least of walking sideways and backwards (~45 % there).
+      EXPECT_GT(h, 0.4 * best.cost);
+    }
+    double remaining = total;
+    for (size_t i = 0; i + 2 < best.steps.size(); ++i) {
+      remaining -= costs[i];
+      const double h = astar.costToGoBound(map, q.goal, best.steps[i].target, best.steps[i].foot);
+      EXPECT_LE(h, remaining + 1e-6) << "step " << i << " of " << best.steps.size() << ", goal " << q.goal.x << ","
+                                     << q.goal.y;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace footstep_planner
