@@ -876,22 +876,24 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
       steps->swap(kept);
       return cost;
     };
-    const auto record = [&]() {
+    // The plan to goal_parent. An iteration that ended (completed) proves it within its eps; one
+    // cut short by a limit may have found a cheaper plan, still within the last proven bound.
+    const auto record = [&](bool completed = true) {
       std::vector<Footstep> steps;
       extract(m.goal_parent, &steps);
       const Foot last = m.nodes[m.goal_parent].foot(), other = ode_humanoid_sim::other(last);
       steps.push_back({other, m.goal_sole[int(other)], 0});
       steps.push_back({last, m.goal_sole[int(last)], 0});
       const double cost = finishSteps(&steps);
-      result.iterations.push_back({seconds(t0), m.eps, cost});
+      if (completed) result.iterations.push_back({seconds(t0), m.eps, cost});
       if (result.solutions > 0 && cost >= result.cost - 1e-9) {
-        result.epsilon = m.eps;  // the same plan, now proven within a smaller bound
+        if (completed) result.epsilon = m.eps;  // the same plan, now proven within a smaller bound
         return;
       }
       if (result.solutions == 0) result.time_to_first = seconds(t0);
       result.steps = std::move(steps);
       result.cost = cost;
-      result.epsilon = m.eps;
+      if (completed) result.epsilon = m.eps;
       ++result.solutions;
     };
 
@@ -906,6 +908,8 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     if (result.solutions == 0 && m.goal_parent >= 0) {
       record();  // found within the budget, the iteration not completed
       result.epsilon = m.eps;
+    } else if (stop != Impl::Stop::kDone && m.goal_parent >= 0) {
+      record(false);
     }
     if (result.solutions > 0) return finish(PlanStatus::kSolved, result.reason);
 
