@@ -126,7 +126,10 @@ TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImprove) {
       EXPECT_LE(p.iterations[i].cost, p.iterations[i - 1].cost + 1e-9);
       EXPECT_LT(p.iterations[i].epsilon, p.iterations[i - 1].epsilon);
     }
-    EXPECT_NEAR(p.cost, p.iterations.back().cost, 1e-9);
+    // The plan is the last completed iteration's, or a cheaper one that the iteration cut short by
+    // the budget or the state limit found, proven within the same bound.
+    EXPECT_LE(p.cost, p.iterations.back().cost + 1e-9);
+    EXPECT_EQ(p.epsilon, p.iterations.back().epsilon);
     // The cost is the set's: each step's length from the stance sole plus step_cost.
     double cost = 0;
     Pose2 feet[2] = {r.left, r.right};

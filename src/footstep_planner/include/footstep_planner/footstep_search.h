@@ -49,7 +49,9 @@ struct PlanResult {
   std::string reason;             // why, for anything but kSolved
   std::vector<Footstep> steps;    // in order, durations set, first step from the request's stance
   double cost = 0.0;              // of the returned plan, in the set's step-cost units
-  double epsilon = 0.0;           // heuristic inflation of the returned plan (1: no inflation)
+  double epsilon = 0.0;           // heuristic inflation of the returned plan (1: no inflation): its
+                                  // cost is within epsilon of the optimum (the last completed
+                                  // iteration's; the plan may be a cheaper one the next found)
   double time_to_first = 0.0;     // s, wall time until the first solution
   double time_total = 0.0;        // s, wall time of the whole call
   long expansions = 0;            // states expanded over all iterations
