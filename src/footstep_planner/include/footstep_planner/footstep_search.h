@@ -2,9 +2,12 @@
 // with a decreasing inflation, each iteration reusing the previous one's states) over a
 // discrete footstep set on a DistanceMap. Its heuristic is a 2-D Dijkstra from each goal foot on
 // a coarse grid (search/heuristic_cell_size) of the places a foot's centre can be: the path
-// distance of the state's foot to its own goal foot and its heading error, weighted by the lower
-// bounds a d + b t that every pair of the lattice's steps obeys (admissible; cached while map and
-// goal stay the same, i.e. when re-planning towards the same goal). Bounded by a time budget and,
+// distance d of the state's foot to its own goal foot (or the straight line, if longer) and its
+// heading error t give the larger of two lower bounds of the cost to go: the lines a d + b t that
+// every pair of the lattice's steps obeys, and a table (built with the planner from the set) of
+// the least cost of whole step pairs covering (d, t) plus the plan's closing steps (admissible;
+// cached while map and goal stay the same, i.e. when re-planning towards the same goal). Bounded
+// by a time budget and,
 // deterministically, by search/max_expansions. The OMPL body path (body_path.h) is planned alongside and
 // returned. It returns a status, never throws at a caller.
 //
