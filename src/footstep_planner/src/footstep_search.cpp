@@ -233,6 +233,7 @@ struct FootstepPlanner::Impl {
   std::vector<Line> lines;  // see boundLines()
   static constexpr double kCoverCell = 0.01, kCoverDistance = 15.0;  // m: the cover table's cells, extent
   int cover_nd = 0, cover_nt = 0;
+  double cover_turn = 1;      // rad: the cover table's turn cells
   std::vector<float> cover;   // see buildCover()
   double reach;               // farthest step within the bounds (m)
   int depth = 0;              // > 0: planning to a stand-in for an unreachable goal
@@ -341,7 +342,7 @@ struct FootstepPlanner::Impl {
     buildCover(pairs);
   }
 
-  // The cover table: cover[D][T] (D in cover_cell, T in heading bins) is a lower bound of the
+  // The cover table: cover[D][T] (D in kCoverCell, T in cover_turn cells) is a lower bound of the
   // cost of every step sequence that ends the plan from a state whose last foot's centre is at
   // least D from its goal centre and must turn at least T. Such a sequence is k >= 0 pairs of
   // the lattice (the other foot, then this one: their displacements d_i and turns t_i add up to
@@ -360,14 +361,17 @@ struct FootstepPlanner::Impl {
   // and a plan ends with a closing pair.
   template <typename Pair>
   void buildCover(const std::vector<Pair>& pairs) {
-    cover_nt = o.num_angle_bins / 2 + 1;  // |heading error| <= pi
+    // Turns in heading bins, but no finer than pi / 64 (a set with thousands of bins must not
+    // make the table huge): rounded up for the pairs, down for the look-up, any cell is a bound.
+    cover_turn = std::max(bin_width, M_PI / 64);
+    cover_nt = int(std::ceil(M_PI / cover_turn - 1e-9)) + 1;  // |heading error| <= pi
     cover_nd = int(std::ceil(kCoverDistance / kCoverCell)) + 1;
     // Pair classes (d, t) rounded up, the cheapest of each, dominated ones dropped.
     std::vector<std::array<double, 3>> classes;
     {
       std::map<std::pair<int, int>, double> best;
       for (const Pair& p : pairs) {
-        const int dd = int(std::ceil(p.d / kCoverCell - 1e-9)), dt = int(std::ceil(p.t / bin_width - 1e-9));
+        const int dd = int(std::ceil(p.d / kCoverCell - 1e-9)), dt = int(std::ceil(p.t / cover_turn - 1e-9));
         if (dd <= 0 && dt <= 0) continue;  // moves and turns nothing: never helps to cover
         auto it = best.find({dd, dt});
         if (it == best.end()) best[{dd, dt}] = p.cost;
@@ -437,8 +441,8 @@ struct FootstepPlanner::Impl {
         double v = psi[size_t(d) * nt + t] + sep + sc;
         for (const Ending& e : endings) {
           // Its bound shrinks and psi's part does not grow with the turn: at its largest turn.
-          const int tc = int(std::ceil(e.turn / bin_width - 1e-9));
-          const double sr = 2 * shift * std::sin(std::min(M_PI, tc * bin_width) / 2);
+          const int tc = int(std::ceil(e.turn / cover_turn - 1e-9));
+          const double sr = 2 * shift * std::sin(std::min(M_PI, tc * cover_turn) / 2);
           for (int dc = 0; dc <= std::min(d, dc_max); ++dc) {
             // The least cost over the cell (dc - 1, dc] (the pairs' part is rounded up above); an
             // ending may travel farther than d is left, but its bound only grows with dc.
@@ -454,7 +458,7 @@ struct FootstepPlanner::Impl {
   // last row (the bound is monotone in d).
   double coverBound(double d, double t) const {
     const int id = std::min(cover_nd - 1, int(std::floor(std::max(0.0, d) / kCoverCell)));
-    const int it = std::min(cover_nt - 1, int(std::floor(std::max(0.0, t) / bin_width + 1e-9)));
+    const int it = std::min(cover_nt - 1, int(std::floor(std::max(0.0, t) / cover_turn + 1e-9)));
     return cover[size_t(id) * cover_nt + it];
   }
   int wrapBin(int b) const { return ((b % o.num_angle_bins) + o.num_angle_bins) % o.num_angle_bins; }
