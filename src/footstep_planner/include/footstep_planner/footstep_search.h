@@ -2,9 +2,12 @@
 // with a decreasing inflation, each iteration reusing the previous one's states) over a
 // discrete footstep set on a DistanceMap. Its heuristic is a 2-D Dijkstra from each goal foot on
 // a coarse grid (search/heuristic_cell_size) of the places a foot's centre can be: the path
-// distance of the state's foot to its own goal foot and its heading error, weighted by the lower
-// bounds a d + b t that every pair of the lattice's steps obeys (admissible; cached while map and
-// goal stay the same, i.e. when re-planning towards the same goal). Bounded by a time budget and,
+// distance d of the state's foot to its own goal foot (or the straight line, if longer) and its
+// heading error t give the larger of two lower bounds of the cost to go: the lines a d + b t that
+// every pair of the lattice's steps obeys, and a table (built with the planner from the set) of
+// the least cost of whole step pairs covering (d, t) plus the plan's closing steps (admissible;
+// cached while map and goal stay the same, i.e. when re-planning towards the same goal). Bounded
+// by a time budget and,
 // deterministically, by search/max_expansions. The OMPL body path (body_path.h) is planned alongside and
 // returned. It returns a status, never throws at a caller.
 //
@@ -49,7 +52,9 @@ struct PlanResult {
   std::string reason;             // why, for anything but kSolved
   std::vector<Footstep> steps;    // in order, durations set, first step from the request's stance
   double cost = 0.0;              // of the returned plan, in the set's step-cost units
-  double epsilon = 0.0;           // heuristic inflation of the returned plan (1: no inflation)
+  double epsilon = 0.0;           // heuristic inflation of the returned plan (1: no inflation): its
+                                  // cost is within epsilon of the optimum (the last completed
+                                  // iteration's; the plan may be a cheaper one the next found)
   double time_to_first = 0.0;     // s, wall time until the first solution
   double time_total = 0.0;        // s, wall time of the whole call
   long expansions = 0;            // states expanded over all iterations
@@ -74,6 +79,11 @@ class FootstepPlanner {
 
   PlanResult plan(const DistanceMap& map, const PlanRequest& request);
   const FootstepPlannerOptions& options() const { return options_; }
+
+  // The search's heuristic: a lower bound of the cost of any plan to body goal `goal` (as
+  // planned to, not replaced by a free stand-in) from a stance whose foot placed last, `last`,
+  // is at `sole` on the state grid (kInf: no way for its centre). For tests and benchmarks.
+  double costToGoBound(const DistanceMap& map, const Pose2& goal, const Pose2& sole, Foot last);
 
   // The sole poses of a stance standing side by side at body pose `body`.
   Pose2 standingSole(const Pose2& body, Foot foot) const;
