@@ -25,11 +25,11 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   # The city with Burger King's logo swapped for a facade (station_to_lidl.yaml, unrecognisable).
   set(unrecognisable_world ${CMAKE_CURRENT_BINARY_DIR}/unrecognisable/miniature_city.world)
+  get_filename_component(tests_dir ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)  # src/ links to tests/
   add_custom_command(OUTPUT ${unrecognisable_world}
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_unrecognisable_world.py
+    COMMAND /usr/bin/python3 ${tests_dir}/scripts/make_unrecognisable_world.py
             --landmark BurgerKing --texture facade_3 --out ${unrecognisable_world}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make_unrecognisable_world.py
-            ${CMAKE_CURRENT_SOURCE_DIR}/../worlds/miniature_city.world)
+    DEPENDS ${tests_dir}/scripts/make_unrecognisable_world.py ${tests_dir}/../worlds/miniature_city.world)
   add_custom_target(unrecognisable_world ALL DEPENDS ${unrecognisable_world})
   add_rostest(route_unrecognisable.test ARGS output_dir:=${route_runs}/unrecognisable world:=${unrecognisable_world})
 endif()

@@ -154,5 +154,6 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_route_follower PRIVATE
     RIL_LEXICON="${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml"
     FIG2_RIL="${RIL_ROOT}/tests/data/golden/fig2_townhall_to_railway.ril"
-    EXPERIMENT1_RIL="${RIL_ROOT}/tests/data/sketches/experiment1_station_to_mcdonalds.ril")
+    EXPERIMENT1_RIL="${RIL_ROOT}/tests/data/sketches/experiment1_station_to_mcdonalds.ril"
+    TOWNHALL_TO_SATURN_RIL="${RIL_ROOT}/tests/data/routes/townhall_to_saturn.ril")
 endif()

@@ -68,3 +68,4 @@ def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
     for (text, x), (_, y) in zip(a, b):
         assert len(x) == len(y) and all(abs(p - q) <= 0.05 for p, q in zip(x, y)), (text, x, y)
     assert (replayed["success"], replayed["reason"]) == (live_run["success"], live_run["reason"])
+    bag.unlink()  # some 300 MB of stereo images; kept when the test fails

@@ -145,6 +145,16 @@ void RouteFollower::compile() {
       tasks_.push_back(turn);
     }
   }
+  // A walk left without an end that the next segment's walk follows (the walk on after "take
+  // the second right", then "go forward ... stop at X"): one walk along the new street.
+  for (size_t k = 0; k + 1 < tasks_.size();) {
+    if (tasks_[k].kind == Kind::kWalk && tasks_[k].end == End::kUnset && tasks_[k + 1].kind == Kind::kWalk) {
+      tasks_[k + 1].views.insert(tasks_[k + 1].views.begin(), tasks_[k].views.begin(), tasks_[k].views.end());
+      tasks_.erase(tasks_.begin() + long(k));
+    } else {
+      ++k;
+    }
+  }
   for (Task& t : tasks_)
     if (t.kind == Kind::kWalk && t.end == End::kUnset) t.end = End::kCrossroads;
   if (!tasks_.empty() && tasks_.back().kind == Kind::kWalk && tasks_.back().end == End::kLandmark)

@@ -197,6 +197,20 @@ TEST(RouteFollower, TakesTheSecondRight) {
   EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
 }
 
+TEST(RouteFollower, TakesTheSecondRightAndWalksOnToTheDestination) {
+  // "$GO(2, RIGHT)" (walk to the second crossroads with a right branch, turn, walk on) and then
+  // "$GO(FORWARD) $STOP(LEFT, Saturn)": the walk on is the walk to Saturn, not to the next
+  // crossroads.
+  const std::vector<RouteAction> route = interpret(readFile(TOWNHALL_TO_SATURN_RIL));
+  const std::vector<std::string> expected = {"segment 2: walk to crossroads #2", "segment 2: turn right",
+                                             "segment 3: walk until Saturn on the LEFT (destination)"};
+  EXPECT_EQ(RouteFollower(route).plan(), expected);
+  const Walk run = walk(route, {0.0, 0.5 * kPitch, M_PI / 2}, "", 1, 0.35);
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.y, 2 * kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 0.5 * kPitch), 0.25 * kPitch);
+}
+
 TEST(RouteFollower, UnrecognisedDestinationFallsBackOnTheBlock) {
   const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "RailwayStation");
   ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);

@@ -154,7 +154,9 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   // Latched: robot_state_publisher starting while lock-step holds still gets the joints.
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10, true);
   odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
-  truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 10);
+  // Latched too: a judge that comes while lock-step holds (a refused route) still learns where
+  // the robot stands.
+  truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 10, true);
   for (int side = 0; side < 2; ++side)
     contact_pub_[side] = nh.advertise<geometry_msgs::WrenchStamped>(
         std::string(side ? "r" : "l") + "_foot_contact", 10);

@@ -299,8 +299,11 @@ WorldModel WorldModel::load(const std::string& xml_or_path, bool is_file,
                                : fs::path(base_dir);
       path = dir / path;
     }
+    // As the file system resolves it: a world reached through a symlink and ".." (a catkin
+    // package linked into src/) keeps its textures beside it.
     std::error_code ec;
-    path = fs::absolute(path, ec).lexically_normal();
+    const fs::path resolved = fs::weakly_canonical(path, ec);
+    if (!ec) path = resolved;
     if (!fs::is_regular_file(path, ec))
       throw WorldError(source, where + "texture '" + uri + "' does not exist (" + path.string() + ")");
     return path.string();
