@@ -19,6 +19,7 @@
   <arg name="start_yaw" default="1.570796"/>
   <arg name="output" default="log" doc="screen: every node's log on the console"/>
   <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
+  <arg name="send_route" default="true" doc="ril_follow sends the route; false: another client does"/>
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"
        doc="the footstep planner's footstep set and options"/>
 
@@ -69,7 +70,7 @@
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>
-  <node pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
+  <node if="$(arg send_route)" pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
         args="$(arg route) --result-json $(arg output_dir)/result.json"/>
   <node pkg="footstep_planner" type="route_report" name="route_report" output="screen" required="$(arg end_with_report)">
     <param name="world_file" value="$(arg world)"/>

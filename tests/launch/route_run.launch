@@ -20,11 +20,13 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
-    <!-- the test, not the report, ends the run -->
+    <!-- the test sends the route and ends the run, not ril_follow and the report -->
     <arg name="end_with_report" value="false"/>
+    <arg name="send_route" value="false"/>
   </include>
   <test test-name="$(arg name)" pkg="ril_system_tests" type="test_route_run.py" time-limit="$(arg time_limit)">
     <param name="route_meta" value="$(arg meta)"/>
+    <param name="route_file" value="$(arg route)"/>
     <param name="unrecognisable" value="$(arg unrecognisable)"/>
   </test>
 </launch>

@@ -6,19 +6,23 @@ CITY.md's criterion, never falls, its trajectory and its soles touch no building
 and the follower reports what the route's metadata says it must (a fallback, a wrong
 instruction). A route to be refused must be refused before the robot moves.
 
+The test is the follow_route client: it sends the route file's text as the goal and gets the
+result itself (a refused route's result comes at once).
+
 Private parameters: ~route_meta (tests/data/routes/NAME.yaml, from the repository root or
-absolute), ~unrecognisable (the metadata's `unrecognisable` run: its expectations), ~timeout
-(s of wall time for the result)."""
+absolute), ~route_file (the route sent), ~unrecognisable (the metadata's `unrecognisable` run:
+its expectations), ~timeout (s of wall time for the result)."""
 import math
 import os
 import sys
 import threading
 import unittest
 
+import actionlib
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped
-from ril_msgs.msg import ExecutedStep, FollowRouteActionResult, WalkingStatus
+from ril_msgs.msg import ExecutedStep, FollowRouteAction, FollowRouteGoal, WalkingStatus
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import city_judge  # noqa: E402
@@ -60,16 +64,23 @@ class RouteRunTest(unittest.TestCase):
             rospy.Subscriber("/ground_truth/pose", PoseStamped, cls.on_truth, queue_size=200),
             rospy.Subscriber("/executed_steps", ExecutedStep, cls.on_step, queue_size=100),
             rospy.Subscriber("/walking_status", WalkingStatus, cls.on_walking, queue_size=50),
-            rospy.Subscriber("/follow_route/result", FollowRouteActionResult, cls.on_result, queue_size=1),
         ]
+        with open(rospy.get_param("~route_file")) as f:
+            text = f.read()
+        cls.client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
+        cls.client.wait_for_server()  # (sim time stands still until the route starts: no timeout in it)
+        cls.client.send_goal(FollowRouteGoal(route_text=text), done_cb=cls.on_done)
         with cls.cond:
             cls.cond.wait_for(lambda: cls.result is not None or rospy.is_shutdown(), cls.timeout)
+            # A route refused at once: the latched pose may come after its result.
+            cls.cond.wait_for(lambda: cls.truth or rospy.is_shutdown(), 10.0)
 
     @classmethod
     def on_truth(cls, msg):
         p = msg.pose
         with cls.cond:
             cls.truth.append((p.position.x, p.position.y, yaw_of(p.orientation)))
+            cls.cond.notify_all()
 
     @classmethod
     def on_step(cls, msg):
@@ -89,9 +100,9 @@ class RouteRunTest(unittest.TestCase):
                 cls.fell = msg.fall_reason or "fallen"
 
     @classmethod
-    def on_result(cls, msg):
+    def on_done(cls, state, result):
         with cls.cond:
-            cls.result = msg.result
+            cls.result = result
             cls.cond.notify_all()
 
     def text(self):

@@ -16,13 +16,15 @@ diff_angle_cost: 0.02  # default: 0.0
 #     apart or more. Headings are multiples of the angle bin (5 degrees), lengths of the state
 #     cell (5 mm), so that a step from a stance on the grid stays exact. ---
 footsteps:
-  # Turns are made standing (turn out, then in): the walking controller sets a foot that turns
-  # while the body walks on down turned further still (0.1-0.4 rad in the route demo, where
-  # plans with such steps weaved along the streets and the robot fell).
+  # Turns are made standing (turn out, then in), by 15 and 10 degrees: the walking controller
+  # sets a foot that turns while the body walks on down turned further still (0.1-0.4 rad in
+  # the route demo, where plans with such steps weaved along the streets and the robot fell),
+  # and after turning steps of 20 degrees the closing step landed 0.12 rad off and the robot
+  # fell in the next turn.
   #       long  mid   short place back  side  diag  turn out turn in
   x:     [0.075,0.05, 0.02, 0.00,-0.035,0.00, 0.05, 0.00,    0.00]
   y:     [0.10, 0.10, 0.10, 0.10, 0.10, 0.145,0.13, 0.12,    0.13]
-  theta: [0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.3491, -0.2618]
+  theta: [0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.00, 0.2618, -0.1745]
 
 foot:
   size: {x: 0.16, y: 0.09}   # sole rectangle (step_limits foot_length x foot_width), m

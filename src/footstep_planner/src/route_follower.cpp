@@ -219,6 +219,22 @@ bool RouteFollower::send(const Pose2& goal, FollowerOutput* out) {
   return true;
 }
 
+// The robot stands, its plan done, but not at the goal (its steps fell short: a turn on the
+// spot turns a little less than planned): the goal again, ~max_resends times; false once they
+// are used up, and the robot counts as there.
+bool RouteFollower::resend(const FollowerInput& in, FollowerOutput* out) {
+  if (resends_ >= options_.max_resends) {
+    note(format("%.2f m and %.0f deg from the goal after %d more plans: taken as reached",
+                std::hypot(in.robot.x - sent_->x, in.robot.y - sent_->y),
+                std::abs(ode_humanoid_sim::wrapAngle(in.robot.yaw - sent_->yaw)) * 180 / M_PI, resends_));
+    return false;
+  }
+  ++resends_;
+  retry_ = true;
+  send(*sent_, out);
+  return true;
+}
+
 bool RouteFollower::reached(const FollowerInput& in, const Pose2& goal, bool with_yaw) const {
   return in.standing && std::hypot(in.robot.x - goal.x, in.robot.y - goal.y) <= options_.arrive_xy &&
          (!with_yaw || std::abs(ode_humanoid_sim::wrapAngle(in.robot.yaw - goal.yaw)) <= options_.arrive_yaw);
@@ -383,6 +399,7 @@ void RouteFollower::startTask(const FollowerInput& in) {
   sent_.reset();
   sent_is_end_ = false;
   retry_ = false;
+  resends_ = 0;
   carrot_extra_ = 0;
   fallback_noted_ = false;
   walk_start_along_ = line_.along(in.robot.x, in.robot.y);
@@ -444,7 +461,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
       send({centre.x, centre.y, line_.heading()}, &out);
       sent_is_end_ = true;
       state_ = plan()[current_];
-    } else if (reached(in, *sent_, true)) {
+    } else if (reached(in, *sent_, true) || (in.standing && !resend(in, &out))) {
       note(format("turned: heading %.0f deg at (%.2f, %.2f)", line_.heading() * 180 / M_PI, in.robot.x, in.robot.y));
       ++current_;
       task_started_ = false;
@@ -461,7 +478,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   if (end) {
     if (send(clearOf(in, *end), &out) || !sent_is_end_) state_ = plan()[current_] + ": end in sight";
     sent_is_end_ = true;
-    if (reached(in, *sent_, false)) {
+    if (reached(in, *sent_, false) || (in.standing && !out.goal && !resend(in, &out))) {
       if (task.end == End::kCrossroads || task.end == End::kAcross) {
         const Pose2 here{sent_->x, sent_->y, 0};
         if (task.end == End::kCrossroads) {

@@ -70,6 +70,8 @@ FollowerOptions readOptions(ros::NodeHandle& pnh) {
   positive("goal_sidestep", &o.goal_sidestep);
   o.max_planner_failures = pnh.param("max_planner_failures", o.max_planner_failures);
   if (o.max_planner_failures < 1) throw std::runtime_error("~max_planner_failures must be >= 1");
+  o.max_resends = pnh.param("max_resends", o.max_resends);
+  if (o.max_resends < 0) throw std::runtime_error("~max_resends must be >= 0");
   return o;
 }
 

@@ -66,8 +66,10 @@ struct Walk {
 // crossroads' anchors lie this far beyond their centres along the ray they were last seen on
 // (m), as anchoring's do
 // (up to 0.35 m in the simulated city).
+// `turn_short`: a turn of more than 0.5 rad ends this share of it short, as the humanoid's turns
+// on the spot do.
 Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string& hidden = "", unsigned seed = 1,
-          double crossroads_bias = 0) {
+          double crossroads_bias = 0, double turn_short = 0) {
   RouteFollower follower(route);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.02);  // m, anchoring's error at a few metres
@@ -77,6 +79,7 @@ Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string&
   };
   Pose2 robot{0, 0, 0};  // odom
   std::optional<Pose2> goal;
+  double stop_yaw = 0;   // where the robot's turn to the goal ends
   std::vector<SeenLandmark> anchors;
   const std::vector<Thing> things = city();
   std::vector<std::pair<double, double>> offsets(things.size());  // each anchor's own error
@@ -106,7 +109,11 @@ Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string&
     in.landmarks = anchors;
     in.standing = !goal;
     const FollowerOutput out = follower.update(in);
-    if (out.goal) goal = out.goal;
+    if (out.goal) {
+      goal = out.goal;
+      const double turn = ode_humanoid_sim::wrapAngle(goal->yaw - robot.yaw);
+      stop_yaw = std::abs(turn) > 0.5 ? ode_humanoid_sim::wrapAngle(goal->yaw - turn_short * turn) : goal->yaw;
+    }
     run.finished = out.finished;
     run.success = out.success;
     run.reason = out.reason;
@@ -116,9 +123,9 @@ Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string&
         robot.x += 0.012 * dx / d, robot.y += 0.012 * dy / d;
       } else {
         robot.x = goal->x, robot.y = goal->y;
-        const double e = ode_humanoid_sim::wrapAngle(goal->yaw - robot.yaw);
-        robot.yaw = std::abs(e) > 0.05 ? ode_humanoid_sim::wrapAngle(robot.yaw + std::copysign(0.05, e)) : goal->yaw;
-        if (robot.yaw == goal->yaw) goal.reset();
+        const double e = ode_humanoid_sim::wrapAngle(stop_yaw - robot.yaw);
+        robot.yaw = std::abs(e) > 0.05 ? ode_humanoid_sim::wrapAngle(robot.yaw + std::copysign(0.05, e)) : stop_yaw;
+        if (robot.yaw == stop_yaw) goal.reset();
       }
     }
   }
@@ -177,6 +184,15 @@ TEST(RouteFollower, Fig2EndsAtTheRailwayStationWithCrossroadsAnchoredTooFar) {
   const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "", 1, 0.35);
   ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
   expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
+}
+
+TEST(RouteFollower, ATurnThatEndsShortIsAskedForAgain) {
+  // Every turn on the spot ends 30 % short: the robot stands, its plan done, off the goal's
+  // heading; the follower sends the turn's goal again instead of waiting for ever.
+  const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "", 1, 0.0, 0.3);
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
+  EXPECT_EQ(joined(run.log).find("taken as reached"), std::string::npos) << joined(run.log);
 }
 
 TEST(RouteFollower, Experiment1EndsAtMcDonalds) {

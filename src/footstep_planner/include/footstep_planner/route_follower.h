@@ -72,6 +72,7 @@ struct FollowerOptions {
   double goal_clearance = 0.2;    // m: a goal is moved sideways until the grid is free this far around it
   double goal_sidestep = 0.3;     // m: by this much at most
   int max_planner_failures = 3;   // plans failed one after the other: the route is blocked
+  int max_resends = 3;            // the robot stands short of a turn's or walk's end: asked again
 };
 
 struct FollowerInput {
@@ -159,6 +160,7 @@ class RouteFollower {
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);
   bool send(const Pose2& goal, FollowerOutput* out);
   bool reached(const FollowerInput& in, const Pose2& goal, bool with_yaw) const;
+  bool resend(const FollowerInput& in, FollowerOutput* out);
 
   std::vector<RouteAction> actions_;
   FollowerOptions options_;
@@ -177,6 +179,7 @@ class RouteFollower {
   std::optional<Pose2> sent_;       // the last goal sent
   bool sent_is_end_ = false;        // it is the task's end (not a walking goal on the way)
   int planner_failures_ = 0;
+  int resends_ = 0;             // of the task's end goal
   bool retry_ = false;          // send the goal again even if unchanged
   double carrot_extra_ = 0;     // m, added to the lookahead after failed walking goals
   bool fallback_noted_ = false;
