@@ -225,6 +225,7 @@ bool later(const OpenEntry& a, const OpenEntry& b) {
 
 struct FootstepPlanner::Impl {
   const FootstepPlannerOptions& o;
+  long max_expansions = 0;  // of the call under way (the request's, else the options')
   FootChecker feet;
   double bin_width;
   struct Line {
@@ -612,7 +613,7 @@ struct FootstepPlanner::Impl {
   Stop improvePath(const Pose2& goal, Clock::time_point t0, double budget, long* expansions) {
     while (liveTop()) {
       if (goal_g <= heap.front().f) return Stop::kDone;
-      if (o.max_expansions > 0 && *expansions >= o.max_expansions) return Stop::kExpansions;
+      if (max_expansions > 0 && *expansions >= max_expansions) return Stop::kExpansions;
       if ((*expansions & 63) == 0 && seconds(t0) > budget) return Stop::kTime;
       if (long(nodes.size()) >= o.max_states) return Stop::kStates;
       const int s = pop();
@@ -696,6 +697,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
   Impl& m = *impl_;
   const FootstepPlannerOptions& o = options_;
   const double budget = request.time_budget >= 0 ? request.time_budget : o.allocated_time;
+  m.max_expansions = request.max_expansions >= 0 ? request.max_expansions : o.max_expansions;
   const auto finish = [&](PlanStatus status, std::string reason) {
     result.status = status;
     result.reason = std::move(reason);
@@ -922,7 +924,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
                                               double(m.nodes.size())));
     if (stop == Impl::Stop::kExpansions)
       return finish(PlanStatus::kTimeout, fmt("no plan within the limit of %.0f expansions (search/max_expansions)",
-                                              double(o.max_expansions)));
+                                              double(m.max_expansions)));
     // No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
     int best = -1;
     for (size_t i = 0; i < m.nodes.size(); ++i)

@@ -265,6 +265,12 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
   EXPECT_EQ(starved.status, PlanStatus::kTimeout);
   EXPECT_NE(starved.reason.find("max_expansions"), std::string::npos) << starved.reason;
   EXPECT_TRUE(starved.steps.empty());
+  // The request's own limit stands in for the options': the budgeted plan of above again.
+  PlanRequest more = r;
+  more.max_expansions = 6000;
+  const PlanResult again = FootstepPlanner(o).plan(maps_.at(q.map), more);
+  EXPECT_EQ(again.expansions, 6000);
+  EXPECT_EQ(again.steps.size(), a.steps.size());
 }
 
 TEST_F(FootstepSearch, FirstFootHonoured) {

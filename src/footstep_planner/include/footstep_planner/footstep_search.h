@@ -45,6 +45,7 @@ struct PlanRequest {
   // -1: either.
   int first_foot = -1;  // -1, or int(Foot::kLeft) / int(Foot::kRight)
   double time_budget = -1;  // s; < 0: the options' default
+  long max_expansions = -1; // < 0: the options' search/max_expansions
 };
 
 struct PlanResult {
