@@ -33,6 +33,9 @@
     <!-- The walking controller measures the feet from where odometry started; odom must not
          drift from that, or perception and stepping disagree (ode_humanoid_sim README). -->
     <arg name="exact_odometry" value="true"/>
+    <!-- every consumer up before the first frame; feet set down at their planned heading -->
+    <arg name="startup_settle" value="1.0"/>
+    <arg name="heading_gain" value="1.0"/>
     <arg name="lock_step_topics"
          value="[/anchoring/frame_ack, /obstacle_map/frame_ack, /footstep_planner/frame_ack, /route_follower/frame_ack]"/>
   </include>

@@ -12,6 +12,8 @@
   <arg name="start_y" default="0"/>
   <arg name="start_yaw" default="0"/>
   <arg name="exact_odometry" default="false" doc="odom without drift (the package README)"/>
+  <arg name="startup_settle" default="0.0" doc="lock-step: s of wall time the first frame waits once the consumers are up"/>
+  <arg name="heading_gain" default="0.0" doc="torso heading error into the swing hip yaw"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find ode_humanoid_sim)/urdf/humanoid.urdf"/>
@@ -26,6 +28,8 @@
     <param name="start_y" value="$(arg start_y)"/>
     <param name="start_yaw" value="$(arg start_yaw)"/>
     <param name="exact_odometry" value="$(arg exact_odometry)"/>
+    <param name="startup_settle" value="$(arg startup_settle)"/>
+    <param name="heading_gain" value="$(arg heading_gain)"/>
     <rosparam param="lock_step_topics" subst_value="true">$(arg lock_step_topics)</rosparam>
   </node>
   <!-- Every joint state on tf (its default 50 Hz would drop some of sim_node's 100 Hz, among

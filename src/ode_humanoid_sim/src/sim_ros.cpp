@@ -78,7 +78,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   paused_ = pnh.param("paused", false);
   startup_settle_ = pnh.param("startup_settle", startup_settle_);
   if (!(startup_settle_ >= 0)) throw std::runtime_error("~startup_settle must be >= 0");
-  consumers_ready_ = options.lock_step_consumers.empty();
+  consumers_ready_ = options.lock_step_consumers.empty() || startup_settle_ == 0;
 
   for (int side = 0; side < 2; ++side) {
     optical_link_[side] = model.linkIndex(std::string("stereo_") + kSides[side] + "_optical_frame");
@@ -95,7 +95,9 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   if (pnh.param("walking", true)) {
     const std::string limits = pnh.param<std::string>(
         "step_limits", ros::package::getPath("ode_humanoid_sim") + "/config/step_limits.yaml");
-    walking_ = std::make_unique<WalkingController>(robot, loadStepLimits(limits));
+    WalkingOptions walking;
+    walking.heading_gain = pnh.param("heading_gain", walking.heading_gain);
+    walking_ = std::make_unique<WalkingController>(robot, loadStepLimits(limits), walking);
     // The legs: every joint between the root and a sole.
     for (const char* sole : {"l_sole", "r_sole"}) {
       for (int link = robot.linkIndex(sole); link != robot.root();) {

@@ -73,7 +73,7 @@ class SimRos {
   sensor_msgs::CameraInfo info_[2];
   sensor_msgs::Image image_[2];
   bool frames_published_ = false;  // image_ and info_ hold the last frame
-  double startup_settle_ = 1.0;     // s, wall: lock-step's first frame, after the consumers are up
+  double startup_settle_ = 0.0;     // s, wall: lock-step's first frame, after the consumers are up
   bool consumers_ready_ = false;
   ros::WallTime consumers_up_since_;
 

@@ -52,7 +52,7 @@ struct WalkingOptions {
   double servo_gain = 60.0;            // 1/s: the simulator's ServoOptions::gain (velocity feed-forward)
   double joint_integral_gain = 20.0;  // 1/s: integral of the leg joints' tracking errors (0: off)
   double attitude_gain = 0.6;          // rad/rad: torso tilt into the stance ankles (0: off)
-  double heading_gain = 1.0;           // rad/rad: torso heading error into the swing hip yaw (0: off)
+  double heading_gain = 0.0;           // rad/rad: torso heading error into the swing hip yaw (0: off)
   double cop_gain = 8.0;               // rad/s per m of CoP error: stance-foot damping control (0: off)
   double max_tilt = 0.6;               // rad, torso tilt from upright beyond which it has fallen
   double min_base_height = 0.14;       // m, base height above the ground below which it has fallen
