@@ -83,6 +83,6 @@
         args="-O $(arg output_dir)/run.bag /clock /tf /tf_static /odom /ground_truth/pose /joint_states
               /walking_status /executed_steps /stereo/left/image_raw /stereo/left/camera_info
               /stereo/right/image_raw /stereo/right/camera_info /ril/route /ril/symbolic_route
-              /ril/topological_map /anchoring/anchors /obstacle_grid /footstep_planner/status
+              /ril/topological_map /anchoring/anchors /obstacle_grid /ground_markings /footstep_planner/status
               /footstep_planner/plan /follow_route/goal /follow_route/feedback /follow_route/result"/>
 </launch>

@@ -48,7 +48,7 @@ target_link_libraries(footstep_planner footstep_planner_maps ${STEP_LIBRARY} ${O
 
 # ---- ROS-free core: obstacle model (stereo points, OctoMap, projection to a grid) ----
 # Needs only grid_map.h's inline OccupancyGrid (not footstep_planner_maps).
-add_library(footstep_planner_obstacles src/stereo_points.cpp src/obstacle_map.cpp)
+add_library(footstep_planner_obstacles src/stereo_points.cpp src/obstacle_map.cpp src/ground_markings.cpp)
 target_include_directories(footstep_planner_obstacles PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
   ${OCTOMAP_INCLUDE_DIRS} ${ode_humanoid_sim_INCLUDE_DIRS})
 target_link_libraries(footstep_planner_obstacles PUBLIC ${OCTOMAP_LIBRARIES} opencv_core opencv_imgproc opencv_calib3d)

@@ -2,7 +2,8 @@
   <!-- A recorded route run (launch/route_demo.launch record:=true) played back into anchoring
        and the route follower alone (tests/pytest/test_route_replay.py): the interpreter reads
        the route again, anchoring sees the bag's stereo pair and tf, the follower decides from
-       the new anchors and the bag's odometry, walking and planner statuses and obstacle grids,
+       the new anchors and the bag's odometry, walking and planner statuses, obstacle grids and
+       ground markings,
        and sends no goals (~replay). The bag is played by tests/scripts/route_replay_driver.py. -->
   <param name="use_sim_time" value="true"/>
   <group ns="ril">

@@ -22,7 +22,8 @@ START = ["start_x:=0.0", "start_y:=1.0", "start_yaw:=1.570796"]
 # What the follower reads in the replay; anchors come from anchoring anew, the route from the
 # interpreter, /clock from rosbag play.
 PLAYED = ["/tf", "/tf_static", "/odom", "/walking_status", "/stereo/left/image_raw", "/stereo/left/camera_info",
-          "/stereo/right/image_raw", "/stereo/right/camera_info", "/obstacle_grid", "/footstep_planner/status"]
+          "/stereo/right/image_raw", "/stereo/right/camera_info", "/obstacle_grid", "/ground_markings",
+          "/footstep_planner/status"]
 NUMBER = re.compile(r"-?\d+\.\d+")
 
 

@@ -111,6 +111,16 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
     ROS_INFO("obstacle_map: prior map %s (%zu nodes, %.3f m)", prior.c_str(), map_->tree().size(),
              map_->tree().getResolution());
   }
+  GroundMarkingOptions go;
+  go.resolution = pnh.param("marking_resolution", go.resolution);
+  go.max_range = pnh.param("marking_max_range", go.max_range);
+  go.min_value = pnh.param("marking_min_value", go.min_value);
+  go.max_saturation = pnh.param("marking_max_saturation", go.max_saturation);
+  go.disparity_tolerance = pnh.param("marking_disparity_tolerance", go.disparity_tolerance);
+  go.stride = pnh.param("marking_stride", go.stride);
+  go.min_hits = pnh.param("marking_min_hits", go.min_hits);
+  go.min_share = pnh.param("marking_min_share", go.min_share);
+  markings_ = std::make_unique<GroundMarkings>(go);  // validates
   projection_.min_height = pnh.param("min_obstacle_height", projection_.min_height);
   projection_.max_height = pnh.param("max_obstacle_height", projection_.max_height);
   if (!(projection_.max_height > projection_.min_height))
@@ -126,6 +136,7 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   sync_->registerCallback(&ObstacleMapRos::onFrame, this);
   octomap_pub_ = nh.advertise<ril_msgs::Octomap>("octomap_binary", 1, true);
   grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_grid", 1, true);
+  markings_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("ground_markings", 1, true);
   // Latched: a simulator that connects after an acknowledgement still gets it (lock-step).
   ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "obstacle_map/frame_ack"), 10, true);
   save_srv_ = pnh.advertiseService("save_octomap", &ObstacleMapRos::onSave, this);
@@ -174,11 +185,13 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
       throw std::invalid_argument("camera_info does not describe a rectified pair of these images");
     Eigen::Isometry3d pose;
     if (cameraPose(left->header.frame_id, stamp, &pose)) {
-      const octomap::Pointcloud points = stereo_->points(stereo_->disparity(l, r), cam, pose);
+      const cv::Mat disparity = stereo_->disparity(l, r);
       const Eigen::Vector3d o = pose.translation();
-      const InsertStats s = map_->insert(points, octomap::point3d(o.x(), o.y(), o.z()));
-      ROS_DEBUG("obstacle_map: %zu obstacle and %zu ground points at %.3f s", s.obstacle_points, s.ground_points,
-                stamp.toSec());
+      const InsertStats s = map_->insert(stereo_->points(disparity, cam, pose), octomap::point3d(o.x(), o.y(), o.z()));
+      // Markings need colour: a mono8 pair gives none.
+      const MarkingStats m = l.channels() == 3 ? markings_->insert(l, disparity, cam, pose) : MarkingStats{};
+      ROS_DEBUG("obstacle_map: %zu obstacle and %zu ground points, %zu of %zu ground pixels markings at %.3f s",
+                s.obstacle_points, s.ground_points, m.marking_pixels, m.ground_pixels, stamp.toSec());
       changed_ = frame_grid_changed_ = true;
       last_stamp_ = stamp;
     }
@@ -192,9 +205,15 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
 void ObstacleMapRos::publishFrameGrid(const ros::Time& stamp) {
   if (!grid_every_frame_) return;
   // Before the frame's acknowledgement, so that a planner waiting for the grid of this frame
-  // gets one for every frame; projected again only when the tree changed.
-  if (frame_grid_changed_ || frame_grid_.data.empty()) frame_grid_ = toMsg(map_->project(projection_), odom_frame_, stamp);
+  // gets one for every frame; projected again only when the tree changed. The markings first:
+  // a follower acts on the frame once its obstacle grid is in.
+  if (frame_grid_changed_ || frame_grid_.data.empty()) {
+    frame_grid_ = toMsg(map_->project(projection_), odom_frame_, stamp);
+    frame_markings_ = toMsg(markings_->grid(), odom_frame_, stamp);
+  }
   frame_grid_changed_ = false;
+  frame_markings_.header.stamp = stamp;
+  markings_pub_.publish(frame_markings_);
   frame_grid_.header.stamp = stamp;
   grid_pub_.publish(frame_grid_);
 }
@@ -204,6 +223,7 @@ void ObstacleMapRos::publish(const ros::TimerEvent&) {
   changed_ = false;
   const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
   octomap_pub_.publish(toMsg(*map_, odom_frame_, stamp));
+  markings_pub_.publish(toMsg(markings_->grid(), odom_frame_, stamp));
   grid_pub_.publish(toMsg(map_->project(projection_), odom_frame_, stamp));
 }
 

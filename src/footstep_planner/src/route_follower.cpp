@@ -283,7 +283,7 @@ void RouteFollower::checkViews(const FollowerInput& in, const std::vector<size_t
   }
 }
 
-bool RouteFollower::centreOnStreet(const FollowerInput& in) {
+bool RouteFollower::centreOnFronts(const FollowerInput& in) {
   const OccupancyGrid* g = in.obstacles;
   if (!g || g->width == 0) return false;
   const auto occupied = [&](double x, double y) {
@@ -308,6 +308,54 @@ bool RouteFollower::centreOnStreet(const FollowerInput& in) {
   std::sort(offsets.begin(), offsets.end());
   if (offsets.back() - offsets.front() > 0.1) return false;  // not one straight street
   shiftLine(offsets[offsets.size() / 2]);
+  return true;
+}
+
+bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
+  const OccupancyGrid* g = in.markings;
+  if (!g || g->width == 0) return false;
+  // Which 0.1 m stretches ahead hold a marking, per lateral bin of one cell.
+  const double r = g->resolution, here = line_.along(in.robot.x, in.robot.y);
+  const int half = static_cast<int>(std::ceil(options_.kerb_search / r)), slots = static_cast<int>(std::ceil((options_.centre_to - options_.centre_from) / 0.1)) + 1;
+  std::vector<std::vector<bool>> seen(2 * half + 1, std::vector<bool>(slots, false));
+  for (double a = options_.centre_from; a <= options_.centre_to + 1e-9; a += r)
+    for (int b = -half; b <= half; ++b) {
+      const double px = line_.x + (here + a) * line_.ux - b * r * line_.uy, py = line_.y + (here + a) * line_.uy + b * r * line_.ux;
+      int ix, iy;
+      if (g->cellOf(px, py, &ix, &iy) && g->at(ix, iy) == OccupancyGrid::kOccupied)
+        seen[b + half][static_cast<int>((a - options_.centre_from) / 0.1)] = true;
+    }
+  // A line: three neighbouring bins (a line a degree or two off the street line's direction
+  // drifts across them) together long enough, the best of those overlapping.
+  struct Kerb { double left, length; };
+  std::vector<Kerb> kerbs;
+  for (int b = 1; b + 1 < int(seen.size()); ++b) {
+    int covered = 0, count = 0;
+    double sum = 0;
+    for (int s = 0; s < slots; ++s) covered += seen[b - 1][s] || seen[b][s] || seen[b + 1][s];
+    for (int k = -1; k <= 1; ++k)
+      for (int s = 0; s < slots; ++s) count += seen[b + k][s], sum += seen[b + k][s] * (b + k - half) * r;
+    const double length = covered * 0.1;
+    if (length < options_.kerb_min_length) continue;
+    const Kerb k{sum / count, length};
+    if (!kerbs.empty() && k.left - kerbs.back().left < 2 * r) {
+      if (k.length > kerbs.back().length) kerbs.back() = k;
+    } else {
+      kerbs.push_back(k);
+    }
+  }
+  // The pair the right width apart seen along the most; of equals, the one nearest the line.
+  std::optional<double> middle;
+  double best = 0;
+  for (size_t i = 0; i < kerbs.size(); ++i)
+    for (size_t j = i + 1; j < kerbs.size(); ++j) {
+      const double gap = kerbs[j].left - kerbs[i].left, m = (kerbs[i].left + kerbs[j].left) / 2;
+      const double support = std::min(kerbs[i].length, kerbs[j].length);
+      if (gap < options_.kerb_gap_min || gap > options_.kerb_gap_max) continue;
+      if (!middle || support > best + 1e-9 || (support > best - 1e-9 && std::abs(m) < std::abs(*middle))) middle = m, best = support;
+    }
+  if (!middle) return false;
+  shiftLine(*middle);
   return true;
 }
 
@@ -402,6 +450,7 @@ void RouteFollower::startTask(const FollowerInput& in) {
   resends_ = 0;
   carrot_extra_ = 0;
   fallback_noted_ = false;
+  centred_by_.fill(0);
   walk_start_along_ = line_.along(in.robot.x, in.robot.y);
   const std::string line = plan()[current_];
   note("start " + line + " [" + actions_[task.action].script + "]");
@@ -470,9 +519,10 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   }
 
   // Walking: keep to the street, watch for the expectations, head for the end once known.
-  // The crossroads first: the fronts' middle moves with what stands on the street (a barrier
-  // on one half), and the two taking turns would send the planner a new goal every frame.
-  if (!centreOnCrossroads(in)) centreOnStreet(in);
+  // The kerb lines first (painted, they lie where the street is to a centimetre), then the
+  // crossroads ahead: the fronts' middle moves with what stands on the street (a barrier on
+  // one half), and the two taking turns would send the planner a new goal every frame.
+  ++centred_by_[centreOnKerbs(in) ? 0 : centreOnCrossroads(in) ? 1 : centreOnFronts(in) ? 2 : 3];
   checkViews(in, task.views);
   const std::optional<Pose2> end = walkEnd(in, task);
   if (end) {
@@ -499,7 +549,9 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
         if (!views_[v].confirmed)
           note("expected " + views_[v].text() + ": " + views_[v].name + " not recognised, falling back on the route's topology (" +
                (task.end == End::kLandmark ? "the segment's end landmark" : "the crossroads count") + ")");
-      note(format("done at (%.2f, %.2f): ", in.robot.x, in.robot.y) + plan()[current_]);
+      note(format("done at (%.2f, %.2f): ", in.robot.x, in.robot.y) + plan()[current_] +
+           format(" (frames centred on the kerbs %d, a crossroads %d, the fronts %d, nothing %d)", centred_by_[0],
+                  centred_by_[1], centred_by_[2], centred_by_[3]));
       const bool segment_ends = current_ + 1 >= tasks_.size() || tasks_[current_ + 1].segment != task.segment;
       if (segment_ends) ++segments_done_;
       if (task.destination) {

@@ -66,6 +66,11 @@ FollowerOptions readOptions(ros::NodeHandle& pnh) {
   positive("segment_timeout", &o.segment_timeout);
   positive("walk_limit", &o.walk_limit);
   positive("crossroads_range", &o.crossroads_range);
+  positive("kerb_search", &o.kerb_search);
+  positive("kerb_min_length", &o.kerb_min_length);
+  positive("kerb_gap_min", &o.kerb_gap_min);
+  positive("kerb_gap_max", &o.kerb_gap_max);
+  if (o.kerb_gap_max < o.kerb_gap_min) throw std::runtime_error("~kerb_gap_max must be >= ~kerb_gap_min");
   positive("goal_clearance", &o.goal_clearance);
   positive("goal_sidestep", &o.goal_sidestep);
   o.max_planner_failures = pnh.param("max_planner_failures", o.max_planner_failures);
@@ -93,7 +98,10 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   odom_sub_ = nh.subscribe("odom", 10, &RouteFollowerRos::onOdometry, this);
   walking_sub_ = nh.subscribe("walking_status", 10, &RouteFollowerRos::onWalkingStatus, this);
   planner_sub_ = nh.subscribe("footstep_planner/status", 10, &RouteFollowerRos::onPlannerStatus, this);
-  grid_sub_ = nh.subscribe("obstacle_grid", 1, &RouteFollowerRos::onGrid, this);
+  grid_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>(
+      "obstacle_grid", 1, [this](const nav_msgs::OccupancyGrid::ConstPtr& m) { onGrid(m, &grids_, "obstacle_grid"); });
+  markings_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>(
+      "ground_markings", 1, [this](const nav_msgs::OccupancyGrid::ConstPtr& m) { onGrid(m, &markings_, "ground_markings"); });
   plan_client_ = nh.serviceClient<ril_msgs::PlanFootsteps>("footstep_planner/plan_footsteps");
   stop_client_ = nh.serviceClient<std_srvs::Trigger>("stop_walking");
   if (lock_step_)
@@ -181,11 +189,12 @@ void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::Co
   }
 }
 
-void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<OccupancyGrid>* history,
+                              const char* topic) {
   try {
-    grids_.add(msg->header.stamp, gridFromMsg(*msg));
+    history->add(msg->header.stamp, gridFromMsg(*msg));
   } catch (const std::invalid_argument& e) {
-    ROS_WARN_THROTTLE(5.0, "obstacle_grid ignored: %s", e.what());
+    ROS_WARN_THROTTLE(5.0, "%s ignored: %s", topic, e.what());
     return;
   }
   onFrameData();
@@ -196,7 +205,8 @@ void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
   onFrameData();
 }
 
-// A frame is acted on when its anchors are in (with ~wait_for_map, its obstacle grid too). In
+// A frame is acted on when its anchors are in (with ~wait_for_map, its obstacle grid and ground
+// markings too). In
 // lock-step the simulation waits for that, and also while no route is under way (none given
 // yet, or its text still at the interpreter), so that a run starts at the same sim time and
 // sees the same frames however long start-up took.
@@ -204,7 +214,8 @@ void RouteFollowerRos::onFrameData() {
   if (!frame_anchors_) return;
   const ros::Time stamp = frame_anchors_->header.stamp;
   const bool following = follower_ && server_.isActive();
-  if (wait_for_map_ && !(grids_.latestStamp() && *grids_.latestStamp() >= stamp)) return;
+  const auto has = [&](const StampedHistory<OccupancyGrid>& h) { return h.latestStamp() && *h.latestStamp() >= stamp; };
+  if (wait_for_map_ && !(has(grids_) && has(markings_))) return;
   if (lock_step_ && !following) return;
   const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
   frame_anchors_.reset();
@@ -235,6 +246,7 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   in.fallen = walking && walking->state == ril_msgs::WalkingStatus::FALLEN;
   in.landmarks = landmarks;
   in.obstacles = grids_.at(stamp);
+  in.markings = markings_.at(stamp);
   in.planner_failed = planner_failed_;
   in.planner_not_ready = planner_not_ready_;
   in.planner_reason = planner_reason_;

@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <string>
 #include <vector>
 
 #include "city_views.h"
+#include "footstep_planner/ground_markings.h"
 #include "footstep_planner/obstacle_map.h"
 #include "footstep_planner/stereo_points.h"
 
@@ -115,4 +118,55 @@ TEST(StereoPointsOnTheCity, OneFrameOfTheBarrierGivesItsOccupiedVoxelsAndTheStre
   for (double x = box.min().x() - 0.7; x < box.min().x() - 3 * r; x += r)
     for (double y = box.min().y(); y < box.max().y(); y += r, ++cells) free_cells += cell(x, y) == fp::OccupancyGrid::kFree;
   EXPECT_GE(free_cells, cells * 9 / 10) << free_cells << " of " << cells;
+}
+
+// The kerb lines of the street y = 0 between I(0,0) and I(1,0), seen from its middle looking
+// east and down as the robot's cameras do: the marking cells lie on the world's kerb boxes,
+// and both lines are there along the block.
+TEST(GroundMarkingsOnTheCity, KerbLinesAreMarkingsWhereTheWorldHasThem) {
+  const ode_humanoid_sim::WorldModel& w = la::testing::city();
+  const double P = w.pitch(), W = w.streetWidth();
+  std::vector<Eigen::AlignedBox2d> kerbs;
+  for (const char* side : {"s", "n"}) {
+    const ode_humanoid_sim::SceneBox* b = la::testing::sceneBox(w, std::string("streets/link/kerb_y0_01_") + side);
+    ASSERT_NE(b, nullptr) << side;
+    const Eigen::Vector2d c = b->pose.translation().head<2>(), half = b->size.head<2>() / 2;
+    kerbs.emplace_back(c - half, c + half);
+  }
+  la::testing::CityCamera camera;
+  const Eigen::Isometry3d pose = la::testing::heading(0.1 * P, 0.0, 0.0, 0.35);
+  const la::StereoFrame f = camera.shoot(pose);
+  const fp::StereoPoints stereo;
+  fp::GroundMarkings markings;
+  const fp::MarkingStats s = markings.insert(f.left, stereo.disparity(f.left, f.right), toCamera(f.camera), pose);
+  EXPECT_GT(s.marking_pixels, 200u);
+  const fp::OccupancyGrid g = markings.grid();
+  const double r = g.resolution;
+  const auto nearKerb = [&](double x, double y, const Eigen::AlignedBox2d& k) {
+    return k.exteriorDistance(Eigen::Vector2d(x, y)) <= r;
+  };
+  // Between the crossroads patches (their white rings are markings too).
+  size_t on_block = 0, on_kerbs = 0;
+  // Per kerb, 0.1 m bins along the last 0.5 m before the next crossroads (nearer, the left
+  // image's first num_disparities columns, which have no disparity, hold the north kerb).
+  const double from = P - W / 2 - 0.5;
+  std::vector<int> covered(2 * 5, 0);
+  for (int iy = 0; iy < g.height; ++iy)
+    for (int ix = 0; ix < g.width; ++ix) {
+      const double x = g.cellCentreX(ix), y = g.cellCentreY(iy);
+      if (g.at(ix, iy) != fp::OccupancyGrid::kOccupied || x < W / 2 + r || x > P - W / 2 - r) continue;
+      ++on_block;
+      for (int k = 0; k < 2; ++k)
+        if (nearKerb(x, y, kerbs[k])) {
+          ++on_kerbs;
+          const int bin = static_cast<int>(std::floor((x - from) / 0.1));
+          if (bin >= 0 && bin < 5) covered[k * 5 + bin] = 1;
+        }
+    }
+  EXPECT_GT(on_block, 40u);
+  EXPECT_GE(on_kerbs, on_block * 9 / 10) << on_kerbs << " of " << on_block << " marking cells on the kerb lines";
+  for (int k = 0; k < 2; ++k) {
+    const int n = std::accumulate(covered.begin() + k * 5, covered.begin() + (k + 1) * 5, 0);
+    EXPECT_EQ(n, 5) << "kerb " << (k ? "north" : "south") << ": " << n << " of 5 bins";
+  }
 }

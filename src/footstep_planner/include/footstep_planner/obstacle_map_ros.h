@@ -20,6 +20,7 @@
 #include <memory>
 #include <string>
 
+#include "footstep_planner/ground_markings.h"
 #include "footstep_planner/obstacle_map.h"
 #include "footstep_planner/stereo_points.h"
 
@@ -61,18 +62,19 @@ class ObstacleMapRos {
   bool changed_ = true;
   bool grid_every_frame_ = false;   // lock-step: obstacle_grid after every frame, stamped with it
   bool frame_grid_changed_ = true;
-  nav_msgs::OccupancyGrid frame_grid_;
+  nav_msgs::OccupancyGrid frame_grid_, frame_markings_;
   ros::Time last_stamp_;
   ProjectionOptions projection_;
   std::unique_ptr<StereoPoints> stereo_;
   std::unique_ptr<ObstacleMap> map_;
+  std::unique_ptr<GroundMarkings> markings_;
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   message_filters::Subscriber<sensor_msgs::Image> left_sub_, right_sub_;
   message_filters::Subscriber<sensor_msgs::CameraInfo> left_info_sub_, right_info_sub_;
   std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
-  ros::Publisher octomap_pub_, grid_pub_, ack_pub_;
+  ros::Publisher octomap_pub_, grid_pub_, markings_pub_, ack_pub_;
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_;
 };

@@ -9,6 +9,7 @@
 // on every crossroads anchored on it and turned with every turn. See the package README.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -68,7 +69,13 @@ struct FollowerOptions {
   // to centre_to (m) ahead; a pair whose fronts are front_gap_min..max (m) apart counts.
   double front_search = 1.0, centre_from = 0.3, centre_to = 1.7;
   double front_gap_min = 0.9, front_gap_max = 1.4;
-  double crossroads_range = 3.0;  // m: centred on a crossroads this near ahead (else on the fronts)
+  // Or between its kerb lines (the ground markings grid): marking cells up to kerb_search (m)
+  // to either side, centre_from..centre_to ahead; a line is marking cells at one distance from
+  // the street line (within a cell or two) along at least kerb_min_length (m), and two lines
+  // kerb_gap_min..max (m) apart are the street's kerbs.
+  double kerb_search = 0.8, kerb_min_length = 0.4;
+  double kerb_gap_min = 0.65, kerb_gap_max = 0.9;
+  double crossroads_range = 3.0;  // m: with no kerbs in sight, centred on a crossroads this near ahead (else on the fronts)
   double goal_clearance = 0.2;    // m: a goal is moved sideways until the grid is free this far around it
   double goal_sidestep = 0.3;     // m: by this much at most
   int max_planner_failures = 3;   // plans failed one after the other: the route is blocked
@@ -85,6 +92,7 @@ struct FollowerInput {
   bool planner_not_ready = false;   // it could not plan yet (no stance or map): send again
   std::string planner_reason;
   const OccupancyGrid* obstacles = nullptr;  // the obstacle grid (odom), if any
+  const OccupancyGrid* markings = nullptr;   // the ground markings (kerb lines; odom), if any
 };
 
 struct FollowerOutput {
@@ -149,9 +157,10 @@ class RouteFollower {
   void finish(FollowerOutput* out, bool success, const std::string& reason);
   void note(const std::string& line);
   void checkViews(const FollowerInput& in, const std::vector<size_t>& which);
-  // Moves the street line sideways onto the middle between the building fronts ahead; false
-  // if the grid does not show them.
-  bool centreOnStreet(const FollowerInput& in);
+  // Move the street line sideways onto the middle between the kerb lines / the building fronts
+  // ahead; false if the grids do not show them.
+  bool centreOnKerbs(const FollowerInput& in);
+  bool centreOnFronts(const FollowerInput& in);
   bool centreOnCrossroads(const FollowerInput& in);
   void shiftLine(double left);  // m, left positive
   Pose2 clearOf(const FollowerInput& in, const Pose2& goal) const;
@@ -183,6 +192,7 @@ class RouteFollower {
   bool retry_ = false;          // send the goal again even if unchanged
   double carrot_extra_ = 0;     // m, added to the lookahead after failed walking goals
   bool fallback_noted_ = false;
+  std::array<int, 4> centred_by_{};  // frames of the walk centred on: kerbs, a crossroads, fronts, nothing
   std::optional<Pose2> last_crossroads_;  // where the robot last stood at a crossroads
   std::optional<double> measured_block_;  // m, between the last two crossroads walked
   int segments_done_ = 0;

@@ -67,7 +67,8 @@ class RouteFollowerRos {
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
   void onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg);
-  void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  // A grid into its history (obstacle_grid, ground_markings), then the frame if it is complete.
+  void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<OccupancyGrid>* history, const char* topic);
   void onFrameData();
   void checkInterpreter(const ros::WallTimerEvent&);
   void start(const ril_msgs::SymbolicRoute& route);
@@ -97,13 +98,14 @@ class RouteFollowerRos {
   double walked_ = 0;  // m
   StampedHistory<ril_msgs::WalkingStatus> walking_{300};
   StampedHistory<OccupancyGrid> grids_{8};                  // the obstacle grid (odom)
+  StampedHistory<OccupancyGrid> markings_{8};               // the ground markings (odom)
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
 
   ros::Publisher route_pub_, ack_pub_;
-  ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_;
+  ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_, markings_sub_;
   ros::ServiceClient plan_client_, stop_client_;
   ros::WallTimer interpreter_timer_;
 };
