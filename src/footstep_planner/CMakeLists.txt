@@ -27,10 +27,13 @@ catkin_package(INCLUDE_DIRS include
 
 # The footstep types and step limits (ROS-free) of ode_humanoid_sim, without the simulator and the
 # walking controller: its target when built in this workspace.
+# Likewise its lock-step consumer side for the ROS nodes.
 if(TARGET ode_humanoid_sim_footsteps)
   set(STEP_LIBRARY ode_humanoid_sim_footsteps)
+  set(LOCK_STEP_LIBRARY ode_humanoid_sim_lock_step)
 else()
   set(STEP_LIBRARY ${ode_humanoid_sim_LIBRARIES})
+  set(LOCK_STEP_LIBRARY ${ode_humanoid_sim_LIBRARIES})
 endif()
 set(STEP_LIMITS ${CMAKE_CURRENT_SOURCE_DIR}/../ode_humanoid_sim/config/step_limits.yaml)
 set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
@@ -70,13 +73,13 @@ target_link_libraries(footstep_planner_navigation footstep_planner_maps ${STEP_L
 # obstacle_map_node: stereo -> OctoMap -> obstacle grid (ROS layer in obstacle_map_ros.cpp).
 add_library(footstep_planner_obstacles_ros src/obstacle_map_ros.cpp)
 target_include_directories(footstep_planner_obstacles_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(footstep_planner_obstacles_ros footstep_planner_obstacles ${catkin_LIBRARIES})
+target_link_libraries(footstep_planner_obstacles_ros footstep_planner_obstacles ${LOCK_STEP_LIBRARY} ${catkin_LIBRARIES})
 add_dependencies(footstep_planner_obstacles_ros ${catkin_EXPORTED_TARGETS})
 add_executable(obstacle_map_node src/nodes/obstacle_map_node.cpp)
 target_link_libraries(obstacle_map_node footstep_planner_obstacles_ros)
 add_library(footstep_planner_ros src/footstep_planner_ros.cpp src/route_follower_ros.cpp)
 target_include_directories(footstep_planner_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(footstep_planner_ros footstep_planner footstep_planner_navigation ${catkin_LIBRARIES})
+target_link_libraries(footstep_planner_ros footstep_planner footstep_planner_navigation ${LOCK_STEP_LIBRARY} ${catkin_LIBRARIES})
 add_dependencies(footstep_planner_ros ${catkin_EXPORTED_TARGETS})
 add_executable(footstep_planner_node src/nodes/footstep_planner_node.cpp)
 target_link_libraries(footstep_planner_node footstep_planner_ros)

@@ -43,7 +43,8 @@ target_link_libraries(landmark_anchoring PUBLIC opencv_core opencv_imgproc openc
 # ROS interface (parameters, topics, tf, lock-step, the query service) and the node.
 add_library(landmark_anchoring_ros src/anchoring_ros.cpp)
 target_include_directories(landmark_anchoring_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(landmark_anchoring_ros landmark_anchoring ${catkin_LIBRARIES})
+# The simulator's lock-step consumer side (this workspace's target).
+target_link_libraries(landmark_anchoring_ros landmark_anchoring ode_humanoid_sim_lock_step ${catkin_LIBRARIES})
 add_dependencies(landmark_anchoring_ros ${catkin_EXPORTED_TARGETS})
 add_executable(anchoring_node src/nodes/anchoring_node.cpp)
 target_link_libraries(anchoring_node landmark_anchoring_ros)

@@ -21,5 +21,5 @@
   <depend>tf2_msgs</depend>
   <depend>ril_msgs</depend>
   <test_depend>gtest</test_depend>
-  <test_depend>ode_humanoid_sim</test_depend>
+  <depend>ode_humanoid_sim</depend>
 </package>

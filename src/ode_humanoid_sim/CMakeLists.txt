@@ -18,6 +18,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim_footsteps ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render
+  ode_humanoid_sim_lock_step
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
@@ -83,6 +84,11 @@ install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ROS interface (parameters, topics, tf, services) and the node.
+# The frame consumers' side of the lock-step (anchoring, obstacle map, planner, follower).
+add_library(ode_humanoid_sim_lock_step src/lock_step_consumer.cpp)
+target_include_directories(ode_humanoid_sim_lock_step PUBLIC include ${catkin_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim_lock_step ${catkin_LIBRARIES})
+add_dependencies(ode_humanoid_sim_lock_step ${catkin_EXPORTED_TARGETS})
 add_library(ode_humanoid_sim_ros src/sim_ros.cpp)
 target_include_directories(ode_humanoid_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ode_humanoid_sim_ros ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
@@ -96,7 +102,7 @@ target_include_directories(sim_snapshot PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(sim_snapshot ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
   opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(sim_snapshot PRIVATE ODE_HUMANOID_SIM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-install(TARGETS ode_humanoid_sim_ros sim_node sim_snapshot
+install(TARGETS ode_humanoid_sim_ros ode_humanoid_sim_lock_step sim_node sim_snapshot
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -41,7 +41,12 @@ def main():
     routes = threading.Event()
     rospy.Subscriber("/ril/symbolic_route", SymbolicRoute, lambda m: routes.set())
     client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
-    if not client.wait_for_server(rospy.Duration(WAIT)):
+    # actionlib waits in ROS time, which stands at 0 until the bag's clock plays: in a thread,
+    # joined in wall time.
+    waiter = threading.Thread(target=client.wait_for_server, daemon=True)
+    waiter.start()
+    waiter.join(WAIT)
+    if waiter.is_alive():
         raise SystemExit("route_replay_driver: no /follow_route server")
     client.send_goal(FollowRouteGoal(route_text=live_goal.route_text, route=live_goal.route))
     if not routes.wait(WAIT):

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "city_views.h"
+#include "footstep_planner/ground_markings.h"
 #include "footstep_planner/obstacle_map.h"
 #include "footstep_planner/stereo_points.h"
 
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
   std::printf("%zu frames at %dx%d, %d repetitions, single thread; depths judged within %.1f .. %.1f m\n", views.size(),
               width, height, reps, sgbm.options().min_depth, map_options.max_range);
   Quality q_sgbm, q_bm;
-  std::vector<double> t_sgbm, t_bm, t_points, t_insert, rate, t_insert2, rate2, t_project;
+  std::vector<double> t_sgbm, t_bm, t_points, t_insert, rate, t_insert2, rate2, t_project, t_markings;
   std::vector<double> npoints;
   for (const Eigen::Isometry3d& pose : views) {
     const la::StereoFrame f = camera.shoot(pose);
@@ -183,6 +184,10 @@ int main(int argc, char** argv) {
       const auto t5 = Clock::now();
       map.project();
       const auto t6 = Clock::now();
+      fp::GroundMarkings markings;
+      markings.insert(f.left, d_sgbm, cam, pose);
+      markings.grid();
+      t_markings.push_back(ms(t6, Clock::now()));
       t_points.push_back(ms(t2, t3));
       t_insert.push_back(ms(t3, t4));
       t_insert2.push_back(ms(t4, t5));
@@ -209,7 +214,8 @@ int main(int argc, char** argv) {
   std::printf("| stage | median ms | p90 ms | max ms |\n|---|---|---|---|\n");
   const std::vector<std::pair<const char*, std::vector<double>*>> rows = {
       {"disparity (SGBM)", &t_sgbm},    {"triangulation + transform", &t_points}, {"insertion, empty tree", &t_insert},
-      {"insertion, same frame again", &t_insert2}, {"projection to the grid", &t_project}};
+      {"insertion, same frame again", &t_insert2}, {"projection to the grid", &t_project},
+      {"ground markings (kerb lines) and their grid", &t_markings}};
   for (const auto& [name, v] : rows) std::printf("| %s | %.2f | %.2f | %.2f |\n", name, pct(*v, 0.5), pct(*v, 0.9), pct(*v, 1.0));
   std::printf("\nInsertion rate: median %.0f points/s into an empty tree (p10 %.0f), %.0f points/s again\n", pct(rate, 0.5),
               pct(rate, 0.1), pct(rate2, 0.5));

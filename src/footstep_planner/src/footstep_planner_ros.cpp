@@ -1,7 +1,6 @@
 #include "footstep_planner/footstep_planner_ros.h"
 
 #include <ril_msgs/ExecutePlan.h>
-#include <ril_msgs/FrameAck.h>
 #include <ros/package.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
@@ -122,7 +121,6 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       execute_approximate_(pnh.param("execute_approximate", false)),
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
-      consumer_(ros::this_node::getName()),
       planner_(readOptions(pnh)),
       feet_(planner_.options()),
       tf_listener_(tf_buffer_) {
@@ -149,8 +147,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   executed_sub_ = nh.subscribe("executed_steps", 100, &FootstepPlannerRos::onExecutedStep, this);
   plan_srv_ = pnh.advertiseService("plan_footsteps", &FootstepPlannerRos::onPlanService, this);
   if (lock_step_) {
-    // Latched: a simulator that connects after an acknowledgement still gets it.
-    ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "footstep_planner/frame_ack"), 10, true);
+    ack_ = ode_humanoid_sim::FrameAcknowledger(nh, pnh, "footstep_planner/frame_ack");
     frame_sub_ = nh.subscribe("stereo/left/camera_info", 10, &FootstepPlannerRos::onFrame, this);
   }
 }
@@ -220,9 +217,7 @@ bool FootstepPlannerRos::ensureStance(std::string* why) {
     for (int f = 0; f < 2; ++f) {
       // The latest, waiting a little in wall time (in lock-step sim time stands still): right
       // after start-up the soles' frames may not be there yet.
-      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(0.5);
-      while (!tf_buffer_.canTransform(frame_, frames[f], ros::Time(0)) && ros::WallTime::now() < until && ros::ok())
-        ros::WallDuration(0.005).sleep();
+      ode_humanoid_sim::waitForTransform(tf_buffer_, frame_, frames[f], ros::Time(0), 0.5);
       const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0)).transform;
       feet[f].position.x = t.translation.x;
       feet[f].position.y = t.translation.y;
@@ -381,10 +376,7 @@ void FootstepPlannerRos::onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg) {
 void FootstepPlannerRos::acknowledgeFrames() {
   if (!lock_step_ || !has_frame_pending_) return;
   if (wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= frame_pending_)) return;
-  ril_msgs::FrameAck ack;
-  ack.stamp = frame_pending_;
-  ack.consumer = consumer_;
-  ack_pub_.publish(ack);
+  ack_.acknowledge(frame_pending_);
   has_frame_pending_ = false;
 }
 

@@ -81,7 +81,6 @@ nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& g, const std::string& frame, 
 
 ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
   odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
-  consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
   tf_timeout_ = positive(pnh, "tf_timeout", 0.5);
   insert_every_ = positive(pnh, "insert_every", 1);
   grid_every_frame_ = pnh.param("grid_every_frame", false);
@@ -137,8 +136,7 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   octomap_pub_ = nh.advertise<ril_msgs::Octomap>("octomap_binary", 1, true);
   grid_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("obstacle_grid", 1, true);
   markings_pub_ = nh.advertise<nav_msgs::OccupancyGrid>("ground_markings", 1, true);
-  // Latched: a simulator that connects after an acknowledgement still gets it (lock-step).
-  ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "obstacle_map/frame_ack"), 10, true);
+  ack_ = ode_humanoid_sim::FrameAcknowledger(nh, pnh, "obstacle_map/frame_ack");
   save_srv_ = pnh.advertiseService("save_octomap", &ObstacleMapRos::onSave, this);
   publish_timer_ = nh.createTimer(ros::Duration(1.0 / positive(pnh, "publish_rate", 2.0)), &ObstacleMapRos::publish, this);
   if (!prior.empty()) publish(ros::TimerEvent());
@@ -148,25 +146,14 @@ bool ObstacleMapRos::cameraPose(const std::string& frame, const ros::Time& stamp
   // The camera at the frame's very stamp: the simulator publishes the robot's state at it
   // before the frame (robot_state_publisher passes it on, sim.launch), so every run inserts
   // the frame from the same pose. Waits in wall time: in lock-step sim time stands still.
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
   std::string error;
-  while (!tf_buffer_.canTransform(odom_frame_, frame, stamp, &error)) {
-    if (ros::WallTime::now() > until || !ros::ok()) {
-      ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s at %.3f s (%s); frame skipped", odom_frame_.c_str(),
-                        frame.c_str(), stamp.toSec(), error.c_str());
-      return false;
-    }
-    ros::WallDuration(0.001).sleep();
+  if (!ode_humanoid_sim::waitForTransform(tf_buffer_, odom_frame_, frame, stamp, tf_timeout_, &error)) {
+    ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s at %.3f s (%s); frame skipped", odom_frame_.c_str(),
+                      frame.c_str(), stamp.toSec(), error.c_str());
+    return false;
   }
   *pose = fromMsg(tf_buffer_.lookupTransform(odom_frame_, frame, stamp).transform);
   return true;
-}
-
-void ObstacleMapRos::acknowledge(const ros::Time& stamp) {
-  ril_msgs::FrameAck ack;
-  ack.stamp = stamp;
-  ack.consumer = consumer_;
-  ack_pub_.publish(ack);
 }
 
 void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
@@ -175,7 +162,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
   const ros::Time stamp = left->header.stamp;
   if (frames_++ % insert_every_ != 0) {
     publishFrameGrid(stamp);
-    acknowledge(stamp);
+    ack_.acknowledge(stamp);
     return;
   }
   try {
@@ -199,7 +186,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
     ROS_ERROR_THROTTLE(5.0, "obstacle_map: %s; frame skipped", e.what());
   }
   publishFrameGrid(stamp);
-  acknowledge(stamp);
+  ack_.acknowledge(stamp);
 }
 
 void ObstacleMapRos::publishFrameGrid(const ros::Time& stamp) {

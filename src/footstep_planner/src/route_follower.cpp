@@ -327,7 +327,9 @@ bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
     }
   // A line: three neighbouring bins (a line a degree or two off the street line's direction
   // drifts across them) together long enough, the best of those overlapping.
-  struct Kerb { double left, length; };
+  struct Kerb {
+    double left, length;  // m
+  };
   std::vector<Kerb> kerbs;
   for (int b = 1; b + 1 < int(seen.size()); ++b) {
     int covered = 0, count = 0;
@@ -344,15 +346,13 @@ bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
       kerbs.push_back(k);
     }
   }
-  // The pair the right width apart seen along the most; of equals, the one nearest the line.
+  // The pair the right width apart nearest the line.
   std::optional<double> middle;
-  double best = 0;
   for (size_t i = 0; i < kerbs.size(); ++i)
     for (size_t j = i + 1; j < kerbs.size(); ++j) {
       const double gap = kerbs[j].left - kerbs[i].left, m = (kerbs[i].left + kerbs[j].left) / 2;
-      const double support = std::min(kerbs[i].length, kerbs[j].length);
-      if (gap < options_.kerb_gap_min || gap > options_.kerb_gap_max) continue;
-      if (!middle || support > best + 1e-9 || (support > best - 1e-9 && std::abs(m) < std::abs(*middle))) middle = m, best = support;
+      if (gap < options_.kerb_gap_min || gap > options_.kerb_gap_max || std::abs(m) > options_.kerb_max_shift) continue;
+      if (!middle || std::abs(m) < std::abs(*middle)) middle = m;
     }
   if (!middle) return false;
   shiftLine(*middle);

@@ -2,7 +2,6 @@
 
 #include "footstep_planner/footstep_planner_ros.h"
 
-#include <ril_msgs/FrameAck.h>
 #include <ril_msgs/PlanFootsteps.h>
 #include <std_msgs/String.h>
 #include <std_srvs/Trigger.h>
@@ -68,6 +67,7 @@ FollowerOptions readOptions(ros::NodeHandle& pnh) {
   positive("crossroads_range", &o.crossroads_range);
   positive("kerb_search", &o.kerb_search);
   positive("kerb_min_length", &o.kerb_min_length);
+  positive("kerb_max_shift", &o.kerb_max_shift);
   positive("kerb_gap_min", &o.kerb_gap_min);
   positive("kerb_gap_max", &o.kerb_gap_max);
   if (o.kerb_gap_max < o.kerb_gap_min) throw std::runtime_error("~kerb_gap_max must be >= ~kerb_gap_min");
@@ -89,7 +89,6 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
       replay_(pnh.param("replay", false)),
-      consumer_(ros::this_node::getName()),
       server_(nh, "follow_route", false) {
   // Latched: the interpreter gets the route even if it subscribes after the goal came.
   route_pub_ = nh.advertise<std_msgs::String>("ril/route", 1, true);
@@ -104,8 +103,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       "ground_markings", 1, [this](const nav_msgs::OccupancyGrid::ConstPtr& m) { onGrid(m, &markings_, "ground_markings"); });
   plan_client_ = nh.serviceClient<ril_msgs::PlanFootsteps>("footstep_planner/plan_footsteps");
   stop_client_ = nh.serviceClient<std_srvs::Trigger>("stop_walking");
-  if (lock_step_)
-    ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "route_follower/frame_ack"), 10, true);
+  if (lock_step_) ack_ = ode_humanoid_sim::FrameAcknowledger(nh, pnh, "route_follower/frame_ack");
   interpreter_timer_ = nh.createWallTimer(ros::WallDuration(0.2), &RouteFollowerRos::checkInterpreter, this);
   server_.registerGoalCallback([this] { onGoal(); });
   server_.registerPreemptCallback([this] { onPreempt(); });
@@ -220,7 +218,7 @@ void RouteFollowerRos::onFrameData() {
   const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
   frame_anchors_.reset();
   if (following) step(stamp, landmarksFromMsg(*anchors), anchors->anchors);
-  acknowledge(stamp);
+  ack_.acknowledge(stamp);
 }
 
 void RouteFollowerRos::checkInterpreter(const ros::WallTimerEvent&) {
@@ -324,12 +322,5 @@ void RouteFollowerRos::stopWalking() {
   if (!stop_client_.call(stop)) ROS_WARN("could not stop the walk: %s is not available", stop_client_.getService().c_str());
 }
 
-void RouteFollowerRos::acknowledge(const ros::Time& stamp) {
-  if (!lock_step_) return;
-  ril_msgs::FrameAck ack;
-  ack.stamp = stamp;
-  ack.consumer = consumer_;
-  ack_pub_.publish(ack);
-}
 
 }  // namespace footstep_planner

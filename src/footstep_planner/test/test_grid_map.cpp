@@ -13,9 +13,9 @@
 #include <fstream>
 #include <random>
 #include <string>
-#include <unistd.h>
 
 #include "ode_humanoid_sim/input_error.h"
+#include "temp_files.h"
 
 namespace footstep_planner {
 namespace {
@@ -23,28 +23,13 @@ namespace {
 namespace fs = std::filesystem;
 using ode_humanoid_sim::InputError;
 
-class MapFiles : public ::testing::Test {
+class MapFiles : public testing::TempFiles {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("test_grid_map_" + std::to_string(::getpid())) / info->name();
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_.parent_path()); }
-
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
-  }
   // A binary PGM (P5) of 8-bit pixels, row 0 first (the top of the map).
   std::string writePgm(const std::string& name, int w, int h, const std::vector<uint8_t>& px) const {
     return write(name, "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n" +
                            std::string(px.begin(), px.end()));
   }
-
-  fs::path dir_;
 };
 
 // The message of an InputError thrown by loading `yaml`, with its source checked.

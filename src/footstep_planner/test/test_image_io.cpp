@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 
 #include "ode_humanoid_sim/input_error.h"
+#include "temp_files.h"
 
 namespace footstep_planner {
 namespace {
@@ -19,20 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using ode_humanoid_sim::InputError;
 
-class ImageFiles : public ::testing::Test {
+class ImageFiles : public testing::TempFiles {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("test_image_io_" + std::to_string(::getpid())) / info->name();
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_.parent_path()); }
-
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
   // The message of the InputError that reading `path` throws.
   static std::string readError(const std::string& path) {
     try {
@@ -55,7 +43,6 @@ class ImageFiles : public ::testing::Test {
     return s.str();
   }
 
-  fs::path dir_;
 };
 
 TEST_F(ImageFiles, BinaryAndPlainPgmWithCommentsAndMaxval) {

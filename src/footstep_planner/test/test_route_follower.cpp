@@ -292,17 +292,17 @@ TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {
 }
 
 TEST(RouteFollower, KeepsBetweenTheKerbLines) {
-  // Kerb lines 4 cm wide 0.38 m either side of y = 0.3 (the ground markings grid) along a street
-  // along x, turned by `tilt` (rad) about the robot; building fronts (the obstacle grid) either
-  // side of y = 0, where a barrier on one half of the street would put them.
-  const auto markings = [](double tilt, bool both, double stray_length) {
+  // Kerb lines 4 cm wide 0.38 m either side of y = `middle` (the ground markings grid) along a
+  // street along x, turned by `tilt` (rad) about the robot; building fronts (the obstacle grid)
+  // either side of y = 0, where a barrier on one half of the street would put them.
+  const auto markings = [](double middle, double tilt, bool both, double stretch_length) {
     OccupancyGrid g(600, 200, 0.02, -1.0, -1.8, OccupancyGrid::kFree);
     for (int iy = 0; iy < g.height; ++iy)
       for (int ix = 0; ix < g.width; ++ix) {
-        const double x = g.cellCentreX(ix), y = g.cellCentreY(iy) - 0.3 - x * std::tan(tilt);
+        const double x = g.cellCentreX(ix), y = g.cellCentreY(iy) - middle - x * std::tan(tilt);
         const bool kerb = std::abs(std::abs(y) - 0.38) <= 0.02 && (both || y < 0);
-        const bool stray = x > 1.0 && x < 1.0 + stray_length && std::abs(y - 0.38) <= 0.02;  // a stretch of the north kerb
-        if (kerb || stray) g.at(ix, iy) = OccupancyGrid::kOccupied;
+        const bool stretch = x > 1.0 && x < 1.0 + stretch_length && std::abs(y - 0.38) <= 0.02;  // of the north kerb
+        if (kerb || stretch) g.at(ix, iy) = OccupancyGrid::kOccupied;
       }
     return g;
   };
@@ -320,18 +320,20 @@ TEST(RouteFollower, KeepsBetweenTheKerbLines) {
     EXPECT_TRUE(out.goal);
     return out.goal.value_or(Pose2{1e9, 1e9, 0});
   };
-  const SeenLandmark crossroads{7, "", "CrossRoads", false, 2.5, 0.22, 0.9};
+  const SeenLandmark crossroads{7, "", "CrossRoads", false, 2.5, 0.12, 0.9};
   // Between the kerbs, not the fronts' middle nor the crossroads anchor.
-  EXPECT_NEAR(goal(markings(0, true, 0), {}).y, 0.3, 0.02);
-  EXPECT_NEAR(goal(markings(0, true, 0), {crossroads}).y, 0.3, 0.02);
+  EXPECT_NEAR(goal(markings(0.2, 0, true, 0), {}).y, 0.2, 0.02);
+  EXPECT_NEAR(goal(markings(0.2, 0, true, 0), {crossroads}).y, 0.2, 0.02);
   // A street 1.5 degrees off the line: its middle over the stretch ahead (0.3-1.7 m).
-  EXPECT_NEAR(goal(markings(0.026, true, 0), {}).y, 0.3 + 1.0 * std::tan(0.026), 0.03);
+  EXPECT_NEAR(goal(markings(0.2, 0.026, true, 0), {}).y, 0.2 + 1.0 * std::tan(0.026), 0.03);
+  // Kerbs whose middle lies farther off the line than ~kerb_max_shift: not taken.
+  EXPECT_NEAR(goal(markings(0.35, 0, true, 0), {crossroads}).y, 0.12, 1e-9);
   // One kerb only: the crossroads ahead, else the fronts.
-  EXPECT_NEAR(goal(markings(0, false, 0), {crossroads}).y, 0.22, 1e-9);
-  EXPECT_NEAR(goal(markings(0, false, 0), {}).y, 0.0, 0.03);
+  EXPECT_NEAR(goal(markings(0.2, 0, false, 0), {crossroads}).y, 0.12, 1e-9);
+  EXPECT_NEAR(goal(markings(0.2, 0, false, 0), {}).y, 0.0, 0.03);
   // The other seen along 0.16 m only (less than ~kerb_min_length): not a kerb; along 0.6 m: one.
-  EXPECT_NEAR(goal(markings(0, false, 0.16), {crossroads}).y, 0.22, 1e-9);
-  EXPECT_NEAR(goal(markings(0, false, 0.6), {crossroads}).y, 0.3, 0.02);
+  EXPECT_NEAR(goal(markings(0.2, 0, false, 0.16), {crossroads}).y, 0.12, 1e-9);
+  EXPECT_NEAR(goal(markings(0.2, 0, false, 0.6), {crossroads}).y, 0.2, 0.03);  // to a cell
 }
 
 TEST(RouteFollower, WalkingGoalsStepAsideFromWhatTheGridShows) {

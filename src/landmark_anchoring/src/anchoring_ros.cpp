@@ -172,7 +172,6 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
   base_frame_ = pnh.param<std::string>("base_frame", "base_link");
   frame_prefix_ = pnh.param<std::string>("anchor_frame_prefix", "anchor_");
-  consumer_ = pnh.param<std::string>("consumer", ros::this_node::getName());
   tf_timeout_ = pnh.param("tf_timeout", 0.5);
   reproducible_ = pnh.param("reproducible", false);
   state_period_ = pnh.param("state_period", 0.01);
@@ -203,8 +202,7 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   map_sub_ = nh.subscribe(pnh.param<std::string>("map_topic", "ril/topological_map"), 1, &AnchoringRos::onMap, this);
   percepts_pub_ = pnh.advertise<ril_msgs::Percepts>("percepts", 10);
   anchors_pub_ = pnh.advertise<ril_msgs::Anchors>("anchors", 10, true);
-  // Latched: a simulator that connects after an acknowledgement still gets it (lock-step).
-  ack_pub_ = nh.advertise<ril_msgs::FrameAck>(pnh.param<std::string>("ack_topic", "anchoring/frame_ack"), 10, true);
+  ack_ = ode_humanoid_sim::FrameAcknowledger(nh, pnh, "anchoring/frame_ack");
   query_srv_ = pnh.advertiseService("query_landmark", &AnchoringRos::onQuery, this);
   ros::SubscribeOptions so = ros::SubscribeOptions::create<tf2_msgs::TFMessage>(
       "/tf", 500, boost::bind(&AnchoringRos::onTf, this, boost::placeholders::_1), ros::VoidPtr(), &tf_queue_);
@@ -269,30 +267,19 @@ bool AnchoringRos::lookup(const std::string& parent, const std::string& child, c
                           Eigen::Isometry3d* pose, double timeout) {
   // Waits in wall time: in lock-step, sim time stands still until this frame is acknowledged.
   const bool quiet = timeout >= 0;  // a wait that may fail
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(quiet ? timeout : tf_timeout_);
   std::string error;
-  while (!tf_buffer_.canTransform(parent, child, stamp, &error)) {
-    if (ros::WallTime::now() > until || !ros::ok()) {
-      if (quiet) return false;
-      // (Throttled in wall time: sim time may stand still.)
-      static ros::WallTime last;
-      if ((ros::WallTime::now() - last).toSec() > 5.0) {
-        last = ros::WallTime::now();
-        ROS_WARN("anchoring: no transform %s -> %s at %.3f: %s", parent.c_str(), child.c_str(), stamp.toSec(), error.c_str());
-      }
-      return false;
+  if (!ode_humanoid_sim::waitForTransform(tf_buffer_, parent, child, stamp, quiet ? timeout : tf_timeout_, &error)) {
+    if (quiet) return false;
+    // (Throttled in wall time: sim time may stand still.)
+    static ros::WallTime last;
+    if ((ros::WallTime::now() - last).toSec() > 5.0) {
+      last = ros::WallTime::now();
+      ROS_WARN("anchoring: no transform %s -> %s at %.3f: %s", parent.c_str(), child.c_str(), stamp.toSec(), error.c_str());
     }
-    ros::WallDuration(0.001).sleep();
+    return false;
   }
   *pose = fromMsg(tf_buffer_.lookupTransform(parent, child, stamp).transform);
   return true;
-}
-
-void AnchoringRos::acknowledge(const ros::Time& stamp) {
-  ril_msgs::FrameAck ack;
-  ack.stamp = stamp;
-  ack.consumer = consumer_;
-  ack_pub_.publish(ack);
 }
 
 void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_msgs::ImageConstPtr& right,
@@ -305,13 +292,13 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
     frame.right = imageOf(*right);
   } catch (const std::exception& e) {
     ROS_ERROR_THROTTLE(5.0, "anchoring: %s; frame skipped", e.what());
-    acknowledge(stamp);
+    ack_.acknowledge(stamp);
     return;
   }
   frame.camera = cameraFromInfo(*left_info, *right_info);
   if (!frame.camera.valid() || frame.left.size() != frame.right.size() || frame.left.cols != frame.camera.width) {
     ROS_ERROR_THROTTLE(5.0, "anchoring: camera_info does not describe a rectified pair of these images; frame skipped");
-    acknowledge(stamp);
+    ack_.acknowledge(stamp);
     return;
   }
   frame.time = stamp.toSec();
@@ -364,7 +351,7 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
     anchors_pub_.publish(am);
     if (publish_tf_ && !frames.empty()) tf_broadcaster_.sendTransform(frames);
   }
-  acknowledge(stamp);
+  ack_.acknowledge(stamp);
 }
 
 bool AnchoringRos::onQuery(ril_msgs::QueryLandmark::Request& req, ril_msgs::QueryLandmark::Response& res) {

@@ -25,6 +25,7 @@
 #include "footstep_planner/collision.h"
 #include "footstep_planner/footstep_search.h"
 #include "footstep_planner/plan_execution.h"
+#include "ode_humanoid_sim/lock_step_consumer.h"
 
 namespace footstep_planner {
 
@@ -84,7 +85,6 @@ class FootstepPlannerRos {
   bool execute_approximate_;
   bool lock_step_, wait_for_map_;
   int replan_lead_;  // steps between the next one not started and where a re-plan takes over
-  std::string consumer_;
 
   FootstepPlanner planner_;
   FootChecker feet_;
@@ -106,7 +106,8 @@ class FootstepPlannerRos {
   ros::Subscriber goal_sub_, grid_sub_, status_sub_, executed_sub_, frame_sub_;
   ros::CallbackQueue grid_queue_;  // obstacle_grid alone: a plan can wait for its frame's grid
   ros::WallTimer grid_timer_;      // serves grid_queue_ from the node's queue
-  ros::Publisher plan_pub_, path_pub_, status_pub_, ack_pub_;
+  ros::Publisher plan_pub_, path_pub_, status_pub_;
+  ode_humanoid_sim::FrameAcknowledger ack_;
   ros::ServiceServer plan_srv_;
   ros::ServiceClient execute_client_;
 };

@@ -8,7 +8,6 @@
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
 #include <nav_msgs/OccupancyGrid.h>
-#include <ril_msgs/FrameAck.h>
 #include <ril_msgs/Octomap.h>
 #include <ril_msgs/SaveOctomap.h>
 #include <ros/ros.h>
@@ -23,6 +22,7 @@
 #include "footstep_planner/ground_markings.h"
 #include "footstep_planner/obstacle_map.h"
 #include "footstep_planner/stereo_points.h"
+#include "ode_humanoid_sim/lock_step_consumer.h"
 
 namespace footstep_planner {
 
@@ -52,10 +52,9 @@ class ObstacleMapRos {
   bool cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose);
   void publish(const ros::TimerEvent&);
   bool onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res);
-  void acknowledge(const ros::Time& stamp);
   void publishFrameGrid(const ros::Time& stamp);
 
-  std::string odom_frame_, consumer_;
+  std::string odom_frame_;
   double tf_timeout_ = 0.5;  // s, wall
   int insert_every_ = 1;
   long frames_ = 0;
@@ -74,7 +73,8 @@ class ObstacleMapRos {
   message_filters::Subscriber<sensor_msgs::Image> left_sub_, right_sub_;
   message_filters::Subscriber<sensor_msgs::CameraInfo> left_info_sub_, right_info_sub_;
   std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
-  ros::Publisher octomap_pub_, grid_pub_, markings_pub_, ack_pub_;
+  ros::Publisher octomap_pub_, grid_pub_, markings_pub_;
+  ode_humanoid_sim::FrameAcknowledger ack_;
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_;
 };

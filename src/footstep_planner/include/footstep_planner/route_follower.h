@@ -72,9 +72,11 @@ struct FollowerOptions {
   // Or between its kerb lines (the ground markings grid): marking cells up to kerb_search (m)
   // to either side, centre_from..centre_to ahead; a line is marking cells at one distance from
   // the street line (within a cell or two) along at least kerb_min_length (m), and two lines
-  // kerb_gap_min..max (m) apart are the street's kerbs.
-  double kerb_search = 0.8, kerb_min_length = 0.4;
-  double kerb_gap_min = 0.65, kerb_gap_max = 0.9;
+  // kerb_gap_min..max (m) apart whose middle lies within kerb_max_shift (m) of the street line
+  // are the street's kerbs (of several such pairs, the one nearest the line): other lines
+  // along the street (a parking lot's border, beyond the pavement) do not lead it astray.
+  double kerb_search = 0.8, kerb_min_length = 0.4, kerb_max_shift = 0.25;
+  double kerb_gap_min = 0.7, kerb_gap_max = 0.82;
   double crossroads_range = 3.0;  // m: with no kerbs in sight, centred on a crossroads this near ahead (else on the fronts)
   double goal_clearance = 0.2;    // m: a goal is moved sideways until the grid is free this far around it
   double goal_sidestep = 0.3;     // m: by this much at most

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "footstep_planner/route_follower.h"
+#include "ode_humanoid_sim/lock_step_consumer.h"
 
 namespace footstep_planner {
 
@@ -77,7 +78,6 @@ class RouteFollowerRos {
   bool sendGoal(const Pose2& goal, const ros::Time& stamp);
   void end(bool success, const std::string& reason);
   void stopWalking();
-  void acknowledge(const ros::Time& stamp);
 
   FollowerOptions options_;
   std::string frame_;
@@ -85,7 +85,6 @@ class RouteFollowerRos {
   bool lock_step_;
   bool wait_for_map_;  // a frame's anchors are acted on with the same frame's grid
   bool replay_;        // a recorded run played back: no goals sent, nothing stopped
-  std::string consumer_;
 
   Server server_;
   std::optional<RouteFollower> follower_;
@@ -104,7 +103,8 @@ class RouteFollowerRos {
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
 
-  ros::Publisher route_pub_, ack_pub_;
+  ros::Publisher route_pub_;
+  ode_humanoid_sim::FrameAcknowledger ack_;  // lock-step only
   ros::Subscriber route_sub_, anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_, markings_sub_;
   ros::ServiceClient plan_client_, stop_client_;
   ros::WallTimer interpreter_timer_;

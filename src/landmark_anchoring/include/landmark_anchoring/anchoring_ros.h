@@ -8,7 +8,6 @@
 #include <message_filters/sync_policies/exact_time.h>
 #include <message_filters/synchronizer.h>
 #include <ril_msgs/Anchors.h>
-#include <ril_msgs/FrameAck.h>
 #include <ril_msgs/Percepts.h>
 #include <ril_msgs/QueryLandmark.h>
 #include <ril_msgs/SymbolicRoute.h>
@@ -29,6 +28,7 @@
 
 #include "landmark_anchoring/anchoring.h"
 #include "landmark_anchoring/recognition.h"
+#include "ode_humanoid_sim/lock_step_consumer.h"
 
 namespace landmark_anchoring {
 
@@ -64,9 +64,8 @@ class AnchoringRos {
   // odom-style lookup waiting up to ~tf_timeout (warns on failure), or `timeout` s (quietly).
   bool lookup(const std::string& parent, const std::string& child, const ros::Time& stamp, Eigen::Isometry3d* pose,
               double timeout = -1);
-  void acknowledge(const ros::Time& stamp);
 
-  std::string odom_frame_, base_frame_, frame_prefix_, consumer_;
+  std::string odom_frame_, base_frame_, frame_prefix_;
   double tf_timeout_ = 0.5;  // s, wall time
   bool reproducible_ = false;
   double state_period_ = 0.01;  // s of sim time between the robot's published poses
@@ -90,7 +89,8 @@ class AnchoringRos {
   std::deque<ros::Time> base_stamps_, joint_stamps_;
   ros::CallbackQueue tf_queue_;
   std::unique_ptr<ros::AsyncSpinner> tf_spinner_;
-  ros::Publisher percepts_pub_, anchors_pub_, ack_pub_;
+  ros::Publisher percepts_pub_, anchors_pub_;
+  ode_humanoid_sim::FrameAcknowledger ack_;
   ros::ServiceServer query_srv_;
 };
 
