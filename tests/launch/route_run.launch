@@ -28,5 +28,6 @@
     <param name="route_meta" value="$(arg meta)"/>
     <param name="route_file" value="$(arg route)"/>
     <param name="unrecognisable" value="$(arg unrecognisable)"/>
+    <param name="output_dir" value="$(arg output_dir)"/>
   </test>
 </launch>

@@ -4,21 +4,28 @@
 and the world file (tests/scripts/city_judge.py): the robot ends at the destination by
 CITY.md's criterion, never falls, its trajectory and its soles touch no building or obstacle,
 and the follower reports what the route's metadata says it must (a fallback, a wrong
-instruction). A route to be refused must be refused before the robot moves.
+instruction). A route to be refused must be refused before the robot moves. The run's report
+(route_report: summary.json, report.png, topological_map.png in ~output_dir) must be written,
+and say what the result says.
 
 The test is the follow_route client: it sends the route file's text as the goal and gets the
 result itself (a refused route's result comes at once).
 
 Private parameters: ~route_meta (tests/data/routes/NAME.yaml, from the repository root or
 absolute), ~route_file (the route sent), ~unrecognisable (the metadata's `unrecognisable` run:
-its expectations), ~timeout (s of wall time for the result)."""
+its expectations), ~timeout (s of wall time for the result), ~output_dir (route_demo's) and
+~report_timeout (s of wall time for its report after the result), ~report_node (route_report's
+name: the route is sent once it listens to the result, which a refused route gets at once)."""
 import math
 import os
 import sys
+import json
 import threading
+import time
 import unittest
 
 import actionlib
+import rosgraph
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped
@@ -50,6 +57,7 @@ class RouteRunTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("route_run_test")
+        cls.started = time.time()
         path = rospy.get_param("~route_meta")
         if not os.path.isabs(path):
             path = os.path.join(str(city_judge.ROOT), path)
@@ -69,11 +77,34 @@ class RouteRunTest(unittest.TestCase):
             text = f.read()
         cls.client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
         cls.client.wait_for_server()  # (sim time stands still until the route starts: no timeout in it)
+        cls.wait_for_listener("/follow_route/result", rospy.get_param("~report_node", "/route_report"), 60.0)
         cls.client.send_goal(FollowRouteGoal(route_text=text), done_cb=cls.on_done)
         with cls.cond:
             cls.cond.wait_for(lambda: cls.result is not None or rospy.is_shutdown(), cls.timeout)
             # A route refused at once: the latched pose may come after its result.
             cls.cond.wait_for(lambda: cls.truth or rospy.is_shutdown(), 10.0)
+        # The report is written after the result; the test's end would stop its writer.
+        cls.output_dir = rospy.get_param("~output_dir")
+        until = time.monotonic() + rospy.get_param("~report_timeout", 120.0)
+        while cls.result is not None and not cls.fresh("summary.json") and time.monotonic() < until:
+            time.sleep(0.2)
+
+    @staticmethod
+    def wait_for_listener(topic, node, seconds):
+        """Waits up to `seconds` of wall time until `node` subscribes to `topic`."""
+        master = rosgraph.Master(rospy.get_name())
+        until = time.monotonic() + seconds
+        while time.monotonic() < until and not rospy.is_shutdown():
+            _, subscribers, _ = master.getSystemState()
+            if any(t == topic and node in nodes for t, nodes in subscribers):
+                return
+            time.sleep(0.1)
+
+    @classmethod
+    def fresh(cls, name):
+        """Whether the output folder holds `name`, written by this run."""
+        path = os.path.join(cls.output_dir, name)
+        return os.path.exists(path) and os.path.getmtime(path) >= cls.started
 
     @classmethod
     def on_truth(cls, msg):
@@ -130,6 +161,15 @@ class RouteRunTest(unittest.TestCase):
                 x, y, math.degrees(yaw), "; ".join(why), self.text()))
         touched = city_judge.collisions([(x, y) for x, y, _ in truth]) + city_judge.collisions(soles)
         self.assertEqual(touched, [], "touched: %s" % touched)
+
+    def test_report(self):
+        self.assertIsNotNone(self.result)
+        for name in ("summary.json", "report.png", "topological_map.png"):
+            self.assertTrue(self.fresh(name), "%s not written into %s" % (name, self.output_dir))
+        with open(os.path.join(self.output_dir, "summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual(summary["success"], self.result.success, summary.get("reason"))
+        self.assertEqual(summary["reason"], self.result.reason)
         for report in self.expect.get("reports", []):
             ok, why = reported(report, self.result, self.expect)
             self.assertTrue(ok, "%s: %s\n%s" % (report, why, self.text()))
