@@ -188,6 +188,16 @@ class StateTable {
     return &slots_[i];
   }
 
+  // Cache hints ahead of find(): the slot of `key`, then the node it holds (if it is filled by
+  // then). The search asks for a state's 10-20 successors at once: their lookups, each a cache
+  // miss into tables of megabytes, overlap instead of waiting for each other.
+  void prefetchSlot(uint64_t key) const { __builtin_prefetch(&slots_[slot(key)]); }
+  template <typename T>
+  void prefetchNode(uint64_t key, const T* nodes) const {
+    const int32_t v = slots_[slot(key)];
+    if (v >= 0) __builtin_prefetch(nodes + v);
+  }
+
  private:
   size_t slot(uint64_t key) const { return (key * 0x9E3779B97F4A7C15ull >> 20) & (slots_.size() - 1); }
   template <typename KeyOf>
@@ -214,12 +224,16 @@ struct OpenEntry {
   float g;
   int32_t node;
 };
-// std::push_heap keeps the largest on top: "less" is "comes later".
-bool later(const OpenEntry& a, const OpenEntry& b) {
-  if (a.f != b.f) return a.f > b.f;
-  if (a.g != b.g) return a.g < b.g;
-  return a.node > b.node;
-}
+// std::push_heap keeps the largest on top: "less" is "comes later". A function object, so that
+// the heap's code inlines it (a function pointer is called at every comparison).
+struct Later {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    if (a.g != b.g) return a.g < b.g;
+    return a.node > b.node;
+  }
+};
+constexpr Later later;
 
 }  // namespace
 
@@ -651,10 +665,11 @@ struct FootstepPlanner::Impl {
         }
       } else {
         const int ix = nodes[s].ix, iy = nodes[s].iy, bin = nodes[s].bin;
-        for (const Successor& d : table[int(foot)][bin]) {
-          const int nb = ((bin + d.dbin) % o.num_angle_bins + o.num_angle_bins) % o.num_angle_bins;
-          relax(state(ix + d.dix, iy + d.diy, nb, swing, goal), d.cost);
-        }
+        const std::vector<Successor>& steps = table[int(foot)][bin];
+        const auto key = [&](const Successor& d) { return stateKey(ix + d.dix, iy + d.diy, wrapBin(bin + d.dbin), swing); };
+        for (const Successor& d : steps) index.prefetchSlot(key(d));
+        for (const Successor& d : steps) index.prefetchNode(key(d), nodes.data());
+        for (const Successor& d : steps) relax(state(ix + d.dix, iy + d.diy, wrapBin(bin + d.dbin), swing, goal), d.cost);
       }
     }
     return Stop::kDone;
