@@ -14,6 +14,20 @@ import yaml
 TARGET_FIRST_MS = 10.0
 TARGET_CONVERGED_MS = 500.0
 TARGET_MEMORY_MB = 50.0
+DEFAULT_SET = pathlib.Path(__file__).resolve().parent.parent / "config" / "footsteps_asimo.yaml"
+
+
+def with_options(set_file, options, out):
+    """The footstep set's file with the benchmark's options set over it (nested keys; a flat
+    "a/b" key of the file that names the same option is replaced too), written to `out`."""
+    doc = yaml.safe_load(set_file.read_text()) or {}
+    for section, values in options.items():
+        for key, value in values.items():
+            doc.pop("%s/%s" % (section, key), None)
+            doc.setdefault(section, {})[key] = value
+    out.write_text("# %s with the benchmark's options (queries.yaml) over it\n%s" % (
+        set_file, yaml.safe_dump(doc, sort_keys=False)))
+    return out
 
 
 def main():
@@ -23,7 +37,10 @@ def main():
                         help="devel/lib/footstep_planner with plan_footsteps and make_test_maps")
     parser.add_argument("--out", type=pathlib.Path, required=True, help="maps, JSON and PNGs go here")
     parser.add_argument("--queries", type=pathlib.Path, default=here / "queries.yaml")
-    parser.add_argument("--footsteps", help="footstep set (default: plan_footsteps' own, ASIMO-like)")
+    parser.add_argument("--footsteps", type=pathlib.Path, default=DEFAULT_SET,
+                        help="footstep set (default: config/footsteps_asimo.yaml, plan_footsteps' own)")
+    parser.add_argument("--set-options", action="store_true",
+                        help="plan with the set's file as it is, without the options of the queries file")
     parser.add_argument("--budget", type=float, default=7.0,
                         help="time budget per query in s (default 7, the reference planner's)")
     parser.add_argument("--prefix", default="", help="command put before each run, e.g. 'taskset -c 0'")
@@ -31,16 +48,23 @@ def main():
 
     maps = args.out / "maps"
     subprocess.run([str(args.devel / "make_test_maps"), str(maps)], check=True, stdout=subprocess.DEVNULL)
-    queries = yaml.safe_load(args.queries.read_text())["queries"]
+    bench = yaml.safe_load(args.queries.read_text())
+    queries = bench["queries"]
+    footsteps = args.footsteps
+    if bench.get("options") and not args.set_options:
+        args.out.mkdir(parents=True, exist_ok=True)
+        footsteps = with_options(args.footsteps, bench["options"], args.out / "footsteps.yaml")
+    print("footstep set: %s%s" % (args.footsteps, "" if footsteps == args.footsteps else
+                                  ", with %s" % json.dumps(bench["options"], separators=(", ", ": "))))
+    print()
     rows = []
     for q in queries:
         out_json = args.out / (q["name"] + ".json")
         cmd = args.prefix.split() + [
             str(args.devel / "plan_footsteps"), "--map", str(maps / (q["map"] + ".yaml")),
             "--start", ",".join(map(str, q["start"])), "--goal", ",".join(map(str, q["goal"])),
-            "--budget", str(args.budget), "--json", str(out_json), "--png", str(args.out / (q["name"] + ".png"))]
-        if args.footsteps:
-            cmd += ["--footsteps", args.footsteps]
+            "--budget", str(args.budget), "--json", str(out_json), "--png", str(args.out / (q["name"] + ".png")),
+            "--footsteps", str(footsteps)]
         run = subprocess.run(cmd, capture_output=True, text=True)
         if run.returncode == 2 or not out_json.exists():
             sys.exit("plan_bench: %s failed:\n%s%s" % (" ".join(cmd), run.stdout, run.stderr))

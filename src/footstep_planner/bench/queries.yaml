@@ -3,6 +3,17 @@
 # map_server maps, 1 cm cells, 4 m x 4 m). start and goal are body poses [x, y, yaw]: the
 # mid-point of the soles and their heading (m, m, rad) in the map's frame (the city patch is in
 # CITY.md's world frame).
+#
+# options: planner options that the benchmark sets over the footstep set's file (plan_bench.py
+# writes the combined file to its --out directory and plans with it; --set-options plans with
+# the file as it is). The state lattice is 2 cm / 32 heading bins instead of the ASIMO file's
+# 1 cm / 64 (humanoid_navigation's values): the feet are still checked on the 1 cm map, the
+# steps are snapped to the coarser grid (within the step bounds) and states closer than a cell
+# and a bin are one. On it ARA* reaches epsilon 1 on every query (docs/benchmarks.md, "Footstep
+# planner"); 800000 states keep a search under ~30 MB.
+options:
+  accuracy: {cell_size: 0.02, num_angle_bins: 32}
+  search: {max_states: 800000}
 queries:
   # the U-shaped 0.8 m corridor: one leg, and all three legs (two 90-degree bends)
   - {name: corridor_leg, map: corridor, start: [0.5, 0.5, 1.5708], goal: [0.5, 3.3, 1.5708]}
