@@ -10,10 +10,11 @@
 # 1 cm / 64 (humanoid_navigation's values): the feet are still checked on the 1 cm map, the
 # steps are snapped to the coarser grid (within the step bounds) and states closer than a cell
 # and a bin are one. On it ARA* reaches epsilon 1 on every query (docs/benchmarks.md, "Footstep
-# planner"); 800000 states keep a search under ~30 MB.
+# planner"). 650000 states let the longest query, corridor_u, converge (it needs 600000-650000);
+# a search that uses them all peaks at 52-54 MB (the process), one that converges before at <= 47.
 options:
   accuracy: {cell_size: 0.02, num_angle_bins: 32}
-  search: {max_states: 800000}
+  search: {max_states: 650000}
 queries:
   # the U-shaped 0.8 m corridor: one leg, and all three legs (two 90-degree bends)
   - {name: corridor_leg, map: corridor, start: [0.5, 0.5, 1.5708], goal: [0.5, 3.3, 1.5708]}

@@ -845,6 +845,9 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     m.nodes.clear();
     m.nodes.reserve(size_t(o.max_states) + 64);  // no reallocation peak
     m.heap.clear();
+    // Nor of the open list's (a state re-entered when improved): pages reserved but not yet
+    // written are not resident.
+    m.heap.reserve(2 * size_t(o.max_states));
     m.start_poses.clear();
     m.goal_sole[0] = standingSole(goal, Foot::kLeft);
     m.goal_sole[1] = standingSole(goal, Foot::kRight);
