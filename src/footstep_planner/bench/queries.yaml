@@ -11,7 +11,7 @@
 # steps are snapped to the coarser grid (within the step bounds) and states closer than a cell
 # and a bin are one. On it ARA* reaches epsilon 1 on every query (docs/benchmarks.md, "Footstep
 # planner"). 650000 states let the longest query, corridor_u, converge (it needs 600000-650000);
-# a search that uses them all peaks at 52-54 MB (the process), one that converges before at <= 47.
+# a search that uses them all peaks at 48-54 MB (the process), one that converges before at <= 47.
 options:
   accuracy: {cell_size: 0.02, num_angle_bins: 32}
   search: {max_states: 650000}
