@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +24,29 @@ void validate(const GroundMarkingOptions& o) {
 }
 
 GroundMarkings::GroundMarkings(const GroundMarkingOptions& options) : options_(options) { validate(options_); }
+
+void GroundMarkings::clear() {
+  cells_.clear();
+  width_ = height_ = 0;
+}
+
+GroundMarkings::Counts& GroundMarkings::at(int ix, int iy) {
+  if (ix < x0_ || iy < y0_ || ix >= x0_ + width_ || iy >= y0_ + height_) {
+    constexpr int kMargin = 64;  // cells
+    const bool empty = width_ == 0;
+    const int x0 = empty ? ix - kMargin : std::min(x0_, ix - kMargin);
+    const int y0 = empty ? iy - kMargin : std::min(y0_, iy - kMargin);
+    const int x1 = empty ? ix + kMargin : std::max(x0_ + width_ - 1, ix + kMargin);
+    const int y1 = empty ? iy + kMargin : std::max(y0_ + height_ - 1, iy + kMargin);
+    const int w = x1 - x0 + 1;
+    std::vector<Counts> grown(size_t(w) * (y1 - y0 + 1));
+    for (int y = 0; y < height_; ++y)
+      std::copy_n(cells_.begin() + size_t(y) * width_, width_, grown.begin() + size_t(y0_ + y - y0) * w + (x0_ - x0));
+    cells_.swap(grown);
+    x0_ = x0, y0_ = y0, width_ = w, height_ = y1 - y0 + 1;
+  }
+  return cells_[size_t(iy - y0_) * width_ + (ix - x0_)];
+}
 
 MarkingStats GroundMarkings::insert(const cv::Mat& left_rgb, const cv::Mat& disparity, const StereoCamera& camera,
                                     const Eigen::Isometry3d& left_in_odom) {
@@ -49,7 +71,7 @@ MarkingStats GroundMarkings::insert(const cv::Mat& left_rgb, const cv::Mat& disp
       const double t = -eye.z() / ray.z();
       if (std::abs(d - fb / t) > options_.disparity_tolerance || t * ray.norm() > options_.max_range) continue;
       const Eigen::Vector3d p = eye + t * ray;
-      Counts& c = cells_[key(static_cast<int>(std::floor(p.x() / r)), static_cast<int>(std::floor(p.y() / r)))];
+      Counts& c = at(static_cast<int>(std::floor(p.x() / r)), static_cast<int>(std::floor(p.y() / r)));
       ++c.ground;
       ++stats.ground_pixels;
       const cv::Vec3b& px = hsv.at<cv::Vec3b>(v, u);
@@ -62,19 +84,13 @@ MarkingStats GroundMarkings::insert(const cv::Mat& left_rgb, const cv::Mat& disp
 }
 
 OccupancyGrid GroundMarkings::grid() const {
-  if (cells_.empty()) return {};
-  int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = std::numeric_limits<int>::min(), y1 = x1;
-  const auto cellOf = [](uint64_t k) { return std::make_pair(int32_t(uint32_t(k >> 32)), int32_t(uint32_t(k))); };
-  for (const auto& [k, c] : cells_) {
-    const auto [ix, iy] = cellOf(k);
-    x0 = std::min(x0, ix), x1 = std::max(x1, ix), y0 = std::min(y0, iy), y1 = std::max(y1, iy);
-  }
   const double r = options_.resolution;
-  OccupancyGrid g(x1 - x0 + 1, y1 - y0 + 1, r, x0 * r, y0 * r, OccupancyGrid::kUnknown);
-  for (const auto& [k, c] : cells_) {
-    const auto [ix, iy] = cellOf(k);
+  OccupancyGrid g(width_, height_, r, x0_ * r, y0_ * r, OccupancyGrid::kUnknown);
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    const Counts& c = cells_[i];
+    if (c.ground == 0) continue;
     const bool marking = c.marking >= uint32_t(options_.min_hits) && c.marking >= options_.min_share * c.ground;
-    g.at(ix - x0, iy - y0) = marking ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+    g.cells[i] = marking ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
   }
   return g;
 }

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <string>
 
+#include "footstep_planner/ground_markings.h"
 #include "footstep_planner/obstacle_map.h"
 #include "footstep_planner/stereo_points.h"
 #include "ode_humanoid_sim/input_error.h"
@@ -237,4 +238,52 @@ TEST(StereoPoints, DisparityIsTriangulatedAndMovedIntoOdom) {
   EXPECT_THROW(stereo.disparity(cv::Mat(5, 5, CV_8UC1), cv::Mat(6, 5, CV_8UC1)), std::invalid_argument);
   o.num_disparities = 20;
   EXPECT_THROW(footstep_planner::StereoPoints{o}, std::invalid_argument);
+}
+
+// Ground markings from a camera 0.5 m above flat ground looking straight down (optical x along
+// world x, y along -y): a light stripe |y - 0.1| < 0.02 m on grey ground, and a light patch in
+// the image's corner whose disparity is 0.3 m nearer than the ground (something standing on
+// it). Shot from x = 0 and x = 3 m: the second frame grows the grid and keeps the first.
+TEST(GroundMarkings, LightGroundPixelsAreMarkingsWhereTheirRaysMeetTheGround) {
+  footstep_planner::StereoCamera cam;
+  cam.width = 320, cam.height = 240, cam.fx = cam.fy = 200, cam.cx = 160, cam.cy = 120, cam.baseline = 0.06;
+  const double h = 0.5;
+  footstep_planner::GroundMarkings markings;
+  for (const double eye_x : {0.0, 3.0}) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+    pose.translation() = Eigen::Vector3d(eye_x, 0, h);
+    cv::Mat rgb(cam.height, cam.width, CV_8UC3, cv::Scalar(100, 100, 100));
+    cv::Mat disparity(cam.height, cam.width, CV_32F, cv::Scalar(cam.fx * cam.baseline / h));
+    for (int v = 0; v < cam.height; ++v)
+      for (int u = 0; u < cam.width; ++u) {
+        const double y = -(v - cam.cy) / cam.fy * h;
+        if (std::abs(y - 0.1) < 0.02) rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(230, 230, 230);
+        if (u < 40 && v < 40) {
+          rgb.at<cv::Vec3b>(v, u) = cv::Vec3b(240, 240, 240);
+          disparity.at<float>(v, u) = static_cast<float>(cam.fx * cam.baseline / (h - 0.3));
+        }
+      }
+    const footstep_planner::MarkingStats s = markings.insert(rgb, disparity, cam, pose);
+    EXPECT_EQ(s.ground_pixels, size_t(cam.width * cam.height - 40 * 40));
+  }
+  const OccupancyGrid g = markings.grid();
+  int stripe = 0, stripe_marked = 0, beside = 0, beside_marked = 0, corner_marked = 0;
+  for (const double eye_x : {0.0, 3.0})
+    for (double x = eye_x - 0.3; x <= eye_x + 0.3; x += 0.02)
+      for (double y = -0.25; y <= 0.25; y += 0.02) {
+        const int c = cellAt(g, x + 0.01, y + 0.01);
+        const double cy = std::floor((y + 0.01) / 0.02) * 0.02 + 0.01;  // the cell's centre
+        if (std::abs(cy - 0.1) < 0.01) ++stripe, stripe_marked += c == OccupancyGrid::kOccupied;
+        if (std::abs(cy - 0.1) > 0.04) ++beside, beside_marked += c != OccupancyGrid::kFree;
+      }
+  // The corner patch (image u, v < 40: the ground at x - eye in [-0.4, -0.3], y in [0.2, 0.3]
+  // behind it): its pixels are not ground, so those cells are not seen.
+  for (const double eye_x : {0.0, 3.0})
+    for (double x = eye_x - 0.39; x < eye_x - 0.32; x += 0.02)
+      for (double y = 0.23; y < 0.29; y += 0.02) corner_marked += cellAt(g, x, y) != OccupancyGrid::kUnknown;
+  EXPECT_EQ(stripe_marked, stripe);
+  EXPECT_EQ(beside_marked, 0) << "of " << beside;
+  EXPECT_EQ(corner_marked, 0);
+  EXPECT_EQ(cellAt(g, 1.5, 0.1), OccupancyGrid::kUnknown);  // between the two views
 }

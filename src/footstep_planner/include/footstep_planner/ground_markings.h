@@ -12,7 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
+#include <vector>
 
 #include "footstep_planner/grid_map.h"
 #include "footstep_planner/stereo_points.h"
@@ -52,20 +52,25 @@ class GroundMarkings {
                       const Eigen::Isometry3d& left_in_odom);
 
   // The cells seen: kOccupied a marking, kFree ground without one, kUnknown not seen; covering
-  // every cell seen (aligned with multiples of the resolution). Nothing seen: a 0 x 0 grid.
+  // every cell seen and a margin (aligned with multiples of the resolution). Nothing seen: a
+  // 0 x 0 grid.
   OccupancyGrid grid() const;
 
   const GroundMarkingOptions& options() const { return options_; }
-  void clear() { cells_.clear(); }
+  void clear();
 
  private:
   struct Counts {
     uint32_t ground = 0, marking = 0;
   };
-  static uint64_t key(int ix, int iy) { return uint64_t(uint32_t(ix)) << 32 | uint32_t(iy); }
+  // The counts of cell (ix, iy) (the cell of point (ix r, iy r)), the array grown to hold it.
+  Counts& at(int ix, int iy);
 
   GroundMarkingOptions options_;
-  std::unordered_map<uint64_t, Counts> cells_;
+  // A dense array over the cells seen so far, grown by a margin when a pixel lands outside (a
+  // grid of the whole city at 2 cm is a few MB, read in one pass for every frame's grid).
+  int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;  // cells: the array's corner and size
+  std::vector<Counts> cells_;
 };
 
 }  // namespace footstep_planner
