@@ -85,24 +85,26 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   insert_every_ = positive(pnh, "insert_every", 1);
   grid_every_frame_ = pnh.param("grid_every_frame", false);
 
+  // Each option's private parameter, its default the option's own.
+  const auto read = [&pnh](const char* name, auto* value) { *value = pnh.param(name, *value); };
   StereoOptions so;
-  so.num_disparities = pnh.param("num_disparities", so.num_disparities);
-  so.block_size = pnh.param("block_size", so.block_size);
-  so.uniqueness_ratio = pnh.param("uniqueness_ratio", so.uniqueness_ratio);
-  so.min_texture = pnh.param("min_texture", so.min_texture);
-  so.min_depth = pnh.param("min_depth", so.min_depth);
-  so.max_depth = pnh.param("max_depth", so.max_depth);
-  so.stride = pnh.param("stride", so.stride);
+  read("num_disparities", &so.num_disparities);
+  read("block_size", &so.block_size);
+  read("uniqueness_ratio", &so.uniqueness_ratio);
+  read("min_texture", &so.min_texture);
+  read("min_depth", &so.min_depth);
+  read("max_depth", &so.max_depth);
+  read("stride", &so.stride);
   stereo_ = std::make_unique<StereoPoints>(so);  // validates
 
   ObstacleMapOptions mo;
-  mo.resolution = pnh.param("resolution", mo.resolution);
-  mo.max_range = pnh.param("max_range", mo.max_range);
-  mo.ground_height = pnh.param("ground_height", mo.ground_height);
-  mo.discretize = pnh.param("discretize", mo.discretize);
-  mo.prob_hit = pnh.param("prob_hit", mo.prob_hit);
-  mo.prob_miss = pnh.param("prob_miss", mo.prob_miss);
-  mo.occupancy_threshold = pnh.param("occupancy_threshold", mo.occupancy_threshold);
+  read("resolution", &mo.resolution);
+  read("max_range", &mo.max_range);
+  read("ground_height", &mo.ground_height);
+  read("discretize", &mo.discretize);
+  read("prob_hit", &mo.prob_hit);
+  read("prob_miss", &mo.prob_miss);
+  read("occupancy_threshold", &mo.occupancy_threshold);
   map_ = std::make_unique<ObstacleMap>(mo);
   const std::string prior = pnh.param<std::string>("prior_map", "");
   if (!prior.empty()) {
@@ -111,14 +113,14 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
              map_->tree().getResolution());
   }
   GroundMarkingOptions go;
-  go.resolution = pnh.param("marking_resolution", go.resolution);
-  go.max_range = pnh.param("marking_max_range", go.max_range);
-  go.min_value = pnh.param("marking_min_value", go.min_value);
-  go.max_saturation = pnh.param("marking_max_saturation", go.max_saturation);
-  go.disparity_tolerance = pnh.param("marking_disparity_tolerance", go.disparity_tolerance);
-  go.stride = pnh.param("marking_stride", go.stride);
-  go.min_hits = pnh.param("marking_min_hits", go.min_hits);
-  go.min_share = pnh.param("marking_min_share", go.min_share);
+  read("marking_resolution", &go.resolution);
+  read("marking_max_range", &go.max_range);
+  read("marking_min_value", &go.min_value);
+  read("marking_max_saturation", &go.max_saturation);
+  read("marking_disparity_tolerance", &go.disparity_tolerance);
+  read("marking_stride", &go.stride);
+  read("marking_min_hits", &go.min_hits);
+  read("marking_min_share", &go.min_share);
   markings_ = std::make_unique<GroundMarkings>(go);  // validates
   projection_.min_height = pnh.param("min_obstacle_height", projection_.min_height);
   projection_.max_height = pnh.param("max_obstacle_height", projection_.max_height);
