@@ -45,7 +45,8 @@ target_include_directories(footstep_planner_maps PUBLIC include ${ode_humanoid_s
 target_link_libraries(footstep_planner_maps opencv_core opencv_imgproc PNG::PNG yaml-cpp)
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
-add_library(footstep_planner src/footstep_set.cpp src/collision.cpp src/body_path.cpp src/footstep_search.cpp)
+add_library(footstep_planner src/footstep_set.cpp src/collision.cpp src/body_path.cpp src/footstep_search.cpp
+            src/plan_refinement.cpp)
 target_include_directories(footstep_planner PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(footstep_planner footstep_planner_maps ${STEP_LIBRARY} ${OMPL_LIBRARIES} yaml-cpp)
 

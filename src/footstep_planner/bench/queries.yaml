@@ -14,7 +14,7 @@
 # a search that uses them all peaks at 48-54 MB (the process), one that converges before at <= 47.
 options:
   accuracy: {cell_size: 0.02, num_angle_bins: 32}
-  search: {max_states: 650000}
+  search: {max_states: 650000, refine: true}
 queries:
   # the U-shaped 0.8 m corridor: one leg, and all three legs (two 90-degree bends)
   - {name: corridor_leg, map: corridor, start: [0.5, 0.5, 1.5708], goal: [0.5, 3.3, 1.5708]}

@@ -58,10 +58,21 @@ search:
   # (same inputs, same plan on any machine) for callers in lock-step with a simulation: it ends
   # the search like the time budget, whichever binds first; default: 0
   max_expansions: 0
+  # a search that max_expansions ended before any plan goes on, once, to this many times the
+  # limit (fine turns around an obstacle may need more; the expansions are the same as those of a
+  # search begun with the larger limit); 1: no retry; default: 1
+  max_expansions_retry: 4
   heuristic_cell_size: 0.04        # grid of the 2-D Dijkstra heuristic, m; default: 0.04
   # false: search without a heuristic (Dijkstra; exact, slow: for tests and for measuring the
   # heuristic); default: true
   heuristic: true
+  # refine the plan off the lattice (include/footstep_planner/plan_refinement.h): the same start
+  # and closing stance, each sole moved (and pairs of steps dropped) while the plan gets cheaper,
+  # every changed step checked against the bounds; false: the lattice's steps as searched.
+  # Off for this robot: its walking controller needs the set's kinds of steps (turns made
+  # standing, see footsteps:), and refined steps turn while walking on, within the bounds: the
+  # robot fell in the re-planning rostest and a route run with them; default: false
+  refine: false
 
 # --- goal: the body pose (mid-point of the soles, heading); if its stance is not free, the
 #     nearest free stance within the tolerance stands in. ---

@@ -268,14 +268,6 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     request.goal = *goal_;
     request.first_foot = stance.first_foot;
     out.result = planner_.plan(*distanceMap(midpoint(stance.left, stance.right), *goal_), request);
-    // Bounded by expansions (lock-step): a plan that found nothing within them may need more
-    // (fine turns around an obstacle); once, with four times as many. Plans that do find one
-    // are the same as ever.
-    const long limit = planner_.options().max_expansions;
-    if (out.result.status == PlanStatus::kTimeout && out.result.steps.empty() && limit > 0) {
-      request.max_expansions = 4 * limit;
-      out.result = planner_.plan(*distanceMap(midpoint(stance.left, stance.right), *goal_), request);
-    }
     out.code = statusCode(out.result.status);
     out.reason = out.result.reason;
     out.replace_from = stance.replace_from;

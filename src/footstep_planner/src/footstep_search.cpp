@@ -12,6 +12,7 @@
 
 #include "footstep_planner/body_path.h"
 #include "footstep_planner/collision.h"
+#include "footstep_planner/plan_refinement.h"
 
 namespace footstep_planner {
 
@@ -487,10 +488,7 @@ struct FootstepPlanner::Impl {
     p.x += map->grid().origin_x, p.y += map->grid().origin_y;
     return p;
   }
-  double stepCost(const Pose2& stance, const Pose2& target) const {
-    return std::hypot(target.x - stance.x, target.y - stance.y) + o.step_cost +
-           o.diff_angle_cost * std::abs(wrapAngle(target.yaw - stance.yaw));
-  }
+  double stepCost(const Pose2& stance, const Pose2& target) const { return o.stepCost(stance, target); }
 
   // The set's step d from `stance` (state grid coordinates, origin at the map's) for the swing
   // foot, snapped to the state grid: of the neighbouring cells and bins, the nearest to the
@@ -922,6 +920,13 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     };
 
     Impl::Stop stop = m.improvePath(goal, t0, budget, &result.expansions);
+    // The expansion limit ended the first search before any plan (fine turns around an
+    // obstacle may need more): it goes on, once, to search/max_expansions_retry times the limit.
+    // The same expansions as a search begun with that limit, without repeating the first ones.
+    if (stop == Impl::Stop::kExpansions && m.goal_parent < 0 && o.max_expansions_retry > 1) {
+      m.max_expansions = long(std::ceil(o.max_expansions_retry * double(m.max_expansions)));
+      stop = m.improvePath(goal, t0, budget, &result.expansions);
+    }
     if (stop == Impl::Stop::kDone && m.goal_parent >= 0) record();
     while (stop == Impl::Stop::kDone && m.goal_parent >= 0 && m.eps > 1 && !o.search_until_first_solution) {
       m.eps = std::max(1.0, m.eps - o.epsilon_decrease);
@@ -935,7 +940,17 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     } else if (stop != Impl::Stop::kDone && m.goal_parent >= 0) {
       record(false);
     }
-    if (result.solutions > 0) return finish(PlanStatus::kSolved, result.reason);
+    // Off the lattice (plan_refinement.h): cheaper steps between the same start and stance.
+    const auto refine = [&] {
+      result.lattice_cost = result.cost;
+      if (!o.refine) return;
+      refinePlan(o, m.feet, map, request.left, request.right, &result.steps);
+      result.cost = finishSteps(&result.steps);
+    };
+    if (result.solutions > 0) {
+      refine();
+      return finish(PlanStatus::kSolved, result.reason);
+    }
 
     if (stop == Impl::Stop::kTime)
       return finish(PlanStatus::kTimeout, fmt("no plan within the time budget of %.3f s (%.0f states)", budget,
@@ -955,6 +970,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     if (m.feet.free(map, beside, other)) steps.push_back({other, beside, 0});
     result.cost = finishSteps(&steps);
     result.steps = std::move(steps);
+    refine();
     result.epsilon = m.eps;
     result.goal = bodyOf(last == Foot::kLeft ? sole : beside, last == Foot::kLeft ? beside : sole);
     const std::string why = stop == Impl::Stop::kStates

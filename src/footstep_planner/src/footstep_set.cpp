@@ -116,6 +116,11 @@ bool FootstepPlannerOptions::withinBounds(const StepDisplacement& d) const {
   return true;
 }
 
+double FootstepPlannerOptions::stepCost(const Pose2& stance, const Pose2& target) const {
+  return std::hypot(target.x - stance.x, target.y - stance.y) + step_cost +
+         diff_angle_cost * std::abs(ode_humanoid_sim::wrapAngle(target.yaw - stance.yaw));
+}
+
 double feetGap(const FootstepPlannerOptions& o, const Pose2& left, const Pose2& right) {
   // footGap's outline is centred foot_front_offset ahead of the pose: give it the rectangle
   // centres instead, with no offset.
@@ -183,8 +188,11 @@ FootstepPlannerOptions loadFootstepPlannerOptions(const std::string& yaml_path) 
   if (o.max_states < 1000) r.fail("search/max_states", "must be >= 1000");
   r.get("search/max_expansions", &o.max_expansions);
   if (o.max_expansions < 0) r.fail("search/max_expansions", "must be >= 0 (0: unlimited)");
+  r.get("search/max_expansions_retry", &o.max_expansions_retry);
+  if (!(o.max_expansions_retry >= 1)) r.fail("search/max_expansions_retry", "must be >= 1 (1: no retry)");
   r.positive("search/heuristic_cell_size", &o.heuristic_cell_size);
   r.get("search/heuristic", &o.use_heuristic);
+  r.get("search/refine", &o.refine);
   r.get("goal/tolerance/xy", &o.goal_tolerance_xy);
   r.get("goal/tolerance/yaw", &o.goal_tolerance_yaw);
   if (o.goal_tolerance_xy < 0) r.fail("goal/tolerance/xy", "must be >= 0");

@@ -22,6 +22,7 @@ FootstepPlannerOptions latticeOptions(bool heuristic) {
   o.max_states = 5000000;
   o.allocated_time = 60;
   o.use_heuristic = heuristic;
+  o.refine = false;  // the lattice's own optimum and its steps
   return o;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "footstep_planner/footstep_search.h"
+#include "footstep_planner/plan_refinement.h"
 #include "footstep_planner/test_maps.h"
 
 namespace footstep_planner {
@@ -265,6 +266,20 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
   EXPECT_EQ(starved.status, PlanStatus::kTimeout);
   EXPECT_NE(starved.reason.find("max_expansions"), std::string::npos) << starved.reason;
   EXPECT_TRUE(starved.steps.empty());
+  // search/max_expansions_retry: the search that found nothing goes on to 400 times the limit,
+  // and finds the plan of a search begun with that limit.
+  FootstepPlannerOptions retry = o;
+  retry.max_expansions_retry = 400;
+  const PlanResult retried = FootstepPlanner(retry).plan(maps_.at(q.map), r);
+  FootstepPlannerOptions begun = o;
+  begun.max_expansions = 2000;
+  const PlanResult direct = FootstepPlanner(begun).plan(maps_.at(q.map), r);
+  ASSERT_EQ(retried.status, PlanStatus::kSolved) << retried.reason;
+  EXPECT_GT(retried.expansions, o.max_expansions);
+  EXPECT_EQ(retried.expansions, direct.expansions);
+  EXPECT_EQ(retried.cost, direct.cost);
+  ASSERT_EQ(retried.steps.size(), direct.steps.size());
+  for (size_t i = 0; i < direct.steps.size(); ++i) EXPECT_EQ(retried.steps[i].target.x, direct.steps[i].target.x);
   // The request's own limit stands in for the options': the budgeted plan of above again.
   PlanRequest more = r;
   more.max_expansions = 6000;
@@ -298,6 +313,82 @@ TEST_F(FootstepSearch, BodyPathKeepsTheStandingFootprintFree) {
   for (const Pose2& b : p.body_path)
     for (const Foot f : {Foot::kLeft, Foot::kRight})
       EXPECT_FALSE(footHitsObstacle(g, asimo_, sole(asimo_, b, f), f)) << b.x << ", " << b.y;
+}
+
+// search/refine: the same search's plan, refined off the lattice, costs less (the lattice's
+// optimum weaves) and stays valid; without it the plan is the lattice's.
+TEST_F(FootstepSearch, RefinedPlansAreCheaperAndValid) {
+  FootstepPlannerOptions raw = asimo_, refine = asimo_;
+  raw.refine = false;
+  refine.refine = true;
+  FootstepPlanner refined(refine), lattice(raw);
+  for (const Query& q : queries()) {
+    SCOPED_TRACE(q.map);
+    const DistanceMap& map = maps_.at(q.map);
+    const PlanRequest r = request(asimo_, q.start, q.goal);
+    const PlanResult p = refined.plan(map, r), l = lattice.plan(map, r);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    ASSERT_EQ(l.status, PlanStatus::kSolved) << l.reason;
+    EXPECT_EQ(l.cost, l.lattice_cost);
+    EXPECT_NEAR(p.lattice_cost, l.cost, 1e-9);
+    EXPECT_LT(p.cost, 0.99 * l.cost);
+    EXPECT_LE(p.steps.size(), l.steps.size());
+    expectValidPlan(map.grid(), asimo_, r, p, q.goal);
+  }
+}
+
+// A walk of 0.1 m strides beside a wall: refining it drops pairs of steps (none of its soles may
+// move into the wall) and keeps its start and its closing stance.
+TEST(PlanRefinement, DropsStepsOfAShortStridedWalkBesideAWall) {
+  const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
+  OccupancyGrid g(250, 200, 0.01, 0, 0);
+  // The right soles stand at y = 0.93, their rectangles' edge at 0.88: a wall 1 cm beyond it.
+  for (int ix = 0; ix < 250; ++ix)
+    for (int iy = 85; iy < 87; ++iy) g.at(ix, iy) = OccupancyGrid::kOccupied;
+  const DistanceMap map(g);
+  const Pose2 start{0.5, 1.0, 0}, goal{1.7, 1.0, 0};
+  const PlanRequest r = request(o, start, goal);
+  std::vector<Footstep> steps;
+  Pose2 feet[2] = {r.left, r.right};
+  for (int i = 1; feet[0].x < goal.x - 1e-9 || feet[1].x < goal.x - 1e-9; ++i) {
+    const Foot f = i % 2 ? Foot::kLeft : Foot::kRight;
+    Pose2 to = feet[int(f)];
+    to.x = std::min(goal.x, feet[1 - int(f)].x + 0.1);
+    steps.push_back({f, to, o.step_duration});
+    feet[int(f)] = to;
+  }
+  const auto cost = [&](const std::vector<Footstep>& plan) {
+    double c = 0;
+    Pose2 at[2] = {r.left, r.right};
+    for (const Footstep& s : plan) {
+      c += std::hypot(s.target.x - at[1 - int(s.foot)].x, s.target.y - at[1 - int(s.foot)].y) + o.step_cost;
+      at[int(s.foot)] = s.target;
+    }
+    return c;
+  };
+  PlanResult p;
+  p.steps = steps;
+  const RefinementStats stats = refinePlan(o, FootChecker(o), map, r.left, r.right, &p.steps);
+  EXPECT_GT(stats.pairs_removed, 0);
+  EXPECT_EQ(p.steps.size(), steps.size() - 2 * stats.pairs_removed);
+  // 1.2 m at most 0.22 m ahead of the other foot a step, then the feet side by side.
+  EXPECT_GE(p.steps.size(), size_t(std::ceil(1.2 / 0.22)) + 1);
+  EXPECT_LT(cost(p.steps), cost(steps) - 2 * o.step_cost * stats.pairs_removed + 1e-9);
+  EXPECT_EQ(p.steps.front().foot, steps.front().foot);
+  // Durations are the caller's (the planner's): each swing within the speed limit.
+  Pose2 at[2] = {r.left, r.right};
+  for (Footstep& s : p.steps) {
+    s.duration = std::max(o.min_duration, std::hypot(s.target.x - at[int(s.foot)].x, s.target.y - at[int(s.foot)].y) / o.max_foot_speed);
+    at[int(s.foot)] = s.target;
+  }
+  expectValidPlan(g, o, r, p, goal);
+  std::printf("[ refine ] %zu steps of 0.1 m strides -> %zu steps, cost %.3f -> %.3f\n", steps.size(), p.steps.size(),
+              cost(steps), cost(p.steps));
+  // The same input, the same refinement.
+  std::vector<Footstep> again = steps;
+  refinePlan(o, FootChecker(o), map, r.left, r.right, &again);
+  ASSERT_EQ(again.size(), p.steps.size());
+  for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].target.x, p.steps[i].target.x);
 }
 
 }  // namespace

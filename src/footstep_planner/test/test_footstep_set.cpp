@@ -136,6 +136,9 @@ TEST(FootstepSet, ErrorsNameTheFileAndKey) {
   EXPECT_NE(loadError(steps + "accuracy: {num_angle_bins: 2}\n").find("'accuracy/num_angle_bins'"), std::string::npos);
   EXPECT_NE(loadError(steps + "foot: {separation: 0.5}\n").find("'foot/separation'"), std::string::npos);
   EXPECT_NE(loadError("footsteps: [").find("line"), std::string::npos);
+  EXPECT_NE(loadError(steps + "search: {max_expansions_retry: 0.5}\n").find("'search/max_expansions_retry'"),
+            std::string::npos);
+  EXPECT_NE(loadError(steps + "search: {refine: maybe}\n").find("'search/refine'"), std::string::npos);
   // A set entry closer than foot/min_separation.
   EXPECT_NE(loadError("footsteps: {x: [0.0], y: [0.10], theta: [0.0]}\nfoot: {min_separation: 0.01}\n")
                 .find("entry 0"),

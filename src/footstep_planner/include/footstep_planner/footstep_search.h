@@ -53,6 +53,8 @@ struct PlanResult {
   std::string reason;             // why, for anything but kSolved
   std::vector<Footstep> steps;    // in order, durations set, first step from the request's stance
   double cost = 0.0;              // of the returned plan, in the set's step-cost units
+  double lattice_cost = 0.0;      // of the search's plan before its refinement off the lattice
+                                  // (search/refine; the same as cost without it)
   double epsilon = 0.0;           // heuristic inflation of the returned plan (1: no inflation): its
                                   // cost is within epsilon of the optimum (the last completed
                                   // iteration's; the plan may be a cheaper one the next found)

@@ -47,8 +47,11 @@ struct FootstepPlannerOptions {
   bool search_until_first_solution = false;  // search_until_first_solution
   long max_states = 400000;         // search/max_states: memory bound of one search
   long max_expansions = 0;          // search/max_expansions: expansions of one call; 0: unlimited
+  double max_expansions_retry = 1;  // search/max_expansions_retry: a search that max_expansions ended
+                                    //   without a plan goes on to this many times the limit; 1: no
   double heuristic_cell_size = 0.04;  // search/heuristic_cell_size: 2-D Dijkstra grid (m)
   bool use_heuristic = true;          // search/heuristic: false searches without one (Dijkstra)
+  bool refine = false;                // search/refine: refine the plan off the lattice (plan_refinement.h)
   // --- goal (own keys) ---
   double goal_tolerance_xy = 0.05;    // goal/tolerance/xy: a free stance this near may stand in (m)
   double goal_tolerance_yaw = 0.2;    // goal/tolerance/yaw (rad)
@@ -66,6 +69,9 @@ struct FootstepPlannerOptions {
   // Is a step (given for the left swing foot, i.e. mirrored already for a right one) within
   // foot/max/..., step_range and foot/min_separation?
   bool withinBounds(const StepDisplacement& left_step) const;
+  // The cost of a step (humanoid_navigation's): the swing sole's distance from the stance sole
+  // + step_cost + diff_angle_cost |turn|.
+  double stepCost(const ode_humanoid_sim::Pose2& stance, const ode_humanoid_sim::Pose2& target) const;
 };
 
 // Loads a humanoid_navigation-shaped YAML (see config/): keys nested ("foot: {size: ...}") or

@@ -191,6 +191,7 @@ void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPl
   j["expansions"] = r.expansions;
   j["solutions"] = r.solutions;
   j["cost"] = r.cost;
+  j["lattice_cost"] = r.lattice_cost;
   j["epsilon"] = r.epsilon;
   j["peak_memory_mb"] = memory.process_peak;
   j["memory_before_plan_mb"] = memory.before_plan;
@@ -245,7 +246,7 @@ int main(int argc, char** argv) {
             << "expansions:      " << r.expansions << "\n"
             << "solutions:       " << r.solutions << "\n"
             << "steps:           " << r.steps.size() << "\n"
-            << "cost:            " << r.cost << "\n"
+            << "cost:            " << r.cost << " (the search's plan before its refinement: " << r.lattice_cost << ")\n"
             << "epsilon:         " << r.epsilon << "\n"
             << "peak_memory:     " << memory.process_peak << " MB (process; before planning "
             << memory.before_plan << " MB, peak while planning " << memory.plan_peak << " MB)\n";
