@@ -144,6 +144,34 @@ def test_solves_and_the_plan_keeps_off_obstacles(maps, tmp_path, name):
     assert ((image[:, :, 0] > 180) & (image[:, :, 2] < 80)).any()
 
 
+def test_the_benchmarks_refined_plans_cost_less_than_the_1cm_lattices_optimum(maps, tmp_path):
+    """The benchmark's options over the ASIMO set (queries.yaml: a 3 cm / 32-bin lattice and
+    search/refine): converged, valid, the cost the steps add up to, below the search's own plan
+    and below the optimum of the 1 cm / 64-bin lattice measured apart (queries.yaml)."""
+    import sys
+    sys.path.insert(0, str(ROOT / "src" / "footstep_planner" / "bench"))
+    import plan_bench
+    bench = yaml.safe_load((ROOT / "src" / "footstep_planner" / "bench" / "queries.yaml").read_text())
+    footsteps = plan_bench.with_options(plan_bench.DEFAULT_SET, bench["options"], tmp_path / "footsteps.yaml")
+    step_cost = setting(yaml.safe_load(footsteps.read_text()), "step_cost")
+    for name in ("corridor_leg", "city_o1", "city_o3"):
+        q = QUERIES[name]
+        map_yaml, out = maps / (q["map"] + ".yaml"), tmp_path / (name + ".json")
+        run = plan_footsteps("--map", map_yaml, "--start", ",".join(map(str, q["start"])),
+                             "--goal", ",".join(map(str, q["goal"])), "--footsteps", footsteps, "--json", out)
+        assert run.returncode == 0, run.stdout + run.stderr
+        result = json.loads(out.read_text())
+        assert result["epsilon"] == 1.0, name
+        check_plan(result, map_yaml, footsteps, q["goal"])
+        feet, cost = {"left": result["start_left"], "right": result["start_right"]}, 0.0
+        for step in result["steps"]:
+            cost += math.dist(feet["right" if step["foot"] == "left" else "left"][:2], step["pose"][:2]) + step_cost
+            feet[step["foot"]] = step["pose"]
+        assert cost == pytest.approx(result["cost"], abs=1e-6), name
+        assert result["cost"] < result["lattice_cost"], name
+        assert result["cost"] <= q["optimum_1cm"], name
+
+
 @pytest.mark.parametrize("start,goal,expected", [
     ("0.5,0.5,1.5708", "2.0,1.5,0", "goal"),  # the goal inside the corridor's central wall
     ("2.0,1.5,0", "0.5,3.3,1.5708", "start"),  # the start inside it
