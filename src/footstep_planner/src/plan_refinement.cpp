@@ -1,6 +1,7 @@
 #include "footstep_planner/plan_refinement.h"
 
 #include <cmath>
+#include <utility>
 
 namespace footstep_planner {
 

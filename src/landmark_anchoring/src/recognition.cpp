@@ -74,6 +74,32 @@ cv::Point2d nearestInMask(const cv::Mat& mask, const cv::Rect& roi, double cx, d
   return out;
 }
 
+// Pixels of an HSV image within [lo, hi] per channel. The hue (0-179) is a circle: lo[0] < 0 or
+// hi[0] > 179 takes in the other end of it too (reds).
+cv::Mat inHsvRange(const cv::Mat& hsv, const cv::Vec3i& lo, const cv::Vec3i& hi) {
+  cv::Mat mask;
+  cv::inRange(hsv, cv::Scalar(std::max(0, lo[0]), lo[1], lo[2]), cv::Scalar(std::min(179, hi[0]), hi[1], hi[2]), mask);
+  if (lo[0] < 0 || hi[0] > 179) {
+    cv::Mat wrap;
+    if (lo[0] < 0) cv::inRange(hsv, cv::Scalar(180 + lo[0], lo[1], lo[2]), cv::Scalar(179, hi[1], hi[2]), wrap);
+    else cv::inRange(hsv, cv::Scalar(0, lo[1], lo[2]), cv::Scalar(hi[0] - 180, hi[1], hi[2]), wrap);
+    mask |= wrap;
+  }
+  return mask;
+}
+
+// The outline of a component (the contour with the most points), in image pixels: the contours
+// were found in its box.
+std::vector<cv::Point2f> outlineOf(const std::vector<std::vector<cv::Point>>& contours, const cv::Rect& box) {
+  std::vector<cv::Point2f> outline;
+  if (contours.empty()) return outline;
+  size_t big = 0;
+  for (size_t i = 1; i < contours.size(); ++i)
+    if (contours[i].size() > contours[big].size()) big = i;
+  for (const cv::Point& q : contours[big]) outline.emplace_back(static_cast<float>(q.x + box.x), static_cast<float>(q.y + box.y));
+  return outline;
+}
+
 cv::Mat dilated(const cv::Mat& mask, int r) {
   if (r <= 0) return mask.clone();
   cv::Mat out;
@@ -135,8 +161,7 @@ struct Recognizer::Impl {
                           std::max(8, static_cast<int>(std::lround(m->size_m[1] * kSilhouettePerMetre)))),
                  0, 0, cv::INTER_AREA);
       cv::cvtColor(img, hsvm, cv::COLOR_BGR2HSV);
-      cv::inRange(hsvm, cv::Scalar(std::max(0, m->wall_lo[0]), m->wall_lo[1], m->wall_lo[2]),
-                  cv::Scalar(std::min(179, m->wall_hi[0]), m->wall_hi[1], m->wall_hi[2]), mask);
+      mask = inHsvRange(hsvm, m->wall_lo, m->wall_hi);
       mask.convertTo(f, CV_32F, 1.0 / 255);
       silhouettes.push_back(f);
     }
@@ -147,6 +172,29 @@ struct Recognizer::Impl {
   }
 
   int area(int a) const { return std::max(4, static_cast<int>(a * scale * scale)); }
+
+  // The components of `mask` (closed first: gaps up to 4 px at 320 x 240 are bridged, mortar
+  // lines and the like) of at least `min_area` pixels, each given to `each` as a percept (its
+  // box, truncation, pixel nearest the centroid, hue histogram) with the component's mask in
+  // the box.
+  template <typename Each>
+  void forEachBlob(cv::Mat* mask, int min_area, const Each& each) const {
+    const int k = std::max(1, static_cast<int>(std::lround(2 * scale)));
+    cv::morphologyEx(*mask, *mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1)));
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(*mask, labels, stats, centroids, 8, CV_32S);
+    for (int c = 1; c < n; ++c) {
+      if (stats.at<int>(c, cv::CC_STAT_AREA) < min_area) continue;
+      const cv::Rect box(stats.at<int>(c, 0), stats.at<int>(c, 1), stats.at<int>(c, 2), stats.at<int>(c, 3));
+      const cv::Mat comp = labels(box) == c;
+      Percept p;
+      p.roi = box;
+      p.truncated = touchesBorder(box, hsv.size());
+      p.pixel = nearestInMask(comp, box, centroids.at<double>(c, 0), centroids.at<double>(c, 1));
+      p.hue = roiHistogram(hsv, box, comp);
+      each(std::move(p), comp);
+    }
+  }
 
   // Fills the percept's stereo position from a region mask (roi coordinates).
   Surface localise(Percept* p, const cv::Mat& mask, const cv::Rect& roi, bool use_prior = false) {
@@ -336,8 +384,7 @@ struct Recognizer::Impl {
         p.hue = hist;
         std::vector<std::vector<cv::Point>> contours;
         cv::findContours(comp.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-        if (!contours.empty())
-          for (const cv::Point& q : contours[0]) p.outline.emplace_back(static_cast<float>(q.x + box.x), static_cast<float>(q.y + box.y));
+        p.outline = outlineOf(contours, box);
         localise(&p, comp, box);
       }
       if (!decide(&p, ms)) continue;
@@ -417,35 +464,14 @@ struct Recognizer::Impl {
   void recogniseColors(std::vector<Percept>& out) {
     const cv::Size size = hsv.size();
     for (const AppearanceModel* m : colors) {
-      cv::Mat mask;
-      const int lo = m->hue_centre - m->hue_tolerance, hi = m->hue_centre + m->hue_tolerance;
-      cv::inRange(hsv, cv::Scalar(std::max(0, lo), m->sat_min, m->val_min), cv::Scalar(std::min(179, hi), 255, 255), mask);
-      if (lo < 0 || hi > 179) {
-        cv::Mat wrap;
-        if (lo < 0) cv::inRange(hsv, cv::Scalar(180 + lo, m->sat_min, m->val_min), cv::Scalar(179, 255, 255), wrap);
-        else cv::inRange(hsv, cv::Scalar(0, m->sat_min, m->val_min), cv::Scalar(hi - 180, 255, 255), wrap);
-        mask |= wrap;
-      }
-      const int k = std::max(1, static_cast<int>(std::lround(2 * scale)));
-      cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1)));
-      cv::Mat labels, stats, centroids;
-      const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-      for (int c = 1; c < n; ++c) {
-        if (stats.at<int>(c, cv::CC_STAT_AREA) < area(opt.min_area_color)) continue;
-        const cv::Rect box(stats.at<int>(c, 0), stats.at<int>(c, 1), stats.at<int>(c, 2), stats.at<int>(c, 3));
-        cv::Mat comp = labels(box) == c;
-        Percept p;
-        p.roi = box;
-        p.truncated = touchesBorder(box, size);
-        p.pixel = nearestInMask(comp, box, centroids.at<double>(c, 0), centroids.at<double>(c, 1));
-        p.hue = roiHistogram(hsv, box, comp);
+      cv::Mat mask = inHsvRange(hsv, {m->hue_centre - m->hue_tolerance, m->sat_min, m->val_min},
+                                {m->hue_centre + m->hue_tolerance, 255, 255});
+      forEachBlob(&mask, area(opt.min_area_color), [&](Percept p, const cv::Mat& comp) {
+        const cv::Rect box = p.roi;
         std::vector<std::vector<cv::Point>> contours;
         cv::findContours(comp.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-        if (contours.empty()) continue;
-        size_t big = 0;
-        for (size_t i = 1; i < contours.size(); ++i)
-          if (contours[i].size() > contours[big].size()) big = i;
-        for (const cv::Point& q : contours[big]) p.outline.emplace_back(static_cast<float>(q.x + box.x), static_cast<float>(q.y + box.y));
+        if (contours.empty()) return;
+        p.outline = outlineOf(contours, box);
         // The patch's plane: its colour edges and markings, a little beyond its outline.
         const int grow = std::max(1, static_cast<int>(std::lround(2 * scale)));
         const cv::Rect gbox = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) &
@@ -471,11 +497,11 @@ struct Recognizer::Impl {
             me.size_m = std::max(r.size.width, r.size.height);
           }
         }
-        if (m->on_ground && !flat) continue;
+        if (m->on_ground && !flat) return;
         std::vector<Measurement> ms{me};
-        if (!decide(&p, ms)) continue;
+        if (!decide(&p, ms)) return;
         out.push_back(std::move(p));
-      }
+      });
     }
   }
 
@@ -590,48 +616,24 @@ struct Recognizer::Impl {
 
   // ------------------------------------------------------------------ Shape
   void recogniseShapes(std::vector<Percept>& out) {
-    const cv::Size size = hsv.size();
     for (size_t si = 0; si < shapes.size(); ++si) {
       const AppearanceModel* m = shapes[si];
-      cv::Mat mask;
-      cv::inRange(hsv, cv::Scalar(std::max(0, m->wall_lo[0]), m->wall_lo[1], m->wall_lo[2]),
-                  cv::Scalar(std::min(179, m->wall_hi[0]), m->wall_hi[1], m->wall_hi[2]), mask);
-      if (m->wall_lo[0] < 0) {
-        cv::Mat wrap;
-        cv::inRange(hsv, cv::Scalar(180 + m->wall_lo[0], m->wall_lo[1], m->wall_lo[2]), cv::Scalar(179, m->wall_hi[1], m->wall_hi[2]), wrap);
-        mask |= wrap;
-      }
-      // Closing bridges mortar lines and the like (up to 4 px at 320 x 240).
-      const int k = std::max(1, static_cast<int>(std::lround(2 * scale)));
-      cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1)));
-      cv::Mat labels, stats, centroids;
-      const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-      for (int c = 1; c < n; ++c) {
-        if (stats.at<int>(c, cv::CC_STAT_AREA) < area(opt.min_area_shape)) continue;
-        const cv::Rect box(stats.at<int>(c, 0), stats.at<int>(c, 1), stats.at<int>(c, 2), stats.at<int>(c, 3));
-        cv::Mat comp = labels(box) == c;
-        Percept p;
-        p.roi = box;
-        p.truncated = touchesBorder(box, size);
-        p.pixel = nearestInMask(comp, box, centroids.at<double>(c, 0), centroids.at<double>(c, 1));
-        p.hue = roiHistogram(hsv, box, comp);
+      cv::Mat mask = inHsvRange(hsv, m->wall_lo, m->wall_hi);
+      forEachBlob(&mask, area(opt.min_area_shape), [&](Percept p, const cv::Mat& comp) {
+        const cv::Rect box = p.roi;
         // The wall's plane: from the wall and its openings (the filled component).
         cv::Mat filled = comp.clone();
         {
           std::vector<std::vector<cv::Point>> outer;
           cv::findContours(comp.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
           cv::drawContours(filled, outer, -1, 255, cv::FILLED);
-          size_t big = 0;
-          for (size_t i = 1; i < outer.size(); ++i)
-            if (outer[i].size() > outer[big].size()) big = i;
-          if (!outer.empty())
-            for (const cv::Point& q : outer[big]) p.outline.emplace_back(static_cast<float>(q.x + box.x), static_cast<float>(q.y + box.y));
+          p.outline = outlineOf(outer, box);
         }
         const Surface s = localise(&p, filled, box, true);
         if (opt.debug)
           std::fprintf(stderr, "shape %s: component %dx%d at (%d,%d) plane %s tilt %.2f\n", m->name.c_str(), box.width, box.height,
                        box.x, box.y, s.valid ? "ok" : "none", s.valid ? s.n_away.dot(up_cam) : 0.0);
-        if (!s.valid || std::abs(s.n_away.dot(up_cam)) > 0.35) continue;  // a wall stands upright
+        if (!s.valid || std::abs(s.n_away.dot(up_cam)) > 0.35) return;  // a wall stands upright
         Measurement me;
         me.model = m;
         me.hue_correlation = correlation(p.hue, m->hue_histogram);
@@ -684,9 +686,9 @@ struct Recognizer::Impl {
         if (opt.debug) std::fprintf(stderr, "  openings %.2f silhouette %.2f\n", openings_score, silhouette);
         me.shape_match = std::max(openings_score, silhouette);
         std::vector<Measurement> ms{me};
-        if (!decide(&p, ms)) continue;
+        if (!decide(&p, ms)) return;
         out.push_back(std::move(p));
-      }
+      });
     }
   }
 
