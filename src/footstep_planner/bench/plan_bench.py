@@ -14,6 +14,8 @@ import yaml
 TARGET_FIRST_MS = 10.0
 TARGET_CONVERGED_MS = 500.0
 TARGET_MEMORY_MB = 50.0
+# What optimum_1cm of queries.yaml is (the set's own lattice: the reference planner's).
+OPTIMUM_OPTIONS = {"initial_epsilon": 1.0, "search": {"max_states": 8000000, "refine": False}}
 DEFAULT_SET = pathlib.Path(__file__).resolve().parent.parent / "config" / "footsteps_asimo.yaml"
 
 
@@ -22,6 +24,9 @@ def with_options(set_file, options, out):
     "a/b" key of the file that names the same option is replaced too), written to `out`."""
     doc = yaml.safe_load(set_file.read_text()) or {}
     for section, values in options.items():
+        if not isinstance(values, dict):  # a top-level key
+            doc[section] = values
+            continue
         for key, value in values.items():
             doc.pop("%s/%s" % (section, key), None)
             doc.setdefault(section, {})[key] = value
@@ -41,7 +46,10 @@ def main():
                         help="footstep set (default: config/footsteps_asimo.yaml, plan_footsteps' own)")
     parser.add_argument("--set-options", action="store_true",
                         help="plan with the set's file as it is, without the options of the queries file")
-    parser.add_argument("--budget", type=float, default=7.0,
+    parser.add_argument("--optimum", action="store_true",
+                        help="measure optimum_1cm: the set's own lattice, A* (epsilon 1) without a state limit "
+                             "and without the refinement (budget 120 s unless --budget is given)")
+    parser.add_argument("--budget", type=float, default=None,
                         help="time budget per query in s (default 7, the reference planner's)")
     parser.add_argument("--prefix", default="", help="command put before each run, e.g. 'taskset -c 0'")
     args = parser.parse_args()
@@ -51,11 +59,14 @@ def main():
     bench = yaml.safe_load(args.queries.read_text())
     queries = bench["queries"]
     footsteps = args.footsteps
-    if bench.get("options") and not args.set_options:
+    if args.budget is None:
+        args.budget = 120.0 if args.optimum else 7.0
+    options = OPTIMUM_OPTIONS if args.optimum else None if args.set_options else bench.get("options")
+    if options:
         args.out.mkdir(parents=True, exist_ok=True)
-        footsteps = with_options(args.footsteps, bench["options"], args.out / "footsteps.yaml")
+        footsteps = with_options(args.footsteps, options, args.out / "footsteps.yaml")
     print("footstep set: %s%s" % (args.footsteps, "" if footsteps == args.footsteps else
-                                  ", with %s" % json.dumps(bench["options"], separators=(", ", ": "))))
+                                  ", with %s" % json.dumps(options, separators=(", ", ": "))))
     print()
     rows = []
     for q in queries:
@@ -100,7 +111,7 @@ def main():
     first_ok = [r["name"] for r in rows if r["status"] == "solved" and 1e3 * r["time_to_first"] <= TARGET_FIRST_MS]
     conv_ok = [r["name"] for r in rows if r["converged"] and 1e3 * r["time_total"] <= TARGET_CONVERGED_MS]
     cost_ok = [r["name"] for r in rows if r["status"] == "solved" and r.get("optimum_1cm")
-               and r["cost"] <= r["optimum_1cm"] + 1e-9]
+               and r["cost"] <= r["optimum_1cm"] + 5e-4]  # optimum_1cm is given to 3 decimals
     mem_ok = [r["name"] for r in rows if r["peak_memory_mb"] <= TARGET_MEMORY_MB]
     for what, ok in (("first solution <= %g ms" % TARGET_FIRST_MS, first_ok),
                      ("converged (epsilon 1) <= %g ms" % TARGET_CONVERGED_MS, conv_ok),
