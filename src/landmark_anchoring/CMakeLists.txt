@@ -12,6 +12,7 @@ add_compile_options(-Wall -Wextra)
 set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros tf2_msgs ril_msgs ril_interpreter)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
+find_package(ode_humanoid_sim REQUIRED)  # its headers (stereo_camera.h); libraries named where used
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d flann)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES landmark_anchoring landmark_anchoring_ros CATKIN_DEPENDS ${ROS_COMPONENTS})
@@ -29,7 +30,8 @@ add_library(landmark_anchoring
   src/lexicon_models.cpp
   src/anchoring.cpp
 )
-target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
+  ${ode_humanoid_sim_INCLUDE_DIRS})
 # The interpreter's ROS-free lexicon (its library target when built in this workspace).
 if(TARGET ril_interpreter)
   set(RIL_INTERPRETER_CORE ril_interpreter)

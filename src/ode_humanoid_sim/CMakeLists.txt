@@ -84,10 +84,11 @@ install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ROS interface (parameters, topics, tf, services) and the node.
-# The frame consumers' side of the lock-step (anchoring, obstacle map, planner, follower).
-add_library(ode_humanoid_sim_lock_step src/lock_step_consumer.cpp)
-target_include_directories(ode_humanoid_sim_lock_step PUBLIC include ${catkin_INCLUDE_DIRS})
-target_link_libraries(ode_humanoid_sim_lock_step ${catkin_LIBRARIES})
+# The frame consumers' side of the lock-step (anchoring, obstacle map, planner, follower) and of
+# the stereo topics (anchoring, obstacle map).
+add_library(ode_humanoid_sim_lock_step src/lock_step_consumer.cpp src/camera_consumer.cpp)
+target_include_directories(ode_humanoid_sim_lock_step PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim_lock_step ${catkin_LIBRARIES} opencv_core opencv_imgproc)
 add_dependencies(ode_humanoid_sim_lock_step ${catkin_EXPORTED_TARGETS})
 add_library(ode_humanoid_sim_ros src/sim_ros.cpp)
 target_include_directories(ode_humanoid_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
@@ -124,6 +125,9 @@ if(CATKIN_ENABLE_TESTING)
     opencv_core opencv_imgproc opencv_imgcodecs gtest_main)
   target_compile_definitions(world_render_test PRIVATE
     CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world")
+
+  catkin_add_gtest(camera_consumer_test test/test_camera_consumer.cpp)
+  target_link_libraries(camera_consumer_test ode_humanoid_sim_lock_step gtest_main)
 
   catkin_add_gtest(world_test
     test/test_world_model.cpp

@@ -6,10 +6,10 @@
 #include <boost/bind/bind.hpp>
 #include <chrono>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "landmark_anchoring/lexicon_models.h"
+#include "ode_humanoid_sim/camera_consumer.h"
 
 namespace landmark_anchoring {
 namespace {
@@ -34,18 +34,6 @@ geometry_msgs::TransformStamped transformMsg(const Eigen::Vector3d& p, const std
   return t;
 }
 
-cv::Mat imageOf(const sensor_msgs::Image& msg) {
-  if (msg.encoding == "rgb8" || msg.encoding == "bgr8") {
-    cv::Mat wrapped(static_cast<int>(msg.height), static_cast<int>(msg.width), CV_8UC3, const_cast<uint8_t*>(msg.data.data()),
-                    msg.step);
-    if (msg.encoding == "rgb8") return wrapped;
-    cv::Mat rgb;
-    cv::cvtColor(wrapped, rgb, cv::COLOR_BGR2RGB);
-    return rgb;
-  }
-  throw std::runtime_error("image encoding '" + msg.encoding + "' (expected rgb8 or bgr8)");
-}
-
 std::vector<std::string> qualityNames() {
   std::vector<std::string> out;
   for (int i = 0; i < kQualityCount; ++i) out.push_back(qualityName(i));
@@ -63,18 +51,6 @@ void fill9(const Eigen::Matrix3d& m, Array& a) {
 }
 
 }  // namespace
-
-StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& l, const sensor_msgs::CameraInfo& r) {
-  StereoCamera c;
-  c.width = static_cast<int>(l.width);
-  c.height = static_cast<int>(l.height);
-  c.fx = l.P[0] != 0 ? l.P[0] : l.K[0];
-  c.fy = l.P[5] != 0 ? l.P[5] : l.K[4];
-  c.cx = l.P[0] != 0 ? l.P[2] : l.K[2];
-  c.cy = l.P[5] != 0 ? l.P[6] : l.K[5];
-  c.baseline = r.P[0] != 0 ? -r.P[3] / r.P[0] : 0.0;
-  return c;
-}
 
 RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map) {
   RouteContext ctx;
@@ -288,14 +264,17 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
   const ros::Time stamp = left->header.stamp;
   StereoFrame frame;
   try {
-    frame.left = imageOf(*left);
-    frame.right = imageOf(*right);
+    frame.left = ode_humanoid_sim::imageOf(*left);
+    frame.right = ode_humanoid_sim::imageOf(*right);
+    if (frame.left.channels() != 3 || frame.right.channels() != 3)
+      throw std::invalid_argument("image encoding '" + left->encoding + "', '" + right->encoding +
+                                  "' (expected rgb8 or bgr8: recognition needs colour)");
   } catch (const std::exception& e) {
     ROS_ERROR_THROTTLE(5.0, "anchoring: %s; frame skipped", e.what());
     ack_.acknowledge(stamp);
     return;
   }
-  frame.camera = cameraFromInfo(*left_info, *right_info);
+  frame.camera = ode_humanoid_sim::cameraFromInfo(*left_info, *right_info);
   if (!frame.camera.valid() || frame.left.size() != frame.right.size() || frame.left.cols != frame.camera.width) {
     ROS_ERROR_THROTTLE(5.0, "anchoring: camera_info does not describe a rectified pair of these images; frame skipped");
     ack_.acknowledge(stamp);

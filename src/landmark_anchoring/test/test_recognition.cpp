@@ -164,8 +164,11 @@ TEST_F(RecognitionTest, EveryLandmarkFromItsStreetPerClassPrecisionRecallAndPosi
     for (const std::string& m : s.far_off) std::printf("  far [%s] %s\n", c, m.c_str());
   }
   for (const std::string& t : logos)
-    for (const std::string& l : logos)
-      if (l != t) EXPECT_EQ(confusion[t][l], 0) << t << " recognised as " << l;
+    for (const std::string& l : logos) {
+      if (l != t) {
+        EXPECT_EQ(confusion[t][l], 0) << t << " recognised as " << l;
+      }
+    }
 }
 
 }  // namespace

@@ -26,12 +26,8 @@
 
 namespace footstep_planner {
 
-// Translation between ROS messages and the core (no state). cameraFromInfo: the rectified
-// pair's K/P (invalid, i.e. !valid(), if the infos do not describe one).
-StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& left, const sensor_msgs::CameraInfo& right);
-// The image as a cv::Mat sharing the message's data (rgb8, bgr8 as RGB copy, mono8);
-// std::invalid_argument naming the encoding or the size at fault.
-cv::Mat imageOf(const sensor_msgs::Image& msg);
+// Translation between ROS messages and the core (no state; the camera's messages:
+// ode_humanoid_sim/camera_consumer.h).
 ril_msgs::Octomap toMsg(const ObstacleMap& map, const std::string& frame, const ros::Time& stamp);
 nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid, const std::string& frame, const ros::Time& stamp);
 

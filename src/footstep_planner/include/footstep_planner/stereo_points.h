@@ -10,18 +10,11 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "ode_humanoid_sim/stereo_camera.h"
+
 namespace footstep_planner {
 
-// A rectified pinhole pair as camera_info describes it: both cameras share K, the right one
-// sits `baseline` metres along the left one's x axis (right P[3] = -fx * baseline).
-struct StereoCamera {
-  int width = 0, height = 0;  // pixels
-  double fx = 0, fy = 0;      // pixels
-  double cx = 0, cy = 0;      // pixels (OpenCV: pixel centres at integers)
-  double baseline = 0;        // m
-
-  bool valid() const { return width > 0 && height > 0 && fx > 0 && fy > 0 && baseline > 0; }
-};
+using ode_humanoid_sim::StereoCamera;
 
 struct StereoOptions {
   int num_disparities = 48;   // px searched, [0, n), a multiple of 16: nearest depth fx b / n (0.4 m at 320 px);

@@ -32,8 +32,8 @@
 
 namespace landmark_anchoring {
 
-// Translation between ROS messages and the core (no state).
-StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& left, const sensor_msgs::CameraInfo& right);
+// Translation between ROS messages and the core (no state; the camera's messages:
+// ode_humanoid_sim/camera_consumer.h).
 // The route's landmark symbols in route order, with the region and segment of the action that
 // first names them and (from the map, if given) the place they are seen from.
 RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map);

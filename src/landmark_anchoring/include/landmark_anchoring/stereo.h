@@ -13,24 +13,11 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "ode_humanoid_sim/stereo_camera.h"
+
 namespace landmark_anchoring {
 
-// A rectified stereo pair: both cameras share K; the right one sits `baseline` metres along
-// the left one's x axis (camera_info: right P[3] = -fx * baseline).
-struct StereoCamera {
-  int width = 0, height = 0;  // pixels
-  double fx = 0, fy = 0;      // pixels
-  double cx = 0, cy = 0;      // pixels (OpenCV: pixel centres at integers)
-  double baseline = 0;        // m
-
-  bool valid() const { return width > 0 && height > 0 && fx > 0 && fy > 0 && baseline > 0; }
-  // The ray through pixel (u, v), in the left optical frame, with z = 1.
-  Eigen::Vector3d ray(double u, double v) const { return {(u - cx) / fx, (v - cy) / fy, 1.0}; }
-  Eigen::Vector2d project(const Eigen::Vector3d& p) const {
-    return {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy};
-  }
-  double disparityAt(double depth) const { return fx * baseline / depth; }
-};
+using ode_humanoid_sim::StereoCamera;
 
 // One stereo frame: the images of both cameras (RGB8, as sim_node publishes them), the
 // camera, where the left optical frame was in `odom` when the pair was taken, and when.
