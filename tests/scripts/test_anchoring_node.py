@@ -8,6 +8,8 @@ anchor KarStadt where it is (tf frame, Anchors), ground LM1 in it, publish its p
 answer "is KarStadt visible on the RIGHT?".
 """
 import math
+import os
+import sys
 import threading
 import time
 import unittest
@@ -21,6 +23,9 @@ from ril_msgs.srv import QueryLandmark
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import Image
 from std_srvs.srv import Empty
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from topic_store import keep  # noqa: E402
 
 WAIT = 60.0  # s, wall time
 KARSTADT = (1.0, 1.455, 0.495)  # facade centre, world frame
@@ -49,11 +54,11 @@ class AnchoringNodeTest(unittest.TestCase):
         cls.acks = []
         cls.images = set()
         cls.clock = 0.0
-        rospy.Subscriber("/anchoring/anchors", Anchors, cls.on_anchors)
-        rospy.Subscriber("/anchoring/percepts", Percepts, cls.on_percepts)
-        rospy.Subscriber("/anchoring/frame_ack", FrameAck, cls.on_ack)
+        rospy.Subscriber("/anchoring/anchors", Anchors, keep(cls, "anchors"))
+        rospy.Subscriber("/anchoring/percepts", Percepts, keep(cls, "percepts"))
+        rospy.Subscriber("/anchoring/frame_ack", FrameAck, keep(cls, "acks", append=True))
         rospy.Subscriber("/stereo/left/image_raw", Image, cls.on_image)
-        rospy.Subscriber("/clock", Clock, cls.on_clock)
+        rospy.Subscriber("/clock", Clock, keep(cls, "clock", convert=lambda m: m.clock.to_sec()))
         cls.tf = tf2_ros.Buffer(rospy.Duration(60.0))
         cls.listener = tf2_ros.TransformListener(cls.tf)
         cls.route_pub = rospy.Publisher("/ril/symbolic_route", SymbolicRoute, queue_size=1, latch=True)
@@ -70,31 +75,9 @@ class AnchoringNodeTest(unittest.TestCase):
         assert ok, "sim time did not reach 3 s: frames not acknowledged"
 
     @classmethod
-    def on_anchors(cls, msg):
-        with cls.cond:
-            cls.anchors = msg
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_percepts(cls, msg):
-        with cls.cond:
-            cls.percepts = msg
-
-    @classmethod
-    def on_ack(cls, msg):
-        with cls.cond:
-            cls.acks.append(msg)
-
-    @classmethod
     def on_image(cls, msg):
         with cls.cond:
             cls.images.add(msg.header.stamp.to_nsec())
-
-    @classmethod
-    def on_clock(cls, msg):
-        with cls.cond:
-            cls.clock = msg.clock.to_sec()
-            cls.cond.notify_all()
 
     def karstadt(self):
         with self.cond:

@@ -19,6 +19,7 @@ from ril_msgs.srv import PlanFootsteps
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import city_judge  # noqa: E402
+from topic_store import keep  # noqa: E402
 
 WAIT = 120.0       # s, wall time for the walk
 RES = 0.02         # m, cells of the test's obstacle grid
@@ -38,39 +39,17 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         cls.executed = []
         cls.statuses = []
         cls.truth = []
-        rospy.Subscriber("/walking_status", WalkingStatus, cls.on_walking)
-        rospy.Subscriber("/executed_steps", ExecutedStep, cls.on_step)
-        rospy.Subscriber("/footstep_planner/status", FootstepPlannerStatus, cls.on_status)
-        rospy.Subscriber("/ground_truth/pose", PoseStamped, cls.on_truth)
+        rospy.Subscriber("/walking_status", WalkingStatus, keep(cls, "walking"))
+        rospy.Subscriber("/executed_steps", ExecutedStep, keep(cls, "executed", append=True))
+        rospy.Subscriber("/footstep_planner/status", FootstepPlannerStatus, keep(cls, "statuses", append=True))
+        rospy.Subscriber("/ground_truth/pose", PoseStamped,
+                         keep(cls, "truth", convert=lambda m: (m.pose.position.x, m.pose.position.y), append=True))
         cls.grid_pub = rospy.Publisher("/obstacle_grid", OccupancyGrid, queue_size=1, latch=True)
         cls.tf = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
         rospy.wait_for_service("/footstep_planner/plan_footsteps", 60)
         cls.plan = rospy.ServiceProxy("/footstep_planner/plan_footsteps", PlanFootsteps)
         cls.o3 = city_judge.city().obstacles["O3"]
-
-    @classmethod
-    def on_walking(cls, msg):
-        with cls.cond:
-            cls.walking = msg
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_step(cls, msg):
-        with cls.cond:
-            cls.executed.append(msg)
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_status(cls, msg):
-        with cls.cond:
-            cls.statuses.append(msg)
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_truth(cls, msg):
-        with cls.cond:
-            cls.truth.append((msg.pose.position.x, msg.pose.position.y))
 
     def world_to_odom(self):
         """(x, y, yaw) of the world origin in odom, and the inverse map of points."""

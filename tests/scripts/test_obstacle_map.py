@@ -12,6 +12,7 @@ import math
 import os
 import re
 import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -26,6 +27,9 @@ from ril_msgs.msg import FrameAck, Octomap
 from ril_msgs.srv import SaveOctomap
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Empty, SetBool
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from topic_store import keep  # noqa: E402
 
 WAIT = 60.0  # s, wall time
 SIM_TIME = 3.0  # s of sim time to observe (30 frames)
@@ -89,10 +93,10 @@ class ObstacleMapTest(unittest.TestCase):
         cls.acks = []
         cls.grid = None
         cls.octomap = None
-        rospy.Subscriber("/clock", Clock, cls.on_clock)
-        rospy.Subscriber("/obstacle_map/frame_ack", FrameAck, cls.on_ack)
-        rospy.Subscriber("/obstacle_grid", OccupancyGrid, cls.on_grid)
-        rospy.Subscriber("/octomap_binary", Octomap, cls.on_octomap)
+        rospy.Subscriber("/clock", Clock, keep(cls, "clock", convert=lambda m: m.clock.to_sec()))
+        rospy.Subscriber("/obstacle_map/frame_ack", FrameAck, keep(cls, "acks", append=True))
+        rospy.Subscriber("/obstacle_grid", OccupancyGrid, keep(cls, "grid"))
+        rospy.Subscriber("/octomap_binary", Octomap, keep(cls, "octomap"))
         cls.tf = tf2_ros.Buffer(rospy.Duration(60.0))
         cls.listener = tf2_ros.TransformListener(cls.tf)
         rospy.wait_for_service("/obstacle_map/save_octomap", WAIT)
@@ -120,29 +124,6 @@ class ObstacleMapTest(unittest.TestCase):
         cls.lo = [min(c[k] for c in corners) for k in range(3)]
         cls.hi = [max(c[k] for c in corners) for k in range(3)]
         rospy.loginfo("O1 in odom: %s .. %s", cls.lo, cls.hi)
-
-    @classmethod
-    def on_clock(cls, msg):
-        with cls.cond:
-            cls.clock = msg.clock.to_sec()
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_ack(cls, msg):
-        with cls.cond:
-            cls.acks.append(msg)
-
-    @classmethod
-    def on_grid(cls, msg):
-        with cls.cond:
-            cls.grid = msg
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_octomap(cls, msg):
-        with cls.cond:
-            cls.octomap = msg
-            cls.cond.notify_all()
 
     def test_1_every_frame_is_acknowledged_in_lock_step(self):
         with self.cond:

@@ -33,6 +33,7 @@ from ril_msgs.msg import ExecutedStep, FollowRouteAction, FollowRouteGoal, Walki
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import city_judge  # noqa: E402
+from topic_store import keep  # noqa: E402
 
 def reported(report, result, expect):
     """Whether the follower's result makes the report the metadata names (and why not)."""
@@ -69,7 +70,8 @@ class RouteRunTest(unittest.TestCase):
         cls.cond = threading.Condition()
         cls.truth, cls.soles, cls.result, cls.fell = [], [], None, None
         cls.subs = [
-            rospy.Subscriber("/ground_truth/pose", PoseStamped, cls.on_truth, queue_size=200),
+            rospy.Subscriber("/ground_truth/pose", PoseStamped, keep(cls, "truth", append=True, convert=lambda m: (
+                m.pose.position.x, m.pose.position.y, yaw_of(m.pose.orientation))), queue_size=200),
             rospy.Subscriber("/executed_steps", ExecutedStep, cls.on_step, queue_size=100),
             rospy.Subscriber("/walking_status", WalkingStatus, cls.on_walking, queue_size=50),
         ]
@@ -105,13 +107,6 @@ class RouteRunTest(unittest.TestCase):
         """Whether the output folder holds `name`, written by this run."""
         path = os.path.join(cls.output_dir, name)
         return os.path.exists(path) and os.path.getmtime(path) >= cls.started
-
-    @classmethod
-    def on_truth(cls, msg):
-        p = msg.pose
-        with cls.cond:
-            cls.truth.append((p.position.x, p.position.y, yaw_of(p.orientation)))
-            cls.cond.notify_all()
 
     @classmethod
     def on_step(cls, msg):

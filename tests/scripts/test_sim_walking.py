@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """rostest: footstep plans walked through sim_node's ROS interface."""
 import math
+import os
+import sys
 import threading
 import time
 import unittest
@@ -11,6 +13,9 @@ from geometry_msgs.msg import PoseStamped
 from ril_msgs.msg import ExecutedStep, Footstep, FootstepPlan, WalkingStatus
 from ril_msgs.srv import ExecutePlan
 from std_srvs.srv import Empty, Trigger
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from topic_store import keep  # noqa: E402
 
 WAIT = 120.0  # s, wall time
 STEP = 0.06   # m forward per step, inside step_limits.yaml's max_forward (0.08)
@@ -36,30 +41,13 @@ class SimWalkingTest(unittest.TestCase):
         cls.status = None
         cls.executed = []
         cls.truth = None
-        rospy.Subscriber("/walking_status", WalkingStatus, cls.on_status)
-        rospy.Subscriber("/executed_steps", ExecutedStep, cls.on_step)
-        rospy.Subscriber("/ground_truth/pose", PoseStamped, cls.on_truth)
+        rospy.Subscriber("/walking_status", WalkingStatus, keep(cls, "status"))
+        rospy.Subscriber("/executed_steps", ExecutedStep, keep(cls, "executed", append=True))
+        rospy.Subscriber("/ground_truth/pose", PoseStamped, keep(cls, "truth"))
         rospy.wait_for_service("/sim/execute_plan", WAIT)
         cls.execute = rospy.ServiceProxy("/sim/execute_plan", ExecutePlan)
         cls.stop = rospy.ServiceProxy("/sim/stop_walking", Trigger)
         cls.reset = rospy.ServiceProxy("/sim/reset", Empty)
-
-    @classmethod
-    def on_status(cls, msg):
-        with cls.cond:
-            cls.status = msg
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_step(cls, msg):
-        with cls.cond:
-            cls.executed.append(msg)
-            cls.cond.notify_all()
-
-    @classmethod
-    def on_truth(cls, msg):
-        with cls.cond:
-            cls.truth = msg
 
     def wait_state(self, state, after=rospy.Time(0)):
         with self.cond:

@@ -9,6 +9,7 @@ with Fig. 4. Screenshots are kept under ~artifact_dir.
 import json
 import os
 import shutil
+import sys
 import tempfile
 import threading
 import time
@@ -25,6 +26,9 @@ from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.actions.action_builder import ActionBuilder
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import Select, WebDriverWait
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from topic_store import keep  # noqa: E402
 
 WAIT = 30.0  # s, wall time for the page, a reading or a published route
 ORIGIN = (480, 600)  # the robot's image on the page's canvas (sketch.js)
@@ -50,7 +54,7 @@ class SketchPageTest(unittest.TestCase):
             cls.fig2 = json.load(f)
         cls.cond = threading.Condition()
         cls.routes = []
-        rospy.Subscriber("/ril/symbolic_route", SymbolicRoute, cls.on_route)
+        rospy.Subscriber("/ril/symbolic_route", SymbolicRoute, keep(cls, "routes", append=True))
         deadline = time.time() + WAIT
         while not rospy.has_param("/sketch_server/url") and time.time() < deadline:
             time.sleep(0.1)
@@ -68,12 +72,6 @@ class SketchPageTest(unittest.TestCase):
     def tearDownClass(cls):
         cls.driver.quit()
         shutil.rmtree(cls.profile, ignore_errors=True)
-
-    @classmethod
-    def on_route(cls, msg):
-        with cls.cond:
-            cls.routes.append(msg)
-            cls.cond.notify_all()
 
     # ---- the page
 
