@@ -10,22 +10,12 @@ import cv2
 import numpy as np
 import pytest
 
+from city_md import LANDMARKS
+
 WORLDS = pathlib.Path(__file__).resolve().parents[2] / "worlds"
 GENERATOR = WORLDS / "generate_city.py"
 RIL = "{urn:ril-nav:miniature-city}"
 ROBOT_HEIGHT = 0.57
-
-# CITY.md, written out again: name, class, definite, block, faces street, between.
-CITY = [
-    ("TownHall", "Shape", (-1, 0), ("x", 0), ((0, 0), (0, 1))),
-    ("KarStadt", "Symbol", (0, 0), ("y", 1), ((0, 1), (1, 1))),
-    ("Lidl", "Symbol", (0, 1), ("y", 1), ((0, 1), (1, 1))),
-    ("BurgerKing", "Symbol", (1, 0), ("y", 1), ((1, 1), (2, 1))),
-    ("Parking", "Color", (2, 1), ("y", 1), ((2, 1), (3, 1))),
-    ("RailwayStation", "Shape", (3, 0), ("x", 3), ((3, 0), (3, 1))),
-    ("McDonalds", "Symbol", (1, 2), ("x", 2), ((2, 2), (2, 3))),
-    ("Saturn", "Symbol", (0, 2), ("y", 2), ((0, 2), (1, 2))),
-]
 
 
 def generate(out_dir, *args):
@@ -126,7 +116,7 @@ def check_layout(w):
         by_name.setdefault(attrs["name"], []).append((model, attrs))
 
     # the definite landmarks of the table, their facades on the named street side
-    for name, cls, block, (axis, idx), (a, b) in CITY:
+    for name, cls, block, (axis, idx), (a, b) in LANDMARKS:
         assert len(by_name.get(name, [])) == 1, name
         model, attrs = by_name[name][0]
         assert attrs["class"] == cls and attrs["definite"] == "true", name
@@ -160,7 +150,7 @@ def check_layout(w):
     assert len(textures) == 1
 
     # a building with a pavement in every other block; none in the parking lot
-    landmark_blocks = {c[2] for c in CITY}
+    landmark_blocks = {c[2] for c in LANDMARKS}
     buildings = {a["block"]: m for m, a in by_name["Building"]}
     for bx, by in itertools.product(range(-1, 4), repeat=2):
         centre = np.array(((bx + 0.5) * P, (by + 0.5) * P))

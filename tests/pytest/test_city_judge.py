@@ -14,23 +14,13 @@ import yaml
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "scripts"))
 import city_judge  # noqa: E402
+from city_md import LANDMARKS  # noqa: E402
 
 ROUTES = ROOT / "tests" / "data" / "routes"
 METAS = sorted(ROUTES.rglob("*.yaml"))
 CITY = city_judge.city()
 P, W = CITY.pitch, CITY.street_width
 
-# CITY.md's table, written out again: name, class, block, faces street, between.
-TABLE = [
-    ("TownHall", "Shape", (-1, 0), ("x", 0), ((0, 0), (0, 1))),
-    ("KarStadt", "Symbol", (0, 0), ("y", 1), ((0, 1), (1, 1))),
-    ("Lidl", "Symbol", (0, 1), ("y", 1), ((0, 1), (1, 1))),
-    ("BurgerKing", "Symbol", (1, 0), ("y", 1), ((1, 1), (2, 1))),
-    ("Parking", "Color", (2, 1), ("y", 1), ((2, 1), (3, 1))),
-    ("RailwayStation", "Shape", (3, 0), ("x", 3), ((3, 0), (3, 1))),
-    ("McDonalds", "Symbol", (1, 2), ("x", 2), ((2, 2), (2, 3))),
-    ("Saturn", "Symbol", (0, 2), ("y", 2), ((0, 2), (1, 2))),
-]
 
 # CITY.md, "Routes of the paper in this city": the end poses.
 FIG2 = {"landmark": "RailwayStation", "side": "left", "street": "x=3", "between": ["I(3,1)", "I(3,0)"]}
@@ -46,13 +36,13 @@ def load(path):
 # ---------------------------------------------------------------------------- the world
 
 def test_the_world_has_the_table_s_landmarks_and_obstacles():
-    assert set(CITY.landmarks) == {row[0] for row in TABLE}
+    assert set(CITY.landmarks) == {row[0] for row in LANDMARKS}
     assert set(CITY.obstacles) == {"O1", "O2", "O3"}
     assert len(CITY.crossroads) == 16 and CITY.n == 4
     assert (P, W) == (2.0, 0.8)
 
 
-@pytest.mark.parametrize("name,cls,block,street,between", TABLE, ids=[r[0] for r in TABLE])
+@pytest.mark.parametrize("name,cls,block,street,between", LANDMARKS, ids=[r[0] for r in LANDMARKS])
 def test_facade_centres_agree_with_city_md(name, cls, block, street, between):
     lm = CITY.landmarks[name]
     assert (lm.cls, lm.block, lm.street, set(lm.between)) == (cls, block, street, set(between))
