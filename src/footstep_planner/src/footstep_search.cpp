@@ -17,7 +17,6 @@
 namespace footstep_planner {
 
 using ode_humanoid_sim::compose;
-using ode_humanoid_sim::relative;
 using ode_humanoid_sim::wrapAngle;
 
 const char* toString(PlanStatus status) {
@@ -43,12 +42,6 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b, c);
   return buf;
-}
-
-// A step seen as the left foot makes it (a right foot's step mirrored).
-StepDisplacement asLeft(const Pose2& rel, Foot swing) {
-  return swing == Foot::kLeft ? StepDisplacement{rel.x, rel.y, rel.yaw}
-                              : StepDisplacement{rel.x, -rel.y, -rel.yaw};
 }
 
 // The 2-D Dijkstra heuristic: path distance (m) from the goal's foot centres over a coarse grid
@@ -287,7 +280,7 @@ struct FootstepPlanner::Impl {
           int ix = 0, iy = 0, bin = 0;
           const Foot swing = ode_humanoid_sim::other(Foot(f));
           if (!snap(stance, swing, d, &ix, &iy, &bin)) continue;
-          table[f][b].push_back({ix, iy, bin - b, stepCost(stance, cellPose(ix, iy, bin))});
+          table[f][b].push_back({ix, iy, bin - b, o.stepCost(stance, cellPose(ix, iy, bin))});
         }
       }
     }
@@ -308,7 +301,7 @@ struct FootstepPlanner::Impl {
     const auto add = [&](std::vector<Pair>* to_list, Foot last, const Pose2& from, const Pose2& mid, const Pose2& to) {
       const Pose2 a = feet.centre(from, last), b = feet.centre(to, last);
       to_list->push_back({std::hypot(b.x - a.x, b.y - a.y), std::abs(wrapAngle(to.yaw - from.yaw)),
-                          stepCost(from, mid) + stepCost(mid, to)});
+                          o.stepCost(from, mid) + o.stepCost(mid, to)});
     };
     // Closing steps: a grid over the bounds box (the step_range polygon and foot/min_separation
     // checked), corners included.
@@ -488,7 +481,6 @@ struct FootstepPlanner::Impl {
     p.x += map->grid().origin_x, p.y += map->grid().origin_y;
     return p;
   }
-  double stepCost(const Pose2& stance, const Pose2& target) const { return o.stepCost(stance, target); }
 
   // The set's step d from `stance` (state grid coordinates, origin at the map's) for the swing
   // foot, snapped to the state grid: of the neighbouring cells and bins, the nearest to the
@@ -507,7 +499,7 @@ struct FootstepPlanner::Impl {
         for (const int cy : {int(std::floor(fy)), int(std::ceil(fy))}) {
           const Pose2 p = cellPose(cx, cy, cb);
           const double err = std::hypot(p.x - t.x, p.y - t.y) + 0.1 * std::abs(wrapAngle(p.yaw - t.yaw));
-          if (err >= best || (bounded && !o.withinBounds(asLeft(relative(stance, p), swing)))) continue;
+          if (err >= best || (bounded && !o.withinBounds(o.stepAsLeft(stance, p, swing)))) continue;
           best = err, *ix = cx, *iy = cy, *bin = cb;
         }
     *bin = ((*bin % o.num_angle_bins) + o.num_angle_bins) % o.num_angle_bins;
@@ -613,10 +605,10 @@ struct FootstepPlanner::Impl {
     const Foot other = ode_humanoid_sim::other(foot);
     const Pose2& to = goal_sole[int(other)];
     if (std::hypot(to.x - sole.x, to.y - sole.y) > reach) return kInf;
-    if (!o.withinBounds(asLeft(relative(sole, to), other))) return kInf;
+    if (!o.withinBounds(o.stepAsLeft(sole, to, other))) return kInf;
     const Pose2& last = goal_sole[int(foot)];
     const bool there = std::hypot(last.x - sole.x, last.y - sole.y) < 1e-6 && std::abs(wrapAngle(last.yaw - sole.yaw)) < 1e-6;
-    return stepCost(sole, to) + (there ? 0.0 : stepCost(to, last));
+    return o.stepCost(sole, to) + (there ? 0.0 : o.stepCost(to, last));
   }
 
   enum class Stop { kDone, kTime, kStates, kExpansions };
@@ -659,7 +651,7 @@ struct FootstepPlanner::Impl {
           int ix = 0, iy = 0, bin = 0;
           if (!snap(local, swing, d, &ix, &iy, &bin)) continue;
           const int n = state(ix, iy, bin, swing, goal);
-          if (n >= 0) relax(n, stepCost(sole, nodePose(nodes[n])));
+          if (n >= 0) relax(n, o.stepCost(sole, nodePose(nodes[n])));
         }
       } else {
         const int ix = nodes[s].ix, iy = nodes[s].iy, bin = nodes[s].bin;
@@ -888,7 +880,7 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
         Pose2& moving = feet_now[int(s.foot)];
         const double travel = std::hypot(s.target.x - moving.x, s.target.y - moving.y);
         if (travel < 1e-9 && std::abs(wrapAngle(s.target.yaw - moving.yaw)) < 1e-9) continue;
-        cost += m.stepCost(feet_now[1 - int(s.foot)], s.target);
+        cost += o.stepCost(feet_now[1 - int(s.foot)], s.target);
         // 5 % below the speed limit: the controller measures the swing from its own estimate
         // of where the feet are, a few millimetres off the stance planned from.
         s.duration = std::max({o.step_duration, o.min_duration, travel / o.max_foot_speed * 1.05});

@@ -116,6 +116,13 @@ bool FootstepPlannerOptions::withinBounds(const StepDisplacement& d) const {
   return true;
 }
 
+StepDisplacement FootstepPlannerOptions::stepAsLeft(const Pose2& stance, const Pose2& swing_sole,
+                                                   ode_humanoid_sim::Foot swing) {
+  const Pose2 rel = ode_humanoid_sim::relative(stance, swing_sole);
+  return swing == ode_humanoid_sim::Foot::kLeft ? StepDisplacement{rel.x, rel.y, rel.yaw}
+                                                : StepDisplacement{rel.x, -rel.y, -rel.yaw};
+}
+
 double FootstepPlannerOptions::stepCost(const Pose2& stance, const Pose2& target) const {
   return std::hypot(target.x - stance.x, target.y - stance.y) + step_cost +
          diff_angle_cost * std::abs(ode_humanoid_sim::wrapAngle(target.yaw - stance.yaw));

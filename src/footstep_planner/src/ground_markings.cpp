@@ -58,7 +58,7 @@ MarkingStats GroundMarkings::insert(const cv::Mat& left_rgb, const cv::Mat& disp
   cv::cvtColor(left_rgb, hsv, cv::COLOR_RGB2HSV);
   const Eigen::Matrix3d R = left_in_odom.linear();
   const Eigen::Vector3d eye = left_in_odom.translation();
-  const double fb = camera.fx * camera.baseline, r = options_.resolution;
+  const double r = options_.resolution;
   MarkingStats stats;
   if (!(eye.z() > 0)) return stats;  // a camera at or below the ground sees none of it
   for (int v = 0; v < hsv.rows; v += options_.stride)
@@ -66,10 +66,10 @@ MarkingStats GroundMarkings::insert(const cv::Mat& left_rgb, const cv::Mat& disp
       const float d = disparity.at<float>(v, u);
       if (!(d > 0)) continue;
       // The pixel's ray (optical z = 1) in odom and where it meets z = 0: depth t along the axis.
-      const Eigen::Vector3d ray = R * Eigen::Vector3d((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0);
+      const Eigen::Vector3d ray = R * camera.ray(u, v);
       if (!(ray.z() < 0)) continue;
       const double t = -eye.z() / ray.z();
-      if (std::abs(d - fb / t) > options_.disparity_tolerance || t * ray.norm() > options_.max_range) continue;
+      if (std::abs(d - camera.disparityAt(t)) > options_.disparity_tolerance || t * ray.norm() > options_.max_range) continue;
       const Eigen::Vector3d p = eye + t * ray;
       Counts& c = at(static_cast<int>(std::floor(p.x() / r)), static_cast<int>(std::floor(p.y() / r)));
       ++c.ground;

@@ -139,10 +139,9 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
     return;
   }
   try {
-    const StereoCamera cam = ode_humanoid_sim::cameraFromInfo(*left_info, *right_info);
-    const cv::Mat l = ode_humanoid_sim::imageOf(*left), r = ode_humanoid_sim::imageOf(*right);
-    if (!cam.valid() || l.cols != cam.width || l.rows != cam.height)
-      throw std::invalid_argument("camera_info does not describe a rectified pair of these images");
+    const ode_humanoid_sim::StereoPair pair = ode_humanoid_sim::stereoPairOf(*left, *right, *left_info, *right_info);
+    const cv::Mat &l = pair.left, &r = pair.right;
+    const StereoCamera& cam = pair.camera;
     Eigen::Isometry3d pose;
     if (cameraPose(left->header.frame_id, stamp, &pose)) {
       const cv::Mat disparity = stereo_->disparity(l, r);

@@ -8,7 +8,6 @@ namespace footstep_planner {
 using ode_humanoid_sim::Foot;
 using ode_humanoid_sim::Footstep;
 using ode_humanoid_sim::Pose2;
-using ode_humanoid_sim::relative;
 using ode_humanoid_sim::wrapAngle;
 
 namespace {
@@ -91,10 +90,8 @@ class Refiner {
   // A step from `stance` to `swing` the search could have taken: within the bounds, the feet's
   // rectangles apart.
   bool validStep(const Print& stance, const Print& swing) const {
-    const Pose2 rel = relative(stance.pose, swing.pose);
+    if (!o_.withinBounds(o_.stepAsLeft(stance.pose, swing.pose, swing.foot))) return false;
     const bool left = swing.foot == Foot::kLeft;
-    if (!o_.withinBounds(left ? StepDisplacement{rel.x, rel.y, rel.yaw} : StepDisplacement{rel.x, -rel.y, -rel.yaw}))
-      return false;
     return feetGap(o_, left ? swing.pose : stance.pose, left ? stance.pose : swing.pose) >= 0;
   }
 

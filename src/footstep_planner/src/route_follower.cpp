@@ -330,15 +330,17 @@ bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
   struct Kerb {
     double left, length;  // m
   };
+  std::vector<int> hits(seen.size(), 0);  // stretches seen, per bin
+  for (size_t b = 0; b < seen.size(); ++b) hits[b] = static_cast<int>(std::count(seen[b].begin(), seen[b].end(), true));
   std::vector<Kerb> kerbs;
   for (int b = 1; b + 1 < int(seen.size()); ++b) {
-    int covered = 0, count = 0;
-    double sum = 0;
+    int covered = 0;
     for (int s = 0; s < slots; ++s) covered += seen[b - 1][s] || seen[b][s] || seen[b + 1][s];
-    for (int k = -1; k <= 1; ++k)
-      for (int s = 0; s < slots; ++s) count += seen[b + k][s], sum += seen[b + k][s] * (b + k - half) * r;
     const double length = covered * 0.1;
     if (length < options_.kerb_min_length) continue;
+    int count = 0;
+    double sum = 0;
+    for (int k = -1; k <= 1; ++k) count += hits[b + k], sum += hits[b + k] * (b + k - half) * r;
     const Kerb k{sum / count, length};
     if (!kerbs.empty() && k.left - kerbs.back().left < 2 * r) {
       if (k.length > kerbs.back().length) kerbs.back() = k;

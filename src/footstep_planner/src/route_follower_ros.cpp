@@ -204,10 +204,9 @@ void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
 }
 
 // A frame is acted on when its anchors are in (with ~wait_for_map, its obstacle grid and ground
-// markings too). In
-// lock-step the simulation waits for that, and also while no route is under way (none given
-// yet, or its text still at the interpreter), so that a run starts at the same sim time and
-// sees the same frames however long start-up took.
+// markings too). In lock-step the simulation waits for that, and also while no route is under
+// way (none given yet, or its text still at the interpreter), so that a run starts at the same
+// sim time and sees the same frames however long start-up took.
 void RouteFollowerRos::onFrameData() {
   if (!frame_anchors_) return;
   const ros::Time stamp = frame_anchors_->header.stamp;
@@ -321,6 +320,5 @@ void RouteFollowerRos::stopWalking() {
   std_srvs::Trigger stop;
   if (!stop_client_.call(stop)) ROS_WARN("could not stop the walk: %s is not available", stop_client_.getService().c_str());
 }
-
 
 }  // namespace footstep_planner

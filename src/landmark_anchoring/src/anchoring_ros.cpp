@@ -264,19 +264,13 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
   const ros::Time stamp = left->header.stamp;
   StereoFrame frame;
   try {
-    frame.left = ode_humanoid_sim::imageOf(*left);
-    frame.right = ode_humanoid_sim::imageOf(*right);
-    if (frame.left.channels() != 3 || frame.right.channels() != 3)
+    const ode_humanoid_sim::StereoPair pair = ode_humanoid_sim::stereoPairOf(*left, *right, *left_info, *right_info);
+    if (pair.left.channels() != 3 || pair.right.channels() != 3)
       throw std::invalid_argument("image encoding '" + left->encoding + "', '" + right->encoding +
                                   "' (expected rgb8 or bgr8: recognition needs colour)");
+    frame.left = pair.left, frame.right = pair.right, frame.camera = pair.camera;
   } catch (const std::exception& e) {
     ROS_ERROR_THROTTLE(5.0, "anchoring: %s; frame skipped", e.what());
-    ack_.acknowledge(stamp);
-    return;
-  }
-  frame.camera = ode_humanoid_sim::cameraFromInfo(*left_info, *right_info);
-  if (!frame.camera.valid() || frame.left.size() != frame.right.size() || frame.left.cols != frame.camera.width) {
-    ROS_ERROR_THROTTLE(5.0, "anchoring: camera_info does not describe a rectified pair of these images; frame skipped");
     ack_.acknowledge(stamp);
     return;
   }

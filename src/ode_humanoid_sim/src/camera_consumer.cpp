@@ -37,4 +37,13 @@ cv::Mat imageOf(const sensor_msgs::Image& msg) {
   return rgb;
 }
 
+StereoPair stereoPairOf(const sensor_msgs::Image& left, const sensor_msgs::Image& right,
+                        const sensor_msgs::CameraInfo& left_info, const sensor_msgs::CameraInfo& right_info) {
+  StereoPair p{imageOf(left), imageOf(right), cameraFromInfo(left_info, right_info)};
+  const cv::Size size(p.camera.width, p.camera.height);
+  if (!p.camera.valid() || p.left.size() != size || p.right.size() != size)
+    throw std::invalid_argument("camera_info does not describe a rectified pair of these images");
+  return p;
+}
+
 }  // namespace ode_humanoid_sim

@@ -65,5 +65,23 @@ TEST(CameraConsumer, ImagesAreRgbOrMonoAndNeverReadBeyondTheirData) {
   EXPECT_NE(error(image("16UC1", 2)).find("'16UC1'"), std::string::npos);
 }
 
+TEST(CameraConsumer, AStereoPairIsItsImagesAndACameraThatDescribesThem) {
+  const sensor_msgs::CameraInfo l = info(277.0, 0, 4, 2), r = info(277.0, -16.6, 4, 2);
+  const StereoPair p = stereoPairOf(image("rgb8", 3), image("bgr8", 3), l, r);
+  EXPECT_EQ(p.left.size(), cv::Size(4, 2));
+  EXPECT_NEAR(p.camera.baseline, 16.6 / 277.0, 1e-12);
+  const auto error = [&](const sensor_msgs::CameraInfo& li, const sensor_msgs::CameraInfo& ri) {
+    try {
+      stereoPairOf(image("rgb8", 3), image("rgb8", 3), li, ri);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Infos of other images, or of no pair.
+  EXPECT_NE(error(info(277.0, 0), info(277.0, -16.6)).find("does not describe"), std::string::npos);
+  EXPECT_NE(error(l, info(277.0, 0, 4, 2)).find("does not describe"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace ode_humanoid_sim

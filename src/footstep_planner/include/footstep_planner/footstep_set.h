@@ -69,6 +69,10 @@ struct FootstepPlannerOptions {
   // Is a step (given for the left swing foot, i.e. mirrored already for a right one) within
   // foot/max/..., step_range and foot/min_separation?
   bool withinBounds(const StepDisplacement& left_step) const;
+  // The step from the stance sole to the swing foot's new sole as the left foot makes it (a
+  // right foot's mirrored): what withinBounds() takes.
+  static StepDisplacement stepAsLeft(const ode_humanoid_sim::Pose2& stance, const ode_humanoid_sim::Pose2& swing_sole,
+                                     ode_humanoid_sim::Foot swing);
   // The cost of a step (humanoid_navigation's): the swing sole's distance from the stance sole
   // + step_cost + diff_angle_cost |turn|.
   double stepCost(const ode_humanoid_sim::Pose2& stance, const ode_humanoid_sim::Pose2& target) const;

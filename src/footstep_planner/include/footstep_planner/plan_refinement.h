@@ -3,7 +3,7 @@
 // bounds allow, turning back and forth), because the straight steps between two lattice states
 // are rarely in the set. The refinement keeps the start and the closing stance and improves the
 // steps between them, each change checked like a step of the search (foot/max/..., step_range,
-// foot/min_separation; the two feet's rectangles apart; the moved foot free on the map):
+// foot/min_separation; the moved foot free on the map) and, besides, the two feet's rectangles apart:
 //   - drop a pair of steps: the remaining steps of a window of the plan respaced evenly along
 //     each foot's track, kept when every changed step is valid and the plan is cheaper;
 //   - move a single sole (a pattern search in x, y and heading, from 2 cm down to 1 mm) while

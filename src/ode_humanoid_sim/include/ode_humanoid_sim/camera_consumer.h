@@ -18,4 +18,14 @@ StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& left, const sensor_ms
 // data is shorter than they say is never read beyond its end).
 cv::Mat imageOf(const sensor_msgs::Image& msg);
 
+// One frame of the pair: both images (imageOf) and the camera (cameraFromInfo);
+// std::invalid_argument as imageOf's, or if the infos do not describe a rectified pair of these
+// images.
+struct StereoPair {
+  cv::Mat left, right;
+  StereoCamera camera;
+};
+StereoPair stereoPairOf(const sensor_msgs::Image& left, const sensor_msgs::Image& right,
+                        const sensor_msgs::CameraInfo& left_info, const sensor_msgs::CameraInfo& right_info);
+
 }  // namespace ode_humanoid_sim
