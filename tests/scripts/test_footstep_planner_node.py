@@ -13,8 +13,8 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import PoseStamped
-from nav_msgs.msg import OccupancyGrid
-from ril_msgs.msg import ExecutedStep, FootstepPlannerStatus, WalkingStatus
+from nav_msgs.msg import OccupancyGrid, Path
+from ril_msgs.msg import ExecutedStep, FootstepPlan, FootstepPlannerStatus, WalkingStatus
 from ril_msgs.srv import PlanFootsteps
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -44,7 +44,11 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         rospy.Subscriber("/footstep_planner/status", FootstepPlannerStatus, keep(cls, "statuses", append=True))
         rospy.Subscriber("/ground_truth/pose", PoseStamped,
                          keep(cls, "truth", convert=lambda m: (m.pose.position.x, m.pose.position.y), append=True))
+        cls.plan_msg = cls.body_path = None
+        rospy.Subscriber("/footstep_planner/plan", FootstepPlan, keep(cls, "plan_msg"))
+        rospy.Subscriber("/footstep_planner/body_path", Path, keep(cls, "body_path"))
         cls.grid_pub = rospy.Publisher("/obstacle_grid", OccupancyGrid, queue_size=1, latch=True)
+        cls.goal_pub = rospy.Publisher("/goal", PoseStamped, queue_size=1, latch=True)
         cls.tf = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
         rospy.wait_for_service("/footstep_planner/plan_footsteps", 60)
@@ -133,6 +137,40 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         self.assertEqual(near_o3, [], "the body came within %.2f m of O3" % city_judge.ROBOT_RADIUS)
         end = path[-1]
         self.assertLess(math.hypot(end[0] - 5.8, end[1] - 4.0), 0.12, "ended at %s, goal (5.8, 4.0)" % (end,))
+
+    def test_zy_a_goal_on_the_topic_is_walked_and_its_plan_and_body_path_published(self):
+        """The goal as a geometry_msgs/PoseStamped topic (after the re-planning test the robot
+        stands at (5.8, 4.0) facing east): 0.6 m on, into crossroads I(3,2)."""
+        to_odom, to_world, odom_yaw = self.world_to_odom()
+        with self.cond:
+            statuses_before, executed_before = len(self.statuses), len(self.executed)
+        gx, gy = to_odom(6.4, 4.0)
+        goal = PoseStamped()
+        goal.header.frame_id = "odom"
+        goal.pose.position.x, goal.pose.position.y = gx, gy
+        goal.pose.orientation.z, goal.pose.orientation.w = math.sin(odom_yaw / 2), math.cos(odom_yaw / 2)
+        self.goal_pub.publish(goal)
+        with self.cond:
+            self.assertTrue(self.cond.wait_for(lambda: any(st.trigger == "goal" for st in self.statuses[statuses_before:]),
+                                               60), "no plan for the goal topic")
+            status = next(st for st in self.statuses[statuses_before:] if st.trigger == "goal")
+            self.assertEqual(status.status, FootstepPlannerStatus.SOLVED, status.reason)
+        time.sleep(2.0)
+        with self.cond:
+            done = self.cond.wait_for(lambda: self.walking is not None and self.walking.state == WalkingStatus.STANDING
+                                      and len(self.executed) > executed_before, WAIT)
+            self.assertTrue(done, "the walk to the topic's goal did not end: %s" % self.walking)
+            plan, body_path, end = self.plan_msg, self.body_path, self.truth[-1]
+        self.assertLess(math.hypot(end[0] - 6.4, end[1] - 4.0), 0.12, "ended at %s, goal (6.4, 4.0)" % (end,))
+        # The latched plan ends with the feet standing at the goal; the body path leads to it.
+        self.assertIsNotNone(plan)
+        self.assertGreaterEqual(len(plan.steps), 2)
+        mid = ((plan.steps[-1].x + plan.steps[-2].x) / 2, (plan.steps[-1].y + plan.steps[-2].y) / 2)
+        self.assertLess(math.hypot(mid[0] - gx, mid[1] - gy), 0.05, "the plan ends at %s, goal %s" % (mid, (gx, gy)))
+        self.assertIsNotNone(body_path)
+        self.assertEqual(body_path.header.frame_id, "odom")
+        last = body_path.poses[-1].pose.position
+        self.assertLess(math.hypot(last.x - gx, last.y - gy), 0.05, "the body path ends at (%.2f, %.2f)" % (last.x, last.y))
 
     def test_zz_a_map_changing_at_40_hz_never_stops_the_node(self):
         """humanoid_navigation's users report its planner crashing on a map that changes while

@@ -158,18 +158,29 @@ class ObstacleMapTest(unittest.TestCase):
                                         0.05 < v[2] < hi[2] for v in near)]
         self.assertGreaterEqual(len(covered), 0.9 * len(ys), "west face: %d of %d" % (len(covered), len(ys)))
 
-    def test_4_obstacle_grid_street_in_front_free_barrier_occupied(self):
-        g = self.grid
-        self.assertEqual(g.header.frame_id, "odom")
-        r = g.info.resolution
-        ox, oy = g.info.origin.position.x, g.info.origin.position.y
+    @staticmethod
+    def cell_of(g):
+        """The grid's value at a point (odom), -1 off the grid."""
+        r, ox, oy = g.info.resolution, g.info.origin.position.x, g.info.origin.position.y
 
         def cell(x, y):
             ix, iy = int(math.floor((x - ox) / r)), int(math.floor((y - oy) / r))
             if 0 <= ix < g.info.width and 0 <= iy < g.info.height:
                 return g.data[iy * g.info.width + ix]
             return -1
+        return cell
 
+    def face_rows_occupied(self, g):
+        """Rows along O1's west face (of its width) with an occupied cell within 2 cells of it."""
+        cell, r, lo, hi = self.cell_of(g), g.info.resolution, self.lo, self.hi
+        ys = [lo[1] + r * (k + 0.5) for k in range(int((hi[1] - lo[1]) / r))]
+        return sum(any(cell(lo[0] + k * r, y) == 100 for k in range(-2, 3)) for y in ys), len(ys)
+
+    def test_4_obstacle_grid_street_in_front_free_barrier_occupied(self):
+        g = self.grid
+        self.assertEqual(g.header.frame_id, "odom")
+        r = g.info.resolution
+        cell = self.cell_of(g)
         lo, hi = self.lo, self.hi
         ys = [lo[1] + r * (k + 0.5) for k in range(int((hi[1] - lo[1]) / r))]
         # The street from 0.9 m to 3 cells before the face: free (the ground seen there).
@@ -180,8 +191,34 @@ class ObstacleMapTest(unittest.TestCase):
         self.assertGreaterEqual(free, 0.9 * len(xs) * len(ys))
         self.assertLessEqual(occupied, 0.01 * len(xs) * len(ys))
         # The face row: occupied within 2 cells of the face for 90 % of the width.
-        face = sum(any(cell(lo[0] + k * r, y) == 100 for k in range(-2, 3)) for y in ys)
-        self.assertGreaterEqual(face, 0.9 * len(ys))
+        face, rows = self.face_rows_occupied(g)
+        self.assertGreaterEqual(face, 0.9 * rows)
+
+    def test_5_the_saved_map_is_a_prior_another_node_starts_with(self):
+        """~prior_map: a second obstacle_map_node, its cameras and topics elsewhere, loads the .bt
+        of test 3 and publishes, before any frame, a grid that holds the barrier."""
+        grids = []
+        cond = threading.Condition()
+
+        def on_grid(msg):
+            with cond:
+                grids.append(msg)
+                cond.notify_all()
+        sub = rospy.Subscriber("/prior_check/obstacle_grid", OccupancyGrid, on_grid)
+        node = subprocess.Popen(
+            ["rosrun", "footstep_planner", "obstacle_map_node", "__name:=prior_check", "_prior_map:=" + self.bt,
+             "_ack_topic:=/prior_check/frame_ack", "__ns:=/prior_check"])
+        try:
+            with cond:
+                self.assertTrue(cond.wait_for(lambda: grids, WAIT), "no grid from the node with the prior map")
+                g = grids[0]
+        finally:
+            node.terminate()
+            node.wait(30)
+            sub.unregister()
+        self.assertAlmostEqual(g.info.resolution, self.octomap.resolution)
+        face, rows = self.face_rows_occupied(g)
+        self.assertGreaterEqual(face, 0.9 * rows)
 
 
 if __name__ == "__main__":
