@@ -73,9 +73,13 @@
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>
+  <!-- ril_follow sends the route once route_report listens (a refused route's result comes at
+       once) and ends after it; both are required, so a client that dies ends the run at once -->
   <node if="$(arg send_route)" pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
-        args="$(arg route) --result-json $(arg output_dir)/result.json"/>
-  <node pkg="footstep_planner" type="route_report" name="route_report" output="screen" required="$(arg end_with_report)">
+        required="$(arg end_with_report)"
+        args="$(arg route) --result-json $(arg output_dir)/result.json --wait-for route_report"/>
+  <node pkg="footstep_planner" type="route_report" name="route_report" output="$(arg output)"
+        required="$(arg end_with_report)">
     <param name="world_file" value="$(arg world)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
   </node>

@@ -13,8 +13,12 @@ if ((${#missing[@]})); then
   echo "setup: installing ${missing[*]}"
   sudo_cmd=()
   [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-  "${sudo_cmd[@]}" apt-get update
-  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+  mkdir -p "$root/build"
+  log="$root/build/apt-install.log"
+  { "${sudo_cmd[@]}" apt-get update &&
+    DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; } \
+    >"$log" 2>&1 || { tail -30 "$log" >&2; echo "setup: apt-get failed (its whole output: $log)" >&2; exit 1; }
+  echo "setup: $(grep -c '^Setting up ' "$log") packages installed (apt-get's output: $log)"
 fi
 
 cd "$root"

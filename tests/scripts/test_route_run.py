@@ -25,9 +25,9 @@ import time
 import unittest
 
 import actionlib
-import rosgraph
 import rospy
 import rostest
+from footstep_planner.ros_graph import wait_for_subscriber
 from geometry_msgs.msg import PoseStamped
 from ril_msgs.msg import ExecutedStep, FollowRouteAction, FollowRouteGoal, WalkingStatus
 
@@ -79,7 +79,7 @@ class RouteRunTest(unittest.TestCase):
             text = f.read()
         cls.client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
         cls.client.wait_for_server()  # (sim time stands still until the route starts: no timeout in it)
-        cls.wait_for_listener("/follow_route/result", rospy.get_param("~report_node", "/route_report"), 60.0)
+        wait_for_subscriber("/follow_route/result", rospy.get_param("~report_node", "/route_report"), 60.0)
         cls.client.send_goal(FollowRouteGoal(route_text=text), done_cb=cls.on_done)
         with cls.cond:
             cls.cond.wait_for(lambda: cls.result is not None or rospy.is_shutdown(), cls.timeout)
@@ -90,17 +90,6 @@ class RouteRunTest(unittest.TestCase):
         until = time.monotonic() + rospy.get_param("~report_timeout", 120.0)
         while cls.result is not None and not cls.fresh("summary.json") and time.monotonic() < until:
             time.sleep(0.2)
-
-    @staticmethod
-    def wait_for_listener(topic, node, seconds):
-        """Waits up to `seconds` of wall time until `node` subscribes to `topic`."""
-        master = rosgraph.Master(rospy.get_name())
-        until = time.monotonic() + seconds
-        while time.monotonic() < until and not rospy.is_shutdown():
-            _, subscribers, _ = master.getSystemState()
-            if any(t == topic and node in nodes for t, nodes in subscribers):
-                return
-            time.sleep(0.1)
 
     @classmethod
     def fresh(cls, name):

@@ -1,0 +1,33 @@
+"""The running ROS graph as the master knows it (the ROS side of the module; rosgraph)."""
+import time
+
+import rosgraph
+import rospy
+
+
+def wait_for_subscriber(topic, node, seconds):
+    """Waits up to `seconds` of wall time until `node` subscribes to `topic` (both resolved
+    names). True when it does; False on timeout or shutdown.
+
+    A client that sends a goal whose result may come at once (a refused route) waits so for
+    the node that must hear the result: actionlib's result topic is not latched."""
+    master = rosgraph.Master(rospy.get_name())
+    until = time.monotonic() + seconds
+    while time.monotonic() < until and not rospy.is_shutdown():
+        _, subscribers, _ = master.getSystemState()
+        if any(t == topic and node in nodes for t, nodes in subscribers):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def wait_for_end(node, seconds):
+    """Waits up to `seconds` of wall time until `node` has left the graph (no publication,
+    subscription or service registered). True when it has."""
+    master = rosgraph.Master(rospy.get_name())
+    until = time.monotonic() + seconds
+    while time.monotonic() < until:
+        if not any(node in nodes for kind in master.getSystemState() for _, nodes in kind):
+            return True
+        time.sleep(0.1)
+    return False
