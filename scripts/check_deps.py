@@ -215,13 +215,14 @@ def installed_files(patterns):
     return owners_of
 
 
-def installed_providers(patterns, owners_of):
-    return {owner for path, owners in owners_of.items() if any(fnmatch.fnmatchcase(path, p) for p in patterns)
-            for owner in owners}
+def providers_of(patterns, owners_of):
+    """The packages of {file: packages} that hold a file matching one of the patterns."""
+    return {owner for path, owners in owners_of.items()
+            if any(fnmatch.fnmatchcase("/" + path.lstrip("/"), p) for p in patterns) for owner in owners}
 
 
 def glob_to_regex(pattern):
-    return "^" + re.escape(pattern.lstrip("/")).replace(r"\*", "[^/]*") + "$"
+    return "^" + re.escape(pattern.lstrip("/")).replace(r"\*", ".*") + "$"  # dpkg -S: * takes in /
 
 
 @functools.lru_cache(maxsize=None)
@@ -229,15 +230,18 @@ def apt_file_available():
     return shutil.which("apt-file") is not None
 
 
-def archive_providers(patterns):
-    """apt-file over the same patterns: the archive's packages that would install the file."""
-    if not apt_file_available():
-        return set()
-    providers = set()
-    for pattern in patterns:
-        output = run(["apt-file", "search", "--package-only", "-x", glob_to_regex(pattern)])
-        providers |= {line.strip() for line in output.splitlines() if line.strip()}
-    return providers
+def archive_files(patterns):
+    """One apt-file search over the patterns' alternation: {archive file: its packages}.
+    Empty when apt-file is not installed."""
+    if not patterns or not apt_file_available():
+        return {}
+    regex = "^(%s)$" % "|".join(glob_to_regex(p)[1:-1] for p in sorted(set(patterns)))
+    owners_of = {}
+    for line in run(["apt-file", "search", "-x", regex]).splitlines():
+        if ": " in line:
+            package, path = line.split(": ", 1)
+            owners_of.setdefault(path.strip(), set()).add(package.strip())
+    return owners_of
 
 
 def listed_packages(path):
@@ -287,12 +291,15 @@ def main():
     pyfiles = list(python_files(root))
     own = own_module_names(root, pyfiles)
     deps = python_dependencies(root, pyfiles, own) + cmake_dependencies(root, own) + launch_dependencies(root, own)
-    owners_of = installed_files(p for dep in deps for p in dep.patterns)
+    installed = installed_files(p for dep in deps for p in dep.patterns)
+    elsewhere = [dep for dep in deps if not providers_of(dep.patterns, installed)]
+    in_archive = archive_files([p for dep in elsewhere for p in dep.patterns])
     verdicts = {}
     for dep in deps:
         key = (dep.kind, dep.name)
         if key not in verdicts:
-            verdicts[key] = verdict(dep, available, owners_of)
+            verdicts[key] = verdict(providers_of(dep.patterns, installed) or providers_of(dep.patterns, in_archive),
+                                    available)
         if verdicts[key]:
             problems.append(f"{dep}: {verdicts[key]}")
     for problem in problems:
@@ -303,9 +310,8 @@ def main():
     return 1 if problems else 0
 
 
-def verdict(dep, available, owners_of):
+def verdict(providers, available):
     """None when a package the list brings provides the dependency; what is wrong otherwise."""
-    providers = installed_providers(dep.patterns, owners_of) or archive_providers(dep.patterns)
     if not providers:
         where = "installed here" if not apt_file_available() else "installed here nor in the archive"
         hint = "" if apt_file_available() else " (install apt-file to ask the archive)"
