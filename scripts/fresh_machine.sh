@@ -11,14 +11,18 @@
 # Environment: FRESH_MACHINE_MIRROR (default http://deb.debian.org/debian),
 #   FRESH_MACHINE_SECURITY (default http://deb.debian.org/debian-security),
 #   FRESH_MACHINE_DIR (where the system is built; default a new folder in /var/tmp).
-# Needs root (debootstrap, chroot, mount); installs debootstrap here if it is missing.
+# Needs root (debootstrap, chroot, mount; it asks sudo otherwise); installs debootstrap here if
+# it is missing.
 # Exits with CMD's exit code.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out=""
 if [ "${1:-}" = "--out" ]; then out="$(realpath -m "$2")"; shift 2; fi
 if [ $# -eq 0 ]; then echo "usage: $0 [--out DIR] CMD..." >&2; exit 2; fi
-if [ "$(id -u)" -ne 0 ]; then echo "fresh_machine: must run as root (debootstrap, chroot, mount)" >&2; exit 2; fi
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null && exec sudo "$0" ${out:+--out "$out"} "$@"
+  echo "fresh_machine: must run as root (debootstrap, chroot, mount)" >&2; exit 2
+fi
 mirror="${FRESH_MACHINE_MIRROR:-http://deb.debian.org/debian}"
 security="${FRESH_MACHINE_SECURITY:-http://deb.debian.org/debian-security}"
 
