@@ -18,11 +18,13 @@ if ((${#missing[@]})); then
   { "${sudo_cmd[@]}" apt-get update &&
     DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y --no-install-recommends "${missing[@]}"; } \
     >"$log" 2>&1 || { tail -30 "$log" >&2; echo "setup: apt-get failed (its whole output: $log)" >&2; exit 1; }
-  echo "setup: $(grep -c '^Setting up ' "$log") packages installed (apt-get's output: $log)"
+  echo "setup: $(grep -c '^Setting up ' "$log") packages installed in $SECONDS s (apt-get's output: $log)"
 fi
 
 cd "$root"
 # Debian's rospy (and ament, which pluginlib pulls in) live in /usr/bin/python3's
 # dist-packages, not in other interpreters.
+built=$SECONDS
 catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3 \
   -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON
+echo "setup: built in $((SECONDS - built)) s"
