@@ -28,7 +28,6 @@ import xml.etree.ElementTree as ET
 
 # Folders that are not the project's own sources.
 SKIPPED_DIRS = {".git", "build", "devel", "install", "output", "logs", "__pycache__"}
-MULTIARCH = "x86_64-linux-gnu"
 
 
 class Dependency:
@@ -116,15 +115,17 @@ def python_dependencies(root, pyfiles, own):
 
 
 def python_patterns(module):
+    """The files that would provide a top-level module: where this interpreter finds it, and
+    where a Debian package would put it (a module found elsewhere, pip's, is not Debian's)."""
     version = f"python3.{sys.version_info.minor}"
-    found = importlib.util.find_spec(module) if module not in sys.builtin_module_names else None
     if module in sys.builtin_module_names:
         return [f"/usr/bin/{version}"]
-    if found is not None and found.origin and found.origin.startswith("/"):
-        return [found.origin]
-    if found is not None and found.submodule_search_locations:  # a namespace package
-        return [loc for loc in found.submodule_search_locations]
+    found = importlib.util.find_spec(module)
     patterns = []
+    if found is not None and found.origin and found.origin.startswith("/"):
+        patterns.append(found.origin)
+    elif found is not None and found.submodule_search_locations:  # a namespace package
+        patterns += list(found.submodule_search_locations)
     for base in ("/usr/lib/python3/dist-packages", f"/usr/lib/{version}", f"/usr/lib/{version}/lib-dynload"):
         patterns += [f"{base}/{module}/__init__.py", f"{base}/{module}.py", f"{base}/{module}.cpython-*.so"]
     return patterns
