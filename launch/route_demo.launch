@@ -61,9 +61,10 @@
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
     <arg name="footsteps" value="$(arg footsteps)"/>
     <arg name="failure_dir" value="$(arg output_dir)"/>
-    <!-- bounded by expansions, not wall time: the same plans on any machine -->
+    <!-- bounded by expansions alone, no wall-clock limit (time_budget 0, for the stand-ins'
+         plans and the expansion retry too): the same plans on any machine, however loaded -->
     <arg name="max_expansions" value="30000"/>
-    <arg name="time_budget" value="2.0"/>
+    <arg name="time_budget" value="0"/>
     <arg name="lock_step" value="true"/>
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>

@@ -56,7 +56,8 @@ search:
   max_states: 400000               # states one search may create (memory ~55 B each); default: 400000
   # expansions one call may make, over all its iterations; 0: unlimited. A deterministic budget
   # (same inputs, same plan on any machine) for callers in lock-step with a simulation: it ends
-  # the search like the time budget, whichever binds first; default: 0
+  # the search like the time budget, whichever binds first (footstep_planner_node's
+  # ~time_budget 0: no time budget, this alone); default: 0
   max_expansions: 0
   # a search that max_expansions ended before any plan goes on, once, to this many times the
   # limit (fine turns around an obstacle may need more; the expansions are the same as those of a
@@ -82,7 +83,11 @@ goal:
 # --- body path: OMPL's RRT-Connect in SE(2), the standing footprint against the distance map,
 #     then shortcut and smoothed (a fixed number of simplifier steps: deterministic) ---
 body_path:
-  time: 0.05           # budget of RRT-Connect, s; default: 0.05
+  # RRT-Connect's iterations (OMPL's IterationTerminationCondition), a bound the same on any
+  # machine, not wall time (body_path/time, 0.05 s, is no longer read): the benchmark's queries
+  # and the gtests' need 1-382 (clutter_diagonal with the ASIMO footprint; 149 with this one),
+  # a query with no path spends all 5000 (~45 ms on the shared 2-core machine); default: 5000
+  iterations: 5000
   seed: 1              # OMPL RNG seed: the same inputs give the same path; default: 1
   clearance: 0.0       # margin around the footprint, m; default: 0.0
 

@@ -4,7 +4,7 @@
        /footstep_planner/frame_ack to sim_node's ~lock_step_topics and set lock_step to run
        lock-stepped. -->
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"/>
-  <arg name="time_budget" default="0.2" doc="s of wall time per plan"/>
+  <arg name="time_budget" default="0.2" doc="s of wall time per plan; 0: none, max_expansions alone bounds it (needs max_expansions > 0 and lock_step)"/>
   <arg name="max_expansions" default="0" doc="bound by expansions (deterministic plans); 0: none"/>
   <arg name="lock_step" default="false"/>
   <arg name="wait_for_map" default="false" doc="lock-step: acknowledge a frame only once its obstacle grid came"/>

@@ -2,6 +2,7 @@
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -104,8 +105,11 @@ std::vector<Pose2> planBodyPath(const DistanceMap& map, const FootstepPlannerOpt
     return {};
   }
   ss.setStartAndGoalStates(s, e);
-  if (ss.solve(o.body_path_time) != ob::PlannerStatus::EXACT_SOLUTION) {
-    *reason = "OMPL found no body path within " + std::to_string(o.body_path_time) + " s";
+  // A count of iterations, not wall time: the same path however loaded the machine is.
+  ob::IterationTerminationCondition iterations(o.body_path_iterations);
+  if (ss.solve(iterations) != ob::PlannerStatus::EXACT_SOLUTION) {
+    *reason = "OMPL found no body path within " + std::to_string(o.body_path_iterations) +
+              " iterations of RRT-Connect (body_path/iterations)";
     return {};
   }
   og::PathGeometric path = ss.getSolutionPath();

@@ -6,6 +6,7 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "footstep_planner/planning_map.h"
@@ -90,11 +91,16 @@ FootstepPlannerOptions readOptions(ros::NodeHandle& pnh) {
   const std::string share = ros::package::getPath("footstep_planner");
   FootstepPlannerOptions options =
       loadFootstepPlannerOptions(pnh.param<std::string>("footsteps", share + "/config/footsteps_humanoid.yaml"));
-  options.allocated_time = pnh.param("time_budget", options.allocated_time);
-  if (!(options.allocated_time > 0)) throw std::runtime_error("~time_budget must be > 0");
   // A bound by expansions instead of time gives the same plan on any machine (lock-step).
   options.max_expansions = pnh.param("max_expansions", static_cast<int>(options.max_expansions));
   if (options.max_expansions < 0) throw std::runtime_error("~max_expansions must be >= 0");
+  const double budget = pnh.param("time_budget", options.allocated_time);
+  if (!(budget >= 0))
+    throw std::runtime_error("~time_budget must be >= 0 (0: no wall-clock limit), got " + std::to_string(budget));
+  if (budget == 0 && options.max_expansions == 0)
+    throw std::runtime_error("~time_budget 0 (no wall-clock limit) needs ~max_expansions > 0 to bound the search");
+  // No wall-clock limit: the stand-ins' nested plans and the expansion retry have none either.
+  options.allocated_time = budget > 0 ? budget : std::numeric_limits<double>::infinity();
   return options;
 }
 
@@ -127,9 +133,16 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!(canvas_resolution_ > 0)) throw std::runtime_error("~map_resolution must be > 0");
   // By default two steps (the walking controller's ZMP preview looks ahead over them: changing
   // them under way upsets its balance), more if a plan's time budget may take longer
-  // (not in lock-step, where the simulation waits for the plan).
+  // (not in lock-step, where the simulation waits for the plan); without a time budget, the
+  // steps a plan may take cannot be known: they must be given.
   const auto& o = planner_.options();
-  replan_lead_ = pnh.param("replan_lead", lock_step_ ? 2 : std::max(2, 1 + int(std::ceil(o.allocated_time / o.step_duration))));
+  int lead = 2;
+  if (!lock_step_ && std::isfinite(o.allocated_time))
+    lead = std::max(2, 1 + int(std::ceil(o.allocated_time / o.step_duration)));
+  else if (!lock_step_ && !pnh.hasParam("replan_lead"))
+    throw std::runtime_error("~time_budget 0 (no wall-clock limit) outside lock-step needs ~replan_lead: the steps "
+                             "the robot may walk on while a plan is made");
+  replan_lead_ = pnh.param("replan_lead", lead);
   if (replan_lead_ < 0) throw std::runtime_error("~replan_lead must be >= 0");
   plan_pub_ = pnh.advertise<ril_msgs::FootstepPlan>("plan", 1, true);
   path_pub_ = pnh.advertise<nav_msgs::Path>("body_path", 1, true);

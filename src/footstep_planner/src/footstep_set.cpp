@@ -205,7 +205,10 @@ FootstepPlannerOptions loadFootstepPlannerOptions(const std::string& yaml_path) 
   if (o.goal_tolerance_xy < 0) r.fail("goal/tolerance/xy", "must be >= 0");
   if (o.goal_tolerance_yaw < 0) r.fail("goal/tolerance/yaw", "must be >= 0");
 
-  r.positive("body_path/time", &o.body_path_time);
+  if (r.has("body_path/time"))
+    r.fail("body_path/time", "is no longer read: RRT-Connect is bounded by body_path/iterations (deterministic)");
+  r.get("body_path/iterations", &o.body_path_iterations);
+  if (o.body_path_iterations < 1) r.fail("body_path/iterations", "must be >= 1");
   r.get("body_path/seed", &o.body_path_seed);
   r.get("body_path/clearance", &o.body_path_clearance);
   if (o.body_path_clearance < 0) r.fail("body_path/clearance", "must be >= 0");

@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "footstep_planner/body_path.h"
 #include "footstep_planner/footstep_search.h"
 #include "footstep_planner/plan_refinement.h"
 #include "footstep_planner/test_maps.h"
@@ -92,6 +94,19 @@ void expectValidPlan(const OccupancyGrid& g, const FootstepPlannerOptions& o, co
     EXPECT_NEAR(feet[int(f)].x, want.x, 1e-6) << ode_humanoid_sim::toString(f);
     EXPECT_NEAR(feet[int(f)].y, want.y, 1e-6) << ode_humanoid_sim::toString(f);
     EXPECT_NEAR(wrapAngle(feet[int(f)].yaw - want.yaw), 0, 1e-6) << ode_humanoid_sim::toString(f);
+  }
+}
+
+// The same steps, cost and epsilon: the same plan.
+void expectSameSteps(const PlanResult& a, const PlanResult& b) {
+  EXPECT_EQ(a.epsilon, b.epsilon);
+  EXPECT_EQ(a.cost, b.cost);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].foot, b.steps[i].foot);
+    EXPECT_EQ(a.steps[i].target.x, b.steps[i].target.x);
+    EXPECT_EQ(a.steps[i].target.y, b.steps[i].target.y);
+    EXPECT_EQ(a.steps[i].target.yaw, b.steps[i].target.yaw);
   }
 }
 
@@ -189,6 +204,22 @@ TEST_F(FootstepSearch, UnreachableGoalIsApproximateWithReason) {
   expectValidPlan(g, asimo_, r, p, p.goal);
   EXPECT_LT(std::hypot(p.goal.x - 2.1, p.goal.y - 2.1), std::hypot(0.5 - 2.1, 0.5 - 2.1) - 0.5);
   EXPECT_TRUE(p.goal.x < 1.5 || p.goal.y < 1.5);
+  // The stand-in's nested plan inherits an infinite time budget: bounded by expansions alone,
+  // the same plan as with a budget of 1000 s.
+  FootstepPlannerOptions bounded = asimo_;
+  bounded.max_expansions = 3000;
+  bounded.allocated_time = std::numeric_limits<double>::infinity();
+  FootstepPlanner unbounded_planner(bounded);
+  const PlanResult u = unbounded_planner.plan(map, r);
+  PlanRequest long_budget = r;
+  long_budget.time_budget = 1000;
+  const PlanResult l = unbounded_planner.plan(map, long_budget);
+  ASSERT_EQ(u.status, PlanStatus::kApproximate) << u.reason;
+  EXPECT_EQ(u.expansions, bounded.max_expansions);
+  EXPECT_EQ(u.expansions, l.expansions);
+  EXPECT_EQ(u.goal.x, l.goal.x);
+  EXPECT_EQ(u.goal.y, l.goal.y);
+  expectSameSteps(u, l);
 }
 
 TEST_F(FootstepSearch, GoalInAWallIsInfeasible) {
@@ -229,15 +260,17 @@ TEST_F(FootstepSearch, SameInputsSamePlan) {
 
 // search/max_expansions: a budget in expansions ends the search at the same state whatever the
 // wall-clock budget (when it binds first), so that a caller in lock-step gets the same plan on
-// any machine.
+// any machine; with an infinite time budget (footstep_planner_node's ~time_budget 0) on any
+// machine however slow, where a finite one would end the search first.
 TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
   const Query& q = queries()[2];  // clutter: far from converged after the limit
+  const double kNoLimit = std::numeric_limits<double>::infinity();
   FootstepPlannerOptions o = asimo_;
   o.max_expansions = 6000;
   FootstepPlanner planner(o);
   PlanRequest r = request(o, q.start, q.goal);
   std::vector<PlanResult> results;
-  for (const double budget : {2.0, 1000.0}) {
+  for (const double budget : {2.0, 1000.0, kNoLimit}) {
     r.time_budget = budget;
     results.push_back(planner.plan(maps_.at(q.map), r));
     const PlanResult& p = results.back();
@@ -246,16 +279,19 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
     EXPECT_GT(p.epsilon, 1.0);
     expectValidPlan(maps_.at(q.map).grid(), o, r, p, q.goal);
   }
-  const PlanResult &a = results[0], &b = results[1];
-  EXPECT_EQ(a.epsilon, b.epsilon);
-  EXPECT_EQ(a.cost, b.cost);
-  ASSERT_EQ(a.steps.size(), b.steps.size());
-  for (size_t i = 0; i < a.steps.size(); ++i) {
-    EXPECT_EQ(a.steps[i].foot, b.steps[i].foot);
-    EXPECT_EQ(a.steps[i].target.x, b.steps[i].target.x);
-    EXPECT_EQ(a.steps[i].target.y, b.steps[i].target.y);
-    EXPECT_EQ(a.steps[i].target.yaw, b.steps[i].target.yaw);
-  }
+  expectSameSteps(results[0], results[1]);
+  expectSameSteps(results[0], results[2]);
+  const PlanResult& a = results[0];
+  // A machine slow enough that the wall clock binds first (here: a budget of 1 ns) plans
+  // otherwise, or not at all; the options' infinite budget (the request's unset) never binds.
+  r.time_budget = 1e-9;
+  EXPECT_EQ(planner.plan(maps_.at(q.map), r).status, PlanStatus::kTimeout);
+  r.time_budget = -1;
+  FootstepPlannerOptions unbounded = o;
+  unbounded.allocated_time = kNoLimit;
+  const PlanResult by_options = FootstepPlanner(unbounded).plan(maps_.at(q.map), r);
+  EXPECT_EQ(by_options.expansions, o.max_expansions);
+  expectSameSteps(a, by_options);
   // Unlimited expansions, the same time: the search goes on past the limit.
   r.time_budget = 2.0;
   const PlanResult unlimited = FootstepPlanner(asimo_).plan(maps_.at(q.map), r);
@@ -267,7 +303,7 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
   EXPECT_NE(starved.reason.find("max_expansions"), std::string::npos) << starved.reason;
   EXPECT_TRUE(starved.steps.empty());
   // search/max_expansions_retry: the search that found nothing goes on to 400 times the limit,
-  // and finds the plan of a search begun with that limit.
+  // and finds the plan of a search begun with that limit; so does it without a time budget.
   FootstepPlannerOptions retry = o;
   retry.max_expansions_retry = 400;
   const PlanResult retried = FootstepPlanner(retry).plan(maps_.at(q.map), r);
@@ -280,6 +316,12 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
   EXPECT_EQ(retried.cost, direct.cost);
   ASSERT_EQ(retried.steps.size(), direct.steps.size());
   for (size_t i = 0; i < direct.steps.size(); ++i) EXPECT_EQ(retried.steps[i].target.x, direct.steps[i].target.x);
+  retry.allocated_time = kNoLimit;
+  PlanRequest by_options_budget = r;
+  by_options_budget.time_budget = -1;
+  const PlanResult retried_unbounded = FootstepPlanner(retry).plan(maps_.at(q.map), by_options_budget);
+  EXPECT_EQ(retried_unbounded.expansions, direct.expansions);
+  expectSameSteps(direct, retried_unbounded);
   // The request's own limit stands in for the options': the budgeted plan of above again.
   PlanRequest more = r;
   more.max_expansions = 6000;
@@ -313,6 +355,35 @@ TEST_F(FootstepSearch, BodyPathKeepsTheStandingFootprintFree) {
   for (const Pose2& b : p.body_path)
     for (const Foot f : {Foot::kLeft, Foot::kRight})
       EXPECT_FALSE(footHitsObstacle(g, asimo_, sole(asimo_, b, f), f)) << b.x << ", " << b.y;
+}
+
+// body_path/iterations: RRT-Connect bounded by a count, not by wall time: the same path every
+// time, however loaded the machine; too few iterations for the query: no path, and the reason.
+TEST_F(FootstepSearch, BodyPathIsBoundedByIterations) {
+  const Query& q = queries()[0];  // the U corridor: RRT-Connect needs 143 iterations here
+  const DistanceMap& map = maps_.at(q.map);
+  std::string why_a = "-", why_b = "-";
+  const std::vector<Pose2> a = planBodyPath(map, asimo_, q.start, q.goal, &why_a);
+  const std::vector<Pose2> b = planBodyPath(map, asimo_, q.start, q.goal, &why_b);
+  ASSERT_GE(a.size(), 2u) << why_a;
+  EXPECT_EQ(why_a, "");
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].x, b[i].x) << i;
+    EXPECT_EQ(a[i].y, b[i].y) << i;
+    EXPECT_EQ(a[i].yaw, b[i].yaw) << i;
+  }
+  FootstepPlannerOptions tiny = asimo_;
+  tiny.body_path_iterations = 10;
+  std::string why;
+  EXPECT_TRUE(planBodyPath(map, tiny, q.start, q.goal, &why).empty());
+  EXPECT_NE(why.find("OMPL found no body path within 10 iterations"), std::string::npos) << why;
+  // The footstep plan does not need it: solved all the same, without the body path, with the reason.
+  tiny.search_until_first_solution = true;
+  const PlanResult p = FootstepPlanner(tiny).plan(map, request(tiny, q.start, q.goal));
+  EXPECT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_TRUE(p.body_path.empty());
+  EXPECT_EQ(p.body_path_reason, why);
 }
 
 // search/refine: the same search's plan, refined off the lattice, costs less (the lattice's

@@ -139,6 +139,13 @@ TEST(FootstepSet, ErrorsNameTheFileAndKey) {
   EXPECT_NE(loadError(steps + "search: {max_expansions_retry: 0.5}\n").find("'search/max_expansions_retry'"),
             std::string::npos);
   EXPECT_NE(loadError(steps + "search: {refine: maybe}\n").find("'search/refine'"), std::string::npos);
+  EXPECT_NE(loadError(steps + "body_path: {iterations: 0}\n").find("'body_path/iterations' must be >= 1"),
+            std::string::npos);
+  EXPECT_NE(loadError(steps + "body_path: {iterations: -5}\n").find("'body_path/iterations' is not an integer"),
+            std::string::npos);
+  // The wall-clock bound it replaced: refused, not silently ignored.
+  EXPECT_NE(loadError(steps + "body_path: {time: 0.05}\n").find("'body_path/time' is no longer read"),
+            std::string::npos);
   // A set entry closer than foot/min_separation.
   EXPECT_NE(loadError("footsteps: {x: [0.0], y: [0.10], theta: [0.0]}\nfoot: {min_separation: 0.01}\n")
                 .find("entry 0"),

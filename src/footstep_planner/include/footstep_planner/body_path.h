@@ -1,9 +1,10 @@
 // The body path: OMPL's RRT-Connect in SE(2) for the standing footprint (both feet side by side
 // and the space between them) against the distance map, then shortcut and B-spline smoothed by
-// OMPL's PathSimplifier. RRT-Connect returns its first path within a few milliseconds, which
-// suits a guide computed on every call; shortcutting brings it close to the shortest path of its
-// homotopy class (RRT* would spend its whole budget converging). Seeded sampler and simplifier,
-// fixed simplification steps: the same inputs give the same path.
+// OMPL's PathSimplifier. RRT-Connect returns its first path within a few hundred iterations
+// (milliseconds), which suits a guide computed on every call; shortcutting brings it close to the
+// shortest path of its homotopy class (RRT* would spend its whole budget converging). Seeded
+// sampler and simplifier, a bound in iterations (body_path/iterations), fixed simplification
+// steps: the same inputs give the same path on any machine.
 #pragma once
 
 #include <string>
@@ -16,7 +17,7 @@
 namespace footstep_planner {
 
 // Poses of the body (mid-point of the soles, heading) from start to goal, at most `spacing` m
-// apart; empty, with the reason, when there is none within options.body_path_time.
+// apart; empty, with the reason, when RRT-Connect finds none within options.body_path_iterations.
 std::vector<ode_humanoid_sim::Pose2> planBodyPath(const DistanceMap& map, const FootstepPlannerOptions& options,
                                                   const ode_humanoid_sim::Pose2& start,
                                                   const ode_humanoid_sim::Pose2& goal, std::string* reason,

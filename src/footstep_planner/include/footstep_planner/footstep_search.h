@@ -7,9 +7,9 @@
 // every pair of the lattice's steps obeys, and a table (built with the planner from the set) of
 // the least cost of whole step pairs covering (d, t) plus the plan's closing steps (admissible;
 // cached while map and goal stay the same, i.e. when re-planning towards the same goal). Bounded
-// by a time budget and,
-// deterministically, by search/max_expansions. The OMPL body path (body_path.h) is planned alongside and
-// returned. It returns a status, never throws at a caller.
+// by a time budget (infinite: none) and, deterministically, by search/max_expansions. The OMPL
+// body path (body_path.h, bounded in iterations) is planned alongside and returned. It returns a
+// status, never throws at a caller.
 //
 // Interface contract shared by the node, the CLI and the route follower; the search and the
 // footstep set implementation may add fields, not change these.
@@ -44,7 +44,7 @@ struct PlanRequest {
   // The foot that must move first (the stance of a plan taken over mid-walk is fixed), or
   // -1: either.
   int first_foot = -1;  // -1, or int(Foot::kLeft) / int(Foot::kRight)
-  double time_budget = -1;  // s; < 0: the options' default
+  double time_budget = -1;  // s; < 0: the options' allocated_time; infinity: no wall-clock limit
   long max_expansions = -1; // < 0: the options' search/max_expansions
 };
 

@@ -43,7 +43,8 @@ struct FootstepPlannerOptions {
   // --- search (this planner's own keys) ---
   double initial_epsilon = 3.0;     // initial_epsilon: ARA* heuristic inflation of the first search
   double epsilon_decrease = 0.5;    // search/epsilon_decrease: subtracted after each solution
-  double allocated_time = 1.0;      // allocated_time: default time budget of a call (s)
+  double allocated_time = 1.0;      // allocated_time: default time budget of a call (s); infinity:
+                                    //   no wall-clock limit (max_expansions, max_states bound it)
   bool search_until_first_solution = false;  // search_until_first_solution
   long max_states = 400000;         // search/max_states: memory bound of one search
   long max_expansions = 0;          // search/max_expansions: expansions of one call; 0: unlimited
@@ -56,7 +57,8 @@ struct FootstepPlannerOptions {
   double goal_tolerance_xy = 0.05;    // goal/tolerance/xy: a free stance this near may stand in (m)
   double goal_tolerance_yaw = 0.2;    // goal/tolerance/yaw (rad)
   // --- body path (own keys) ---
-  double body_path_time = 0.05;   // body_path/time: OMPL's RRT-Connect budget (s)
+  unsigned body_path_iterations = 5000;  // body_path/iterations: RRT-Connect's bound (the
+                                         //   benchmark's and tests' queries need <= 382)
   unsigned body_path_seed = 1;    // body_path/seed: OMPL's RNG seed (deterministic runs)
   double body_path_clearance = 0.0;  // body_path/clearance: extra margin around the footprint (m)
   // --- step durations (own keys; match the walking controller's step_limits.yaml) ---
