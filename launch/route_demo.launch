@@ -40,7 +40,7 @@
          value="[/anchoring/frame_ack, /obstacle_map/frame_ack, /footstep_planner/frame_ack, /route_follower/frame_ack]"/>
   </include>
   <group ns="ril">
-    <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)"/>
+    <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)" required="true"/>
   </group>
   <include file="$(find landmark_anchoring)/launch/anchoring.launch">
     <!-- the camera at each frame's exact pose: the same anchors in every run (waiting for its

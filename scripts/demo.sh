@@ -24,6 +24,9 @@ rm -rf "$ROS_LOG_DIR"
 mkdir -p "$ROS_LOG_DIR"
 # roslaunch ends when route_report has written the report, or at once when a required node
 # dies; 30 min of wall time at most.
+# Every node there before anything starts (roslaunch would go on without a missing one).
+/usr/bin/python3 "$root/scripts/demo_preflight.py" "$root/launch/route_demo.launch" route:="$route" \
+  output_dir:="$out" "$@" || exit 1
 exec {console}> >(tee "$ROS_LOG_DIR/console-stderr.log" >&2)
 tee_pid=$!
 status=0

@@ -64,3 +64,15 @@ def test_a_missing_python_module_is_named(tmp_path):
     said = [l for l in run.stderr.splitlines() if l.startswith("demo: node route_report died")]
     assert said, run.stderr[-3000:]
     assert "ModuleNotFoundError: No module named 'nav_msgs'" in said[0]
+
+
+def test_a_node_that_cannot_be_found_stops_the_demo_before_it_starts(tmp_path):
+    # What the demo's preflight tells of a launch file whose node is not installed.
+    launch = tmp_path / "missing.launch"
+    launch.write_text('<launch><arg name="route"/><node pkg="robot_state_publisher" type="robot_state_publisher"'
+                      ' name="rsp"/><node pkg="no_such_package" type="node" name="planner"/></launch>')
+    run = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "demo_preflight.py"), str(launch), "route:=x"],
+                         capture_output=True, text=True, timeout=120, check=False)
+    assert run.returncode == 1
+    assert run.stderr.strip() == ("demo: cannot start node planner: no ROS package 'no_such_package' "
+                                  "(built, or installed from scripts/debian-packages.txt?)")

@@ -34,7 +34,7 @@
   </node>
   <!-- Every joint state on tf (its default 50 Hz would drop some of sim_node's 100 Hz, among
        them the one at a frame's stamp, which the frame consumers look the cameras up at). -->
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher" required="true">
     <param name="publish_frequency" value="1000"/>
   </node>
 </launch>
