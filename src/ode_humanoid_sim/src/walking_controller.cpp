@@ -463,6 +463,11 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
     changed = false;
     switch (phase_) {
       case Phase::kStand:
+        // Standing, the feet are where they stand now: a robot that slipped round on the
+        // ground (after a turn) starts its next plan from there, not from where its last steps
+        // were set down, and keeps its torso on them instead of turning the next swing foot
+        // by the whole slip.
+        for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
         break;
       case Phase::kPrep:
         if (t >= phase_start_ + options_.start_time) {
