@@ -183,8 +183,7 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         stop = threading.Event()
         sent = [0]
 
-        def hammer():
-            rate = rospy.Rate(40)
+        def hammer():  # 40 Hz of wall time, however fast sim time runs
             while not stop.is_set() and not rospy.is_shutdown():
                 g = OccupancyGrid()
                 g.header.frame_id = "odom"
@@ -204,7 +203,7 @@ class FootstepPlannerNodeTest(unittest.TestCase):
                     g.info.resolution = 0.0
                 self.grid_pub.publish(g)
                 sent[0] += 1
-                rate.sleep()
+                time.sleep(1.0 / 40)
 
         thread = threading.Thread(target=hammer)
         thread.start()
