@@ -13,6 +13,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(sim_late_consumer.test)
   add_rostest(anchoring_node.test)
   add_rostest(footstep_planner.test)
+  add_rostest(footstep_planner_lock_step.test)
   add_rostest(obstacle_map.test)
   add_rostest(sketch_page.test ARGS artifact_dir:=${CATKIN_TEST_RESULTS_DIR}/ril_system_tests/sketch_page)
 

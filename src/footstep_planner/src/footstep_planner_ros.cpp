@@ -149,15 +149,16 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   status_pub_ = pnh.advertise<Status>("status", 10, true);
   execute_client_ = nh.serviceClient<ril_msgs::ExecutePlan>("execute_plan");
   goal_sub_ = nh.subscribe("goal", 10, &FootstepPlannerRos::onGoal, this);
-  // Queue of one: a map that changes faster than it can be used is taken at its newest. Its
-  // own callback queue, served from the node's, so that a plan asked for at a frame can wait
-  // for that frame's grid (~wait_for_map): every lock-stepped run plans on the same grids.
-  ros::NodeHandle grid_nh(nh);
-  grid_nh.setCallbackQueue(&grid_queue_);
-  grid_sub_ = grid_nh.subscribe("obstacle_grid", 1, &FootstepPlannerRos::onGrid, this);
-  grid_timer_ = nh.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { grid_queue_.callAvailable(); });
-  status_sub_ = nh.subscribe("walking_status", 10, &FootstepPlannerRos::onWalkingStatus, this);
-  executed_sub_ = nh.subscribe("executed_steps", 100, &FootstepPlannerRos::onExecutedStep, this);
+  // The grid's queue of one: a map that changes faster than it can be used is taken at its
+  // newest. Their own callback queue, served from the node's, so that a plan asked for at a
+  // frame can wait for that frame's grid (~wait_for_map) and walking state (lock-step): every
+  // lock-stepped run plans on the same grids from the same stances, however loaded the machine.
+  ros::NodeHandle frame_nh(nh);
+  frame_nh.setCallbackQueue(&frame_queue_);
+  grid_sub_ = frame_nh.subscribe("obstacle_grid", 1, &FootstepPlannerRos::onGrid, this);
+  status_sub_ = frame_nh.subscribe("walking_status", 10, &FootstepPlannerRos::onWalkingStatus, this);
+  executed_sub_ = frame_nh.subscribe("executed_steps", 100, &FootstepPlannerRos::onExecutedStep, this);
+  frame_timer_ = nh.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { frame_queue_.callAvailable(); });
   plan_srv_ = pnh.advertiseService("plan_footsteps", &FootstepPlannerRos::onPlanService, this);
   if (lock_step_) {
     ack_ = ode_humanoid_sim::FrameAcknowledger(nh, pnh, "footstep_planner/frame_ack");
@@ -198,7 +199,7 @@ bool FootstepPlannerRos::onPlanService(ril_msgs::PlanFootsteps::Request& req, ri
   const std::optional<Pose2> goal = goalInFrame(req.goal, &why);
   Outcome out;
   if (goal) {
-    if (wait_for_map_) waitForGrid(req.goal.header.stamp);
+    waitForFrame(req.goal.header.stamp);
     goal_ = goal;
     goal_msg_ = req.goal;
     replans_ = 0;
@@ -213,13 +214,18 @@ bool FootstepPlannerRos::onPlanService(ril_msgs::PlanFootsteps::Request& req, ri
   return true;
 }
 
-void FootstepPlannerRos::waitForGrid(const ros::Time& stamp) {
+bool FootstepPlannerRos::frameComplete(const ros::Time& stamp) const {
+  if (wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= stamp)) return false;
+  return !lock_step_ || (status_stamp_ && *status_stamp_ >= stamp && executed_received_ >= status_executed_);
+}
+
+void FootstepPlannerRos::waitForFrame(const ros::Time& stamp) {
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(2.0);
-  while (!(grid_stamp_ && *grid_stamp_ >= stamp) && ros::WallTime::now() < until && ros::ok())
-    grid_queue_.callAvailable(ros::WallDuration(0.01));
-  if (!(grid_stamp_ && *grid_stamp_ >= stamp))
-    ROS_WARN("goal of %.3f s: no obstacle grid of its frame within 2 s of wall time; planned on the last one",
-             stamp.toSec());
+  while (!frameComplete(stamp) && ros::WallTime::now() < until && ros::ok())
+    frame_queue_.callAvailable(ros::WallDuration(0.01));
+  if (!frameComplete(stamp))
+    ROS_WARN("goal of %.3f s: its frame's %s not in within 2 s of wall time; planned on the last", stamp.toSec(),
+             wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= stamp) ? "obstacle grid" : "walking state");
 }
 
 bool FootstepPlannerRos::ensureStance(std::string* why) {
@@ -228,10 +234,11 @@ bool FootstepPlannerRos::ensureStance(std::string* why) {
     geometry_msgs::Pose feet[2];
     const char* frames[2] = {"l_sole", "r_sole"};
     for (int f = 0; f < 2; ++f) {
-      // The latest, waiting a little in wall time (in lock-step sim time stands still): right
-      // after start-up the soles' frames may not be there yet.
-      ode_humanoid_sim::waitForTransform(tf_buffer_, frame_, frames[f], ros::Time(0), 0.5);
-      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], ros::Time(0)).transform;
+      // In lock-step at the frame the simulation holds at, else the latest; waiting a little in
+      // wall time (sim time may stand still): after start-up the soles' frames may not be in yet.
+      const ros::Time at = lock_step_ ? last_frame_ : ros::Time(0);
+      ode_humanoid_sim::waitForTransform(tf_buffer_, frame_, frames[f], at, 0.5);
+      const auto t = tf_buffer_.lookupTransform(frame_, frames[f], at).transform;
       feet[f].position.x = t.translation.x;
       feet[f].position.y = t.translation.y;
       feet[f].orientation = t.rotation;
@@ -296,6 +303,7 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     }
     if (call.response.accepted) {
       execution_.planAccepted(out.result.steps, stance.replace_from, ros::Time::now().toSec());
+      if (stance.replace_from < 0) status_executed_ = executed_received_ = 0;  // the controller counts anew
       plan_pub_.publish(planToMsg(execution_.steps(), -1, ros::Time::now(), frame_));
       break;
     }
@@ -350,18 +358,23 @@ void FootstepPlannerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
   grid_stamp_ = msg->header.stamp;
   distance_valid_ = false;
-  checkPlanAgainstMap();
-  acknowledgeFrames();
+  map_unchecked_ = true;
+  onFrameData();
 }
 
 void FootstepPlannerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
   const bool walking = msg->state == ril_msgs::WalkingStatus::WALKING || msg->state == ril_msgs::WalkingStatus::STOPPING;
   execution_.status(msg->next_step, walking, msg->header.stamp.toSec());
+  status_stamp_ = msg->header.stamp;
+  status_executed_ = msg->executed_steps;
+  onFrameData();
 }
 
 void FootstepPlannerRos::onExecutedStep(const ril_msgs::ExecutedStep::ConstPtr& msg) {
   execution_.stepExecuted(msg->index, msg->commanded.foot == ril_msgs::Footstep::LEFT ? Foot::kLeft : Foot::kRight,
                           {msg->x, msg->y, msg->yaw});
+  ++executed_received_;
+  onFrameData();
 }
 
 void FootstepPlannerRos::onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg) {
@@ -371,16 +384,22 @@ void FootstepPlannerRos::onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg) {
     goal_.reset();
     grid_.reset();
     grid_stamp_.reset();
+    status_stamp_.reset();
+    status_executed_ = executed_received_ = 0;
     distance_valid_ = false;
   }
   frame_pending_ = last_frame_ = msg->header.stamp;
   has_frame_pending_ = true;
-  acknowledgeFrames();
+  onFrameData();
 }
 
-void FootstepPlannerRos::acknowledgeFrames() {
-  if (!lock_step_ || !has_frame_pending_) return;
-  if (wait_for_map_ && !(grid_stamp_ && *grid_stamp_ >= frame_pending_)) return;
+void FootstepPlannerRos::onFrameData() {
+  if (lock_step_ && !(has_frame_pending_ && frameComplete(frame_pending_))) return;
+  if (map_unchecked_) {
+    map_unchecked_ = false;
+    checkPlanAgainstMap();
+  }
+  if (!lock_step_) return;
   ack_.acknowledge(frame_pending_);
   has_frame_pending_ = false;
 }

@@ -173,10 +173,12 @@ void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
     walked_ += std::hypot(msg->pose.pose.position.x - last->pose.pose.position.x,
                           msg->pose.pose.position.y - last->pose.pose.position.y);
   odom_.add(msg->header.stamp, *msg);
+  onFrameData();
 }
 
 void RouteFollowerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
   walking_.add(msg->header.stamp, *msg);
+  onFrameData();
 }
 
 void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg) {
@@ -204,15 +206,17 @@ void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
 }
 
 // A frame is acted on when its anchors are in (with ~wait_for_map, its obstacle grid and ground
-// markings too). In lock-step the simulation waits for that, and also while no route is under
-// way (none given yet, or its text still at the interpreter), so that a run starts at the same
-// sim time and sees the same frames however long start-up took.
+// markings too; in lock-step, the odometry and walking status of its stamp, which the simulator
+// sends just before the frame). In lock-step the simulation waits for that, and also while no
+// route is under way (none given yet, or its text still at the interpreter), so that a run
+// starts at the same sim time and sees the same frames however long start-up took.
 void RouteFollowerRos::onFrameData() {
   if (!frame_anchors_) return;
   const ros::Time stamp = frame_anchors_->header.stamp;
   const bool following = follower_ && server_.isActive();
-  const auto has = [&](const StampedHistory<OccupancyGrid>& h) { return h.latestStamp() && *h.latestStamp() >= stamp; };
+  const auto has = [&](const auto& h) { return h.latestStamp() && *h.latestStamp() >= stamp; };
   if (wait_for_map_ && !(has(grids_) && has(markings_))) return;
+  if (lock_step_ && !(has(odom_) && has(walking_))) return;
   if (lock_step_ && !following) return;
   const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
   frame_anchors_.reset();

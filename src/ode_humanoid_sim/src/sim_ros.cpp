@@ -224,7 +224,9 @@ bool SimRos::advance() {
   if (!consumersReady()) return false;
   if (sim_->frameDue() && !sim_->lockStep().holding()) {
     // The robot's state at the frame's very stamp first: a consumer looks the camera up in tf
-    // at that stamp, and in lock-step no later state comes until it has acknowledged.
+    // at that stamp and acts on the walking status of that stamp, and in lock-step no later
+    // state comes until it has acknowledged.
+    if (walking_) publishWalking();
     publishState();
     publishFrame();
     sim_->frameTaken();

@@ -67,12 +67,16 @@ class FootstepPlannerRos {
   Outcome plan(const std::string& trigger, bool execute);
   // The plan still avoids the obstacles of the current map; if not, re-plans.
   void checkPlanAgainstMap();
-  // ~wait_for_map: takes obstacle grids until one of the frame `stamp` (or later) is in.
-  void waitForGrid(const ros::Time& stamp);
+  // Everything of the frame `stamp` is in: with ~wait_for_map its obstacle grid; in lock-step
+  // the walking status of that stamp and every executed step it counts.
+  bool frameComplete(const ros::Time& stamp) const;
+  // Serves frame_queue_ until frameComplete(stamp), at most 2 s of wall time (warns if not).
+  void waitForFrame(const ros::Time& stamp);
+  // A new grid, status or frame: the map check and the acknowledgement, once the frame is complete.
+  void onFrameData();
   bool ensureStance(std::string* why);
   const DistanceMap* distanceMap(const Pose2& start, const Pose2& goal);
   ril_msgs::FootstepPlannerStatus statusMsg(const Outcome& outcome, const std::string& trigger) const;
-  void acknowledgeFrames();
 
   // Parameters.
   std::string frame_;
@@ -95,6 +99,10 @@ class FootstepPlannerRos {
 
   std::optional<ros::Time> grid_stamp_;  // of the latest grid taken
   std::optional<OccupancyGrid> grid_;
+  bool map_unchecked_ = false;            // the plan not yet checked against grid_
+  std::optional<ros::Time> status_stamp_;  // of the latest walking status
+  uint32_t status_executed_ = 0;          // executed steps of the plan, as that status counts them
+  uint32_t executed_received_ = 0;        // executed steps of the plan received
   DistanceMap distance_;
   bool distance_valid_ = false;  // distance_ is of grid_ and covers the last start and goal
   ros::Time frame_pending_;      // lock-step: the newest frame not acknowledged yet
@@ -104,8 +112,9 @@ class FootstepPlannerRos {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   ros::Subscriber goal_sub_, grid_sub_, status_sub_, executed_sub_, frame_sub_;
-  ros::CallbackQueue grid_queue_;  // obstacle_grid alone: a plan can wait for its frame's grid
-  ros::WallTimer grid_timer_;      // serves grid_queue_ from the node's queue
+  // obstacle_grid, walking_status, executed_steps: a plan can wait for its frame's data
+  ros::CallbackQueue frame_queue_;
+  ros::WallTimer frame_timer_;  // serves frame_queue_ from the node's queue
   ros::Publisher plan_pub_, path_pub_, status_pub_;
   ode_humanoid_sim::FrameAcknowledger ack_;
   ros::ServiceServer plan_srv_;
