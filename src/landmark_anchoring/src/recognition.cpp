@@ -276,17 +276,25 @@ struct Recognizer::Impl {
         const double r = correlation(hist, m->hue_histogram);
         if (r >= opt.min_hue_correlation) cand.emplace_back(r, m);
       }
+      if (opt.debug) {
+        std::fprintf(stderr, "symbol: component %dx%d at (%d,%d) area %d:", box.width, box.height, box.x, box.y,
+                     stats.at<int>(c, cv::CC_STAT_AREA));
+        for (const AppearanceModel* m : symbols) std::fprintf(stderr, " %s %.2f", m->name.c_str(), correlation(hist, m->hue_histogram));
+        std::fprintf(stderr, "\n");
+      }
       if (cand.empty()) continue;
       std::sort(cand.begin(), cand.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
       if (cand.size() > 2) cand.resize(2);
       // SIFT on the region (with a margin): rectified to a front view of its plane when stereo
       // finds one (the facade seen squarely, at a resolution fit for the logo's size), else
       // as seen, scaled down if large.
-      const int mx = box.width / 5 + 2, my = box.height / 5 + 2;
-      const cv::Rect roi = cv::Rect(box.x - mx, box.y - my, box.width + 2 * mx, box.height + 2 * my) & cv::Rect(0, 0, size.width, size.height);
       cv::Mat patch;
       cv::Matx33d to_image = cv::Matx33d::eye();  // patch pixel -> image pixel
-      if (!rectify(comp, box, roi, &patch, &to_image)) {
+      double logo_side = 0;
+      for (const auto& cm : cand) logo_side = std::max({logo_side, cm.second->size_m[0], cm.second->size_m[1]});
+      if (!rectify(comp, box, 1.2 * logo_side, &patch, &to_image)) {
+        const int mx = box.width / 5 + 2, my = box.height / 5 + 2;
+        const cv::Rect roi = cv::Rect(box.x - mx, box.y - my, box.width + 2 * mx, box.height + 2 * my) & cv::Rect(0, 0, size.width, size.height);
         const double f = std::min(1.0, opt.sift_max_side / static_cast<double>(std::max(roi.width, roi.height)));
         patch = gray_l(roi);
         if (f < 1.0) cv::resize(gray_l(roi), patch, cv::Size(), f, f, cv::INTER_AREA);
@@ -295,6 +303,7 @@ struct Recognizer::Impl {
       std::vector<cv::KeyPoint> kps;
       cv::Mat desc;
       sift->detectAndCompute(patch, cv::noArray(), kps, desc);
+      if (opt.debug) std::fprintf(stderr, "  SIFT patch %dx%d: %d keypoints\n", patch.cols, patch.rows, desc.rows);
       std::vector<Measurement> ms;
       struct Geo {
         cv::Mat h;
@@ -328,6 +337,7 @@ struct Recognizer::Impl {
           }
         }
         me.sift_inliers = g.inliers;
+        if (opt.debug) std::fprintf(stderr, "  %s: %d homography inliers\n", m->name.c_str(), g.inliers);
         ms.push_back(me);
         geos.push_back(g);
       }
@@ -395,26 +405,35 @@ struct Recognizer::Impl {
   }
 
   // A front view of the plane of a region: the patch and the homography from its pixels to
-  // the image's. False if stereo finds no plane for it.
-  bool rectify(const cv::Mat& comp, const cv::Rect& box, const cv::Rect& roi, cv::Mat* patch, cv::Matx33d* to_image) {
+  // the image's. False if stereo finds no plane for it. The patch frames the component's own
+  // outline on the plane, not its image rectangle: seen obliquely, the rectangle's far corners
+  // reach well beyond the logo on the plane and would leave it a third of the patch's pixels.
+  bool rectify(const cv::Mat& comp, const cv::Rect& box, double min_side, cv::Mat* patch, cv::Matx33d* to_image) {
     const DisparityPlane plane = stereo.fitPlane(comp, box, true);
     const Surface s = makeSurface(plane, frame->camera, up_cam);
     if (!s.valid) return false;
     const StereoCamera& cam = frame->camera;
-    // The roi's corners on the plane, in plane coordinates.
+    std::vector<std::vector<cv::Point>> contours;
+    cv::findContours(comp.clone(), contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
     float x0 = 1e9f, x1 = -1e9f, z0 = 1e9f, z1 = -1e9f;
     Eigen::Vector3d x, centre;
-    for (const cv::Point2f& q : {cv::Point2f(roi.x, roi.y), cv::Point2f(roi.x + roi.width, roi.y),
-                                 cv::Point2f(roi.x, roi.y + roi.height), cv::Point2f(roi.x + roi.width, roi.y + roi.height)}) {
-      if (!s.point(cam, q.x, q.y, &x)) return false;
-      const cv::Point2f m = s.planar(x);
-      x0 = std::min(x0, m.x), x1 = std::max(x1, m.x), z0 = std::min(z0, m.y), z1 = std::max(z1, m.y);
-    }
+    for (const std::vector<cv::Point>& contour : contours)
+      for (const cv::Point& q : contour) {
+        if (!s.point(cam, q.x + box.x + 0.5, q.y + box.y + 0.5, &x)) return false;
+        const cv::Point2f m = s.planar(x);
+        x0 = std::min(x0, m.x), x1 = std::max(x1, m.x), z0 = std::min(z0, m.y), z1 = std::max(z1, m.y);
+      }
     if (!s.point(cam, box.x + 0.5 * box.width, box.y + 0.5 * box.height, &centre)) return false;
+    // A fifth as margin, and at least `min_side` m across: a part of a logo that its line art
+    // cuts off from the rest (a component of the saturated mask) shows the rest too.
+    const float mx = std::max((x1 - x0) / 5, static_cast<float>(min_side - (x1 - x0)) / 2);
+    const float mz = std::max((z1 - z0) / 5, static_cast<float>(min_side - (z1 - z0)) / 2);
+    x0 -= mx, x1 += mx, z0 -= mz, z1 += mz;
     const double w = x1 - x0, h = z1 - z0;
     if (!(w > 1e-3 && h > 1e-3) || std::max(w, h) > 3.0) return false;
-    // Pixels per metre: the patch at most sift_max_side * 4/3, no finer than the image itself.
+    // Pixels per metre: the patch at most sift_max_side, no finer than the image itself.
     const double k = std::min(opt.sift_max_side / std::max(w, h), 1.3 * cam.fx / centre.z());
+    if (opt.debug) std::fprintf(stderr, "  rectified: %.2f x %.2f m at %.0f px/m\n", w, h, k);
     const int pw = std::max(8, static_cast<int>(std::lround(w * k))), ph = std::max(8, static_cast<int>(std::lround(h * k)));
     // Patch pixel (i, j) -> plane point: o + (x0 + i / k) e1 + (z1 - j / k) e2 (offset along n).
     const Eigen::Vector3d o = s.offset * s.n_away;
