@@ -498,6 +498,10 @@ struct Recognizer::Impl {
         cv::Mat gmask = cv::Mat::zeros(gbox.size(), CV_8UC1);
         comp.copyTo(gmask(cv::Rect(box.x - gbox.x, box.y - gbox.y, box.width, box.height)));
         const Surface s = localise(&p, dilated(gmask, grow), gbox);
+        if (s.valid) {  // the point its plane was measured at: a cut-off patch's tilt is little known
+          const cv::Point2d q = nearestInMask(comp, box, s.disparity.inlier_u, s.disparity.inlier_v);
+          relocate(&p, s, q.x, q.y);
+        }
         Measurement me;
         me.model = m;
         me.hue_correlation = correlation(p.hue, m->hue_histogram);
@@ -693,6 +697,9 @@ struct Recognizer::Impl {
         if (matched > 0) {  // the percept stands for the facade its openings are in
           const cv::Point2d c = matched_centre * (1.0 / matched);
           relocate(&p, s, c.x, c.y);
+        } else {  // else for the face stereo measured (of two in view, the plane is one's)
+          const cv::Point2d q = nearestInMask(comp, box, s.disparity.inlier_u, s.disparity.inlier_v);
+          relocate(&p, s, q.x, q.y);
         }
         const double openings_score = matched >= 2 ? std::min(1.0, best + 0.1 * (matched - 1)) : 0.85 * best;
         // The silhouette of the wall on this plane: where its stereo points are (a side wall of

@@ -60,37 +60,53 @@ void StereoMatcher::setImages(const cv::Mat& left_gray, const cv::Mat& right_gra
   }
 }
 
+namespace {
+
+// The offset (-0.5 .. 0.5) of the peak of the parabola through three scores around a maximum.
+double parabolaPeak(double s0, double s1, double s2) {
+  const double den = s0 - 2 * s1 + s2;
+  return den < -1e-9 ? std::clamp(0.5 * (s0 - s2) / den, -0.5, 0.5) : 0.0;
+}
+
+}  // namespace
+
+bool StereoMatcher::leftWindow(int u, int v, float* window, double* variance) const {
+  const int r = options_.patch_radius;
+  if (r > kMaxPatchRadius || u - r < 0 || v - r < 0 || u + r >= left_.cols || v + r >= left_.rows) return false;
+  const int n = (2 * r + 1) * (2 * r + 1);
+  double mean = 0;
+  int k = 0;
+  for (int y = -r; y <= r; ++y) {
+    const uint8_t* row = left_.ptr<uint8_t>(v + y);
+    for (int x = -r; x <= r; ++x) mean += (window[k++] = row[u + x]);
+  }
+  mean /= n;
+  double var = 0;
+  for (int i = 0; i < n; ++i) {
+    window[i] -= static_cast<float>(mean);
+    var += window[i] * window[i];
+  }
+  *variance = var;
+  return var >= n * 4.0;  // else a flat patch
+}
+
 bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, double d_lo, double d_hi) const {
   const int r = options_.patch_radius;
-  if (u - r < 0 || v - r < 0 || u + r >= left_.cols || v + r >= left_.rows) return false;
+  float lp[kWindowMax];
+  double lvar;
+  if (!leftWindow(u, v, lp, &lvar)) return false;
   if (d_hi < 0) d_hi = cam_.disparityAt(options_.min_depth);
   if (d_lo < 0) d_lo = cam_.disparityAt(options_.max_depth);
   const int d_max = std::min(static_cast<int>(std::ceil(d_hi)) + 1, u - r);
   const int d_min = std::max(0, static_cast<int>(std::floor(d_lo)) - 1);
   if (d_max <= d_min + 2) return false;
   const int n = (2 * r + 1) * (2 * r + 1);
-  // Left patch, zero mean.
-  float lp[(2 * 8 + 1) * (2 * 8 + 1)];
-  if (r > 8) return false;
-  double mean = 0;
-  int k = 0;
-  for (int y = -r; y <= r; ++y) {
-    const uint8_t* row = left_.ptr<uint8_t>(v + y);
-    for (int x = -r; x <= r; ++x) mean += (lp[k++] = row[u + x]);
-  }
-  mean /= n;
-  double lvar = 0;
-  for (int i = 0; i < n; ++i) {
-    lp[i] -= static_cast<float>(mean);
-    lvar += lp[i] * lp[i];
-  }
-  if (lvar < n * 4.0) return false;  // flat patch
   thread_local std::vector<double> scores;
   scores.assign(d_max + 1, -2.0);
   int best = -1;
   for (int d = d_min; d <= d_max; ++d) {
     double sum = 0, sum2 = 0, cross = 0;
-    k = 0;
+    int k = 0;
     for (int y = -r; y <= r; ++y) {
       const uint8_t* row = right_.ptr<uint8_t>(v + y) + (u - d);
       for (int x = -r; x <= r; ++x) {
@@ -108,14 +124,41 @@ bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, do
   if (best < 0 || scores[best] < options_.min_score) return false;
   for (int d = d_min; d <= d_max; ++d)
     if (std::abs(d - best) > 1 && scores[d] > scores[best] - options_.uniqueness) return false;
-  double sub = 0;
-  if (best > d_min && best < d_max) {
-    const double s0 = scores[best - 1], s1 = scores[best], s2 = scores[best + 1];
-    const double den = s0 - 2 * s1 + s2;
-    if (den < -1e-9) sub = std::clamp(0.5 * (s0 - s2) / den, -0.5, 0.5);
-  }
+  const double sub = best > d_min && best < d_max ? parabolaPeak(scores[best - 1], scores[best], scores[best + 1]) : 0.0;
   *disparity = best + sub;
   if (score_out) *score_out = scores[best];
+  return true;
+}
+
+bool StereoMatcher::matchOnPlane(int u, int v, const DisparityPlane& plane, double* disparity) const {
+  const int r = options_.patch_radius, reach = 2;
+  float lp[kWindowMax];
+  double lvar;
+  if (!leftWindow(u, v, lp, &lvar)) return false;
+  const int n = (2 * r + 1) * (2 * r + 1);
+  double scores[2 * reach + 1];
+  for (int o = -reach; o <= reach; ++o) {
+    double sum = 0, sum2 = 0, cross = 0;
+    int k = 0;
+    for (int y = -r; y <= r; ++y) {
+      const uint8_t* row = right_.ptr<uint8_t>(v + y);
+      for (int x = -r; x <= r; ++x) {
+        // The window pixel's own disparity on the plane, linearly interpolated along the row.
+        const double c = u + x - plane.at(u + x, v + y) - o;
+        const int c0 = static_cast<int>(std::floor(c));
+        if (c0 < 0 || c0 + 1 >= right_.cols) return false;
+        const double f = c - c0, p = (1 - f) * row[c0] + f * row[c0 + 1];
+        sum += p;
+        sum2 += p * p;
+        cross += p * lp[k++];
+      }
+    }
+    const double rvar = sum2 - sum * sum / n;
+    scores[o + reach] = rvar > 1e-6 ? cross / std::sqrt(lvar * rvar) : -2.0;
+  }
+  const int best = static_cast<int>(std::max_element(scores, scores + 2 * reach + 1) - scores);
+  if (best == 0 || best == 2 * reach || scores[best] < options_.plane_score) return false;  // not near the plane
+  *disparity = plane.at(u, v) + best - reach + parabolaPeak(scores[best - 1], scores[best], scores[best + 1]);
   return true;
 }
 
@@ -155,63 +198,16 @@ bool StereoMatcher::regionDisparity(const cv::Rect& roi_in, double* disparity) c
   cv::Point best;
   cv::minMaxLoc(result, nullptr, &best_v, nullptr, &best);
   if (!(best_v > 0.5)) return false;
-  double sub = 0;
   const int k = best.x;
-  if (k > 0 && k + 1 < result.cols) {
-    const double s0 = result.at<float>(0, k - 1), s1 = result.at<float>(0, k), s2 = result.at<float>(0, k + 1);
-    const double den = s0 - 2 * s1 + s2;
-    if (den < -1e-9) sub = std::clamp(0.5 * (s0 - s2) / den, -0.5, 0.5);
-  }
+  const double sub = k > 0 && k + 1 < result.cols
+                         ? parabolaPeak(result.at<float>(0, k - 1), result.at<float>(0, k), result.at<float>(0, k + 1))
+                         : 0.0;
   *disparity = d_max - (k + sub);
   return true;
 }
 
-DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_in, bool use_prior) const {
+DisparityPlane StereoMatcher::robustPlane(const std::vector<Eigen::Vector3d>& pts, double thr, std::vector<int>* inliers_out) const {
   DisparityPlane plane;
-  const cv::Rect roi = roi_in.empty() ? cv::Rect(0, 0, left_.cols, left_.rows) : roi_in;
-  double d_lo = -1, d_hi = -1, d0;
-  if (use_prior && regionDisparity(roi, &d0)) {
-    const double margin = std::max(3.0 * cam_.width / 320.0, 0.35 * d0);
-    d_lo = std::max(0.0, d0 - margin);
-    d_hi = d0 + margin;
-  }
-  CV_Assert(mask.type() == CV_8UC1 && mask.rows == roi.height && mask.cols == roi.width);
-  const int r = options_.patch_radius;
-  // Candidates: textured pixels of the mask, spread over a grid.
-  const int area = cv::countNonZero(mask);
-  if (area < 4) return plane;
-  const int step = std::max(2, static_cast<int>(std::sqrt(area / (3.0 * options_.max_points))));
-  std::vector<cv::Point> candidates;
-  for (int y = step / 2; y < roi.height; y += step) {
-    const uint8_t* m = mask.ptr<uint8_t>(y);
-    for (int x = step / 2; x < roi.width; x += step) {
-      if (!m[x]) continue;
-      const int u = roi.x + x, v = roi.y + y;
-      if (u < r || v < r || u + r >= left_.cols || v + r >= left_.rows) continue;
-      // The strongest horizontal gradient in the cell.
-      int best = -1, bu = u, bv = v;
-      for (int dy = -step / 2; dy <= step / 2; ++dy)
-        for (int dx = -step / 2; dx <= step / 2; ++dx) {
-          const int uu = u + dx, vv = v + dy;
-          if (uu < r + 1 || vv < r || uu + r + 1 >= left_.cols || vv + r >= left_.rows) continue;
-          const int g = gradient_.at<int16_t>(vv, uu);
-          if (g > best) best = g, bu = uu, bv = vv;
-        }
-      if (best >= options_.min_gradient) candidates.emplace_back(bu, bv);
-    }
-  }
-  if (static_cast<int>(candidates.size()) > options_.max_points) {
-    std::vector<cv::Point> kept;
-    const double stride = static_cast<double>(candidates.size()) / options_.max_points;
-    for (int i = 0; i < options_.max_points; ++i) kept.push_back(candidates[static_cast<size_t>(i * stride)]);
-    candidates.swap(kept);
-  }
-  std::vector<Eigen::Vector3d> pts;
-  for (const cv::Point& p : candidates) {
-    double d;
-    if (match(p.x, p.y, &d, nullptr, d_lo, d_hi)) pts.emplace_back(p.x, p.y, d);
-  }
-  plane.matched = static_cast<int>(pts.size());
   if (pts.size() < 6) return plane;
   // RANSAC over minimal triples, deterministic (fixed-seed LCG), then least squares.
   uint32_t seed = 12345u + static_cast<uint32_t>(pts.size());
@@ -220,7 +216,6 @@ DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_
     return static_cast<int>((seed >> 8) % n);
   };
   std::vector<int> best_inliers;
-  const double thr = options_.ransac_threshold;
   for (int it = 0; it < options_.ransac_iterations; ++it) {
     const int i0 = next(pts.size()), i1 = next(pts.size()), i2 = next(pts.size());
     if (i0 == i1 || i1 == i2 || i0 == i2) continue;
@@ -270,7 +265,127 @@ DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_
   plane.covariance = sigma2 * inv;
   plane.points = n;
   plane.valid = true;
+  *inliers_out = best_inliers;
   return plane;
+}
+
+DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_in, bool use_prior) const {
+  const cv::Rect roi = roi_in.empty() ? cv::Rect(0, 0, left_.cols, left_.rows) : roi_in;
+  double d_lo = -1, d_hi = -1, d0;
+  if (use_prior && regionDisparity(roi, &d0)) {
+    const double margin = std::max(3.0 * cam_.width / 320.0, 0.35 * d0);
+    d_lo = std::max(0.0, d0 - margin);
+    d_hi = d0 + margin;
+  }
+  CV_Assert(mask.type() == CV_8UC1 && mask.rows == roi.height && mask.cols == roi.width);
+  const int r = options_.patch_radius;
+  // Candidates: textured pixels of the mask, spread over a grid.
+  const int area = cv::countNonZero(mask);
+  if (area < 4) return {};
+  const int step = std::max(2, static_cast<int>(std::sqrt(area / (3.0 * options_.max_points))));
+  std::vector<cv::Point> candidates;
+  for (int y = step / 2; y < roi.height; y += step) {
+    const uint8_t* m = mask.ptr<uint8_t>(y);
+    for (int x = step / 2; x < roi.width; x += step) {
+      if (!m[x]) continue;
+      const int u = roi.x + x, v = roi.y + y;
+      if (u < r || v < r || u + r >= left_.cols || v + r >= left_.rows) continue;
+      // The strongest horizontal gradient in the cell.
+      int best = -1, bu = u, bv = v;
+      for (int dy = -step / 2; dy <= step / 2; ++dy)
+        for (int dx = -step / 2; dx <= step / 2; ++dx) {
+          const int uu = u + dx, vv = v + dy;
+          if (uu < r + 1 || vv < r || uu + r + 1 >= left_.cols || vv + r >= left_.rows) continue;
+          const int g = gradient_.at<int16_t>(vv, uu);
+          if (g > best) best = g, bu = uu, bv = vv;
+        }
+      if (best >= options_.min_gradient) candidates.emplace_back(bu, bv);
+    }
+  }
+  if (static_cast<int>(candidates.size()) > options_.max_points) {
+    std::vector<cv::Point> kept;
+    const double stride = static_cast<double>(candidates.size()) / options_.max_points;
+    for (int i = 0; i < options_.max_points; ++i) kept.push_back(candidates[static_cast<size_t>(i * stride)]);
+    candidates.swap(kept);
+  }
+  std::vector<Eigen::Vector3d> pts;
+  for (const cv::Point& p : candidates) {
+    double d;
+    if (match(p.x, p.y, &d, nullptr, d_lo, d_hi)) pts.emplace_back(p.x, p.y, d);
+  }
+  std::vector<int> inliers;
+  DisparityPlane plane = robustPlane(pts, options_.ransac_threshold, &inliers);
+  plane.matched = static_cast<int>(pts.size());
+  if (!plane.valid) return plane;
+  // The inliers again, each window following the plane: a square window on a slanted surface
+  // (the ground some metres ahead) matches at the disparity of its sharper, nearer rows, a
+  // bias of 0.1-0.3 px there (several per cent of the distance at 3-4 m). A window across a
+  // fold (two faces of a corner) or next to an occluder matches no one plane closely: left out.
+  std::vector<Eigen::Vector3d> on_plane;
+  for (int i : inliers) {
+    double d;
+    if (matchOnPlane(static_cast<int>(pts[i].x()), static_cast<int>(pts[i].y()), plane, &d))
+      on_plane.emplace_back(pts[i].x(), pts[i].y(), d);
+  }
+  DisparityPlane refined = robustPlane(on_plane, options_.plane_threshold, &inliers);
+  if (!refined.valid) return plane;
+  refined.matched = plane.matched;
+  // A region smaller than a window (a patch far ahead, ten rows high) gives points that all
+  // see the same pixels: their plane's tilt is the windows' average. Aligning the images on
+  // every pixel is not.
+  std::vector<cv::Point> at;
+  for (int i : inliers) at.emplace_back(static_cast<int>(on_plane[i].x()), static_cast<int>(on_plane[i].y()));
+  alignPlane(mask, roi, at, &refined);
+  return refined;
+}
+
+bool StereoMatcher::alignPlane(const cv::Mat& mask, const cv::Rect& roi, const std::vector<cv::Point>& at,
+                               DisparityPlane* plane) const {
+  const int r = options_.patch_radius;
+  // The pixels of the region the points' windows cover.
+  cv::Mat use = cv::Mat::zeros(roi.size(), CV_8UC1);
+  for (const cv::Point& q : at)
+    cv::rectangle(use, cv::Rect(q.x - roi.x - r, q.y - roi.y - r, 2 * r + 1, 2 * r + 1), 255, cv::FILLED);
+  use &= mask;
+  std::vector<cv::Point> px;
+  for (int y = 0; y < use.rows; ++y)
+    for (int x = 0; x < use.cols; ++x) {
+      const int u = x + roi.x, v = y + roi.y;
+      if (use.at<uint8_t>(y, x) && u > 0 && u + 1 < left_.cols && v >= 0 && v < left_.rows) px.emplace_back(u, v);
+    }
+  if (px.size() < 20) return false;
+  const double uc = plane->inlier_u, vc = plane->inlier_v;
+  // d = p0 (u - uc) + p1 (v - vc) + p2, Gauss-Newton on L(u, v) - R(u - d, v), Huber weights.
+  Eigen::Vector3d p(plane->a, plane->b, plane->at(uc, vc));
+  const Eigen::Vector3d p_start = p;
+  for (int it = 0; it < 10; ++it) {
+    Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d g = Eigen::Vector3d::Zero();
+    for (const cv::Point& q : px) {
+      const Eigen::Vector3d j0(q.x - uc, q.y - vc, 1.0);
+      const double x = q.x - p.dot(j0);
+      const int x0 = static_cast<int>(std::floor(x));
+      if (x0 < 1 || x0 + 2 >= right_.cols) continue;
+      const uint8_t* row = right_.ptr<uint8_t>(q.y);
+      const double f = x - x0, rv = (1 - f) * row[x0] + f * row[x0 + 1];
+      const double gx = 0.5 * ((1 - f) * (row[x0 + 1] - row[x0 - 1]) + f * (row[x0 + 2] - row[x0]));
+      const double res = left_.at<uint8_t>(q.y, q.x) - rv;
+      const double w = std::abs(res) <= 8.0 ? 1.0 : 8.0 / std::abs(res);
+      const Eigen::Vector3d j = gx * j0;
+      h += w * j * j.transpose();
+      g += w * j * res;
+    }
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(h);
+    if (lu.rank() < 3) return false;
+    const Eigen::Vector3d step = -lu.solve(g);
+    p += step;
+    if (std::abs(p.z() - p_start.z()) > 1.0) return false;  // left the plane it started from
+    if (step.z() * step.z() < 1e-6) break;
+  }
+  plane->a = p.x();
+  plane->b = p.y();
+  plane->c = p.z() - p.x() * uc - p.y() * vc;
+  return true;
 }
 
 StereoPoint StereoMatcher::locate(const DisparityPlane& plane, double u, double v) const {

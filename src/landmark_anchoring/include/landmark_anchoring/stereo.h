@@ -65,6 +65,8 @@ struct StereoOptions {
   int max_points = 120;        // sampled per region
   double ransac_threshold = 0.35;  // px
   int ransac_iterations = 60;
+  double plane_score = 0.97;       // ZNCC of a point matched again on its region's first plane
+  double plane_threshold = 0.21;   // px: inlier threshold of those points' plane
   double pixel_sigma = 0.5;    // px: uncertainty of a designated pixel
   double disparity_floor = 0.08;  // px: lower bound of a plane's disparity error
 };
@@ -88,7 +90,9 @@ class StereoMatcher {
   // The robust disparity plane of the pixels of `mask` (CV_8UC1 of the image's size, or of
   // `roi`'s size when roi is not empty: then mask(0,0) is roi's top-left pixel). With
   // use_prior, points are searched only near the region's own disparity (regionDisparity),
-  // so that repeated texture cannot match a neighbour.
+  // so that repeated texture cannot match a neighbour. The inliers of a first fit are matched
+  // again on it (matchOnPlane), those that match it closely fitted again, and that plane
+  // aligned with the images on their windows' pixels (alignPlane).
   DisparityPlane fitPlane(const cv::Mat& mask, const cv::Rect& roi = {}, bool use_prior = false) const;
 
   // The point of pixel (u, v) on a fitted plane, with its covariance.
@@ -98,6 +102,20 @@ class StereoMatcher {
   const StereoCamera& camera() const { return cam_; }
 
  private:
+  static constexpr int kMaxPatchRadius = 8, kWindowMax = (2 * kMaxPatchRadius + 1) * (2 * kMaxPatchRadius + 1);
+  // The zero-mean window of left pixel (u, v) and its variance; false at the border or flat.
+  bool leftWindow(int u, int v, float* window, double* variance) const;
+  // The disparity of left pixel (u, v) within 2 px of a plane, its window warped by the plane
+  // (each pixel matched at the plane's disparity there): unbiased on a slanted surface. False
+  // if flat or if the best match is not inside that range.
+  bool matchOnPlane(int u, int v, const DisparityPlane& plane, double* disparity) const;
+  // Gauss-Newton on the plane's a, b, c over the pixels of `mask` (at roi) within the windows
+  // of the points `at`: the left image against the right one shifted by d(u, v) at every
+  // pixel. False (the plane unchanged) if degenerate or if it moves more than 1 px.
+  bool alignPlane(const cv::Mat& mask, const cv::Rect& roi, const std::vector<cv::Point>& at, DisparityPlane* plane) const;
+  // RANSAC and least squares over points (u, v, d); the inliers' indices.
+  DisparityPlane robustPlane(const std::vector<Eigen::Vector3d>& pts, double threshold, std::vector<int>* inliers) const;
+
   StereoOptions options_;
   StereoCamera cam_;
   cv::Mat left_, right_;
