@@ -76,6 +76,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(anchoring_recognition_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
     CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
 
+  # The same under Mesa's other software rasteriser: llvmpipe JITs for the host CPU, and
+  # softpipe's images differ from it at edges as another CPU's do (the margin of the bars).
+  catkin_add_gtest(anchoring_recognition_softpipe_test test/test_recognition.cpp TIMEOUT 600)
+  target_link_libraries(anchoring_recognition_softpipe_test landmark_anchoring ode_humanoid_sim_world
+    ode_humanoid_sim_render gtest_main)
+  target_compile_definitions(anchoring_recognition_softpipe_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"
+    CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}" GALLIUM_DRIVER="softpipe")
+
   catkin_add_gtest(anchoring_test test/test_anchoring.cpp TIMEOUT 600)
   target_link_libraries(anchoring_test landmark_anchoring ode_humanoid_sim_world ode_humanoid_sim_render gtest_main)
   target_compile_definitions(anchoring_test PRIVATE ANCHORING_MODELS="${ANCHORING_MODELS}"

@@ -479,6 +479,26 @@ struct Recognizer::Impl {
     placeInOdom(*frame, p);
   }
 
+  // Moves a Color percept's point to its patch's centre on its plane (seen at a grazing angle, the
+  // centroid of its image lies towards its near edge), kept within where its plane's points
+  // are (a plane fitted to part of a cut-off or occluded patch is not known beyond them).
+  void relocateToCentre(Percept* p, const Surface& s, const cv::Mat& comp) {
+    std::vector<cv::Point2f> planar;
+    Eigen::Vector3d x;
+    for (const cv::Point2f& q : p->outline)
+      if (s.point(frame->camera, q.x, q.y, &x)) planar.push_back(s.planar(x));
+    if (planar.size() < 3) return;
+    const cv::Moments mo = cv::moments(planar);
+    if (std::abs(mo.m00) < 1e-9) return;
+    const Eigen::Vector3d c = s.offset * s.n_away + (mo.m10 / mo.m00) * s.e1 + (mo.m01 / mo.m00) * s.e2;
+    const StereoCamera& cam = frame->camera;
+    const cv::Rect& in = s.disparity.inlier_box;
+    const double u = std::clamp(cam.fx * c.x() / c.z() + cam.cx, double(in.x), double(in.x + in.width - 1));
+    const double v = std::clamp(cam.fy * c.y() / c.z() + cam.cy, double(in.y), double(in.y + in.height - 1));
+    const cv::Point2d q = nearestInMask(comp, p->roi, u, v);
+    relocate(p, s, q.x, q.y);
+  }
+
   // ------------------------------------------------------------------ Color
   void recogniseColors(std::vector<Percept>& out) {
     const cv::Size size = hsv.size();
@@ -498,10 +518,7 @@ struct Recognizer::Impl {
         cv::Mat gmask = cv::Mat::zeros(gbox.size(), CV_8UC1);
         comp.copyTo(gmask(cv::Rect(box.x - gbox.x, box.y - gbox.y, box.width, box.height)));
         const Surface s = localise(&p, dilated(gmask, grow), gbox);
-        if (s.valid) {  // the point its plane was measured at: a cut-off patch's tilt is little known
-          const cv::Point2d q = nearestInMask(comp, box, s.disparity.inlier_u, s.disparity.inlier_v);
-          relocate(&p, s, q.x, q.y);
-        }
+        if (s.valid) relocateToCentre(&p, s, comp);
         Measurement me;
         me.model = m;
         me.hue_correlation = correlation(p.hue, m->hue_histogram);

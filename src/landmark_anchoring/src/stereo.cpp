@@ -347,9 +347,11 @@ bool StereoMatcher::alignPlane(const cv::Mat& mask, const cv::Rect& roi, const s
   for (const cv::Point& q : at)
     cv::rectangle(use, cv::Rect(q.x - roi.x - r, q.y - roi.y - r, 2 * r + 1, 2 * r + 1), 255, cv::FILLED);
   use &= mask;
+  // At most about 2000 of them, on a regular grid (a large region has more than it needs).
+  const int step = std::max(1, static_cast<int>(std::sqrt(cv::countNonZero(use) / 2000.0)));
   std::vector<cv::Point> px;
-  for (int y = 0; y < use.rows; ++y)
-    for (int x = 0; x < use.cols; ++x) {
+  for (int y = 0; y < use.rows; y += step)
+    for (int x = 0; x < use.cols; x += step) {
       const int u = x + roi.x, v = y + roi.y;
       if (use.at<uint8_t>(y, x) && u > 0 && u + 1 < left_.cols && v >= 0 && v < left_.rows) px.emplace_back(u, v);
     }

@@ -8,7 +8,8 @@
 // that surface point. Recall counts the viewpoints whose target is recognised (a correct
 // percept on the target itself). Weak candidates are not recognitions and count for neither.
 // The figures are printed (and written to $ANCHORING_REPORT if set): docs/benchmarks.md
-// quotes them.
+// quotes them. Built with GALLIUM_DRIVER defined, the test renders with that Mesa driver
+// (anchoring_recognition_softpipe_test).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,6 +46,9 @@ double percentile(std::vector<double> v, double q) {
 class RecognitionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
+#ifdef GALLIUM_DRIVER
+    setenv("GALLIUM_DRIVER", GALLIUM_DRIVER, 1);  // before the first rendering in the process
+#endif
     library_ = new ModelLibrary(loadLexiconModels(RIL_LEXICON, ANCHORING_MODELS));
   }
   static void TearDownTestSuite() {
@@ -127,6 +131,8 @@ TEST_F(RecognitionTest, EveryLandmarkFromItsStreetPerClassPrecisionRecallAndPosi
 
   // Report.
   std::ostringstream r;
+  const char* driver = std::getenv("GALLIUM_DRIVER");
+  r << "Renderer: Mesa " << (driver ? driver : "default (llvmpipe)") << "\n\n";
   r << "| class | viewpoints | recognised | recall | percepts | correct | precision | distance m (min-max) | "
        "position error % median | p95 | max |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[400];
