@@ -407,7 +407,7 @@ struct Recognizer::Impl {
   // A front view of the plane of a region: the patch and the homography from its pixels to
   // the image's. False if stereo finds no plane for it. The patch frames the component's own
   // outline on the plane, not its image rectangle: seen obliquely, the rectangle's far corners
-  // reach well beyond the logo on the plane and would leave it a third of the patch's pixels.
+  // reach well beyond the logo on the plane and would leave it less than half the patch's side.
   bool rectify(const cv::Mat& comp, const cv::Rect& box, double min_side, cv::Mat* patch, cv::Matx33d* to_image) {
     const DisparityPlane plane = stereo.fitPlane(comp, box, true);
     const Surface s = makeSurface(plane, frame->camera, up_cam);
@@ -479,9 +479,9 @@ struct Recognizer::Impl {
     placeInOdom(*frame, p);
   }
 
-  // Moves a Color percept's point to its patch's centre on its plane (seen at a grazing angle, the
-  // centroid of its image lies towards its near edge), kept within where its plane's points
-  // are (a plane fitted to part of a cut-off or occluded patch is not known beyond them).
+  // Moves a Color percept's point to its patch's centre on its plane (seen at a grazing angle,
+  // the centroid of its image lies towards its near edge), kept within where its plane's
+  // points are (a plane fitted to part of a cut-off or occluded patch is not known beyond).
   void relocateToCentre(Percept* p, const Surface& s, const cv::Mat& comp) {
     std::vector<cv::Point2f> planar;
     Eigen::Vector3d x;
