@@ -111,6 +111,50 @@ TEST(Stereo, PlaneOfASlantedWallAndThePointOfAPixel) {
   }
 }
 
+TEST(Stereo, AThinStripOfGroundFarAheadIsLocatedWithoutBias) {
+  // The ground 3-4 m ahead of eyes 0.53 m high, pitched down 0.2 rad, its texture's contrast
+  // fading with distance (as a renderer's mipmaps do): a square window there matches at the
+  // disparity of its nearer, sharper rows, and a strip ten rows high gives points that all see
+  // the same pixels (with square windows alone: 0.7-1.0 % off here; aligned: under 0.1 %).
+  const StereoCamera cam = camera320();
+  const double h = 0.534, pitch = 0.2;
+  const Eigen::Vector3d up(0, -std::cos(pitch), -std::sin(pitch)), ahead(0, -std::sin(pitch), std::cos(pitch));
+  const cv::Mat tex = texture(600, 600, 3);  // 100 texels per m: no finer than the pixels there
+  auto paint = [&](double shift_x, cv::Mat* out) {
+    cv::Mat mx(cam.height, cam.width, CV_32F), my(cam.height, cam.width, CV_32F), contrast(cam.height, cam.width, CV_32F);
+    for (int v = 0; v < cam.height; ++v)
+      for (int u = 0; u < cam.width; ++u) {
+        const Eigen::Vector3d o(shift_x, 0, 0), r = cam.ray(u, v);
+        const double t = (-h - up.dot(o)) / up.dot(r);
+        const Eigen::Vector3d x = o + t * r;
+        const double d = ahead.dot(x);
+        mx.at<float>(v, u) = static_cast<float>(x.x() * 100 + tex.cols / 2.0);
+        my.at<float>(v, u) = static_cast<float>(d * 100);
+        contrast.at<float>(v, u) = t > 0 ? static_cast<float>(std::exp(-std::max(0.0, d - 1.0) / 1.5)) : 0.0f;
+      }
+    cv::Mat f;
+    cv::remap(tex, f, mx, my, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    f = 128 + (f - 128).mul(contrast);
+    f.convertTo(*out, CV_8U);
+  };
+  cv::Mat l, r;
+  paint(0.0, &l);
+  paint(cam.baseline, &r);
+  StereoMatcher m;
+  m.setImages(l, r, cam);
+  const cv::Rect strip(110, 102, 100, 10);  // the ground 3.3-3.8 m ahead
+  const DisparityPlane p = m.fitPlane(cv::Mat(strip.size(), CV_8UC1, cv::Scalar(255)), strip);
+  ASSERT_TRUE(p.valid);
+  for (const auto& [u, v] : {std::pair{160.0, 106.0}, std::pair{120.0, 103.0}, std::pair{200.0, 110.0}}) {
+    const StereoPoint sp = m.locate(p, u, v);
+    ASSERT_TRUE(sp.valid);
+    Eigen::Vector3d truth;
+    ASSERT_TRUE(intersectRay(cam, u, v, -up, h, &truth));
+    EXPECT_LT((sp.position - truth).norm(), 0.003 * truth.norm()) << u << "," << v << ": " << sp.position.transpose()
+                                                                   << " vs " << truth.transpose();
+  }
+}
+
 TEST(Stereo, FlatRegionGivesNoPlane) {
   const StereoCamera cam = camera320();
   const cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(128));
