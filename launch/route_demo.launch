@@ -40,7 +40,7 @@
          value="[/anchoring/frame_ack, /obstacle_map/frame_ack, /footstep_planner/frame_ack, /route_follower/frame_ack]"/>
   </include>
   <group ns="ril">
-    <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)"/>
+    <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)" required="true"/>
   </group>
   <include file="$(find landmark_anchoring)/launch/anchoring.launch">
     <!-- the camera at each frame's exact pose: the same anchors in every run (waiting for its
@@ -61,9 +61,10 @@
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
     <arg name="footsteps" value="$(arg footsteps)"/>
     <arg name="failure_dir" value="$(arg output_dir)"/>
-    <!-- bounded by expansions, not wall time: the same plans on any machine -->
+    <!-- bounded by expansions alone, no wall-clock limit (time_budget 0, for the stand-ins'
+         plans and the expansion retry too): the same plans on any machine, however loaded -->
     <arg name="max_expansions" value="30000"/>
-    <arg name="time_budget" value="2.0"/>
+    <arg name="time_budget" value="0"/>
     <arg name="lock_step" value="true"/>
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
@@ -73,9 +74,13 @@
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>
+  <!-- ril_follow sends the route once route_report listens (a refused route's result comes at
+       once) and ends after it; both are required, so a client that dies ends the run at once -->
   <node if="$(arg send_route)" pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
-        args="$(arg route) --result-json $(arg output_dir)/result.json"/>
-  <node pkg="footstep_planner" type="route_report" name="route_report" output="screen" required="$(arg end_with_report)">
+        required="$(arg end_with_report)"
+        args="$(arg route) --result-json $(arg output_dir)/result.json --wait-for route_report"/>
+  <node pkg="footstep_planner" type="route_report" name="route_report" output="$(arg output)"
+        required="$(arg end_with_report)">
     <param name="world_file" value="$(arg world)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
   </node>
