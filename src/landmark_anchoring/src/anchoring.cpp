@@ -70,7 +70,34 @@ double AnchorManager::gateFor(const Percept& p) const {
 
 namespace {
 
+// Even-odd rule: whether `q` lies inside the polygon `poly`.
+bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Eigen::Vector2d &a = poly[i], &b = poly[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < a.x() + (q.y() - a.y()) * (b.x() - a.x()) / (b.y() - a.y()))
+      in = !in;
+  }
+  return in;
+}
+
 }  // namespace
+
+void AnchorManager::addFootprint(Anchor& a, const Percept& p) const {
+  const double c = options_.footprint_cell;
+  for (const std::vector<Eigen::Vector2d>& poly : p.footprint) {
+    if (poly.size() < 3) continue;
+    Eigen::Vector2d lo = poly[0], hi = poly[0];
+    for (const Eigen::Vector2d& q : poly) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    for (int i = int(std::floor(lo.x() / c)); i <= int(std::floor(hi.x() / c)); ++i)
+      for (int j = int(std::floor(lo.y() / c)); j <= int(std::floor(hi.y() / c)); ++j)
+        if (inside(poly, Eigen::Vector2d((i + 0.5) * c, (j + 0.5) * c))) a.footprint.insert({i, j});
+  }
+  if (a.footprint.empty()) return;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const auto& [i, j] : a.footprint) sum += Eigen::Vector2d((i + 0.5) * c, (j + 0.5) * c);
+  a.position.head<2>() = sum / double(a.footprint.size());
+}
 
 void AnchorManager::setRoute(RouteContext route) {
   route_ = std::move(route);
@@ -147,12 +174,13 @@ Anchor& AnchorManager::create(const Percept& p, double t) {
   a.first_seen = a.last_seen = t;
   a.observations = 1;
   a.seen = true;
-  a.side_bearing = bearingOf(p.position);
+  addFootprint(a, p);
+  a.side_bearing = bearingOf(a.position);
   a.percept = p;
   anchors_.push_back(a);
   report(AnchorReport::kFound, a.id, "", p.confidence,
          fmt("found %s (anchor %d) at (%.2f, %.2f, %.2f) on the %s, %.2f m away, confidence %.2f", p.name.c_str(), a.id,
-             p.position.x(), p.position.y(), p.position.z(), sideOf(a.side_bearing).c_str(), p.distance, p.confidence));
+             a.position.x(), a.position.y(), a.position.z(), sideOf(a.side_bearing).c_str(), p.distance, p.confidence));
   return anchors_.back();
 }
 
@@ -169,7 +197,8 @@ void AnchorManager::fuse(Anchor& a, const Percept& p, double t) {
   // A static landmark seen again: information fusion of the two positions, the anchor's
   // uncertainty grown by odometry drift since it was last seen. Not for a ground patch cut by
   // the image border (near the robot's feet, out of view): the centre of its visible part is
-  // not the patch's, and it is the closest, most certain view.
+  // not the patch's, and it is the closest, most certain view. A ground patch's footprint
+  // then places it (x y) by all that every view saw of it.
   const double dt = std::max(0.0, t - a.last_seen);
   const Eigen::Matrix3d prior = a.covariance + options_.drift_rate * options_.drift_rate * dt * Eigen::Matrix3d::Identity();
   if (!(p.truncated && p.feature_class == FeatureClass::kColor)) {
@@ -181,6 +210,7 @@ void AnchorManager::fuse(Anchor& a, const Percept& p, double t) {
   } else {
     a.covariance = prior;
   }
+  addFootprint(a, p);
   // The signature gamma follows the landmark's appearance.
   const double alpha = std::max(options_.signature_rate, 1.0 / (a.observations + 1));
   for (int i = 0; i < kQualityCount; ++i) {
@@ -387,6 +417,7 @@ void AnchorManager::update(const std::vector<Percept>& percepts, const StereoFra
           const Eigen::Matrix3d qi = q.covariance.inverse();
           info += qi;
           acc += qi * q.position;
+          p.footprint.insert(p.footprint.end(), q.footprint.begin(), q.footprint.end());
           p.confidence = std::max(p.confidence, q.confidence);
           used[j] = true;
         }

@@ -499,6 +499,15 @@ struct Recognizer::Impl {
     relocate(p, s, q.x, q.y);
   }
 
+  // An outline of the left image on the surface's plane, odom x y (points off the plane skipped).
+  std::vector<Eigen::Vector2d> footprintOf(const std::vector<cv::Point2f>& outline, const Surface& s) const {
+    std::vector<Eigen::Vector2d> out;
+    Eigen::Vector3d x;
+    for (const cv::Point2f& q : outline)
+      if (s.point(frame->camera, q.x, q.y, &x)) out.push_back((frame->left_in_odom * x).head<2>());
+    return out;
+  }
+
   // ------------------------------------------------------------------ Color
   void recogniseColors(std::vector<Percept>& out) {
     const cv::Size size = hsv.size();
@@ -536,6 +545,7 @@ struct Recognizer::Impl {
             const cv::RotatedRect r = cv::minAreaRect(planar);
             me.size_m = std::max(r.size.width, r.size.height);
           }
+          if (m->on_ground && flat && frame->has_pose) p.footprint = {footprintOf(p.outline, s)};
         }
         if (m->on_ground && !flat) return;
         std::vector<Measurement> ms{me};

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,10 @@ struct Anchor {
   bool seen = false;            // seen in the latest frame
   double side_bearing = 0;      // rad, bearing from the robot's heading when last seen (left +)
   Percept percept;              // the latest percept
+  // A patch on the ground: the cells (odom x y, AnchoringOptions::footprint_cell) that some view
+  // showed inside its outline. The union of what every view saw: a patch cut by the image's
+  // border or by something in front of it is seen whole only over several views.
+  std::set<std::pair<int, int>> footprint;
 };
 
 // Something the anchoring module says about a frame.
@@ -93,6 +98,7 @@ struct AnchoringOptions {
   double behind = 0.3;            // m: anchors this far behind the robot are not chosen for a new symbol
   double weak_choice = 0.25;      // a weak candidate grounds a definite symbol not recognised from this
   bool merge_same_frame = true;   // percepts of one indefinite landmark in one frame (an occluded patch) are merged
+  double footprint_cell = 0.04;   // m: cells of a ground patch's footprint (its anchor stands at their centroid)
 };
 
 class AnchorManager {
@@ -137,6 +143,8 @@ class AnchorManager {
   void report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence, const std::string& text);
   Anchor& create(const Percept& p, double t);
   void fuse(Anchor& a, const Percept& p, double t);
+  // Adds the percept's footprint to the anchor's; a patch's anchor stands at its centroid.
+  void addFootprint(Anchor& a, const Percept& p) const;
   double sideMembership(const std::string& region, double bearing) const;
   double gateFor(const Percept& p) const;
 

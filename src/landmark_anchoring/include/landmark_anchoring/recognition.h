@@ -52,6 +52,9 @@ struct Percept {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();           // m, odom (camera frame if no pose)
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();             // surface normal (odom), towards the camera
+  // A patch on the ground: the outline of what the view shows of it on its plane, odom x y (m);
+  // several when anchoring merges the pieces of a patch split by something in front of it.
+  std::vector<std::vector<Eigen::Vector2d>> footprint;
   int stereo_points = 0;               // matched points on the region's plane
   double stereo_residual = 0;          // px, RMS disparity residual of the plane
   double distance = 0;                 // m from the left camera
