@@ -178,6 +178,33 @@ StereoFrame still(double t) {  // a camera at the origin looking along +x
   return f;
 }
 
+TEST(Anchoring, AGroundPatchSeenInPartsStandsAtTheCentreOfAllThatWasSeen) {
+  // A 0.8 m patch centred at (4, 2): one view shows its near half, a later one its far half.
+  const auto square = [](double x0, double x1) {
+    return std::vector<Eigen::Vector2d>{{x0, 1.6}, {x1, 1.6}, {x1, 2.4}, {x0, 2.4}};
+  };
+  Percept near_half = percept("CrossRoads", FeatureClass::kColor, false, {3.8, 2.0, 0.0}, 0.9);
+  near_half.footprint = {square(3.6, 4.0)};
+  Percept far_half = percept("CrossRoads", FeatureClass::kColor, false, {4.2, 2.0, 0.0}, 0.9);
+  far_half.footprint = {square(4.0, 4.4)};
+  AnchorManager m;
+  m.update({near_half}, still(0.0));
+  ASSERT_EQ(m.anchors().size(), 1u);
+  EXPECT_LT((m.anchors()[0].position.head<2>() - Eigen::Vector2d(3.8, 2.0)).norm(), 0.03) << "what one view saw";
+  m.update({far_half}, still(0.1));
+  ASSERT_EQ(m.anchors().size(), 1u) << "both halves are the one patch";
+  EXPECT_LT((m.anchors()[0].position.head<2>() - Eigen::Vector2d(4.0, 2.0)).norm(), 0.03) << "the whole patch";
+  // Split in one frame by something in front of it: the pieces' union, not their mean.
+  Percept left = percept("CrossRoads", FeatureClass::kColor, false, {6.2, 2.2, 0.0}, 0.9);
+  left.footprint = {{{5.6, 2.0}, {6.4, 2.0}, {6.4, 2.4}, {5.6, 2.4}}};
+  Percept corner = percept("CrossRoads", FeatureClass::kColor, false, {6.3, 1.8, 0.0}, 0.9);
+  corner.footprint = {{{6.2, 1.6}, {6.4, 1.6}, {6.4, 2.0}, {6.2, 2.0}}};
+  m.update({left, corner}, still(0.2));
+  ASSERT_EQ(m.anchors().size(), 2u);
+  const Eigen::Vector2d union_centroid = (0.32 * Eigen::Vector2d(6.0, 2.2) + 0.08 * Eigen::Vector2d(6.3, 1.8)) / 0.40;
+  EXPECT_LT((m.anchors()[1].position.head<2>() - union_centroid).norm(), 0.03) << m.anchors()[1].position.transpose();
+}
+
 TEST(Anchoring, DefiniteLandmarkSeenInTwoPlacesIsReported) {
   AnchorManager m;
   m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2, -1, 0.5}, 0.95)}, still(0.0));
