@@ -111,9 +111,14 @@ class Builder {
   }
 
  private:
-  // ---- random choices
-  int uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
-  bool chance(double p) { return std::bernoulli_distribution(p)(rng_); }
+  // ---- random choices, from the engine's output alone (std's distributions differ between
+  // standard libraries: a seed would not give the same routes everywhere)
+  int uniform(int lo, int hi) { return lo + int(rng_() % uint32_t(hi - lo + 1)); }
+  bool chance(double p) { return rng_() < p * 4294967296.0; }
+  template <typename T>
+  void shuffle(std::vector<T>& v) {
+    for (int i = int(v.size()) - 1; i > 0; --i) std::swap(v[i], v[uniform(0, i)]);
+  }
   template <typename T>
   T pick(const std::vector<T>& v) { return v[uniform(0, int(v.size()) - 1)]; }
 
@@ -301,7 +306,7 @@ class Builder {
         [&] { return turnHere(last); },     [&] { return turnAtNext(); },
         [&] { return takeNth(last); },      [&] { return cross(last); },
         [&] { return openWalk(last); }};
-    std::shuffle(plans.begin(), plans.end(), rng_);
+    shuffle(plans);
     for (const auto& plan : plans) {
       const size_t told = out_.size();
       if (plan()) return true;
