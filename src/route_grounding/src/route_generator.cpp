@@ -23,7 +23,7 @@ std::string FormUse::label() const {
 namespace {
 
 constexpr int kAttempts = 200;
-constexpr int kMaxCount = 3;  // "the third right" at most: counts the reader knows as words
+constexpr int kMaxCount = 3;  // "the third right" at most: a count beyond is seldom told
 const char* const kOrdinals[] = {"", "first", "second", "third"};
 
 enum class Place { kMidBlock, kArrived, kTurned };  // arrived walking straight, or just turned
