@@ -174,6 +174,14 @@ target_compile_definitions(sim_bench PRIVATE
   HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
   CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world")
 
+# Walking robustness (not a test): devel/lib/ode_humanoid_sim/walk_robustness_bench
+add_executable(walk_robustness_bench bench/walk_robustness_bench.cpp)
+target_include_directories(walk_robustness_bench PRIVATE test)
+target_link_libraries(walk_robustness_bench ode_humanoid_sim ode_humanoid_sim_walking)
+target_compile_definitions(walk_robustness_bench PRIVATE
+  HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
+  STEP_LIMITS="${CMAKE_CURRENT_SOURCE_DIR}/config/step_limits.yaml")
+
 # Walking timing (not a test; issue 4): devel/lib/ode_humanoid_sim/walk_bench
 add_executable(walk_bench bench/walk_bench.cpp)
 target_link_libraries(walk_bench ode_humanoid_sim ode_humanoid_sim_walking ode_humanoid_sim_world

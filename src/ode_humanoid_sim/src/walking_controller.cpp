@@ -43,6 +43,11 @@ double smooth(double s) {  // minimum-jerk 0 -> 1
   return s * s * s * (10 - 15 * s + 6 * s * s);
 }
 
+// How far the swing foot has come along its way (0 -> 1) at the share s of the swing: it
+// moves between 10 % and 90 % of the swing (walk_robustness_bench: ending its way at 75 %
+// and coming straight down for the rest made more random walks fall, flat or on bumps).
+double swingProgress(double s) { return smooth((s - 0.1) / 0.8); }
+
 Eigen::Isometry3d toPose3(const Pose2& p, double z) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -341,7 +346,7 @@ void WalkingController::planSwing() {
     double worst = 1e9;
     for (int k = 1; k < 20; ++k) {
       const double s = k / 20.0;
-      worst = std::min(worst, footGap(limits_, compose(swingPose(smooth((s - 0.1) / 0.8)), swingBulge(s)), stance));
+      worst = std::min(worst, footGap(limits_, compose(swingPose(swingProgress(s)), swingBulge(s)), stance));
     }
     if (worst >= kClearance) break;
     bulge_ += kClearance - worst + 0.002;
@@ -577,7 +582,7 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
     const Footstep& st = steps_[step_];
     const int side = static_cast<int>(st.foot);
     const double s = std::clamp((t - phase_start_) / ssTime(step_), 0.0, 1.0);
-    const double h = smooth((s - 0.1) / 0.8);
+    const double h = swingProgress(s);
     Pose2 p = swingPose(h);
     p = compose(p, swingBulge(s));
     const double lift = options_.step_height * std::pow(std::sin(M_PI * s), 2);
