@@ -264,10 +264,23 @@ class Discourse {
     emit(r);
   }
 
+  // A walk with an end of its own: a landmark it goes to (a FOLLOW's first landmark is the one
+  // it follows). A crossing is not: the walk goes on beyond it ("cross the street, pass ...,
+  // and walk on until the next crossroads").
+  bool hasEnd(const Reading& r) const {
+    if (r.command == Command::kCross) return false;
+    const std::vector<LandmarkPhrase>& ls = r.clause.landmarks;
+    for (size_t i = r.command == Command::kFollow && ls.size() > 1 ? 1 : 0; i < ls.size(); ++i)
+      if (r.command == Command::kFollow ? ls[i].pre >= 0 && isGoal(ls[i], lex_) : isGoal(ls[i], lex_)) return true;
+    return false;
+  }
+
   void emit(const Reading& r) {
     const Command c = r.command;
     last_is_plain_go_ = c == Command::kGo && isPlainForward(r.clause);
-    if (c == Command::kGo || c == Command::kCross || c == Command::kFollow) open_go_ = true;
+    // Rule 1 ends only a walk that has no end of its own: "go to the crossroads, walk to the
+    // Lidl" is two walks.
+    if (c == Command::kGo || c == Command::kCross || c == Command::kFollow) open_go_ = !hasEnd(r);
     else if (c != Command::kPass) open_go_ = false;
     readings_.push_back(r);
   }
@@ -320,7 +333,9 @@ RawInstruction toInstruction(const Reading& r, const Lexicon& lexicon) {
       if (c.landmarks.empty()) direction();
       break;
     case Command::kFollow:
-      for (size_t i = 0; i < c.landmarks.size(); ++i) landmark(c.landmarks[i], i > 0);
+      // [Landmark1], Pre, Landmark2: a preposition before the first of two binds nothing; a
+      // lone landmark is Landmark2 ("follow the road to the Lidl", "follow it to the Lidl").
+      for (size_t i = 0; i < c.landmarks.size(); ++i) landmark(c.landmarks[i], i > 0 || c.landmarks.size() == 1);
       break;
     default: {
       direction();

@@ -48,6 +48,19 @@ TEST(English, FollowRotateAndCross) {
             "$FOLLOW(Street, TO, CrossRoads)\n$ROTATE(LEFT, AROUND, TownHall)\n$CROSS(Parking)\n");
 }
 
+TEST(English, FollowToALandmarkKeepsItsPreposition) {
+  EXPECT_EQ(canonicalRil("Follow to the Lidl."), "$FOLLOW(TO, Lidl)\n");
+}
+
+TEST(English, AWalkWithItsOwnEndIsNotEndedByTheNext) {
+  // Discourse rule 1 ends an open walk ("walk on, ..., and move to the crossroads"); a walk
+  // that went to a landmark is over, and the next motion is a walk of its own.
+  EXPECT_EQ(canonicalRil("Go straight to the crossroads. Walk to the Lidl."),
+            "$GO(FORWARD, CrossRoads)\n$GO(TO, Lidl)\n");
+  EXPECT_EQ(canonicalRil("Walk on, pass the Lidl on the left, and move to the next crossroads."),
+            "$GO()\n$PASS(Lidl, LEFT)\n$STOP(AT, CrossRoads)\n");
+}
+
 TEST(English, ClauseWithoutVerbIsReported) {
   const SymbolicRoute route = interpret("The Lidl supermarket, quickly.");
   ASSERT_FALSE(route.diagnostics.empty());
