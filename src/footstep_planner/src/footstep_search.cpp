@@ -939,17 +939,25 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
       refinePlan(o, m.feet, map, request.left, request.right, &result.steps);
       result.cost = finishSteps(&result.steps);
     };
+    // The limit that ended the search (none: it converged, or stopped at its first plan).
+    const auto limit = [&]() -> std::string {
+      switch (stop) {
+        case Impl::Stop::kTime: return fmt("the time budget of %.3f s (%.0f states)", budget, double(m.nodes.size()));
+        case Impl::Stop::kExpansions: return fmt("the limit of %.0f expansions (search/max_expansions)", double(m.max_expansions));
+        case Impl::Stop::kStates: return fmt("the limit of %.0f states (search/max_states)", double(o.max_states));
+        case Impl::Stop::kDone: break;
+      }
+      return "";
+    };
     if (result.solutions > 0) {
       refine();
-      return finish(PlanStatus::kSolved, result.reason);
+      const std::string stopped = limit();
+      return finish(PlanStatus::kSolved,
+                    stopped.empty() ? result.reason : fmt("stopped at epsilon %.2f by ", result.epsilon) + stopped);
     }
 
-    if (stop == Impl::Stop::kTime)
-      return finish(PlanStatus::kTimeout, fmt("no plan within the time budget of %.3f s (%.0f states)", budget,
-                                              double(m.nodes.size())));
-    if (stop == Impl::Stop::kExpansions)
-      return finish(PlanStatus::kTimeout, fmt("no plan within the limit of %.0f expansions (search/max_expansions)",
-                                              double(m.max_expansions)));
+    if (stop == Impl::Stop::kTime || stop == Impl::Stop::kExpansions)
+      return finish(PlanStatus::kTimeout, "no plan within " + limit());
     // No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
     int best = -1;
     for (size_t i = 0; i < m.nodes.size(); ++i)
@@ -965,9 +973,8 @@ PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& requ
     refine();
     result.epsilon = m.eps;
     result.goal = bodyOf(last == Foot::kLeft ? sole : beside, last == Foot::kLeft ? beside : sole);
-    const std::string why = stop == Impl::Stop::kStates
-                                ? fmt("the search reached its limit of %.0f states", double(o.max_states))
-                                : std::string("no footstep sequence reaches the goal");
+    const std::string why = stop == Impl::Stop::kStates ? "the search reached " + limit()
+                                                        : std::string("no footstep sequence reaches the goal");
     return finish(PlanStatus::kApproximate,
                   why + fmt("; the plan ends at the closest stance reached, %.3f m from the goal",
                             std::hypot(result.goal.x - goal.x, result.goal.y - goal.y)));

@@ -182,6 +182,7 @@ TEST_F(FootstepSearch, EasyMapConvergesToEpsilonOne) {
   const PlanResult p = planner.plan(DistanceMap(room), r);
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
   EXPECT_DOUBLE_EQ(p.epsilon, 1.0);
+  EXPECT_EQ(p.reason, "") << "converged: no limit to name";
   EXPECT_GE(p.iterations.size(), 2u);
   expectValidPlan(room, asimo_, r, p, r.goal);
   // Optimal at least against a straight line: each stride covers at most the longest step.
@@ -277,6 +278,11 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
     ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
     EXPECT_EQ(p.expansions, o.max_expansions) << "budget " << budget;
     EXPECT_GT(p.epsilon, 1.0);
+    // Solved short of epsilon 1: the reason names the limit and the epsilon reached.
+    EXPECT_NE(p.reason.find("search/max_expansions"), std::string::npos) << p.reason;
+    char eps[32];
+    std::snprintf(eps, sizeof eps, "epsilon %.2f", p.epsilon);
+    EXPECT_NE(p.reason.find(eps), std::string::npos) << p.reason;
     expectValidPlan(maps_.at(q.map).grid(), o, r, p, q.goal);
   }
   expectSameSteps(results[0], results[1]);

@@ -50,7 +50,8 @@ struct PlanRequest {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kTimeout;
-  std::string reason;             // why, for anything but kSolved
+  std::string reason;             // why, for anything but kSolved; for kSolved, the limit that
+                                  // stopped the search short of epsilon 1 and the epsilon reached
   std::vector<Footstep> steps;    // in order, durations set, first step from the request's stance
   double cost = 0.0;              // of the returned plan, in the set's step-cost units
   double lattice_cost = 0.0;      // of the search's plan before its refinement off the lattice
