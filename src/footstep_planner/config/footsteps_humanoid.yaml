@@ -31,14 +31,17 @@ foot:
   separation: 0.10           # soles standing side by side (standing_separation), m
   origin_shift: {x: 0.02, y: 0.0}  # rectangle centre in the sole frame (foot_front_offset), m
   # Bounds of every step, in the stance sole's frame for a left swing foot: step_limits.yaml,
-  # 0.1 mm inside it (and 2 mm for the inward y) so that rounding in the controller's check
-  # never tips a step over. The set sits a little further inside: its steps are rounded to the
-  # state grid, staying within these bounds.
+  # 1 mm and 1 mrad inside it (2 mm for the inward y). A plan from standing starts at the soles
+  # measured in tf (the joints' kinematics), the controller checks its first step against its
+  # own measure of the feet (the links' poses): they differ by a fraction of a millimetre, and
+  # a first step that the state grid's rounding brought to a bound was refused ("gap between
+  # the feet 0.005 m breaks min_separation 0.005 m", route mcdonalds_to_station). The set sits
+  # further inside: its steps are rounded to the state grid, staying within these bounds.
   max:
-    step: {x: 0.0799, y: 0.1499, theta: 0.3499}
+    step: {x: 0.079, y: 0.149, theta: 0.349}
     inverse:
-      step: {x: -0.0399, y: 0.097, theta: -0.3499}
-  min_separation: 0.005      # least gap between the feet (min_separation); default: unchecked
+      step: {x: -0.039, y: 0.097, theta: -0.349}
+  min_separation: 0.006      # least gap between the feet (min_separation); default: unchecked
 
 # step_range: {x: [...], y: [...]}  # optional polygon of (x, y) a step may reach; default: none
 

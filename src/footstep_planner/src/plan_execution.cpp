@@ -40,10 +40,12 @@ void PlanExecution::status(int next_step, bool walking, double time) {
     seen_walking_ = true;
     next_step_ = std::max(next_step_, next_step);
   } else if (walking_ && seen_walking_) {
-    // Done (or stopped): the feet stand where the executed steps put them.
+    // Done (or stopped). Standing, the controller measures the feet where they stand, and a
+    // standing robot may slip: the next plan starts from the feet measured again.
     steps_.clear();
     executed_ = next_step_ = 0;
     walking_ = false;
+    has_stance_ = false;
   }
 }
 

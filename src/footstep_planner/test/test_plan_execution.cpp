@@ -74,10 +74,14 @@ TEST(PlanExecution, AStatusFromBeforeThePlanIsIgnoredAndStandingEndsIt) {
   e.stepExecuted(4, Foot::kLeft, {0.18, 0.051, 0.0});  // the controller closing the feet
   e.status(4, false, 4.5);
   EXPECT_FALSE(e.walking());
+  // Standing, the stance is measured again (the feet may have slipped since they were set down).
+  EXPECT_FALSE(e.hasStance());
+  e.setStanding({0.182, 0.049, 0.01}, {0.18, -0.05, 0.0});
   const Stance s = e.replanStance();
   EXPECT_EQ(s.replace_from, -1);
-  EXPECT_DOUBLE_EQ(s.left.y, 0.051);
-  EXPECT_DOUBLE_EQ(s.right.x, 0.18);
+  EXPECT_DOUBLE_EQ(s.left.x, 0.182);
+  EXPECT_DOUBLE_EQ(s.left.y, 0.049);
+  EXPECT_DOUBLE_EQ(s.left.yaw, 0.01);
 }
 
 TEST(PlanExecution, FirstBlockedStep) {

@@ -27,6 +27,8 @@ class PlanExecution {
  public:
   // The robot stands with its soles here (and has no plan): measured, e.g. from tf.
   void setStanding(const Pose2& left, const Pose2& right);
+  // Whether the stance is known: not before setStanding(), and not once a plan is done (the
+  // robot stands; its feet are to be measured again).
   bool hasStance() const { return has_stance_; }
 
   // The controller took `steps` as the plan from step `replace_from` on (-1: a new plan) at
