@@ -93,11 +93,13 @@ class RouteFollowerRos {
   ril_msgs::SymbolicRoute route_;
   ros::Time started_;
 
-  StampedHistory<nav_msgs::Odometry> odom_{300};            // 3 s at sim_node's 100 Hz
+  // 10 s of each: a frame is acted on with the data of its own stamp, and in a replay the bag
+  // plays on while anchoring lags behind it (by seconds on a loaded machine).
+  StampedHistory<nav_msgs::Odometry> odom_{1000};           // at sim_node's 100 Hz
   double walked_ = 0;  // m
-  StampedHistory<ril_msgs::WalkingStatus> walking_{300};
-  StampedHistory<OccupancyGrid> grids_{8};                  // the obstacle grid (odom)
-  StampedHistory<OccupancyGrid> markings_{8};               // the ground markings (odom)
+  StampedHistory<ril_msgs::WalkingStatus> walking_{1000};
+  StampedHistory<OccupancyGrid> grids_{100};                // the obstacle grid (odom), 10 Hz
+  StampedHistory<OccupancyGrid> markings_{100};             // the ground markings (odom)
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
