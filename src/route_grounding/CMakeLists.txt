@@ -10,8 +10,14 @@ add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES route_grounding_generator CATKIN_DEPENDS ode_humanoid_sim)
+catkin_package(INCLUDE_DIRS include LIBRARIES route_grounding_generator route_grounding_harness
+  CATKIN_DEPENDS ode_humanoid_sim)
+
+set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml)
+set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
+set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/../landmark_anchoring/models)
 
 # ROS-free core: the route generator and the check of a route against the world. It links the
 # simulator's world loader (this workspace's target).
@@ -19,21 +25,47 @@ add_library(route_grounding_generator
   src/street_grid.cpp
   src/route_generator.cpp
   src/route_validation.cpp
+  src/lexicon_names.cpp
 )
 target_include_directories(route_grounding_generator PUBLIC include ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(route_grounding_generator PUBLIC ode_humanoid_sim_world)
+target_link_libraries(route_grounding_generator PUBLIC ode_humanoid_sim_world yaml-cpp)
 
-install(TARGETS route_grounding_generator
+# ROS-free core: the grounding harness (interpreter core, anchoring core and follower core, the
+# perception stand-in), all this workspace's targets.
+add_library(route_grounding_harness
+  src/route_conversion.cpp
+  src/perception_stand_in.cpp
+  src/grounding_harness.cpp
+)
+target_include_directories(route_grounding_harness PUBLIC include)
+target_link_libraries(route_grounding_harness PUBLIC route_grounding_generator ril_interpreter landmark_anchoring
+  footstep_planner_navigation)
+
+# Arrival per form and context over generated routes (not a test; docs/benchmarks.md):
+# devel/lib/route_grounding/grounding_bench --routes N --seed S [--english]
+add_executable(grounding_bench tools/grounding_bench.cpp)
+target_link_libraries(grounding_bench route_grounding_harness)
+target_compile_definitions(grounding_bench PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
+  ANCHORING_MODELS="${ANCHORING_MODELS}")
+
+install(TARGETS route_grounding_generator route_grounding_harness grounding_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/route_grounding/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  # The interpreter core reads every generated route (its library target in this workspace).
-  find_package(yaml-cpp REQUIRED)
   catkin_add_gtest(route_generator_test test/test_route_generator.cpp)
-  target_link_libraries(route_generator_test route_grounding_generator ril_interpreter yaml-cpp gtest_main)
-  target_compile_definitions(route_generator_test PRIVATE
-    CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world"
-    RIL_LEXICON="${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml")
+  target_link_libraries(route_generator_test route_grounding_generator ril_interpreter gtest_main)
+  target_compile_definitions(route_generator_test PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}")
+
+  # The harness, and its conversion of the route checked against the nodes' own (ril_msgs: the
+  # ROS libraries of the interpreter, the follower and the anchoring; no roscore).
+  catkin_add_gtest(grounding_harness_test test/test_grounding_harness.cpp TIMEOUT 300)
+  target_link_libraries(grounding_harness_test route_grounding_harness ril_interpreter_ros footstep_planner_ros
+    landmark_anchoring_ros gtest_main)
+  target_compile_definitions(grounding_harness_test PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
+    ANCHORING_MODELS="${ANCHORING_MODELS}"
+    FIG2_RIL="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.ril"
+    FIG2_EN="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.en")
 endif()

@@ -3,13 +3,13 @@
 // the forms of Table 1 and the contexts of issue 16 are all covered; every claim holds in the
 // world, and a wrong one is caught.
 #include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <set>
 
 #include "ril_interpreter/format.h"
 #include "ril_interpreter/interpreter.h"
+#include "route_grounding/lexicon_names.h"
 #include "route_grounding/route_generator.h"
 
 namespace route_grounding {
@@ -31,22 +31,8 @@ const ril::Interpreter& interpreter() {
   return i;
 }
 
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-
 // The lexicon's synonyms, so that the English uses the words a person would.
-GeneratorOptions lexiconOptions() {
-  GeneratorOptions o;
-  for (const YAML::Node& l : YAML::LoadFile(RIL_LEXICON)["landmarks"]) {
-    const std::string name = l["name"].as<std::string>();
-    std::vector<std::string>& names = o.english_names[name];
-    names.push_back(l["definite"].as<bool>() ? name : lower(name));  // "the Lidl", "a building"
-    for (const YAML::Node& s : l["synonyms"]) names.push_back(s.as<std::string>());
-  }
-  return o;
-}
+GeneratorOptions lexiconOptions() { return lexiconGeneratorOptions(RIL_LEXICON); }
 
 const std::vector<GeneratedRoute>& routes() {
   static const std::vector<GeneratedRoute> all = [] {

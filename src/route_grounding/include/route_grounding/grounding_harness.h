@@ -1,0 +1,83 @@
+// The fast grounding harness for the route follower core (issue 16), ROS-free: one route,
+// end to end, without physics or rendering. The real interpreter core reads the route text
+// (RIL or English); the symbolic route goes to the real AnchorManager and RouteFollower as the
+// ROS nodes give it to them (route_conversion.h); they run frame by frame at 10 Hz of sim
+// time. The robot is at each goal the follower gives by the next frame, standing (teleport;
+// exact odometry: odom is the world seen from the start pose), unless the goal has no free
+// stance, which the planner would refuse. PerceptionStandIn reports what recognition would
+// see. Arrival is judged by shared/CITY.md's rule against the generator's Destination.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "footstep_planner/grid_map.h"
+#include "footstep_planner/route_follower.h"
+#include "landmark_anchoring/anchoring.h"
+#include "ril_interpreter/interpreter.h"
+#include "route_grounding/perception_stand_in.h"
+#include "route_grounding/route_generator.h"
+
+namespace route_grounding {
+
+struct HarnessOptions {
+  double frame_period = 0.1;  // s of sim time: the cameras' 10 Hz
+  double time_limit = 600;    // s of sim time: a route not finished by then fails
+  // The left camera on the robot (base_link, its heading x): the humanoid's eyes (URDF).
+  Eigen::Vector3d eye = Eigen::Vector3d(0.055, 0.035, 0.534);
+  double grid_resolution = 0.05;  // m: the obstacle grid the follower gets (every box of the world)
+  double stance_clearance = 0.1;  // m: a goal this close to an obstacle has no free stance
+  footstep_planner::FollowerOptions follower;
+  landmark_anchoring::AnchoringOptions anchoring;
+  StandInOptions perception;
+};
+
+// Whether a pose stands at a destination (shared/CITY.md): on its segment's street, within the
+// tolerance of its point along it, and, when the STOP names a side, heading along the segment
+// so that the landmark is on that side.
+struct Verdict {
+  bool arrived = false;
+  std::string why;  // what is wrong ("" when arrived), or where it stands
+};
+Verdict judgeArrival(const Destination& destination, const Pose2D& pose, double pitch, double street_width);
+
+struct RunOutcome {
+  bool executable = false;  // the interpreter's verdict on the text
+  bool finished = false;    // the follower ended the route (arrived or gave up)
+  bool follower_success = false;
+  bool arrived = false;     // the judge's verdict
+  std::string reason;       // the follower's reason, or why the run ended
+  std::string failure;      // "" when arrived: where and why not
+  std::string state;        // the follower's task when it ended
+  Pose2D end;               // world
+  std::optional<Pose2D> last_goal;  // world
+  std::vector<std::string> log;     // the follower's
+  int frames = 0;
+};
+
+class GroundingHarness {
+ public:
+  // Keeps references to all three: they must outlive the harness.
+  GroundingHarness(const ode_humanoid_sim::WorldModel& world, const ril_interpreter::Interpreter& interpreter,
+                   const landmark_anchoring::ModelLibrary& models, HarnessOptions options = {});
+
+  // A generated route, told in RIL or in English; the perception's noise is seeded from the
+  // route's seed and index.
+  RunOutcome run(const GeneratedRoute& route, bool english = false) const;
+  // Any route text from `start` (world), judged against `destination`.
+  RunOutcome run(const std::string& text, const Pose2D& start, const Destination& destination, uint32_t seed) const;
+
+  const PerceptionStandIn& perception() const { return perception_; }
+
+ private:
+  footstep_planner::OccupancyGrid obstacleGrid(const Eigen::Isometry3d& odom_from_world) const;
+  bool stanceFree(const footstep_planner::OccupancyGrid& grid, const footstep_planner::Pose2& goal) const;
+
+  const ode_humanoid_sim::WorldModel& world_;
+  const ril_interpreter::Interpreter& interpreter_;
+  HarnessOptions options_;
+  PerceptionStandIn perception_;
+};
+
+}  // namespace route_grounding

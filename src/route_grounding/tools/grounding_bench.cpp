@@ -1,0 +1,117 @@
+// grounding_bench --routes N --seed S [--english] [--world W --lexicon L --models M]: runs N
+// generated routes of seed S through the grounding harness (RIL, or the English with
+// --english) and prints arrival overall and per form and context (FormUse::label()), every
+// failure with its route text and why, and the routes per minute.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+
+#include "landmark_anchoring/lexicon_models.h"
+#include "route_grounding/grounding_harness.h"
+#include "route_grounding/lexicon_names.h"
+
+namespace rg = route_grounding;
+
+namespace {
+
+struct Args {
+  size_t routes = 1000;
+  uint32_t seed = 1;
+  bool english = false;
+  std::string world = CITY_WORLD, lexicon = RIL_LEXICON, models = ANCHORING_MODELS;
+};
+
+[[noreturn]] void usage(const char* why) {
+  std::cerr << "grounding_bench: " << why << "\nusage: grounding_bench --routes N --seed S [--english] "
+            << "[--world FILE] [--lexicon FILE] [--models DIR]\n";
+  std::exit(2);
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string k = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(("no value for " + k).c_str());
+      return argv[++i];
+    };
+    if (k == "--routes") a.routes = std::stoul(value());
+    else if (k == "--seed") a.seed = uint32_t(std::stoul(value()));
+    else if (k == "--english") a.english = true;
+    else if (k == "--world") a.world = value();
+    else if (k == "--lexicon") a.lexicon = value();
+    else if (k == "--models") a.models = value();
+    else usage(("unknown argument " + k).c_str());
+  }
+  return a;
+}
+
+struct Tally {
+  int routes = 0, arrived = 0;
+  double rate() const { return routes ? double(arrived) / routes : 0; }
+};
+
+std::string pose(const rg::Pose2D& p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.0f deg)", p.x, p.y, p.yaw * 180 / M_PI);
+  return buf;
+}
+
+void printFailure(const rg::GeneratedRoute& r, const rg::RunOutcome& o, bool english) {
+  std::cout << "--- FAILED: seed " << r.seed << " #" << r.index << ": " << o.failure << "\n"
+            << "    task: " << o.state << "\n    end " << pose(o.end) << ", last goal "
+            << (o.last_goal ? pose(*o.last_goal) : "none") << ", start " << pose(r.start) << ", destination ("
+            << r.destination.point.x() << ", " << r.destination.point.y() << ")\n";
+  std::cout << (english ? r.english + "\n" : r.ril);
+  const size_t from = o.log.size() > 6 ? o.log.size() - 6 : 0;  // the follower's last words
+  for (size_t i = from; i < o.log.size(); ++i) std::cout << "    log: " << o.log[i] << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  try {
+    const auto world = ode_humanoid_sim::WorldModel::fromSdfFile(args.world);
+    const ril_interpreter::Interpreter interpreter(ril_interpreter::Lexicon::fromFile(args.lexicon));
+    const landmark_anchoring::ModelLibrary models = landmark_anchoring::loadLexiconModels(args.lexicon, args.models);
+    const rg::RouteGenerator generator(world, rg::lexiconGeneratorOptions(args.lexicon));
+    const rg::GroundingHarness harness(world, interpreter, models);
+    const std::vector<rg::GeneratedRoute> routes = generator.generate(args.seed, args.routes);
+
+    Tally all;
+    std::map<std::string, Tally> per_label;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const rg::GeneratedRoute& r : routes) {
+      const rg::RunOutcome o = harness.run(r, args.english);
+      ++all.routes;
+      all.arrived += o.arrived;
+      std::set<std::string> labels;
+      for (const rg::FormUse& f : r.forms) labels.insert(f.label());
+      for (const std::string& l : labels) {
+        ++per_label[l].routes;
+        per_label[l].arrived += o.arrived;
+      }
+      if (!o.arrived) printFailure(r, o, args.english);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    std::vector<std::pair<std::string, Tally>> rows(per_label.begin(), per_label.end());
+    std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.rate() < b.second.rate(); });
+    std::printf("\narrival per form and context (routes using it), worst first:\n");
+    for (const auto& [label, t] : rows) std::printf("  %6.1f %%  %4d/%-4d  %s\n", 100 * t.rate(), t.arrived, t.routes, label.c_str());
+    std::printf("\n%s, seed %u: %d of %d routes arrived (%.1f %%); %.1f s, %.0f routes per minute\n",
+                args.english ? "English" : "RIL", args.seed, all.arrived, all.routes, 100 * all.rate(), seconds,
+                seconds > 0 ? 60 * all.routes / seconds : 0.0);
+  } catch (const std::exception& e) {
+    std::cerr << "grounding_bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
