@@ -12,14 +12,10 @@ using ode_humanoid_sim::WorldModel;
 
 namespace {
 
+// Extended surfaces (patches, building faces) are seen point by point at most this far apart.
+constexpr double kSampleCell = 0.1;  // m
 // The ray to a point stops this short of it, so that the surface it lies on does not hide it.
 constexpr double kRayMargin = 0.01;  // m
-
-la::FeatureClass anchoringClass(ode_humanoid_sim::FeatureClass c) {
-  la::FeatureClass out = la::FeatureClass::kShape;
-  la::featureClassFromString(ode_humanoid_sim::featureClassName(c), &out);
-  return out;
-}
 
 // A uniform number in (0, 1) from the engine's raw output: the same with any standard library.
 double uniform(std::mt19937& rng) { return (double(rng()) + 0.5) / 4294967296.0; }
@@ -34,49 +30,9 @@ double errorAt(const ClassFigures& f, double u) {
 
 using Polygon = std::vector<Eigen::Vector3d>;
 
-// Sutherland-Hodgman: the part of a convex polygon where n . (q - o) >= 0.
-Polygon clip(const Polygon& poly, const Eigen::Vector3d& n, const Eigen::Vector3d& o) {
-  Polygon out;
-  for (size_t i = 0; i < poly.size(); ++i) {
-    const Eigen::Vector3d& a = poly[i];
-    const Eigen::Vector3d& b = poly[(i + 1) % poly.size()];
-    const double da = n.dot(a - o), db = n.dot(b - o);
-    if (da >= 0) out.push_back(a);
-    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
-  }
-  return out;
-}
-
-// Area and centroid of a planar polygon (fan triangulation).
-double area(const Polygon& p, Eigen::Vector3d* centroid = nullptr) {
-  double total = 0;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (size_t i = 1; i + 1 < p.size(); ++i) {
-    const double a = 0.5 * (p[i] - p[0]).cross(p[i + 1] - p[0]).norm();
-    total += a;
-    sum += a * (p[0] + p[i] + p[i + 1]) / 3.0;
-  }
-  if (centroid && total > 0) *centroid = sum / total;
-  return total;
-}
-
 // The corners of a rectangle centred at c spanned by the half-axes a and b.
 Polygon rectangle(const Eigen::Vector3d& c, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return {c - a - b, c + a - b, c + a + b, c - a + b};
-}
-
-// The visible part of a surface: its polygon clipped to the camera's field.
-Polygon inField(const Polygon& poly, const Eigen::Isometry3d& camera, double hfov, double vfov) {
-  const Eigen::Matrix3d& R = camera.linear();
-  const Eigen::Vector3d r = R.col(0), d = R.col(1), f = R.col(2), o = camera.translation();
-  const double th = std::tan(hfov / 2), tv = std::tan(vfov / 2);
-  Polygon p = poly;
-  for (const Eigen::Vector3d& n : {Eigen::Vector3d(th * f - r), Eigen::Vector3d(th * f + r), Eigen::Vector3d(tv * f - d),
-                                   Eigen::Vector3d(tv * f + d)}) {
-    p = clip(p, n, o);
-    if (p.size() < 3) return {};
-  }
-  return p;
 }
 
 bool pointInField(const Eigen::Vector3d& q, const Eigen::Isometry3d& camera, double hfov, double vfov) {
@@ -166,7 +122,7 @@ void PerceptionStandIn::addLandmark(const WorldModel& world, const Landmark& l, 
     t.kind = Target::Kind::kPatch;
     const Eigen::Matrix3d& R = box->pose.linear();
     t.centre = box->pose.translation() + R.col(2) * box->size.z() / 2;
-    t.corners = rectangle(t.centre, R.col(0) * box->size.x() / 2, R.col(1) * box->size.y() / 2);
+    sample(&t, R.col(0) * box->size.x() / 2, R.col(1) * box->size.y() / 2);
     targets_.push_back(t);
   } else if (l.has_facade) {
     t.kind = Target::Kind::kFacade;
@@ -186,7 +142,7 @@ void PerceptionStandIn::addLandmark(const WorldModel& world, const Landmark& l, 
         t.normal = sign * R.col(axis);
         if (!facesItsStreet(l, c, t.normal, world.pitch())) continue;
         t.centre = c + t.normal * h[axis];
-        t.corners = rectangle(t.centre, R.col(1 - axis) * h[1 - axis], R.col(2) * h.z());
+        sample(&t, R.col(1 - axis) * h[1 - axis], R.col(2) * h.z());
         targets_.push_back(t);
       }
   }
@@ -216,28 +172,54 @@ bool PerceptionStandIn::occluded(const Eigen::Vector3d& from, const Eigen::Vecto
   return false;
 }
 
+// Points over the surface spanned by the half-axes a and b round its centre, one a cell of at
+// most kSampleCell a side: what a view shows of an extended surface is those it sees.
+void PerceptionStandIn::sample(Target* t, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  t->corners = rectangle(t->centre, a, b);
+  const int na = std::max(1, int(std::ceil(2 * a.norm() / kSampleCell)));
+  const int nb = std::max(1, int(std::ceil(2 * b.norm() / kSampleCell)));
+  t->cell_a = a / na, t->cell_b = b / nb;
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j)
+      t->samples.push_back(t->centre + a * ((2 * i + 1.0) / na - 1) + b * ((2 * j + 1.0) / nb - 1));
+}
+
 bool PerceptionStandIn::sight(const Target& t, const Eigen::Isometry3d& camera, Sighting* out) const {
   const Eigen::Vector3d eye = camera.translation();
   if ((eye - t.centre).dot(t.normal) <= 0) return false;  // its back, or under it
-  const Polygon visible = inField(t.corners, camera, options_.hfov, options_.vfov);
-  if (visible.empty()) return false;
+  const double range = options_.figures[size_t(t.model->feature_class)].range;
+  if ((eye - t.centre).norm() - (t.corners[0] - t.centre).norm() > range) return false;  // all of it too far
+  const auto seen = [&](const Eigen::Vector3d& q) {
+    return pointInField(q, camera, options_.hfov, options_.vfov) && !occluded(eye, q, t.landmark->model);
+  };
   Sighting s;
   s.landmark = t.landmark;
   s.normal = t.normal;
-  s.share = area(visible) / area(t.corners);
-  s.truncated = s.share < 1 - 1e-9;
+  s.truncated = false;
+  for (const Eigen::Vector3d& q : t.corners) s.truncated |= !pointInField(q, camera, options_.hfov, options_.vfov);
   if (t.kind == Target::Kind::kFacade) {
     s.point = t.centre;  // the logo's or the silhouette's centre: it must be in view
-    if (!pointInField(s.point, camera, options_.hfov, options_.vfov)) return false;
-  } else {
+    if (!seen(s.point)) return false;
+  } else {  // the centroid of the part in view and not hidden
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int visible = 0;
+    for (const Eigen::Vector3d& q : t.samples) {
+      if (!seen(q)) continue;
+      sum += q;
+      ++visible;
+      if (t.kind == Target::Kind::kPatch) {
+        std::vector<Eigen::Vector2d> cell;
+        for (const Eigen::Vector3d& c : rectangle(q, t.cell_a, t.cell_b)) cell.push_back(c.head<2>());
+        s.footprint.push_back(cell);
+      }
+    }
+    s.share = double(visible) / t.samples.size();
     if (s.share < (t.kind == Target::Kind::kPatch ? options_.min_patch_share : options_.min_face_share)) return false;
-    area(visible, &s.point);
+    s.truncated |= visible < int(t.samples.size());  // (cut by something in front of it, too)
+    s.point = sum / visible;
   }
-  if (t.kind == Target::Kind::kPatch)
-    for (const Eigen::Vector3d& q : visible) s.footprint.push_back(q.head<2>());
   s.distance = (s.point - eye).norm();
-  const ClassFigures& f = options_.figures[size_t(t.model->feature_class)];
-  if (s.distance > f.range || occluded(eye, s.point, t.landmark->model)) return false;
+  if (s.distance > range) return false;
   *out = s;
   return true;
 }
@@ -284,9 +266,9 @@ la::Percept PerceptionStandIn::percept(const Target& t, const Sighting& s, const
   p.covariance = odom_from_world.linear() * cov_world * odom_from_world.linear().transpose();
   p.normal = odom_from_world.linear() * s.normal;
   p.stereo_points = 50;
-  if (!s.footprint.empty()) {
+  for (const std::vector<Eigen::Vector2d>& cell : s.footprint) {
     std::vector<Eigen::Vector2d> outline;
-    for (const Eigen::Vector2d& q : s.footprint)
+    for (const Eigen::Vector2d& q : cell)
       outline.push_back((odom_from_world * Eigen::Vector3d(q.x() + offset.x(), q.y() + offset.y(), 0)).head<2>());
     p.footprint.push_back(outline);
   }

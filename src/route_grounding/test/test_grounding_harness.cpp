@@ -110,7 +110,7 @@ Eigen::Isometry3d cameraAt(double x, double y, double yaw) {
   return t;
 }
 
-const Sighting* sighted(const std::vector<Sighting>& seen, const std::string& name, const Eigen::Vector2d& near = {},
+const Sighting* sighted(const std::vector<Sighting>& seen, const std::string& name, const Eigen::Vector2d& near = Eigen::Vector2d::Zero(),
                         double within = 1e9) {
   for (const Sighting& s : seen)
     if (s.landmark->name == name && (s.point.head<2>() - near).norm() < within) return &s;
@@ -203,7 +203,7 @@ TEST(PerceptionStandIn, TheSameSeedGivesTheSamePercepts) {
 Destination fig2Destination() {
   Destination d;
   d.segment = {Eigen::Vector2i(3, 1), Eigen::Vector2i(3, 0)};
-  d.along = 2 * city().pitch() - city().landmark("RailwayStation")->facade_centre.y();
+  d.along = city().pitch() - city().landmark("RailwayStation")->facade_centre.y();  // from I(3,1)
   d.point = Eigen::Vector2d(3 * city().pitch(), city().landmark("RailwayStation")->facade_centre.y());
   d.tolerance = 0.25 * city().pitch();
   d.heading = -M_PI / 2;

@@ -5,10 +5,11 @@
 // robot may use it.
 //
 // Every landmark of the WorldModel stands for one identifying point: a definite landmark's
-// facade centre, a ground patch's (CrossRoads, Parking: Color) visible part's centroid, a
-// Building's visible part of each face turned to the camera. It is reported when that point is
-// inside the stereo camera's field (hfov x vfov), within the class's range, not hidden by a
-// static box of the world (buildings, obstacles), and recognised: with the class's measured
+// facade centre; for a ground patch (CrossRoads, Parking: Color) and each face of a Building
+// turned to the camera, the centroid of its points (a 0.1 m grid over it) that the camera sees:
+// inside the stereo camera's field (hfov x vfov), not hidden by a static box of the world
+// (buildings, obstacles: a ray to each). A landmark is reported when its point is seen, within
+// the class's range, and recognised: with the class's measured
 // recall, its position off by the measured error (docs/benchmarks.md, "Recognition figures"),
 // drawn from the caller's seeded engine.
 #pragma once
@@ -50,7 +51,7 @@ struct StandInOptions {
       {2.6, 0.985, 0.0004, 0.0048, 0.0139}}};  // Texture
   // Of a ground patch or a building's face, the visible share it takes to be recognised (a
   // sliver at the image's edge gives too few pixels, or too few windows).
-  double min_patch_share = 0.15;
+  double min_patch_share = 0.02;
   double min_face_share = 0.3;
 };
 
@@ -59,9 +60,10 @@ struct Sighting {
   const ode_humanoid_sim::Landmark* landmark = nullptr;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   // the identifying point
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // of its surface, outward
-  std::vector<Eigen::Vector2d> footprint;             // a ground patch's visible part (x y)
-  double share = 1;        // of the patch's or face's area in view
-  bool truncated = false;  // part of it is out of the field
+  // A ground patch's visible part (x y): a small square round each point of it seen.
+  std::vector<std::vector<Eigen::Vector2d>> footprint;
+  double share = 1;        // of the patch's or face's area seen
+  bool truncated = false;  // part of it is out of the field (or, patch or face, hidden)
   double distance = 0;     // m from the camera
 };
 
@@ -95,6 +97,8 @@ class PerceptionStandIn {
     std::vector<Eigen::Vector3d> corners;  // of the surface, in order round it
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
+    std::vector<Eigen::Vector3d> samples;  // patches and faces: points over it, one per cell
+    Eigen::Vector3d cell_a = Eigen::Vector3d::Zero(), cell_b = Eigen::Vector3d::Zero();  // a cell's half-axes
   };
   struct Occluder {
     Eigen::Isometry3d world_from_box;
@@ -104,6 +108,7 @@ class PerceptionStandIn {
 
   void addLandmark(const ode_humanoid_sim::WorldModel& world, const ode_humanoid_sim::Landmark& l,
                    const landmark_anchoring::AppearanceModel* model);
+  static void sample(Target* t, const Eigen::Vector3d& a, const Eigen::Vector3d& b);
   bool sight(const Target& t, const Eigen::Isometry3d& camera, Sighting* out) const;
   bool occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const std::string& own_model) const;
   landmark_anchoring::Percept percept(const Target& t, const Sighting& s, const Eigen::Isometry3d& camera,
