@@ -115,6 +115,18 @@ OccupancyGrid GroundingHarness::obstacleGrid(const Eigen::Isometry3d& odom_from_
   return grid;
 }
 
+// The robot one frame on towards `goal`: `step` m along the straight line, facing along it (at
+// once there if step is 0 or it is that close, then with the goal's heading). True once there.
+bool GroundingHarness::stepTowards(const Pose2& goal, double step, Pose2* robot) {
+  const double dx = goal.x - robot->x, dy = goal.y - robot->y, d = std::hypot(dx, dy);
+  if (step <= 0 || d <= step) {
+    *robot = goal;
+    return true;
+  }
+  *robot = {robot->x + step * dx / d, robot->y + step * dy / d, std::atan2(dy, dx)};
+  return false;
+}
+
 // The planner's first check: a stance for the feet at the goal, clear of every obstacle.
 bool GroundingHarness::stanceFree(const OccupancyGrid& grid, const Pose2& goal) const {
   const double c = options_.stance_clearance;
@@ -147,6 +159,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
   const OccupancyGrid grid = obstacleGrid(odom_from_world);
   std::mt19937 rng(seed);
   Pose2 robot;  // odom: the start pose is its origin
+  std::optional<Pose2> walking_to;  // the goal under way (walk_step > 0)
   bool planner_failed = false;
   const int frames = int(std::ceil(options_.time_limit / options_.frame_period));
   for (out.frames = 0; out.frames < frames && !out.finished; ++out.frames) {
@@ -159,6 +172,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
     footstep_planner::FollowerInput in;
     in.time = frame.time;
     in.robot = robot;
+    in.standing = !walking_to;
     in.landmarks = followerLandmarks(anchors);
     in.planner_failed = planner_failed;
     in.planner_reason = "no free stance at the goal";
@@ -168,10 +182,11 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
     if (step.goal) {
       out.last_goal = poseOf(world_from_odom * isometry(step.goal->x, step.goal->y, step.goal->yaw));
       if (stanceFree(grid, *step.goal))
-        robot = *step.goal;  // there by the next frame, standing
+        walking_to = step.goal;
       else
         planner_failed = true;
     }
+    if (walking_to && stepTowards(*walking_to, options_.walk_step, &robot)) walking_to.reset();
     out.finished = step.finished;
     out.follower_success = step.success;
     out.reason = step.reason;
@@ -179,6 +194,11 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
   out.end = poseOf(world_from_odom * isometry(robot.x, robot.y, robot.yaw));
   out.state = follower.state();
   out.log = follower.log();
+  for (const la::Anchor& a : anchors.anchors()) {
+    const Eigen::Vector3d w = world_from_odom * a.position;
+    out.anchors.push_back("anchor " + std::to_string(a.id) + " " + a.name + (a.symbol.empty() ? "" : " " + a.symbol) +
+                          format(" at (%.2f, %.2f)", w.x(), w.y(), 0) + " " + la::toString(a.state));
+  }
   if (!out.finished) {
     out.reason = format("not finished after %.0f s of sim time", options_.time_limit, 0, 0);
     out.failure = out.reason + " (" + out.state + ")";

@@ -1,6 +1,7 @@
 // grounding_bench --routes N --seed S [--english] [--world W --lexicon L --models M]: runs N
 // generated routes of seed S through the grounding harness (RIL, or the English with
-// --english) and prints arrival overall and per form and context (FormUse::label()), every
+// --english; --only K: route K alone, its whole log and anchors; --step M: the robot walks M m a frame
+// instead of teleporting) and prints arrival overall and per form and context (FormUse::label()), every
 // failure with its route text and why, and the routes per minute.
 #include <algorithm>
 #include <chrono>
@@ -24,11 +25,13 @@ struct Args {
   size_t routes = 1000;
   uint32_t seed = 1;
   bool english = false;
+  double step = 0;     // --step M: walk M a frame instead of teleporting
+  long only = -1;      // --only K: the route of index K alone, with its whole log and anchors
   std::string world = CITY_WORLD, lexicon = RIL_LEXICON, models = ANCHORING_MODELS;
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::cerr << "grounding_bench: " << why << "\nusage: grounding_bench --routes N --seed S [--english] "
+  std::cerr << "grounding_bench: " << why << "\nusage: grounding_bench --routes N --seed S [--english] [--only K] [--step M] "
             << "[--world FILE] [--lexicon FILE] [--models DIR]\n";
   std::exit(2);
 }
@@ -44,6 +47,8 @@ Args parse(int argc, char** argv) {
     if (k == "--routes") a.routes = std::stoul(value());
     else if (k == "--seed") a.seed = uint32_t(std::stoul(value()));
     else if (k == "--english") a.english = true;
+    else if (k == "--only") a.only = std::stol(value());
+    else if (k == "--step") a.step = std::stod(value());
     else if (k == "--world") a.world = value();
     else if (k == "--lexicon") a.lexicon = value();
     else if (k == "--models") a.models = value();
@@ -63,14 +68,16 @@ std::string pose(const rg::Pose2D& p) {
   return buf;
 }
 
-void printFailure(const rg::GeneratedRoute& r, const rg::RunOutcome& o, bool english) {
+void printFailure(const rg::GeneratedRoute& r, const rg::RunOutcome& o, bool english, bool everything) {
   std::cout << "--- FAILED: seed " << r.seed << " #" << r.index << ": " << o.failure << "\n"
             << "    task: " << o.state << "\n    end " << pose(o.end) << ", last goal "
             << (o.last_goal ? pose(*o.last_goal) : "none") << ", start " << pose(r.start) << ", destination ("
             << r.destination.point.x() << ", " << r.destination.point.y() << ")\n";
   std::cout << (english ? r.english + "\n" : r.ril);
-  const size_t from = o.log.size() > 6 ? o.log.size() - 6 : 0;  // the follower's last words
+  const size_t from = o.log.size() > 6 && !everything ? o.log.size() - 6 : 0;  // the follower's last words
   for (size_t i = from; i < o.log.size(); ++i) std::cout << "    log: " << o.log[i] << "\n";
+  if (everything)
+    for (const std::string& a : o.anchors) std::cout << "    " << a << "\n";
 }
 
 }  // namespace
@@ -82,13 +89,16 @@ int main(int argc, char** argv) {
     const ril_interpreter::Interpreter interpreter(ril_interpreter::Lexicon::fromFile(args.lexicon));
     const landmark_anchoring::ModelLibrary models = landmark_anchoring::loadLexiconModels(args.lexicon, args.models);
     const rg::RouteGenerator generator(world, rg::lexiconGeneratorOptions(args.lexicon));
-    const rg::GroundingHarness harness(world, interpreter, models);
+    rg::HarnessOptions options;
+    options.walk_step = args.step;
+    const rg::GroundingHarness harness(world, interpreter, models, options);
     const std::vector<rg::GeneratedRoute> routes = generator.generate(args.seed, args.routes);
 
     Tally all;
     std::map<std::string, Tally> per_label;
     const auto t0 = std::chrono::steady_clock::now();
     for (const rg::GeneratedRoute& r : routes) {
+      if (args.only >= 0 && long(r.index) != args.only) continue;
       const rg::RunOutcome o = harness.run(r, args.english);
       ++all.routes;
       all.arrived += o.arrived;
@@ -98,7 +108,7 @@ int main(int argc, char** argv) {
         ++per_label[l].routes;
         per_label[l].arrived += o.arrived;
       }
-      if (!o.arrived) printFailure(r, o, args.english);
+      if (!o.arrived || args.only >= 0) printFailure(r, o, args.english, args.only >= 0);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -106,8 +116,8 @@ int main(int argc, char** argv) {
     std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.rate() < b.second.rate(); });
     std::printf("\narrival per form and context (routes using it), worst first:\n");
     for (const auto& [label, t] : rows) std::printf("  %6.1f %%  %4d/%-4d  %s\n", 100 * t.rate(), t.arrived, t.routes, label.c_str());
-    std::printf("\n%s, seed %u: %d of %d routes arrived (%.1f %%); %.1f s, %.0f routes per minute\n",
-                args.english ? "English" : "RIL", args.seed, all.arrived, all.routes, 100 * all.rate(), seconds,
+    std::printf("\n%s, seed %u, %s: %d of %d routes arrived (%.1f %%); %.1f s, %.0f routes per minute\n",
+                args.english ? "English" : "RIL", args.seed, args.step > 0 ? ("walking " + std::to_string(args.step) + " m a frame").c_str() : "teleport", all.arrived, all.routes, 100 * all.rate(), seconds,
                 seconds > 0 ? 60 * all.routes / seconds : 0.0);
   } catch (const std::exception& e) {
     std::cerr << "grounding_bench: " << e.what() << "\n";

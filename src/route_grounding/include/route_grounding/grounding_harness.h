@@ -4,7 +4,8 @@
 // ROS nodes give it to them (route_conversion.h); they run frame by frame at 10 Hz of sim
 // time. The robot is at each goal the follower gives by the next frame, standing (teleport;
 // exact odometry: odom is the world seen from the start pose), unless the goal has no free
-// stance, which the planner would refuse. PerceptionStandIn reports what recognition would
+// stance, which the planner would refuse. With HarnessOptions::walk_step it walks there
+// instead, straight, that far a frame, so that perception sees the way (the real robot does). PerceptionStandIn reports what recognition would
 // see. Arrival is judged by shared/CITY.md's rule against the generator's Destination.
 #pragma once
 
@@ -23,6 +24,7 @@ namespace route_grounding {
 
 struct HarnessOptions {
   double frame_period = 0.1;  // s of sim time: the cameras' 10 Hz
+  double walk_step = 0;       // m a frame towards the goal, facing the way; 0: teleport
   double time_limit = 600;    // s of sim time: a route not finished by then fails
   // The left camera on the robot (base_link, its heading x): the humanoid's eyes (URDF).
   Eigen::Vector3d eye = Eigen::Vector3d(0.055, 0.035, 0.534);
@@ -53,6 +55,8 @@ struct RunOutcome {
   Pose2D end;               // world
   std::optional<Pose2D> last_goal;  // world
   std::vector<std::string> log;     // the follower's
+  // Every anchor at the end: "anchor 3 CrossRoads LM5 at (2.01, 3.98) TRACKED", world frame.
+  std::vector<std::string> anchors;
   int frames = 0;
 };
 
@@ -73,6 +77,7 @@ class GroundingHarness {
  private:
   footstep_planner::OccupancyGrid obstacleGrid(const Eigen::Isometry3d& odom_from_world) const;
   bool stanceFree(const footstep_planner::OccupancyGrid& grid, const footstep_planner::Pose2& goal) const;
+  static bool stepTowards(const footstep_planner::Pose2& goal, double step, footstep_planner::Pose2* robot);
 
   const ode_humanoid_sim::WorldModel& world_;
   const ril_interpreter::Interpreter& interpreter_;
