@@ -1,7 +1,7 @@
 // grounding_bench --routes N --seed S [--english] [--world W --lexicon L --models M]: runs N
 // generated routes of seed S through the grounding harness (RIL, or the English with
 // --english; --only K: route K alone, its whole log and anchors; --step M: the robot walks M m a frame
-// instead of teleporting) and prints arrival overall and per form and context (FormUse::label()), every
+// instead of teleporting; --log: every failure's whole log and anchors) and prints arrival overall and per form and context (FormUse::label()), every
 // failure with its route text and why, and the routes per minute.
 #include <algorithm>
 #include <chrono>
@@ -27,11 +27,12 @@ struct Args {
   bool english = false;
   double step = 0;     // --step M: walk M a frame instead of teleporting
   long only = -1;      // --only K: the route of index K alone, with its whole log and anchors
+  bool full_log = false;  // --log: every failure with its whole log and anchors
   std::string world = CITY_WORLD, lexicon = RIL_LEXICON, models = ANCHORING_MODELS;
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::cerr << "grounding_bench: " << why << "\nusage: grounding_bench --routes N --seed S [--english] [--only K] [--step M] "
+  std::cerr << "grounding_bench: " << why << "\nusage: grounding_bench --routes N --seed S [--english] [--only K] [--step M] [--log] "
             << "[--world FILE] [--lexicon FILE] [--models DIR]\n";
   std::exit(2);
 }
@@ -49,6 +50,7 @@ Args parse(int argc, char** argv) {
     else if (k == "--english") a.english = true;
     else if (k == "--only") a.only = std::stol(value());
     else if (k == "--step") a.step = std::stod(value());
+    else if (k == "--log") a.full_log = true;
     else if (k == "--world") a.world = value();
     else if (k == "--lexicon") a.lexicon = value();
     else if (k == "--models") a.models = value();
@@ -108,7 +110,7 @@ int main(int argc, char** argv) {
         ++per_label[l].routes;
         per_label[l].arrived += o.arrived;
       }
-      if (!o.arrived || args.only >= 0) printFailure(r, o, args.english, args.only >= 0);
+      if (!o.arrived || args.only >= 0) printFailure(r, o, args.english, args.only >= 0 || args.full_log);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
