@@ -70,6 +70,21 @@ std::string pose(const rg::Pose2D& p) {
   return buf;
 }
 
+// Each key a route used counts the route once.
+void count(const std::set<std::string>& keys, bool arrived, std::map<std::string, Tally>* tallies) {
+  for (const std::string& k : keys) {
+    ++(*tallies)[k].routes;
+    (*tallies)[k].arrived += arrived;
+  }
+}
+
+void printTable(const char* title, const std::map<std::string, Tally>& tallies) {
+  std::vector<std::pair<std::string, Tally>> rows(tallies.begin(), tallies.end());
+  std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.rate() < b.second.rate(); });
+  std::printf("\n%s:\n", title);
+  for (const auto& [key, t] : rows) std::printf("  %6.1f %%  %4d/%-4d  %s\n", 100 * t.rate(), t.arrived, t.routes, key.c_str());
+}
+
 void printFailure(const rg::GeneratedRoute& r, const rg::RunOutcome& o, bool english, bool everything) {
   std::cout << "--- FAILED: seed " << r.seed << " #" << r.index << ": " << o.failure << "\n"
             << "    task: " << o.state << "\n    end " << pose(o.end) << ", last goal "
@@ -97,27 +112,23 @@ int main(int argc, char** argv) {
     const std::vector<rg::GeneratedRoute> routes = generator.generate(args.seed, args.routes);
 
     Tally all;
-    std::map<std::string, Tally> per_label;
+    std::map<std::string, Tally> per_label, per_form;
     const auto t0 = std::chrono::steady_clock::now();
     for (const rg::GeneratedRoute& r : routes) {
       if (args.only >= 0 && long(r.index) != args.only) continue;
       const rg::RunOutcome o = harness.run(r, args.english);
       ++all.routes;
       all.arrived += o.arrived;
-      std::set<std::string> labels;
-      for (const rg::FormUse& f : r.forms) labels.insert(f.label());
-      for (const std::string& l : labels) {
-        ++per_label[l].routes;
-        per_label[l].arrived += o.arrived;
-      }
+      std::set<std::string> labels, forms;
+      for (const rg::FormUse& f : r.forms) labels.insert(f.label()), forms.insert(f.form);
+      count(labels, o.arrived, &per_label);
+      count(forms, o.arrived, &per_form);
       if (!o.arrived || args.only >= 0) printFailure(r, o, args.english, args.only >= 0 || args.full_log);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    std::vector<std::pair<std::string, Tally>> rows(per_label.begin(), per_label.end());
-    std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.rate() < b.second.rate(); });
-    std::printf("\narrival per form and context (routes using it), worst first:\n");
-    for (const auto& [label, t] : rows) std::printf("  %6.1f %%  %4d/%-4d  %s\n", 100 * t.rate(), t.arrived, t.routes, label.c_str());
+    printTable("arrival per form and context (routes using it), worst first", per_label);
+    printTable("arrival per form (routes using it), worst first", per_form);
     std::printf("\n%s, seed %u, %s: %d of %d routes arrived (%.1f %%); %.1f s, %.0f routes per minute\n",
                 args.english ? "English" : "RIL", args.seed, args.step > 0 ? ("walking " + std::to_string(args.step) + " m a frame").c_str() : "teleport", all.arrived, all.routes, 100 * all.rate(), seconds,
                 seconds > 0 ? 60 * all.routes / seconds : 0.0);
