@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the workspace and runs the benchmarks of docs/benchmarks.md: the ROS-free
 # interpreter (ril_bench, pinned to one core), the round trip of ril_interpreter_node
-# (roundtrip_bench.launch) and the simulator (sim_bench, default options). Prints the
-# figures; full logs go to build/bench/.
+# (roundtrip_bench.launch), the simulator (sim_bench, default options) and the route
+# follower's grounding on generated routes (grounding_bench). Prints the figures; full logs go
+# to build/bench/.
 set -euo pipefail
 
 usage() {
@@ -73,4 +74,9 @@ fi
 echo
 echo "== simulator: devel/lib/ode_humanoid_sim/sim_bench (sim_node itself: scripts/sim_node_bench.sh)"
 "$root/devel/lib/ode_humanoid_sim/sim_bench" | tee "$logs/sim_bench.log" || status=$?
+
+echo
+echo "== route grounding: devel/lib/route_grounding/grounding_bench --routes 1000 --seed 1 (every failure: build/bench/grounding_bench.log)"
+"$root/devel/lib/route_grounding/grounding_bench" --routes 1000 --seed 1 >"$logs/grounding_bench.log" || status=$?
+sed -n '/^arrival per form (routes/,$p' "$logs/grounding_bench.log"
 exit "$status"

@@ -129,8 +129,10 @@ int main(int argc, char** argv) {
 
     printTable("arrival per form and context (routes using it), worst first", per_label);
     printTable("arrival per form (routes using it), worst first", per_form);
+    char mode[64] = "teleport";
+    if (args.step > 0) std::snprintf(mode, sizeof mode, "walking %.2f m a frame", args.step);
     std::printf("\n%s, seed %u, %s: %d of %d routes arrived (%.1f %%); %.1f s, %.0f routes per minute\n",
-                args.english ? "English" : "RIL", args.seed, args.step > 0 ? ("walking " + std::to_string(args.step) + " m a frame").c_str() : "teleport", all.arrived, all.routes, 100 * all.rate(), seconds,
+                args.english ? "English" : "RIL", args.seed, mode, all.arrived, all.routes, 100 * all.rate(), seconds,
                 seconds > 0 ? 60 * all.routes / seconds : 0.0);
   } catch (const std::exception& e) {
     std::cerr << "grounding_bench: " << e.what() << "\n";
