@@ -231,6 +231,17 @@ TEST(GroundingHarness, Fig2ArrivesInRilAndInEnglish) {
   }
 }
 
+TEST(GroundingHarness, Fig2ArrivesWalking) {
+  HarnessOptions options;
+  options.walk_step = 0.3;
+  const GroundingHarness walking(city(), interpreter(), models(), options);
+  const RunOutcome o = walking.run(readFile(FIG2_RIL), kFig2Start, fig2Destination(), 1);
+  EXPECT_TRUE(o.arrived) << o.failure << "\n" << joined(o.log);
+  // 8 m of streets at 0.3 m a frame: more frames than the teleport's, each goal walked to.
+  EXPECT_GT(o.frames, 27);
+  EXPECT_GT(o.frames, harness().run(readFile(FIG2_RIL), kFig2Start, fig2Destination(), 1).frames);
+}
+
 TEST(GroundingHarness, ARefusedRouteSaysWhy) {
   const RunOutcome o = harness().run("$TURN()\n$TURN()\n", kFig2Start, fig2Destination(), 1);
   EXPECT_FALSE(o.executable);
