@@ -194,6 +194,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
   out.end = poseOf(world_from_odom * isometry(robot.x, robot.y, robot.yaw));
   out.state = follower.state();
   out.log = follower.log();
+  out.views = follower.views();
   for (const la::Anchor& a : anchors.anchors()) {
     const Eigen::Vector3d w = world_from_odom * a.position;
     out.anchors.push_back("anchor " + std::to_string(a.id) + " " + a.name + (a.symbol.empty() ? "" : " " + a.symbol) +

@@ -86,15 +86,16 @@ void printTable(const char* title, const std::map<std::string, Tally>& tallies) 
 }
 
 void printFailure(const rg::GeneratedRoute& r, const rg::RunOutcome& o, bool english, bool everything) {
-  std::cout << "--- FAILED: seed " << r.seed << " #" << r.index << ": " << o.failure << "\n"
+  std::cout << (o.arrived ? "--- ARRIVED: seed " : "--- FAILED: seed ") << r.seed << " #" << r.index << ": " << o.failure << "\n"
             << "    task: " << o.state << "\n    end " << pose(o.end) << ", last goal "
             << (o.last_goal ? pose(*o.last_goal) : "none") << ", start " << pose(r.start) << ", destination ("
             << r.destination.point.x() << ", " << r.destination.point.y() << ")\n";
   std::cout << (english ? r.english + "\n" : r.ril);
   const size_t from = o.log.size() > 6 && !everything ? o.log.size() - 6 : 0;  // the follower's last words
   for (size_t i = from; i < o.log.size(); ++i) std::cout << "    log: " << o.log[i] << "\n";
-  if (everything)
-    for (const std::string& a : o.anchors) std::cout << "    " << a << "\n";
+  if (!everything) return;
+  for (const footstep_planner::ViewOutcome& v : o.views) std::cout << "    expectation: " << v.text() << "\n";
+  for (const std::string& a : o.anchors) std::cout << "    " << a << "\n";
 }
 
 }  // namespace
@@ -112,6 +113,7 @@ int main(int argc, char** argv) {
     const std::vector<rg::GeneratedRoute> routes = generator.generate(args.seed, args.routes);
 
     Tally all;
+    std::map<std::string, Tally> views;  // the route's expectations per landmark: confirmed ("arrived") of all
     std::map<std::string, Tally> per_label, per_form;
     const auto t0 = std::chrono::steady_clock::now();
     for (const rg::GeneratedRoute& r : routes) {
@@ -123,12 +125,15 @@ int main(int argc, char** argv) {
       for (const rg::FormUse& f : r.forms) labels.insert(f.label()), forms.insert(f.form);
       count(labels, o.arrived, &per_label);
       count(forms, o.arrived, &per_form);
+      if (o.arrived)  // (a route that fails never comes to its later expectations)
+        for (const footstep_planner::ViewOutcome& v : o.views) count({v.name, "(all)"}, v.confirmed, &views);
       if (!o.arrived || args.only >= 0) printFailure(r, o, args.english, args.only >= 0 || args.full_log);
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     printTable("arrival per form and context (routes using it), worst first", per_label);
     printTable("arrival per form (routes using it), worst first", per_form);
+    printTable("expectations (START, PASS, PAST) of the routes that arrived, confirmed, per landmark", views);
     char mode[64] = "teleport";
     if (args.step > 0) std::snprintf(mode, sizeof mode, "walking %.2f m a frame", args.step);
     std::printf("\n%s, seed %u, %s: %d of %d routes arrived (%.1f %%); %.1f s, %.0f routes per minute\n",
