@@ -1,5 +1,6 @@
 """The running ROS graph as the master knows it (the ROS side of the module; rosgraph)."""
 import time
+from xmlrpc.client import ServerProxy
 
 import rosgraph
 import rospy
@@ -15,10 +16,21 @@ def wait_for_subscriber(topic, node, seconds):
     until = time.monotonic() + seconds
     while time.monotonic() < until and not rospy.is_shutdown():
         _, subscribers, _ = master.getSystemState()
-        if any(t == topic and node in nodes for t, nodes in subscribers):
+        if any(t == topic and node in nodes for t, nodes in subscribers) and _connected(master, node, topic):
             return True
         time.sleep(0.1)
     return False
+
+
+def _connected(master, node, topic):
+    """Whether `node` holds a live inbound connection on `topic` (its own bus information):
+    registered at the master is not yet connected to the publisher, and a message published
+    before the connection is up is lost."""
+    try:
+        code, _, bus = ServerProxy(master.lookupNode(node)).getBusInfo(rospy.get_name())
+    except (OSError, rosgraph.MasterError):
+        return False
+    return code == 1 and any(len(c) > 5 and c[2] == "i" and c[4] == topic and c[5] for c in bus)
 
 
 def wait_for_end(node, seconds):
