@@ -16,6 +16,7 @@
 #include "route_grounding/grounding_harness.h"
 #include "route_grounding/lexicon_names.h"
 #include "route_grounding/route_conversion.h"
+#include "test_data.h"
 
 namespace route_grounding {
 namespace {
@@ -24,14 +25,6 @@ namespace la = landmark_anchoring;
 namespace ril = ril_interpreter;
 using ode_humanoid_sim::WorldModel;
 
-const WorldModel& city() {
-  static const WorldModel w = WorldModel::fromSdfFile(CITY_WORLD);
-  return w;
-}
-const ril::Interpreter& interpreter() {
-  static const ril::Interpreter i(ril::Lexicon::fromFile(RIL_LEXICON));
-  return i;
-}
 const la::ModelLibrary& models() {
   static const la::ModelLibrary m = la::loadLexiconModels(RIL_LEXICON, ANCHORING_MODELS);
   return m;

@@ -11,6 +11,7 @@
 #include "ril_interpreter/interpreter.h"
 #include "route_grounding/lexicon_names.h"
 #include "route_grounding/route_generator.h"
+#include "test_data.h"
 
 namespace route_grounding {
 namespace {
@@ -20,16 +21,6 @@ namespace ril = ril_interpreter;
 
 constexpr uint32_t kSeeds[] = {1, 2, 3, 4, 5};
 constexpr size_t kRoutesPerSeed = 240;  // 1200 routes
-
-const WorldModel& city() {
-  static const WorldModel w = WorldModel::fromSdfFile(CITY_WORLD);
-  return w;
-}
-
-const ril::Interpreter& interpreter() {
-  static const ril::Interpreter i(ril::Lexicon::fromFile(RIL_LEXICON));
-  return i;
-}
 
 // The lexicon's synonyms, so that the English uses the words a person would.
 GeneratorOptions lexiconOptions() { return lexiconGeneratorOptions(RIL_LEXICON); }
