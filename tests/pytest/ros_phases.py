@@ -39,8 +39,21 @@ class Ros:
     def run(self, name, args, timeout):
         log = self.log_dir / (name + ".log")
         with open(log, "w") as f:
-            r = subprocess.run(args, env=self.env, stdout=f, stderr=subprocess.STDOUT, timeout=timeout)
-        assert r.returncode == 0, "%s failed:\n%s" % (name, log.read_text()[-3000:])
+            try:
+                r = subprocess.run(args, env=self.env, stdout=f, stderr=subprocess.STDOUT, timeout=timeout)
+            except subprocess.TimeoutExpired:
+                raise AssertionError("%s did not end within %d s:\n%s" % (name, timeout, self.logs(log)))
+        assert r.returncode == 0, "%s failed:\n%s" % (name, self.logs(log))
+
+    def logs(self, log, chars=3000):
+        """The tail of `log` and of every ROS node's log under this master (where a phase stood)."""
+        out = [log.read_text()[-chars:]]
+        runs = [d for d in sorted(self.log_dir.iterdir()) if d.is_dir() and not d.is_symlink()]
+        for node_log in [f for d in runs for f in sorted(d.glob("*-stdout.log")) + [d / "rosout.log"] if f.exists()]:
+            text = node_log.read_text(errors="replace")[-chars // 3:]
+            if text.strip():
+                out.append("--- %s:\n%s" % (node_log.name, text))
+        return "\n".join(out)
 
     @staticmethod
     def stop(p, timeout=20):

@@ -25,15 +25,24 @@ PLAYED = ["/tf", "/tf_static", "/odom", "/walking_status", "/stereo/left/image_r
           "/stereo/right/image_raw", "/stereo/right/camera_info", "/obstacle_grid", "/ground_markings",
           "/footstep_planner/status"]
 NUMBER = re.compile(r"-?\d+\.\d+")
+# How a walk's frames centred the robot (kerbs, crossroads, fronts, nothing): evidence, not a
+# decision. A played-back frame may come a frame earlier or later at a segment's ends (the
+# replay is not lock-stepped), so its counts agree within FRAMES.
+EVIDENCE = re.compile(r" \(frames centred on [^)]*\)")
+FRAMES = 2
 
 
 def decisions(log):
-    """The follower's log without its plan (the same by construction) and its numbers apart."""
+    """The follower's log without its plan (the same by construction), its numbers and its
+    frame counts apart."""
     out = []
     for line in log:
         if line.startswith("plan: "):
             continue
-        out.append((NUMBER.sub("#", line), [float(x) for x in NUMBER.findall(line)]))
+        evidence = EVIDENCE.search(line)
+        counts = [int(x) for x in re.findall(r"\d+", evidence.group(0))] if evidence else []
+        line = EVIDENCE.sub("", line)
+        out.append((NUMBER.sub("#", line), [float(x) for x in NUMBER.findall(line)], counts))
     return out
 
 
@@ -64,9 +73,10 @@ def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
     assert live_run["success"], "the live run did not arrive: %s" % live_run["reason"]
     assert replayed is not None, "the replayed follower gave no result"
     a, b = decisions(live_run["log"]), decisions(replayed["log"])
-    assert [text for text, _ in a] == [text for text, _ in b], "\n".join(
+    assert [text for text, _, _ in a] == [text for text, _, _ in b], "\n".join(
         ["live:"] + live_run["log"] + ["replay:"] + replayed["log"])
-    for (text, x), (_, y) in zip(a, b):
+    for (text, x, m), (_, y, n) in zip(a, b):
         assert len(x) == len(y) and all(abs(p - q) <= 0.05 for p, q in zip(x, y)), (text, x, y)
+        assert len(m) == len(n) and all(abs(p - q) <= FRAMES for p, q in zip(m, n)), (text, m, n)
     assert (replayed["success"], replayed["reason"]) == (live_run["success"], live_run["reason"])
     bag.unlink()  # some 300 MB of stereo images; kept when the test fails

@@ -46,6 +46,11 @@ class Latest:
             return self.cond.wait_for(lambda: self.msg is not None and pred(self.msg), timeout)
 
 
+def say(text):
+    """Where the phase stands (with the wall time): a phase that does not end shows where."""
+    print("%.1f %s" % (time.time(), text), flush=True)
+
+
 def dump(msg, path):
     out = {"stamp": msg.header.stamp.to_sec(), "anchors": [
         {"id": a.id, "name": a.name, "symbol": a.symbol, "state": a.state, "position": list(a.position),
@@ -76,12 +81,15 @@ def live(out):
     rospy.init_node("anchoring_rosbag_live")
     anchors = Latest("/anchoring/anchors", Anchors)
     status = Latest("/walking_status", WalkingStatus)
+    say("waiting for the nodes")
     for s in ("/anchoring/query_landmark", "/sim/pause", "/sim/execute_plan"):
         rospy.wait_for_service(s, WAIT)
+    say("waiting for the recorder")
     wait_for_recorder({"/sim": ["/stereo/left/image_raw", "/stereo/right/image_raw", "/stereo/left/camera_info",
                                 "/stereo/right/camera_info", "/tf", "/clock"],
                        "/robot_state_publisher": ["/tf", "/tf_static"]})
     clock = Latest("/clock", Clock)
+    say("starting the simulation")
     rospy.ServiceProxy("/sim/pause", SetBool)(False)
     if not clock.wait(lambda m: m.clock.to_sec() >= 0.5):  # the walking controller running
         raise RuntimeError("the simulation does not run (frames not acknowledged?)")
@@ -90,14 +98,17 @@ def live(out):
         x += STEP
         foot = Footstep.LEFT if k % 2 == 0 else Footstep.RIGHT
         steps.append(Footstep(foot=foot, x=x, y=HALF_GAP if foot == Footstep.LEFT else -HALF_GAP, yaw=0.0, duration=0.6))
+    say("sim time %.2f s: sending the plan" % clock.msg.clock.to_sec())
     reply = rospy.ServiceProxy("/sim/execute_plan", ExecutePlan)(plan=FootstepPlan(steps=steps, replace_from=-1))
     if not reply.accepted:
         raise RuntimeError("plan refused: " + reply.message)
     if not status.wait(lambda m: m.state == WalkingStatus.WALKING):
         raise RuntimeError("the robot did not start walking")
+    say("walking")
     if not status.wait(lambda m: m.state == WalkingStatus.STANDING and m.executed_steps >= len(steps)):
         raise RuntimeError("the walk did not end")
     end = status.msg.header.stamp
+    say("the walk ended at %.2f s" % end.to_sec())
     if not anchors.wait(lambda m: m.header.stamp >= end + rospy.Duration(1.0)):
         raise RuntimeError("no anchors a second after the walk")
     rospy.ServiceProxy("/sim/pause", SetBool)(True)

@@ -234,7 +234,8 @@ bool FootstepPlannerRos::ensureStance(std::string* why) {
     geometry_msgs::Pose feet[2];
     const char* frames[2] = {"l_sole", "r_sole"};
     for (int f = 0; f < 2; ++f) {
-      // In lock-step at the frame the simulation holds at, else the latest; waiting a little in
+      // Before the controller's first status (which says where it has the soles): tf, in
+      // lock-step at the frame the simulation holds at, else the latest; waiting a little in
       // wall time (sim time may stand still): after start-up the soles' frames may not be in yet.
       const ros::Time at = lock_step_ ? last_frame_ : ros::Time(0);
       ode_humanoid_sim::waitForTransform(tf_buffer_, frame_, frames[f], at, 0.5);
@@ -364,7 +365,9 @@ void FootstepPlannerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
 void FootstepPlannerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
   const bool walking = msg->state == ril_msgs::WalkingStatus::WALKING || msg->state == ril_msgs::WalkingStatus::STOPPING;
-  execution_.status(msg->next_step, walking, msg->header.stamp.toSec());
+  const Pose2 soles[2] = {{msg->left_sole.x, msg->left_sole.y, msg->left_sole.theta},
+                          {msg->right_sole.x, msg->right_sole.y, msg->right_sole.theta}};
+  execution_.status(msg->next_step, walking, msg->header.stamp.toSec(), soles);
   status_stamp_ = msg->header.stamp;
   status_executed_ = msg->executed_steps;
   onFrameData();

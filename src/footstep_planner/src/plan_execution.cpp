@@ -34,19 +34,19 @@ void PlanExecution::stepExecuted(int index, Foot foot, const Pose2& measured) {
   }
 }
 
-void PlanExecution::status(int next_step, bool walking, double time) {
+void PlanExecution::status(int next_step, bool walking, double time, const Pose2* soles) {
   if (time < accepted_time_) return;
   if (walking) {
     seen_walking_ = true;
     next_step_ = std::max(next_step_, next_step);
   } else if (walking_ && seen_walking_) {
-    // Done (or stopped). Standing, the controller measures the feet where they stand, and a
-    // standing robot may slip: the next plan starts from the feet measured again.
+    // Done (or stopped): the next plan starts from the feet measured again.
     steps_.clear();
     executed_ = next_step_ = 0;
     walking_ = false;
     has_stance_ = false;
   }
+  if (!walking_ && soles) setStanding(soles[0], soles[1]);
 }
 
 Stance PlanExecution::replanStance(int lead) const {

@@ -84,6 +84,28 @@ TEST(PlanExecution, AStatusFromBeforeThePlanIsIgnoredAndStandingEndsIt) {
   EXPECT_DOUBLE_EQ(s.left.yaw, 0.01);
 }
 
+TEST(PlanExecution, StandingTheControllersSolesAreTheStanceWalkingTheyAreNot) {
+  PlanExecution e;
+  const Pose2 standing[2] = {{0.003, 0.052, 0.01}, {-0.002, -0.049, 0.0}};
+  e.status(0, false, 1.0, standing);
+  ASSERT_TRUE(e.hasStance());
+  EXPECT_DOUBLE_EQ(e.replanStance().left.x, 0.003);
+  EXPECT_DOUBLE_EQ(e.replanStance().right.y, -0.049);
+  e.planAccepted(walk(), -1, 2.0);
+  e.status(0, false, 2.001, standing);  // standing still, sent before the controller took the plan
+  e.status(1, true, 2.5, standing);
+  e.stepExecuted(0, walk()[0].foot, walk()[0].target);
+  const Stance walking = e.replanStance();
+  EXPECT_EQ(walking.replace_from, 1);
+  EXPECT_DOUBLE_EQ(walking.left.x, walk()[0].target.x);  // as set down, not as the status said
+  // Done: the controller's soles as it measures them now (it slipped 4 mm after the last step).
+  const Pose2 done[2] = {{0.184, 0.05, 0.0}, {0.18, -0.05, 0.0}};
+  e.status(4, false, 4.5, done);
+  EXPECT_FALSE(e.walking());
+  EXPECT_EQ(e.replanStance().replace_from, -1);
+  EXPECT_DOUBLE_EQ(e.replanStance().left.x, 0.184);
+}
+
 TEST(PlanExecution, FirstBlockedStep) {
   PlanExecution e;
   e.setStanding({0, 0.05, 0}, {0, -0.05, 0});

@@ -6,6 +6,7 @@
 #include <boost/bind/bind.hpp>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "landmark_anchoring/lexicon_models.h"
@@ -150,8 +151,6 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   frame_prefix_ = pnh.param<std::string>("anchor_frame_prefix", "anchor_");
   tf_timeout_ = pnh.param("tf_timeout", 0.5);
   reproducible_ = pnh.param("reproducible", false);
-  state_period_ = pnh.param("state_period", 0.01);
-  if (!(state_period_ > 0)) throw std::runtime_error("~state_period must be > 0");
   publish_tf_ = pnh.param("publish_tf", true);
   RecognizerOptions ro;
   ro.accept = pnh.param("accept", ro.accept);
@@ -204,29 +203,25 @@ void AnchoringRos::onTf(const tf2_msgs::TFMessage::ConstPtr& msg) {
 
 // The time to take the camera's pose at: the latest robot pose published at or before the
 // frame (the simulator publishes its state between frames, and in lock-step nothing after
-// the frame until it is acknowledged). The same choice live and from a bag: the same anchors.
+// the frame until it is acknowledged). With `exact` (~reproducible), the pose stamped at the
+// frame itself, waited for: sim_node publishes its state at each frame's stamp just before the
+// frame, and from a bag the frame may come first. The same choice live and from a bag: the
+// same anchors.
 ros::Time AnchoringRos::poseTime(const std::deque<ros::Time>& stamps, const ros::Time& stamp, const ros::Time& fallback,
-                                 double window) {
+                                 bool exact) {
+  const auto latest = [&]() -> std::optional<ros::Time> {
+    std::lock_guard<std::mutex> lock(stamps_mutex_);
+    for (auto it = stamps.rbegin(); it != stamps.rend(); ++it)
+      if (*it <= stamp) return *it;
+    return std::nullopt;
+  };
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(tf_timeout_);
-  while (true) {
-    {
-      std::lock_guard<std::mutex> lock(stamps_mutex_);
-      for (auto it = stamps.rbegin(); it != stamps.rend(); ++it) {
-        if (*it > stamp) continue;
-        if (!reproducible_ || window < 0 || stamp - *it < ros::Duration(window))
-          return stamp - *it < ros::Duration(0.1) ? *it : fallback;
-        break;
-      }
-    }
-    // Reproducible mode: what the robot published just before the frame is still on its way
-    // (from a bag the frame may come first).
-    if (!reproducible_ || window < 0 || ros::WallTime::now() > until || !ros::ok()) break;
+  std::optional<ros::Time> t = latest();
+  while (exact && (!t || *t != stamp) && ros::WallTime::now() <= until && ros::ok()) {
     ros::WallDuration(0.0005).sleep();
+    t = latest();
   }
-  std::lock_guard<std::mutex> lock(stamps_mutex_);
-  for (auto it = stamps.rbegin(); it != stamps.rend(); ++it)
-    if (*it <= stamp) return stamp - *it < ros::Duration(0.1) ? *it : fallback;
-  return fallback;
+  return t && stamp - *t < ros::Duration(0.1) ? *t : fallback;
 }
 
 void AnchoringRos::onRoute(const ril_msgs::SymbolicRoute::ConstPtr& msg) {
@@ -278,10 +273,10 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
   // The robot in odom at its latest pose published at or before the frame; the camera on the
   // robot at the latest joint frames published at or before that (robot_state_publisher
   // throttles them), else the latest there are (a robot without moving joints).
-  // ~reproducible: the robot's pose published within ~state_period before the frame and the
-  // joint frames at exactly its time are waited for (robot_state_publisher publishing every
-  // joint state): the same poses live and from a bag, whatever the order messages come in.
-  const ros::Time pose_time = poseTime(base_stamps_, stamp, stamp, state_period_);
+  // ~reproducible: the robot's pose at the frame's stamp and the joint frames at exactly that
+  // time are waited for (robot_state_publisher publishing every joint state): the same poses
+  // live and from a bag, whatever the order messages come in.
+  const ros::Time pose_time = poseTime(base_stamps_, stamp, stamp, reproducible_);
   Eigen::Isometry3d base, camera_in_base;
   frame.has_pose = !pose_time.isZero() && lookup(odom_frame_, base_frame_, pose_time, &base);
   if (frame.has_pose) {
@@ -289,7 +284,7 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
     if (reproducible_ && !exact)
       ROS_WARN("anchoring: no joint frames at %.3f s within %.1f s of wall time; the camera from the latest ones (not "
                "reproducible)", pose_time.toSec(), tf_timeout_);
-    frame.has_pose = exact || lookup(base_frame_, left->header.frame_id, poseTime(joint_stamps_, pose_time, ros::Time(0)),
+    frame.has_pose = exact || lookup(base_frame_, left->header.frame_id, poseTime(joint_stamps_, pose_time, ros::Time(0), false),
                                      &camera_in_base);
   }
   if (frame.has_pose) frame.left_in_odom = base * camera_in_base;

@@ -51,6 +51,12 @@ geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const s
   return msg;
 }
 
+geometry_msgs::Pose2D pose2DOf(const Pose2& p) {
+  geometry_msgs::Pose2D m;
+  m.x = p.x, m.y = p.y, m.theta = p.yaw;
+  return m;
+}
+
 }  // namespace
 
 SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -192,15 +198,32 @@ void SimRos::run() {
   while (ros::ok()) {
     ros::spinOnce();
     if (paused_ || !advance()) {
+      if (!paused_) warnIfHeld();
       ros::WallDuration(0.0005).sleep();  // held by pause or lock-step: let callbacks come
       continue;
     }
+    held_since_ = ros::WallTime();
     if (real_time_factor_ > 0) {
       const double ahead = (sim_->timeNs() - sim_start) * 1e-9 / real_time_factor_ -
                            (ros::WallTime::now() - wall_start).toSec();
       if (ahead > 0) ros::WallDuration(ahead).sleep();
     }
   }
+}
+
+// A consumer that never acknowledges a frame stops the simulation: say which, every
+// kHeldWarning s of wall time it holds.
+void SimRos::warnIfHeld() {
+  constexpr double kHeldWarning = 10.0;  // s, wall time
+  const ros::WallTime now = ros::WallTime::now();
+  if (held_since_.isZero()) held_since_ = last_held_warning_ = now;
+  if ((now - last_held_warning_).toSec() < kHeldWarning) return;
+  last_held_warning_ = now;
+  std::string waiting;
+  for (const std::string& c : sim_->lockStep().waitingFor()) waiting += (waiting.empty() ? "" : ", ") + c;
+  if (waiting.empty()) waiting = consumers_ready_ ? "nothing" : "the lock-step consumers and robot_state_publisher to come up";
+  ROS_WARN("lock-step: sim time %.3f s held for %.0f s of wall time, waiting for %s", sim_->timeNs() * 1e-9,
+           (now - held_since_).toSec(), waiting.c_str());
 }
 
 // In lock-step the first frame waits until every consumer is up (its acknowledgements have a
@@ -372,6 +395,8 @@ void SimRos::publishWalking() {
   msg.planned_com_x = walking_->plannedCom().x();
   msg.planned_com_y = walking_->plannedCom().y();
   msg.last_plan_result = last_plan_result_;
+  msg.left_sole = pose2DOf(walking_->footReference(Foot::kLeft));
+  msg.right_sole = pose2DOf(walking_->footReference(Foot::kRight));
   walking_pub_.publish(msg);
 }
 

@@ -21,3 +21,7 @@ float64 measured_zmp_y
 float64 planned_com_x      # m, in odom
 float64 planned_com_y
 string last_plan_result    # what the controller said of the last plan it was given
+# Where the controller has the soles (odom, its own measure): standing, a new plan's first
+# step is checked against these; walking, the feet as last set down.
+geometry_msgs/Pose2D left_sole
+geometry_msgs/Pose2D right_sole

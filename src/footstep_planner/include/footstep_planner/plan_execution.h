@@ -27,8 +27,8 @@ class PlanExecution {
  public:
   // The robot stands with its soles here (and has no plan): measured, e.g. from tf.
   void setStanding(const Pose2& left, const Pose2& right);
-  // Whether the stance is known: not before setStanding(), and not once a plan is done (the
-  // robot stands; its feet are to be measured again).
+  // Whether the stance is known: not before setStanding() or a standing status with the
+  // soles, and not once a plan is done without one (the feet are to be measured again).
   bool hasStance() const { return has_stance_; }
 
   // The controller took `steps` as the plan from step `replace_from` on (-1: a new plan) at
@@ -37,11 +37,15 @@ class PlanExecution {
   // The controller executed plan step `index` with `foot`, whose sole was measured at
   // `measured` (steps it adds itself, such as closing the feet, have indices past the plan).
   void stepExecuted(int index, Foot foot, const Pose2& measured);
-  // The controller's status at `time` (s): the first step not started, and whether it walks
-  // (a plan under way) or stands. A status from before the last plan was taken is ignored, and
-  // so is "standing" until the controller has been seen walking the plan (a status sent just
-  // before it took the plan may be stamped a little after the time the planner saw).
-  void status(int next_step, bool walking, double time);
+  // The controller's status at `time` (s): the first step not started, whether it walks (a
+  // plan under way) or stands, and where it has the soles (`soles`: left, right; nullptr if it
+  // does not say). Standing, those soles are the stance: the controller checks a new plan's
+  // first step against its own measure of the feet, which a standing robot that slips
+  // changes, and which differs from tf's by the odometry's drift. A status from before the
+  // last plan was taken is ignored, and so is "standing" until the controller has been seen
+  // walking the plan (a status sent just before it took the plan may be stamped a little
+  // after the time the planner saw).
+  void status(int next_step, bool walking, double time, const Pose2* soles = nullptr);
 
   bool walking() const { return walking_; }
   const std::vector<Footstep>& steps() const { return steps_; }

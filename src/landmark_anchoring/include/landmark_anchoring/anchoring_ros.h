@@ -57,10 +57,10 @@ class AnchoringRos {
   void onMap(const ril_msgs::TopologicalMap::ConstPtr& msg);
   bool onQuery(ril_msgs::QueryLandmark::Request& req, ril_msgs::QueryLandmark::Response& res);
   void onTf(const tf2_msgs::TFMessage::ConstPtr& msg);
-  // The latest of `stamps` at or before `stamp` (within 0.1 s), else `fallback`; in
-  // ~reproducible mode first waits (wall time, up to ~tf_timeout) for one within `window`.
+  // The latest of `stamps` at or before `stamp` (within 0.1 s), else `fallback`; `exact`: first
+  // waits (wall time, up to ~tf_timeout) for `stamp` itself.
   ros::Time poseTime(const std::deque<ros::Time>& stamps, const ros::Time& stamp, const ros::Time& fallback,
-                     double window = -1);
+                     bool exact);
   // odom-style lookup waiting up to ~tf_timeout (warns on failure), or `timeout` s (quietly).
   bool lookup(const std::string& parent, const std::string& child, const ros::Time& stamp, Eigen::Isometry3d* pose,
               double timeout = -1);
@@ -68,7 +68,6 @@ class AnchoringRos {
   std::string odom_frame_, base_frame_, frame_prefix_;
   double tf_timeout_ = 0.5;  // s, wall time
   bool reproducible_ = false;
-  double state_period_ = 0.01;  // s of sim time between the robot's published poses
   bool publish_tf_ = true;
   ModelLibrary models_;
   std::unique_ptr<Recognizer> recognizer_;

@@ -38,6 +38,7 @@ class SimRos {
   // Lock-step: whether the first frame may go out (see sim_ros.cpp).
   bool consumersReady();
   bool advance();  // one physics step if not held; publishes what is due
+  void warnIfHeld();
   void publishClock();
   void publishState();
   void publishFrame();
@@ -76,6 +77,7 @@ class SimRos {
   double startup_settle_ = 0.0;     // s, wall: lock-step's first frame, after the consumers are up
   bool consumers_ready_ = false;
   ros::WallTime consumers_up_since_;
+  ros::WallTime held_since_, last_held_warning_;  // lock-step holding since (zero: not held)
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
   ros::Publisher walking_pub_, executed_pub_;
