@@ -20,6 +20,8 @@ void validate(const ObstacleMapOptions& o) {
     throw std::invalid_argument("occupancy_threshold must be in (0, 1)");
   if (!std::isfinite(o.ground_height) || !std::isfinite(o.max_range))
     throw std::invalid_argument("ground_height and max_range must be finite");
+  if (!(o.projection.max_height > o.projection.min_height))
+    throw std::invalid_argument("projection max_height (max_obstacle_height) must be above min_height (min_obstacle_height)");
 }
 
 ObstacleMap::ObstacleMap(const ObstacleMapOptions& options)
@@ -59,38 +61,78 @@ InsertStats ObstacleMap::insert(const octomap::Pointcloud& points, const octomap
   free_cells.insert(ground_free.begin(), ground_free.end());
   free_cells.insert(ground_ends.begin(), ground_ends.end());
   for (const octomap::OcTreeKey& k : occupied_cells) free_cells.erase(k);
-  for (const octomap::OcTreeKey& k : free_cells) tree_->updateNode(k, false);
-  for (const octomap::OcTreeKey& k : occupied_cells) tree_->updateNode(k, true);
+  for (const octomap::OcTreeKey& k : free_cells) update(k, false);
+  for (const octomap::OcTreeKey& k : occupied_cells) update(k, true);
   stats.free_voxels = free_cells.size();
   stats.occupied_voxels = occupied_cells.size();
   return stats;
 }
 
-OccupancyGrid ObstacleMap::project(const ProjectionOptions& o) const {
-  if (tree_->size() == 0) return OccupancyGrid();
-  double x0, y0, z0, x1, y1, z1;
-  tree_->getMetricMin(x0, y0, z0);
-  tree_->getMetricMax(x1, y1, z1);
+ObstacleMap::Voxel ObstacleMap::stateOf(const octomap::OcTreeNode* node) const {
+  if (!node) return Voxel::kUnknown;
+  return tree_->isNodeOccupied(node) ? Voxel::kOccupied : Voxel::kFree;
+}
+
+void ObstacleMap::update(const octomap::OcTreeKey& key, bool hit) {
+  const Voxel before = stateOf(tree_->search(key));
+  // updateNode returns the updated leaf or, when that pruned it away, its pruned parent: the
+  // state is the voxel's either way.
+  const Voxel after = stateOf(tree_->updateNode(key, hit));
+  if (after != before) account(key, before, after);
+}
+
+void ObstacleMap::account(const octomap::OcTreeKey& key, Voxel from, Voxel to) {
   const double r = tree_->getResolution();
-  // Voxel faces lie on multiples of r (octomap keys); rounding removes float noise.
-  const double ox = std::round(x0 / r) * r, oy = std::round(y0 / r) * r;
-  OccupancyGrid grid(static_cast<int>(std::lround((x1 - ox) / r)), static_cast<int>(std::lround((y1 - oy) / r)), r, ox, oy,
-                     OccupancyGrid::kUnknown);
-  // Two passes: free first, occupied over it.
-  for (int pass = 0; pass < 2; ++pass) {
-    for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
-      const bool occupied = tree_->isNodeOccupied(*it);
-      if (occupied != (pass == 1)) continue;
-      const double half = it.getSize() / 2;
-      const double bottom = it.getZ() - half, top = it.getZ() + half;
-      if (occupied ? (top <= o.min_height || bottom >= o.max_height) : bottom > o.max_height) continue;
-      const int ix0 = static_cast<int>(std::lround((it.getX() - half - ox) / r));
-      const int iy0 = static_cast<int>(std::lround((it.getY() - half - oy) / r));
-      const int n = static_cast<int>(std::lround(it.getSize() / r));
-      for (int iy = std::max(0, iy0); iy < std::min(grid.height, iy0 + n); ++iy)
-        for (int ix = std::max(0, ix0); ix < std::min(grid.width, ix0 + n); ++ix)
-          grid.at(ix, iy) = occupied ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
-    }
+  const double bottom = tree_->keyToCoord(key[2]) - r / 2, top = bottom + r;
+  const ProjectionOptions& band = options_.projection;
+  const bool in_band = top > band.min_height && bottom < band.max_height;
+  const bool below_top = bottom <= band.max_height;
+  Column& c = columns_[(static_cast<uint32_t>(key[0]) << 16) | key[1]];
+  c.occupied += (to == Voxel::kOccupied && in_band) - (from == Voxel::kOccupied && in_band);
+  c.free += (to == Voxel::kFree && below_top) - (from == Voxel::kFree && below_top);
+  if (from != Voxel::kUnknown) return;
+  if (!has_keys_) key_min_ = key_max_ = key;
+  for (int a = 0; a < 2; ++a) {
+    key_min_[a] = std::min(key_min_[a], key[a]);
+    key_max_[a] = std::max(key_max_[a], key[a]);
+  }
+  has_keys_ = true;
+}
+
+void ObstacleMap::countTree() {
+  columns_.clear();
+  has_keys_ = false;
+  const double r = tree_->getResolution();
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    // A pruned leaf stands for every voxel inside it.
+    const int n = static_cast<int>(std::lround(it.getSize() / r));
+    const double x0 = it.getX() - it.getSize() / 2 + r / 2, y0 = it.getY() - it.getSize() / 2 + r / 2,
+                 z0 = it.getZ() - it.getSize() / 2 + r / 2;
+    const Voxel state = stateOf(&*it);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k)
+          account(tree_->coordToKey(x0 + i * r, y0 + j * r, z0 + k * r), Voxel::kUnknown, state);
+  }
+}
+
+void ObstacleMap::clear() {
+  tree_->clear();
+  columns_.clear();
+  has_keys_ = false;
+}
+
+OccupancyGrid ObstacleMap::project() const {
+  if (!has_keys_) return OccupancyGrid();
+  const double r = tree_->getResolution();
+  // Voxel faces lie on multiples of r (octomap keys).
+  const double ox = tree_->keyToCoord(key_min_[0]) - r / 2, oy = tree_->keyToCoord(key_min_[1]) - r / 2;
+  OccupancyGrid grid(key_max_[0] - key_min_[0] + 1, key_max_[1] - key_min_[1] + 1, r, std::round(ox / r) * r,
+                     std::round(oy / r) * r, OccupancyGrid::kUnknown);
+  for (const auto& [column, c] : columns_) {
+    if (c.occupied == 0 && c.free == 0) continue;
+    const int ix = static_cast<int>(column >> 16) - key_min_[0], iy = static_cast<int>(column & 0xffff) - key_min_[1];
+    grid.at(ix, iy) = c.occupied > 0 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
   }
   return grid;
 }
@@ -111,6 +153,7 @@ void ObstacleMap::load(const std::string& path) {
   tree_ = std::move(tree);
   options_.resolution = tree_->getResolution();
   applySensorModel();
+  countTree();
 }
 
 std::vector<int8_t> ObstacleMap::binaryData() const {

@@ -76,7 +76,9 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   read("prob_hit", &mo.prob_hit);
   read("prob_miss", &mo.prob_miss);
   read("occupancy_threshold", &mo.occupancy_threshold);
-  map_ = std::make_unique<ObstacleMap>(mo);
+  read("min_obstacle_height", &mo.projection.min_height);
+  read("max_obstacle_height", &mo.projection.max_height);
+  map_ = std::make_unique<ObstacleMap>(mo);  // validates
   const std::string prior = pnh.param<std::string>("prior_map", "");
   if (!prior.empty()) {
     map_->load(prior);
@@ -93,10 +95,6 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   read("marking_min_hits", &go.min_hits);
   read("marking_min_share", &go.min_share);
   markings_ = std::make_unique<GroundMarkings>(go);  // validates
-  projection_.min_height = pnh.param("min_obstacle_height", projection_.min_height);
-  projection_.max_height = pnh.param("max_obstacle_height", projection_.max_height);
-  if (!(projection_.max_height > projection_.min_height))
-    throw std::invalid_argument("~max_obstacle_height must be above ~min_obstacle_height");
 
   const int queue = pnh.param("queue_size", 10);
   left_sub_.subscribe(nh, "stereo/left/image_raw", queue);
@@ -167,7 +165,7 @@ void ObstacleMapRos::publishFrameGrid(const ros::Time& stamp) {
   // gets one for every frame; projected again only when the tree changed. The markings first:
   // a follower acts on the frame once its obstacle grid is in.
   if (frame_grid_changed_ || frame_grid_.data.empty()) {
-    frame_grid_ = toMsg(map_->project(projection_), odom_frame_, stamp);
+    frame_grid_ = toMsg(map_->project(), odom_frame_, stamp);
     frame_markings_ = toMsg(markings_->grid(), odom_frame_, stamp);
   }
   frame_grid_changed_ = false;
@@ -183,7 +181,7 @@ void ObstacleMapRos::publish(const ros::TimerEvent&) {
   const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
   octomap_pub_.publish(toMsg(*map_, odom_frame_, stamp));
   markings_pub_.publish(toMsg(markings_->grid(), odom_frame_, stamp));
-  grid_pub_.publish(toMsg(map_->project(projection_), odom_frame_, stamp));
+  grid_pub_.publish(toMsg(map_->project(), odom_frame_, stamp));
 }
 
 bool ObstacleMapRos::onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res) {

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 
 #include "footstep_planner/ground_markings.h"
@@ -18,6 +20,7 @@
 using footstep_planner::ObstacleMap;
 using footstep_planner::ObstacleMapOptions;
 using footstep_planner::OccupancyGrid;
+using footstep_planner::ProjectionOptions;
 using octomap::point3d;
 
 namespace {
@@ -54,6 +57,33 @@ int cellAt(const OccupancyGrid& g, double x, double y) {
 
 std::string tempPath(const std::string& name) {
   return "/tmp/obstacle_map_test_" + std::to_string(::getpid()) + "_" + name;
+}
+
+// The projection rule applied to every leaf of the tree at once (the independent expectation
+// of ObstacleMap::project, which keeps it voxel by voxel): an occupied leaf reaching into the
+// band makes its cells occupied; else a free leaf starting at or below its top, free.
+OccupancyGrid leavesProjected(const octomap::OcTree& t, const ProjectionOptions& band) {
+  double x0, y0, z0, x1, y1, z1;
+  t.getMetricMin(x0, y0, z0);
+  t.getMetricMax(x1, y1, z1);
+  const double r = t.getResolution();
+  const double ox = std::round(x0 / r) * r, oy = std::round(y0 / r) * r;
+  OccupancyGrid g(static_cast<int>(std::lround((x1 - ox) / r)), static_cast<int>(std::lround((y1 - oy) / r)), r, ox, oy,
+                  OccupancyGrid::kUnknown);
+  for (int pass = 0; pass < 2; ++pass)
+    for (auto it = t.begin_leafs(); it != t.end_leafs(); ++it) {
+      const bool occupied = t.isNodeOccupied(*it);
+      const double half = it.getSize() / 2, bottom = it.getZ() - half, top = it.getZ() + half;
+      if (occupied != (pass == 1) ||
+          (occupied ? (top <= band.min_height || bottom >= band.max_height) : bottom > band.max_height))
+        continue;
+      const int ix0 = static_cast<int>(std::lround((it.getX() - half - ox) / r));
+      const int iy0 = static_cast<int>(std::lround((it.getY() - half - oy) / r));
+      const int n = static_cast<int>(std::lround(it.getSize() / r));
+      for (int iy = iy0; iy < iy0 + n; ++iy)
+        for (int ix = ix0; ix < ix0 + n; ++ix) g.at(ix, iy) = occupied ? OccupancyGrid::kOccupied : OccupancyGrid::kFree;
+    }
+  return g;
 }
 
 }  // namespace
@@ -126,7 +156,7 @@ TEST(ObstacleMap, PointsBeyondMaxRangeOnlyClearTheirRayUpToIt) {
 TEST(ObstacleMap, ProjectionMarksTheBoxBetweenTheHeightsFreeGroundAndUnknown) {
   ObstacleMap map;
   map.insert(boxScene(), kSensor);
-  const OccupancyGrid g = map.project({0.05, 0.7});
+  const OccupancyGrid g = map.project();
   ASSERT_GT(g.width, 0);
   ASSERT_GT(g.height, 0);
   EXPECT_DOUBLE_EQ(g.resolution, kRes);
@@ -150,14 +180,54 @@ TEST(ObstacleMap, ProjectionMarksTheBoxBetweenTheHeightsFreeGroundAndUnknown) {
   const int behind = cellAt(g, 1.3, 0.0);
   EXPECT_TRUE(behind == OccupancyGrid::kUnknown || behind == -2) << behind;
 
+  const auto projected = [](double min_height, double max_height) {
+    ObstacleMapOptions o;
+    o.projection = {min_height, max_height};
+    ObstacleMap m(o);
+    m.insert(boxScene(), kSensor);
+    return m.project();
+  };
   // A band above the box's top: nothing occupied, the box's cells are still known (free).
-  const OccupancyGrid high = map.project({0.45, 0.7});
+  const OccupancyGrid high = projected(0.45, 0.7);
   for (int8_t c : high.cells) EXPECT_NE(c, OccupancyGrid::kOccupied);
   // A band below its top edge (robot shorter than the box's top layer only): the front face.
-  const OccupancyGrid low = map.project({0.05, 0.2});
+  const OccupancyGrid low = projected(0.05, 0.2);
   EXPECT_EQ(cellAt(low, kFront + 0.01, 0.0), OccupancyGrid::kOccupied);
   EXPECT_NE(cellAt(low, 1.1, 0.0), OccupancyGrid::kOccupied) << "the top (z 0.4) is above the band";
   EXPECT_EQ(ObstacleMap().project().width, 0) << "an empty tree";
+}
+
+TEST(ObstacleMap, TheProjectionKeptVoxelByVoxelIsTheTreesLeavesProjected) {
+  // Boxes seen from several places, then from where the rays pass through where they stood
+  // (moved away: their voxels turn free again), the free space pruned into larger leaves.
+  ObstacleMapOptions o;
+  o.occupancy_threshold = 0.8;
+  ObstacleMap map(o);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double bx = 0, by = 0, top = 0;
+  for (int frame = 0; frame < 12; ++frame) {
+    octomap::Pointcloud pc;
+    if (frame % 3 == 0) bx = 0.8 + 0.6 * u(rng), by = -0.5 + u(rng), top = 0.1 + 0.6 * u(rng);  // seen 3 times
+    for (double y = by - 0.15; y < by + 0.15; y += 0.013)
+      for (double z = 0.0; z < top; z += 0.013) pc.push_back(bx, y, z);
+    for (double x = 0.2; x < 2.5; x += 0.017)
+      for (double y = -0.8; y < 0.8; y += 0.017)
+        if (std::abs(y - by) > 0.2 || x < bx) pc.push_back(x, y, 0.01);
+    const point3d origin(0.1 * frame, 0.2 * std::sin(frame), 0.5);
+    map.insert(pc, origin);
+    const OccupancyGrid expected = leavesProjected(map.tree(), o.projection), g = map.project();
+    ASSERT_EQ(g.width, expected.width) << "frame " << frame;
+    ASSERT_EQ(g.height, expected.height);
+    EXPECT_DOUBLE_EQ(g.origin_x, expected.origin_x);
+    EXPECT_DOUBLE_EQ(g.origin_y, expected.origin_y);
+    ASSERT_EQ(g.cells, expected.cells) << "frame " << frame;
+  }
+  const OccupancyGrid g = map.project();
+  EXPECT_GT(std::count(g.cells.begin(), g.cells.end(), OccupancyGrid::kOccupied), 10);  // the last box
+  EXPECT_GT(std::count(g.cells.begin(), g.cells.end(), OccupancyGrid::kFree), 1000);
+  map.clear();
+  EXPECT_EQ(map.project().width, 0);
 }
 
 TEST(ObstacleMap, BtFileAndMessagePayloadRoundTrip) {

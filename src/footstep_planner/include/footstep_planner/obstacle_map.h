@@ -17,11 +17,18 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "footstep_planner/grid_map.h"
 
 namespace footstep_planner {
+
+// Projection of the tree into the ground plane.
+struct ProjectionOptions {
+  double min_height = 0.05;  // m in odom: an occupied voxel reaching above this ...
+  double max_height = 0.7;   // m: ... and starting below this makes its cells occupied (robot 0.57 m tall)
+};
 
 struct ObstacleMapOptions {
   double resolution = 0.02;    // m, voxel edge
@@ -36,6 +43,7 @@ struct ObstacleMapOptions {
   // A voxel is occupied above this probability (octomap's default 0.5: one hit). 0.8 takes
   // two hits more than misses: the single false matches of stereo do not make obstacles.
   double occupancy_threshold = 0.5;
+  ProjectionOptions projection;
 };
 
 // Throws std::invalid_argument naming the option at fault.
@@ -44,12 +52,6 @@ void validate(const ObstacleMapOptions& options);
 struct InsertStats {
   std::size_t ground_points = 0, obstacle_points = 0;
   std::size_t free_voxels = 0, occupied_voxels = 0;  // updated by this insertion
-};
-
-// Projection of the tree into the ground plane.
-struct ProjectionOptions {
-  double min_height = 0.05;  // m in odom: an occupied voxel reaching above this ...
-  double max_height = 0.7;   // m: ... and starting below this makes its cells occupied (robot 0.57 m tall)
 };
 
 class ObstacleMap {
@@ -61,9 +63,11 @@ class ObstacleMap {
   InsertStats insert(const octomap::Pointcloud& points, const octomap::point3d& sensor_origin);
 
   // The cells (resolution: the tree's, aligned with its voxels, covering every known voxel)
-  // holding an occupied voxel of the height band kOccupied; else kFree where a free voxel lies
-  // in the cell's column at or below max_height; else kUnknown. An empty tree: a 0 x 0 grid.
-  OccupancyGrid project(const ProjectionOptions& options = {}) const;
+  // holding an occupied voxel of the projection band kOccupied; else kFree where a free voxel
+  // lies in the cell's column at or below its max_height; else kUnknown. An empty tree: a
+  // 0 x 0 grid. Kept up to date voxel by voxel (the cost of a frame's insertion, not of the
+  // map's size).
+  OccupancyGrid project() const;
 
   // A .bt file (OcTree::writeBinaryConst: maximum-likelihood, as octovis and octomap-tools
   // read it; the tree in memory keeps its probabilities). False with `error` set on failure.
@@ -80,13 +84,28 @@ class ObstacleMap {
 
   const octomap::OcTree& tree() const { return *tree_; }
   const ObstacleMapOptions& options() const { return options_; }
-  void clear() { tree_->clear(); }
+  void clear();
 
  private:
+  enum class Voxel { kUnknown, kFree, kOccupied };
+  // Per column of voxels (keys x, y): how many are occupied within the projection band, and
+  // how many free at or below its top.
+  struct Column {
+    int occupied = 0, free = 0;
+  };
+
   void applySensorModel();
+  Voxel stateOf(const octomap::OcTreeNode* node) const;
+  void update(const octomap::OcTreeKey& key, bool hit);
+  // Voxel `key` went from `from` to `to`: its column's counts and the keys' bounds follow.
+  void account(const octomap::OcTreeKey& key, Voxel from, Voxel to);
+  void countTree();  // every voxel of the tree, from no columns
 
   ObstacleMapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;
+  std::unordered_map<uint32_t, Column> columns_;  // (key x << 16) | key y
+  octomap::OcTreeKey key_min_, key_max_;           // of every voxel in the tree (x, y)
+  bool has_keys_ = false;
 };
 
 }  // namespace footstep_planner

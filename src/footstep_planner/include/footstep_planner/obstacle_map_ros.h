@@ -59,7 +59,6 @@ class ObstacleMapRos {
   bool frame_grid_changed_ = true;
   nav_msgs::OccupancyGrid frame_grid_, frame_markings_;
   ros::Time last_stamp_;
-  ProjectionOptions projection_;
   std::unique_ptr<StereoPoints> stereo_;
   std::unique_ptr<ObstacleMap> map_;
   std::unique_ptr<GroundMarkings> markings_;
