@@ -40,32 +40,43 @@ void ObstacleMap::applySensorModel() {
 
 InsertStats ObstacleMap::insert(const octomap::Pointcloud& points, const octomap::point3d& origin) {
   InsertStats stats;
-  octomap::Pointcloud ground, obstacles;
+  for (VoxelKeySet* set : {&free_, &occupied_, &ground_ends_, &obstacle_ends_}) set->clear();
+  // What octomap's computeUpdate (computeDiscreteUpdate with `discretize`: one ray per end
+  // voxel, to its centre) gives for the obstacles and for the ground, with the keys in flat
+  // sets: the rays free, an obstacle's end voxel occupied, a ground point's free.
   for (const octomap::point3d& p : points) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
-    (p.z() <= options_.ground_height ? ground : obstacles).push_back(p);
+    const bool ground = p.z() <= options_.ground_height;
+    ++(ground ? stats.ground_points : stats.obstacle_points);
+    if (!options_.discretize) {
+      castRay(origin, p, ground);
+      continue;
+    }
+    // One ray per end voxel of each kind (octomap's two calls): a voxel holding both casts twice.
+    octomap::OcTreeKey key;
+    if (tree_->coordToKeyChecked(p, key) && (ground ? ground_ends_ : obstacle_ends_).insert(key))
+      castRay(origin, tree_->keyToCoord(key), ground);
   }
-  stats.ground_points = ground.size();
-  stats.obstacle_points = obstacles.size();
-  // octomap's own ray casting for both sets (insertPointCloud's computeUpdate), then the
-  // ground's end voxels moved to the free set before occupied ones are taken out of it.
-  const double range = options_.max_range > 0 ? options_.max_range : -1.0;
-  octomap::KeySet free_cells, occupied_cells, ground_free, ground_ends;
-  if (options_.discretize) {
-    tree_->computeDiscreteUpdate(obstacles, origin, free_cells, occupied_cells, range);
-    tree_->computeDiscreteUpdate(ground, origin, ground_free, ground_ends, range);
-  } else {
-    tree_->computeUpdate(obstacles, origin, free_cells, occupied_cells, range);
-    tree_->computeUpdate(ground, origin, ground_free, ground_ends, range);
-  }
-  free_cells.insert(ground_free.begin(), ground_free.end());
-  free_cells.insert(ground_ends.begin(), ground_ends.end());
-  for (const octomap::OcTreeKey& k : occupied_cells) free_cells.erase(k);
-  for (const octomap::OcTreeKey& k : free_cells) update(k, false);
-  for (const octomap::OcTreeKey& k : occupied_cells) update(k, true);
-  stats.free_voxels = free_cells.size();
-  stats.occupied_voxels = occupied_cells.size();
+  // Occupied wins where a voxel is both (octomap's rule).
+  for (const octomap::OcTreeKey& k : free_.keys())
+    if (!occupied_.contains(k)) {
+      update(k, false);
+      ++stats.free_voxels;
+    }
+  for (const octomap::OcTreeKey& k : occupied_.keys()) update(k, true);
+  stats.occupied_voxels = occupied_.size();
   return stats;
+}
+
+void ObstacleMap::castRay(const octomap::point3d& origin, const octomap::point3d& end, bool ground) {
+  const double range = options_.max_range;
+  const bool beyond = range > 0 && (end - origin).norm() > range;
+  // Beyond the range only the ray up to it is free (octomap's maxrange).
+  const octomap::point3d to = beyond ? origin + (end - origin).normalized() * static_cast<float>(range) : end;
+  if (tree_->computeRayKeys(origin, to, ray_))
+    for (const octomap::OcTreeKey& k : ray_) free_.insert(k);
+  octomap::OcTreeKey key;
+  if (!beyond && tree_->coordToKeyChecked(end, key)) (ground ? free_ : occupied_).insert(key);
 }
 
 ObstacleMap::Voxel ObstacleMap::stateOf(const octomap::OcTreeNode* node) const {

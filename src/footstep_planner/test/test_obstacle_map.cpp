@@ -15,6 +15,7 @@
 #include "footstep_planner/ground_markings.h"
 #include "footstep_planner/obstacle_map.h"
 #include "footstep_planner/stereo_points.h"
+#include "footstep_planner/voxel_key_set.h"
 #include "ode_humanoid_sim/input_error.h"
 
 using footstep_planner::ObstacleMap;
@@ -274,7 +275,76 @@ TEST(ObstacleMap, LoadingWhatIsNotABtFileNamesTheFile) {
   }
   EXPECT_THROW(map.load(tempPath("missing.bt")), ode_humanoid_sim::InputError);
   std::remove(path.c_str());
-  EXPECT_THROW(ObstacleMap(ObstacleMapOptions{-1.0}), std::invalid_argument);
+  ObstacleMapOptions bad;
+  bad.resolution = -1.0;
+  EXPECT_THROW(ObstacleMap{bad}, std::invalid_argument);
+}
+
+TEST(ObstacleMap, InsertionGivesTheTreeOctomapsOwnRayCastingGives) {
+  // The expectation: octomap's computeUpdate / computeDiscreteUpdate for the obstacles and for
+  // the ground, the ground's end voxels free, occupied winning where a voxel is both.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const bool discretize : {true, false}) {
+    ObstacleMapOptions o;
+    o.discretize = discretize;
+    o.max_range = 2.0;
+    ObstacleMap map(o);
+    octomap::OcTree expected(o.resolution);
+    for (int frame = 0; frame < 4; ++frame) {
+      octomap::Pointcloud pc, ground, obstacles;
+      for (int i = 0; i < 3000; ++i) {
+        // Ground and obstacle points sharing voxels at the height that tells them apart, some
+        // beyond the range.
+        const double x = 0.3 + 2.4 * u(rng), y = -1.0 + 2.0 * u(rng), z = u(rng) < 0.5 ? 0.04 + 0.02 * u(rng) : 0.6 * u(rng);
+        pc.push_back(x, y, z);
+        (z <= o.ground_height ? ground : obstacles).push_back(x, y, z);
+      }
+      const point3d origin(0.05 * frame, 0.0f, 0.5f);
+      map.insert(pc, origin);
+      octomap::KeySet free, occupied, ground_free, ground_ends;
+      if (discretize) {
+        expected.computeDiscreteUpdate(obstacles, origin, free, occupied, o.max_range);
+        expected.computeDiscreteUpdate(ground, origin, ground_free, ground_ends, o.max_range);
+      } else {
+        expected.computeUpdate(obstacles, origin, free, occupied, o.max_range);
+        expected.computeUpdate(ground, origin, ground_free, ground_ends, o.max_range);
+      }
+      free.insert(ground_free.begin(), ground_free.end());
+      free.insert(ground_ends.begin(), ground_ends.end());
+      for (const octomap::OcTreeKey& k : occupied) free.erase(k);
+      for (const octomap::OcTreeKey& k : free) expected.updateNode(k, false);
+      for (const octomap::OcTreeKey& k : occupied) expected.updateNode(k, true);
+    }
+    ASSERT_EQ(map.tree().size(), expected.size()) << "discretize " << discretize;
+    size_t leaves = 0;
+    for (auto it = expected.begin_leafs(); it != expected.end_leafs(); ++it, ++leaves) {
+      const octomap::OcTreeNode* n = map.tree().search(it.getKey(), it.getDepth());
+      ASSERT_NE(n, nullptr) << it.getCoordinate();
+      ASSERT_EQ(n->getLogOdds(), it->getLogOdds()) << it.getCoordinate() << " discretize " << discretize;
+    }
+    EXPECT_GT(leaves, 1000u);
+  }
+}
+
+TEST(VoxelKeySet, KeepsEachKeyOnceInTheOrderTheyCameThroughGrowingAndClearing) {
+  footstep_planner::VoxelKeySet set;
+  std::vector<octomap::OcTreeKey> keys;
+  for (int i = 0; i < 5000; ++i) keys.emplace_back(32768 + i % 71, 32768 - i % 13, 32768 + i % 7);
+  octomap::KeySet reference;
+  std::vector<octomap::OcTreeKey> order;
+  for (const octomap::OcTreeKey& k : keys) {
+    const bool fresh = reference.insert(k).second;
+    EXPECT_EQ(set.insert(k), fresh);
+    if (fresh) order.push_back(k);
+  }
+  EXPECT_EQ(set.keys(), order);
+  EXPECT_TRUE(set.contains(keys[17]));
+  EXPECT_FALSE(set.contains(octomap::OcTreeKey(1, 2, 3)));
+  set.clear();
+  EXPECT_EQ(set.size(), 0u);
+  EXPECT_FALSE(set.contains(keys[17]));
+  EXPECT_TRUE(set.insert(keys[17]));
 }
 
 TEST(StereoPoints, DisparityIsTriangulatedAndMovedIntoOdom) {

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "footstep_planner/grid_map.h"
+#include "footstep_planner/voxel_key_set.h"
 
 namespace footstep_planner {
 
@@ -97,12 +98,18 @@ class ObstacleMap {
   void applySensorModel();
   Voxel stateOf(const octomap::OcTreeNode* node) const;
   void update(const octomap::OcTreeKey& key, bool hit);
+  // The ray from `origin` to `end` (up to max_range) into the free set, its end into the
+  // free (ground) or the occupied set if within range.
+  void castRay(const octomap::point3d& origin, const octomap::point3d& end, bool ground);
   // Voxel `key` went from `from` to `to`: its column's counts and the keys' bounds follow.
   void account(const octomap::OcTreeKey& key, Voxel from, Voxel to);
   void countTree();  // every voxel of the tree, from no columns
 
   ObstacleMapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;
+  // One insertion's voxels (members: their memory kept from frame to frame).
+  VoxelKeySet free_, occupied_, ground_ends_, obstacle_ends_;
+  octomap::KeyRay ray_;
   std::unordered_map<uint32_t, Column> columns_;  // (key x << 16) | key y
   octomap::OcTreeKey key_min_, key_max_;           // of every voxel in the tree (x, y)
   bool has_keys_ = false;
