@@ -74,6 +74,8 @@ Pose2 poseFromMsg(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, tf2::getYaw(pose.orientation)};
 }
 
+Pose2 poseFromMsg(const geometry_msgs::Pose2D& pose) { return {pose.x, pose.y, pose.theta}; }
+
 uint8_t statusCode(PlanStatus status) {
   switch (status) {
     case PlanStatus::kSolved: return Status::SOLVED;
@@ -365,8 +367,7 @@ void FootstepPlannerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 
 void FootstepPlannerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
   const bool walking = msg->state == ril_msgs::WalkingStatus::WALKING || msg->state == ril_msgs::WalkingStatus::STOPPING;
-  const Pose2 soles[2] = {{msg->left_sole.x, msg->left_sole.y, msg->left_sole.theta},
-                          {msg->right_sole.x, msg->right_sole.y, msg->right_sole.theta}};
+  const Pose2 soles[2] = {poseFromMsg(msg->left_sole), poseFromMsg(msg->right_sole)};
   execution_.status(msg->next_step, walking, msg->header.stamp.toSec(), soles);
   status_stamp_ = msg->header.stamp;
   status_executed_ = msg->executed_steps;

@@ -129,8 +129,7 @@ void ObstacleMap::countTree() {
 
 void ObstacleMap::clear() {
   tree_->clear();
-  columns_.clear();
-  has_keys_ = false;
+  countTree();
 }
 
 OccupancyGrid ObstacleMap::project() const {

@@ -198,7 +198,8 @@ void SimRos::run() {
   while (ros::ok()) {
     ros::spinOnce();
     if (paused_ || !advance()) {
-      if (!paused_) warnIfHeld();
+      if (paused_) held_since_ = ros::WallTime();  // a pause is not a hold
+      else warnIfHeld();
       ros::WallDuration(0.0005).sleep();  // held by pause or lock-step: let callbacks come
       continue;
     }
@@ -221,7 +222,8 @@ void SimRos::warnIfHeld() {
   last_held_warning_ = now;
   std::string waiting;
   for (const std::string& c : sim_->lockStep().waitingFor()) waiting += (waiting.empty() ? "" : ", ") + c;
-  if (waiting.empty()) waiting = consumers_ready_ ? "nothing" : "the lock-step consumers and robot_state_publisher to come up";
+  // Nobody to wait for: advance() holds before the first frame.
+  if (waiting.empty()) waiting = "the lock-step consumers and robot_state_publisher to come up";
   ROS_WARN("lock-step: sim time %.3f s held for %.0f s of wall time, waiting for %s", sim_->timeNs() * 1e-9,
            (now - held_since_).toSec(), waiting.c_str());
 }

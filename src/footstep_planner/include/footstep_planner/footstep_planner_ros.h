@@ -4,6 +4,7 @@
 // ROS-free FootstepPlanner and PlanExecution (package README: names, units, defaults).
 #pragma once
 
+#include <geometry_msgs/Pose2D.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
@@ -36,6 +37,7 @@ ril_msgs::FootstepPlan planToMsg(const std::vector<Footstep>& steps, int replace
                                  const std::string& frame);
 nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp, const std::string& frame);
 Pose2 poseFromMsg(const geometry_msgs::Pose& pose);
+Pose2 poseFromMsg(const geometry_msgs::Pose2D& pose);
 geometry_msgs::Pose poseToMsg(const Pose2& pose);  // on the ground, heading yaw
 uint8_t statusCode(PlanStatus status);
 

@@ -103,7 +103,7 @@ class ObstacleMap {
   void castRay(const octomap::point3d& origin, const octomap::point3d& end, bool ground);
   // Voxel `key` went from `from` to `to`: its column's counts and the keys' bounds follow.
   void account(const octomap::OcTreeKey& key, Voxel from, Voxel to);
-  void countTree();  // every voxel of the tree, from no columns
+  void countTree();  // the columns of every voxel of the tree, counted anew
 
   ObstacleMapOptions options_;
   std::unique_ptr<octomap::OcTree> tree_;
