@@ -2,75 +2,15 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 namespace ril_interpreter {
 namespace {
 
-// Minimal JSON writer: enough for the flat records of routes and maps.
-class Json {
- public:
-  Json& raw(const std::string& s) {
-    out_ += s;
-    return *this;
-  }
-  Json& str(std::string_view s) {
-    out_ += '"';
-    for (const char ch : s) {
-      const unsigned char c = static_cast<unsigned char>(ch);
-      switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\r': out_ += "\\r"; break;
-        case '\t': out_ += "\\t"; break;
-        default:
-          if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out_ += buf;
-          } else {
-            out_ += ch;
-          }
-      }
-    }
-    out_ += '"';
-    return *this;
-  }
-  Json& key(const char* k) {
-    comma();
-    str(k).raw(":");
-    fresh_ = true;
-    return *this;
-  }
-  Json& value(std::string_view s) { return item().str(s); }
-  Json& value(const char* s) { return value(std::string_view(s)); }  // not the bool overload
-  Json& value(uint64_t n) { return item().raw(std::to_string(n)); }
-  Json& value(bool b) { return item().raw(b ? "true" : "false"); }
-  Json& open(char c) {
-    item().out_ += c;
-    fresh_ = true;
-    return *this;
-  }
-  Json& close(char c) {
-    out_ += c;
-    fresh_ = false;
-    return *this;
-  }
-  std::string take() { return std::move(out_) + "\n"; }
+using Json = nlohmann::ordered_json;  // keys in the order written
 
- private:
-  Json& item() {
-    comma();
-    fresh_ = false;
-    return *this;
-  }
-  void comma() {
-    if (!fresh_) out_ += ',';
-    fresh_ = false;
-  }
-  std::string out_;
-  bool fresh_ = true;
-};
+// Compact, one line; bytes of a route that are not UTF-8 become U+FFFD, never an exception.
+std::string dump(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n"; }
 
 std::string landmarkList(const SymbolicRoute& route, const SymbolicAction& a,
                          const Lexicon& lexicon) {
@@ -89,15 +29,15 @@ std::string landmarkList(const SymbolicRoute& route, const SymbolicAction& a,
   return out.empty() ? "-----" : out;
 }
 
-void writeLandmark(Json& j, const SymbolicRoute& route, uint32_t n, const Lexicon& lexicon) {
+Json landmarkJson(const SymbolicRoute& route, uint32_t n, const Lexicon& lexicon) {
   const LandmarkEntry& e = lexicon.landmarks()[route.landmarks[n - 1].entry];
-  j.open('{')
-      .key("id").value("LM" + std::to_string(n))
-      .key("name").value(e.name)
-      .key("feature_class").value(toString(e.feature_class))
-      .key("definite").value(e.definite)
-      .key("appearance_model").value(e.appearance_model)
-      .close('}');
+  Json j;
+  j["id"] = "LM" + std::to_string(n);
+  j["name"] = e.name;
+  j["feature_class"] = toString(e.feature_class);
+  j["definite"] = e.definite;
+  j["appearance_model"] = e.appearance_model;
+  return j;
 }
 
 std::string dotEscape(const std::string& s) {
@@ -172,90 +112,92 @@ std::string formatRil(const SymbolicRoute& route, const Lexicon& lexicon) {
   return out;
 }
 
+namespace {
+
+Json relationJson(const SymbolicAction& a, const RelationTerm& t) {
+  Json j;
+  j["relation"] = t.relation;
+  j["relation_class"] = toString(t.relation_class);
+  j["region"] = t.region;
+  j["subject"] = a.variableName();
+  j["landmark_ids"] = Json::array();
+  for (int l = 0; l < t.landmark_count; ++l) j["landmark_ids"].push_back("LM" + std::to_string(t.landmarks[l]));
+  j["count"] = uint64_t{t.count};
+  j["reference_system"] = "rsys" + std::to_string(a.rsys);
+  return j;
+}
+
+Json actionJson(const SymbolicRoute& route, const SymbolicAction& a, const Lexicon& lexicon) {
+  Json j;
+  j["segment"] = uint64_t{a.segment};
+  j["action"] = toString(a.action);
+  j["variables"] = Json::array({"x", a.variableName()});
+  j["relations"] = Json::array();
+  j["landmarks"] = Json::array();
+  for (int r = 0; r < a.relation_count; ++r) {
+    j["relations"].push_back(relationJson(a, a.relations[r]));
+    for (int l = 0; l < a.relations[r].landmark_count; ++l)
+      j["landmarks"].push_back(landmarkJson(route, a.relations[r].landmarks[l], lexicon));
+  }
+  j["direction"] = a.direction >= 0 ? lexicon.directions()[a.direction] : "";
+  j["count"] = uint64_t{a.count};
+  j["reference_system"] = "rsys" + std::to_string(a.rsys);
+  j["command"] = toString(a.command);
+  j["source_instruction"] = route.sourceOf(a);
+  j["line"] = uint64_t{route.instructions[a.instruction].pos.line};
+  j["column"] = uint64_t{route.instructions[a.instruction].pos.column};
+  j["script"] = formatFig4Line(route, a, lexicon);
+  return j;
+}
+
+}  // namespace
+
 std::string routeToJson(const SymbolicRoute& route, const Lexicon& lexicon) {
   Json j;
-  j.open('{')
-      .key("language").value(toString(route.language))
-      .key("executable").value(route.executable)
-      .key("segment_count").value(uint64_t{route.segment_count})
-      .key("actions").open('[');
-  for (const SymbolicAction& a : route.actions) {
-    const std::string var = a.variableName();
-    j.open('{')
-        .key("segment").value(uint64_t{a.segment})
-        .key("action").value(toString(a.action))
-        .key("variables").open('[').value("x").value(var).close(']')
-        .key("relations").open('[');
-    for (int r = 0; r < a.relation_count; ++r) {
-      const RelationTerm& t = a.relations[r];
-      j.open('{')
-          .key("relation").value(t.relation)
-          .key("relation_class").value(toString(t.relation_class))
-          .key("region").value(t.region)
-          .key("subject").value(var)
-          .key("landmark_ids").open('[');
-      for (int l = 0; l < t.landmark_count; ++l) j.value("LM" + std::to_string(t.landmarks[l]));
-      j.close(']')
-          .key("count").value(uint64_t{t.count})
-          .key("reference_system").value("rsys" + std::to_string(a.rsys))
-          .close('}');
-    }
-    j.close(']').key("landmarks").open('[');
-    for (int r = 0; r < a.relation_count; ++r)
-      for (int l = 0; l < a.relations[r].landmark_count; ++l)
-        writeLandmark(j, route, a.relations[r].landmarks[l], lexicon);
-    j.close(']')
-        .key("direction").value(a.direction >= 0 ? lexicon.directions()[a.direction] : "")
-        .key("count").value(uint64_t{a.count})
-        .key("reference_system").value("rsys" + std::to_string(a.rsys))
-        .key("command").value(toString(a.command))
-        .key("source_instruction").value(route.sourceOf(a))
-        .key("line").value(uint64_t{route.instructions[a.instruction].pos.line})
-        .key("column").value(uint64_t{route.instructions[a.instruction].pos.column})
-        .key("script").value(formatFig4Line(route, a, lexicon))
-        .close('}');
-  }
-  j.close(']').key("diagnostics").open('[');
+  j["language"] = toString(route.language);
+  j["executable"] = route.executable;
+  j["segment_count"] = uint64_t{route.segment_count};
+  j["actions"] = Json::array();
+  for (const SymbolicAction& a : route.actions) j["actions"].push_back(actionJson(route, a, lexicon));
+  j["diagnostics"] = Json::array();
   for (const Diagnostic& d : route.diagnostics) {
-    j.open('{')
-        .key("severity").value(toString(d.severity))
-        .key("line").value(uint64_t{d.pos.line})
-        .key("column").value(uint64_t{d.pos.column})
-        .key("message").value(d.message)
-        .key("expected").value(d.expected)
-        .key("repaired").value(d.repaired)
-        .close('}');
+    Json e;
+    e["severity"] = toString(d.severity);
+    e["line"] = uint64_t{d.pos.line};
+    e["column"] = uint64_t{d.pos.column};
+    e["message"] = d.message;
+    e["expected"] = d.expected;
+    e["repaired"] = d.repaired;
+    j["diagnostics"].push_back(std::move(e));
   }
-  j.close(']').key("script").value(formatFig4(route, lexicon)).close('}');
-  return j.take();
+  j["script"] = formatFig4(route, lexicon);
+  return dump(j);
 }
 
 std::string mapToJson(const TopologicalMap& map) {
   Json j;
-  j.open('{').key("nodes").open('[');
+  j["nodes"] = Json::array();
   for (const TopoNode& n : map.nodes) {
-    j.open('{')
-        .key("id").value(n.id)
-        .key("kind").value(toString(n.kind))
-        .key("label").value(n.label)
-        .key("segment").value(uint64_t{n.segment})
-        .close('}');
+    Json e;
+    e["id"] = n.id;
+    e["kind"] = toString(n.kind);
+    e["label"] = n.label;
+    e["segment"] = uint64_t{n.segment};
+    j["nodes"].push_back(std::move(e));
   }
-  j.close(']').key("edges").open('[');
-  for (const TopoEdge& e : map.edges) {
-    j.open('{')
-        .key("source").value(map.nodes[e.source].id)
-        .key("target").value(map.nodes[e.target].id)
-        .key("kind").value(e.kind == EdgeKind::kRoute ? "route" : "relation")
-        .key("direction").value(e.direction)
-        .key("relation").value(e.relation)
-        .key("segment").value(uint64_t{e.segment})
-        .key("actions").open('[');
-    for (uint32_t k : e.actions) j.value(uint64_t{k});
-    j.close(']').close('}');
+  j["edges"] = Json::array();
+  for (const TopoEdge& edge : map.edges) {
+    Json e;
+    e["source"] = map.nodes[edge.source].id;
+    e["target"] = map.nodes[edge.target].id;
+    e["kind"] = edge.kind == EdgeKind::kRoute ? "route" : "relation";
+    e["direction"] = edge.direction;
+    e["relation"] = edge.relation;
+    e["segment"] = uint64_t{edge.segment};
+    e["actions"] = edge.actions;
+    j["edges"].push_back(std::move(e));
   }
-  j.close(']').close('}');
-  return j.take();
+  return dump(j);
 }
 
 std::string mapToDot(const TopologicalMap& map) {

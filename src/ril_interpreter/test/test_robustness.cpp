@@ -1,4 +1,6 @@
 // The paper's robustness rules, and the positions diagnostics report.
+#include <nlohmann/json.hpp>
+
 #include "test_util.h"
 
 namespace ril_interpreter {
@@ -131,6 +133,20 @@ TEST(Robustness, ArbitraryBytesNeverThrow) {
       routeToJson(route, shippedInterpreter().lexicon());
     });
   }
+}
+
+// Bytes that are not UTF-8 (here in an ignored word, which its diagnostic quotes) still give
+// a JSON document a strict parser reads, the word's bytes replaced by U+FFFD.
+TEST(Robustness, JsonOfBytesNotUtf8IsValid) {
+  const SymbolicRoute route = interpret("$START(LEFT, TownHall)\n$GO(\xff\xfe LEFT)\n$STOP(LEFT, TownHall)\n");
+  const std::string text = routeToJson(route, shippedInterpreter().lexicon());
+  nlohmann::json doc;
+  ASSERT_NO_THROW(doc = nlohmann::json::parse(text));
+  bool quoted = false;
+  for (const auto& d : doc["diagnostics"])
+    quoted = quoted || d["message"].get<std::string>().find("\xef\xbf\xbd") != std::string::npos;
+  EXPECT_TRUE(quoted) << text;
+  EXPECT_EQ(doc["actions"].size(), route.actions.size());
 }
 
 }  // namespace
