@@ -77,6 +77,10 @@ void RouteFollower::compile() {
       continue;
     }
     if (a.primitive == "GO") {
+      // Where the robot will stand when this motion starts: at a crossroads if the task before
+      // it is a walk that ends at one, or a turn (made at one).
+      const bool at_crossroads = !tasks_.empty() && ((tasks_.back().kind == Kind::kWalk && tasks_.back().end == End::kCrossroads) ||
+                                                     tasks_.back().kind == Kind::kTurn);
       Task& walk = walkFor(a.segment, i);
       walk.action = i;
       for (const RouteRelation& r : a.relations) {
@@ -103,6 +107,23 @@ void RouteFollower::compile() {
           turn.segment = a.segment;
           turn.turn = turnOf(r.region);
           tasks_.push_back(turn);
+          walkFor(a.segment, i);  // the walk on, in the new street
+          break;
+        } else if (r.relation == "LOC" && isSide(r.region)) {
+          // "$GO(LEFT)": turn into the street on that side at the crossroads the robot stands at
+          // (else at the next one it walks to) and walk on along it (an open walk).
+          Task turn;
+          turn.kind = Kind::kTurn;
+          turn.action = i;
+          turn.segment = a.segment;
+          turn.turn = turnOf(r.region);
+          if (at_crossroads && walk.end == End::kUnset && walk.views.empty()) {
+            tasks_.back() = turn;  // no walk before the turn: the robot is there
+          } else {
+            walk.end = End::kCrossroads;
+            walk.count = 1;
+            tasks_.push_back(turn);
+          }
           walkFor(a.segment, i);  // the walk on, in the new street
           break;
         }

@@ -262,6 +262,36 @@ TEST(RouteFollower, AViewOnTheWrongSideIsNotConfirmed) {
   EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
 }
 
+TEST(RouteFollower, GoRightAtTheCrossroadsTurnsIntoThatStreet) {
+  // "$GO(RIGHT)" (LOC(d, RIGHT)) at the crossroads the robot walked to: turn into the street on
+  // the right there and walk on along it (docs/ril.md), to the Karstadt on the right of y=1.
+  const std::vector<RouteAction> route =
+      interpret("$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$GO(RIGHT)\n$STOP(RIGHT, KarStadt)\n");
+  const std::vector<std::string> expected = {"segment 2: walk to crossroads #1", "segment 3: turn right",
+                                             "segment 3: walk until KarStadt on the RIGHT (destination)"};
+  EXPECT_EQ(RouteFollower(route).plan(), expected);
+  const Walk run = walk(route, {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.y, kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 0.5 * kPitch), 0.25 * kPitch);
+  EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
+}
+
+TEST(RouteFollower, GoLeftMidBlockTurnsAtTheNextCrossroads) {
+  // Mid-block, "$GO(LEFT)" is the left at the next crossroads: walk there, turn, walk on. From
+  // the Burger King on y=1 heading west: west to I(1,1), left (south) on x=1, on to I(1,0).
+  const std::vector<RouteAction> route =
+      interpret("$START(LEFT, BurgerKing)\n$GO(LEFT)\n$GO(FORWARD, CrossRoads)\n$STOP(AT, CrossRoads)\n");
+  const std::vector<std::string> expected = {"segment 2: walk to crossroads #1", "segment 2: turn left",
+                                             "segment 3: walk to crossroads #1 (destination)"};
+  EXPECT_EQ(RouteFollower(route).plan(), expected);
+  const Walk run = walk(route, {1.5 * kPitch, kPitch, M_PI});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.x, kPitch, 0.15);
+  EXPECT_NEAR(run.end.y, 0.0, 0.15);
+  EXPECT_NEAR(ode_humanoid_sim::wrapAngle(run.end.yaw + M_PI / 2), 0.0, 0.25);
+}
+
 TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {
   // The robot stands 0.3 m right of the middle of a street along x whose building fronts
   // (the obstacle grid) stand 0.55 m either side of y = 0.3.
