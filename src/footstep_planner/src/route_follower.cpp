@@ -59,6 +59,18 @@ RouteFollower::Task& RouteFollower::walkFor(int segment, size_t action) {
   return tasks_.back();
 }
 
+// The same, but a crossing ($CROSS) is an open walk that goes on beyond the crossroads: what
+// follows it in its segment (a PASS, where the walk ends) belongs to the walk on from there.
+RouteFollower::Task& RouteFollower::walkOnFor(int segment, size_t action) {
+  Task& walk = walkFor(segment, action);
+  if (walk.end != End::kAcross) return walk;
+  Task on;
+  on.action = action;
+  on.segment = segment;
+  tasks_.push_back(on);
+  return tasks_.back();
+}
+
 void RouteFollower::compile() {
   size_t last_be_at = actions_.size();
   for (size_t i = 0; i < actions_.size(); ++i)
@@ -87,6 +99,7 @@ void RouteFollower::compile() {
         const RouteLandmark* l = r.landmarks.empty() ? nullptr : &r.landmarks.front();
         if (r.relation == "VIA" && r.region == "ACROSS") {
           walk.end = End::kAcross;
+          walk.from_crossroads = at_crossroads;
         } else if (r.relation == "VIA" && l) {  // PAST a landmark: seen on the way
           views_.push_back({i, l->symbol, l->name, "", false, 0});
           walk.views.push_back(views_.size() - 1);
@@ -129,7 +142,7 @@ void RouteFollower::compile() {
         }
       }
     } else if (a.primitive == "BE_AT") {
-      Task& walk = walkFor(a.segment, i);
+      Task& walk = walkOnFor(a.segment, i);
       if (lm && isCrossroads(*lm)) {
         if (walk.end == End::kUnset) walk.end = End::kCrossroads;
       } else if (lm) {
@@ -139,7 +152,7 @@ void RouteFollower::compile() {
       }
       if (i == last_be_at) walk.destination = true;
     } else if (a.primitive == "VIEW" && lm) {
-      Task& walk = walkFor(a.segment, i);
+      Task& walk = walkOnFor(a.segment, i);
       views_.push_back({i, lm->symbol, lm->name, isSide(first->region) ? first->region : "", false, 0});
       walk.views.push_back(views_.size() - 1);
     } else if (a.primitive == "CH_ORIENT") {
@@ -171,6 +184,7 @@ void RouteFollower::compile() {
   for (size_t k = 0; k + 1 < tasks_.size();) {
     if (tasks_[k].kind == Kind::kWalk && tasks_[k].end == End::kUnset && tasks_[k + 1].kind == Kind::kWalk) {
       tasks_[k + 1].views.insert(tasks_[k + 1].views.begin(), tasks_[k].views.begin(), tasks_[k].views.end());
+      tasks_[k + 1].from_crossroads = false;  // the walk on leaves the crossroads first
       tasks_.erase(tasks_.begin() + long(k));
     } else {
       ++k;
@@ -431,11 +445,17 @@ std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task)
     return Pose2{line_.x + along * line_.ux, line_.y + along * line_.uy, heading};
   };
   const std::vector<SeenLandmark> ahead = crossroadsAhead(in);
+  if (task.end == End::kAcross && task.from_crossroads && start_at_crossroads_ && last_crossroads_) {
+    // The robot stands at a crossroads (it walked to it): that is the one it crosses.
+    crossing_ = onLine(line_.along(last_crossroads_->x, last_crossroads_->y));
+    return onLine(line_.along(crossing_->x, crossing_->y) + options_.street_width / 2 + options_.across_beyond);
+  }
   if (task.end == End::kCrossroads || task.end == End::kAcross) {
     const int n = task.end == End::kAcross ? 1 : task.count;
     if (static_cast<int>(ahead.size()) < n) return std::nullopt;
     const SeenLandmark& c = ahead[n - 1];
     const double beyond = task.end == End::kAcross ? options_.street_width / 2 + options_.across_beyond : 0.0;
+    if (task.end == End::kAcross) crossing_ = onLine(line_.along(c.x, c.y));
     // On the street line (kept in the middle of the street), where the crossroads lies along it.
     return onLine(line_.along(c.x, c.y) + beyond);
   }
@@ -475,6 +495,9 @@ void RouteFollower::startTask(const FollowerInput& in) {
   fallback_noted_ = false;
   centred_by_.fill(0);
   walk_start_along_ = line_.along(in.robot.x, in.robot.y);
+  start_at_crossroads_ =
+      last_crossroads_ && std::hypot(in.robot.x - last_crossroads_->x, in.robot.y - last_crossroads_->y) <= options_.at_crossroads;
+  crossing_.reset();
   const std::string line = plan()[current_];
   note("start " + line + " [" + actions_[task.action].script + "]");
   state_ = line;
@@ -564,6 +587,13 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
           }
           last_crossroads_ = here;
           line_.x = here.x, line_.y = here.y;
+        } else if (crossing_) {
+          // Crossed: the crossroads behind is the one the next block starts at.
+          if (last_crossroads_) {
+            const double d = std::hypot(crossing_->x - last_crossroads_->x, crossing_->y - last_crossroads_->y);
+            if (d > options_.block_length / 2) measured_block_ = d;
+          }
+          last_crossroads_ = Pose2{crossing_->x, crossing_->y, 0};
         }
       }
       // An expectation not met does not stop the walk: its end is the route's topology (the

@@ -292,6 +292,33 @@ TEST(RouteFollower, GoLeftMidBlockTurnsAtTheNextCrossroads) {
   EXPECT_NEAR(ode_humanoid_sim::wrapAngle(run.end.yaw + M_PI / 2), 0.0, 0.25);
 }
 
+TEST(RouteFollower, ACrossingIsAWalkOnToWhereItsSegmentSaysItEnds) {
+  // "$CROSS(CrossRoads)" at the crossroads the robot walked to crosses that one, and the walk
+  // goes on beyond it: "$BE(AT, CrossRoads)" is the next crossroads, where it turns.
+  const std::vector<RouteAction> route = interpret(
+      "$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$CROSS(CrossRoads)\n$BE(AT, CrossRoads)\n$TURN(RIGHT)\n"
+      "$STOP(LEFT, Saturn)\n");
+  const std::vector<std::string> expected = {"segment 2: walk to crossroads #1", "segment 3: walk across the crossroads",
+                                             "segment 3: walk to crossroads #1", "segment 3: turn right",
+                                             "segment 3: walk until Saturn on the LEFT (destination)"};
+  EXPECT_EQ(RouteFollower(route).plan(), expected);
+  const Walk run = walk(route, {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.y, 2 * kPitch, 0.15);  // street y=2, Saturn's facade at x = 1
+  EXPECT_LE(std::abs(run.end.x - 0.5 * kPitch), 0.25 * kPitch);
+  EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
+  // Mid-block, the same crossing is of the next crossroads; a PASS after it is on the walk on.
+  const std::vector<RouteAction> mid = interpret(
+      "$START(LEFT, TownHall)\n$CROSS(CrossRoads)\n$PASS(Building, LEFT)\n$BE(AT, CrossRoads)\n$STOP(AT, CrossRoads)\n");
+  const std::vector<std::string> mid_plan = {"segment 2: walk across the crossroads",
+                                             "segment 2: walk to crossroads #1 (destination); expect Building LEFT"};
+  EXPECT_EQ(RouteFollower(mid).plan(), mid_plan);
+  const Walk on = walk(mid, {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(on.success) << on.reason << "\n" << joined(on.log);
+  EXPECT_NEAR(on.end.x, 0.0, 0.15);
+  EXPECT_NEAR(on.end.y, 2 * kPitch, 0.15);
+}
+
 TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {
   // The robot stands 0.3 m right of the middle of a street along x whose building fronts
   // (the obstacle grid) stand 0.55 m either side of y = 0.3.

@@ -143,6 +143,7 @@ class RouteFollower {
     RouteLandmark landmark;       // End::kLandmark
     std::string side;             // LEFT, RIGHT or "" (anywhere)
     bool destination = false;
+    bool from_crossroads = false; // End::kAcross: the robot stands at the crossroads it crosses (it walked or turned there)
     double turn = 0;              // rad, left positive (Kind::kTurn)
     std::vector<size_t> views;    // indices into views_
   };
@@ -155,6 +156,7 @@ class RouteFollower {
 
   void compile();
   Task& walkFor(int segment, size_t action);
+  Task& walkOnFor(int segment, size_t action);
   void startTask(const FollowerInput& in);
   void finish(FollowerOutput* out, bool success, const std::string& reason);
   void note(const std::string& line);
@@ -186,6 +188,8 @@ class RouteFollower {
   bool task_started_ = false;
   double task_start_time_ = 0;
   double walk_start_along_ = 0;
+  bool start_at_crossroads_ = false;  // the task began with the robot at last_crossroads_
+  std::optional<Pose2> crossing_;     // the crossroads a CROSS walk crosses (on the street line)
   Line line_;
   std::optional<Pose2> sent_;       // the last goal sent
   bool sent_is_end_ = false;        // it is the task's end (not a walking goal on the way)
