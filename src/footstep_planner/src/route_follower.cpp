@@ -465,22 +465,47 @@ std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task)
     return onLine(line_.along(l->x, l->y));
   }
   // Not recognised (yet): the landmark faces the street between two crossroads, so expect
-  // it midway; once the robot comes near that place without seeing it, go there.
+  // it midway in the block the robot walks through; once the robot has walked past that place
+  // without seeing it, go back there. Not before: the route does not say in which block the
+  // landmark is, and walking on past a block's middle brings the next block's into view. Nor
+  // in a block whose middle the robot never had ahead on this street (it started there,
+  // mid-block): the route says the landmark is ahead.
   const double block = measured_block_.value_or(options_.block_length);
+  std::optional<double> behind, next;
+  blockAround(in, &behind, &next);
   double mid;
-  if (!ahead.empty() && last_crossroads_)
-    mid = (line_.along(ahead.front().x, ahead.front().y) + line_.along(last_crossroads_->x, last_crossroads_->y)) / 2;
-  else if (!ahead.empty())
-    mid = line_.along(ahead.front().x, ahead.front().y) - block / 2;
-  else if (last_crossroads_)
-    mid = line_.along(last_crossroads_->x, last_crossroads_->y) + block / 2;
+  if (behind && next)
+    mid = (*behind + *next) / 2;
+  else if (next)
+    mid = *next - block / 2;
+  else if (behind)
+    mid = *behind + block / 2;
   else
     return std::nullopt;
-  if (line_.along(in.robot.x, in.robot.y) < mid - options_.fallback_margin) return std::nullopt;
+  if (!fallback_noted_ && line_.along(in.robot.x, in.robot.y) < mid + options_.fallback_margin) return std::nullopt;
+  if (line_.along(street_start_.x, street_start_.y) > mid - options_.fallback_margin) return std::nullopt;
   if (!fallback_noted_)
     note(task.landmark.name + " not recognised: falling back on the route's topology, midway between the crossroads");
   fallback_noted_ = true;
   return onLine(mid);
+}
+
+// The crossroads on the street line around the robot (along the line, m): the last one behind
+// it or under it (or the one it last stood at), and the first one ahead; either may be unknown.
+void RouteFollower::blockAround(const FollowerInput& in, std::optional<double>* behind, std::optional<double>* next) const {
+  const double here = line_.along(in.robot.x, in.robot.y);
+  const auto take = [&](double x, double y) {
+    if (std::abs(line_.lateral(x, y)) > 0.75 * options_.street_width) return;
+    const double a = line_.along(x, y);
+    if (a <= here + options_.at_crossroads) {
+      if (!*behind || a > **behind) *behind = a;
+    } else if (!*next || a < **next) {
+      *next = a;
+    }
+  };
+  for (const SeenLandmark& l : in.landmarks)
+    if (l.name == "CrossRoads") take(l.x, l.y);
+  if (last_crossroads_) take(last_crossroads_->x, last_crossroads_->y);
 }
 
 void RouteFollower::startTask(const FollowerInput& in) {
@@ -512,6 +537,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   if (!started_) {
     started_ = true;
     line_ = {in.robot.x, in.robot.y, std::cos(in.robot.yaw), std::sin(in.robot.yaw)};
+    street_start_ = in.robot;
     for (const std::string& p : plan()) note("plan: " + p);
   }
   if (in.fallen) {
@@ -553,6 +579,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
       const Pose2 centre = at_crossroads ? *last_crossroads_ : in.robot;
       const double c = std::cos(task.turn), s = std::sin(task.turn);
       line_ = {centre.x, centre.y, c * line_.ux - s * line_.uy, s * line_.ux + c * line_.uy};
+      street_start_ = centre;
       send({centre.x, centre.y, line_.heading()}, &out);
       sent_is_end_ = true;
       state_ = plan()[current_];
@@ -620,7 +647,14 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   // but not for ever (past the city's last crossroads, say).
   const double along = line_.along(in.robot.x, in.robot.y);
   const double block = measured_block_.value_or(options_.block_length);
-  if (along - walk_start_along_ > options_.walk_limit * block * task.count) {
+  // A walk to a landmark goes on over the crossroads it meets: not for ever past the last one.
+  double walked_from = walk_start_along_;
+  if (task.end == End::kLandmark) {
+    std::optional<double> behind, next;
+    blockAround(in, &behind, &next);
+    if (behind) walked_from = std::max(walked_from, *behind);
+  }
+  if (along - walked_from > options_.walk_limit * block * task.count) {
     finish(&out, false, "lost: " + plan()[current_] + format(": its end not found after %.1f m, at (%.2f, %.2f)",
                                                              along - walk_start_along_, in.robot.x, in.robot.y));
     return out;

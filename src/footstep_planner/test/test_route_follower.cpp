@@ -68,8 +68,9 @@ struct Walk {
 // (up to 0.35 m in the simulated city).
 // `turn_short`: a turn of more than 0.5 rad ends this share of it short, as the humanoid's turns
 // on the spot do.
+// `range`: how far perception sees (m).
 Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string& hidden = "", unsigned seed = 1,
-          double crossroads_bias = 0, double turn_short = 0) {
+          double crossroads_bias = 0, double turn_short = 0, double range = 3.5) {
   RouteFollower follower(route);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.02);  // m, anchoring's error at a few metres
@@ -93,7 +94,7 @@ Walk walk(const std::vector<RouteAction>& route, Pose2 start, const std::string&
       const auto [x, y] = toOdom(things[k].x, things[k].y);
       const double dx = x - robot.x, dy = y - robot.y;
       const double bearing = ode_humanoid_sim::wrapAngle(std::atan2(dy, dx) - robot.yaw);
-      if (std::hypot(dx, dy) > 3.5 || std::abs(bearing) > 0.61) continue;
+      if (std::hypot(dx, dy) > range || std::abs(bearing) > 0.61) continue;
       // Seen again: re-estimated, off along the latest ray (anchoring fuses every view).
       const double bias = things[k].name == "CrossRoads" ? crossroads_bias / std::hypot(dx, dy) : 0.0;
       auto a = std::find_if(anchors.begin(), anchors.end(), [&](const SeenLandmark& l) { return l.id == int(k); });
@@ -317,6 +318,29 @@ TEST(RouteFollower, ACrossingIsAWalkOnToWhereItsSegmentSaysItEnds) {
   ASSERT_TRUE(on.success) << on.reason << "\n" << joined(on.log);
   EXPECT_NEAR(on.end.x, 0.0, 0.15);
   EXPECT_NEAR(on.end.y, 2 * kPitch, 0.15);
+}
+
+TEST(RouteFollower, AnEndLandmarkBlocksAheadIsWalkedTo) {
+  // From the Karstadt (mid-block on y=1, heading east) to the Parking two blocks on, not in
+  // view from the start: the robot walks on over the crossroads until it sees it, not to the
+  // middle of the block it starts in.
+  const Walk run = walk(interpret("$START(RIGHT, KarStadt)\n$GO(TO, Parking)\n$STOP(LEFT, Parking)\n"),
+                        {0.5 * kPitch, kPitch, 0.0});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.y, kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 2.5 * kPitch), 0.25 * kPitch) << joined(run.log);
+  EXPECT_EQ(joined(run.log).find("not recognised"), std::string::npos) << joined(run.log);
+}
+
+TEST(RouteFollower, AnEndLandmarkInTheNextBlockIsNotTakenForTheFirstBlocksMiddle) {
+  // Turned right at I(0,1) into y=1, the Burger King in the second block on the right, seen
+  // from 1.9 m only: unseen at the first block's middle, in view once the robot walks past it.
+  const Walk run = walk(interpret("$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n$GO()\n"
+                                  "$STOP(RIGHT, BurgerKing)\n"),
+                        {0.0, 0.5 * kPitch, M_PI / 2}, "", 1, 0, 0, 1.9);
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.y, kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 1.5 * kPitch), 0.25 * kPitch) << joined(run.log);
 }
 
 TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {

@@ -61,7 +61,7 @@ struct FollowerOptions {
   double block_length = 2.0;      // m: crossroads spacing assumed until two have been seen
   double at_crossroads = 0.35;    // m: a crossroads this close is the one the robot stands at
   double across_beyond = 0.25;    // m: CROSS ends this far beyond the crossroads' far edge
-  double fallback_margin = 0.5;   // m: landmark not seen this close to where it should be: fall back
+  double fallback_margin = 0.5;   // m: landmark not seen when this far past where it should be: fall back
   double segment_timeout = 240;   // s (sim): a segment not done by then: lost
   double walk_limit = 1.5;        // a walk (to the n-th crossroads) longer than this times (n) blocks: lost
   // Keeping to the middle of the street: building fronts on both sides in the obstacle grid,
@@ -171,6 +171,7 @@ class RouteFollower {
   std::vector<SeenLandmark> crossroadsAhead(const FollowerInput& in) const;
   const SeenLandmark* findLandmark(const FollowerInput& in, const Task& task) const;
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);
+  void blockAround(const FollowerInput& in, std::optional<double>* behind, std::optional<double>* next) const;
   bool send(const Pose2& goal, FollowerOutput* out);
   bool reached(const FollowerInput& in, const Pose2& goal, bool with_yaw) const;
   bool resend(const FollowerInput& in, FollowerOutput* out);
@@ -190,6 +191,7 @@ class RouteFollower {
   double walk_start_along_ = 0;
   bool start_at_crossroads_ = false;  // the task began with the robot at last_crossroads_
   std::optional<Pose2> crossing_;     // the crossroads a CROSS walk crosses (on the street line)
+  Pose2 street_start_;                // where the robot began walking this street (the start, a turn)
   Line line_;
   std::optional<Pose2> sent_;       // the last goal sent
   bool sent_is_end_ = false;        // it is the task's end (not a walking goal on the way)
