@@ -61,6 +61,15 @@ double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
 
 }  // namespace
 
+bool turnsIntoStreet(const std::string& primitive, const std::vector<std::pair<std::string, std::string>>& relations) {
+  for (const auto& [relation, region] : relations) {
+    const bool side = region == "LEFT" || region == "RIGHT";
+    if (primitive == "CH_ORIENT" && relation == "TO" && (side || region == "BACKWARD")) return true;
+    if (primitive == "GO" && (relation == "TO" || relation == "LOC") && side) return true;
+  }
+  return false;
+}
+
 // Pieces of one extended landmark (a patch partly hidden, two faces of a building) may be
 // most of its size apart.
 double AnchorManager::gateFor(const Percept& p) const {
@@ -101,6 +110,11 @@ void AnchorManager::addFootprint(Anchor& a, const Percept& p) const {
 
 void AnchorManager::setRoute(RouteContext route) {
   route_ = std::move(route);
+  // The route's streets and start are counted from where the robot is at the next frame.
+  street_known_ = false;
+  street_ = 0;
+  turn_at_ = -1;
+  grounded_in_turn_.clear();
   for (Anchor& a : anchors_) {
     a.symbol.clear();
     a.choice_confidence = 0;
@@ -344,19 +358,34 @@ void AnchorManager::ground(const std::vector<Percept>& weak, double t) {
       report(AnchorReport::kNotRecognised, na.id, s.id, best_score, na.note);
       continue;
     }
-    // Indefinite: the first ungrounded symbol of each name is the one the robot meets next.
+    // Indefinite: the first ungrounded symbol of each name is the one the robot meets next,
+    // on the street the route puts it on: one of a street the robot has left is passed (no
+    // later anchor grounds it), and one of a street still ahead waits for the robot to get there.
     if (waiting.count(s.name)) continue;
-    waiting.insert(s.name);
+    if (street_since_ > t) continue;  // turning: not round yet
+    if (s.street >= 0 && s.street < street_) continue;
+    // The START's is beside the start: it holds up no later symbol (what lies ahead is theirs),
+    // and once the robot has walked away from the start it is passed.
+    if (s.at_start && std::abs((robot_.translation() - start_).head<2>().dot(
+                          Eigen::Vector2d(std::cos(street_heading_), std::sin(street_heading_)))) > options_.start_radius)
+      continue;
+    if (!s.at_start) waiting.insert(s.name);
+    if (s.street > street_) continue;
     struct Cand {
       Anchor* a;
       double score, bearing, distance;
     };
     std::vector<Cand> cands;
-    const Eigen::Vector3d f = robot_.linear().col(0);
+    // Ahead along the street (not the robot's heading of the moment: it steps aside), and seen
+    // since the robot is on it: an anchor seen last from a street already left lies on that one.
+    const Eigen::Vector3d f(std::cos(street_heading_), std::sin(street_heading_), 0);
     for (Anchor& c : anchors_) {
       if (c.name != s.name || bound.count(c.id) || c.state == AnchorState::kLost) continue;  // in view (lately)
+      if (c.last_seen < street_since_) continue;
       const Eigen::Vector3d d = c.position - robot_.translation();
       if (d.head<2>().dot(f.head<2>()) < -options_.behind) continue;  // passed already
+      // The START's landmark is beside the start, not the next one of its kind ahead.
+      if (s.at_start && std::abs((c.position - start_).head<2>().dot(f.head<2>())) > options_.start_radius) continue;
       if (previous && (c.position - previous->position).norm() < options_.gate) continue;
       const double bearing = bearingOf(c.position);
       const double dist = d.head<2>().norm();
@@ -372,6 +401,7 @@ void AnchorManager::ground(const std::vector<Percept>& weak, double t) {
     b.a->symbol = s.id;
     b.a->choice_confidence = b.score / total * sideMembership(s.region, b.bearing);
     bound.insert(b.a->id);
+    if (turn_at_ >= 0) grounded_in_turn_.insert(b.a->id);
     if (cands.size() > 1) {
       b.a->note = fmt("%s (%s%s%s): %zu candidates in view; anchor %d on the %s, %.2f m away (bearing %+.2f rad) chosen, "
                       "confidence %.2f",
@@ -380,6 +410,54 @@ void AnchorManager::ground(const std::vector<Percept>& weak, double t) {
       report(AnchorReport::kChoice, b.a->id, s.id, b.a->choice_confidence, b.a->note);
     }
   }
+}
+
+// The robot's street: a turn on the spot (or a walk round a corner) changes the heading for good;
+// stepping aside round something on the street changes it for a moment. A heading more than
+// turn_angle off the street's is taken as a turn at once (the landmarks of the new street are
+// looked for from the first view of it), but only for good once it has held for turn_hold: a
+// heading back on the street before then undoes it, and what was grounded meanwhile. The robot
+// is on the new street from when its heading has come round to the new street's: what it saw
+// while turning, before that, lies on the street it left (a building beside it beyond the
+// crossroads).
+void AnchorManager::trackStreet(double t) {
+  const Eigen::Vector3d f = robot_.linear().col(0);
+  const double yaw = std::atan2(f.y(), f.x());
+  if (!street_known_) {
+    street_known_ = true;
+    start_ = robot_.translation();
+    street_heading_ = yaw;
+    street_since_ = t;
+    return;
+  }
+  if (turn_at_ >= 0) {
+    if (std::abs(std::remainder(yaw - previous_heading_, 2 * M_PI)) <= options_.turn_angle) {  // no turn after all
+      --street_;
+      street_heading_ = previous_heading_;
+      street_since_ = previous_since_;
+      turn_at_ = -1;
+      for (Anchor& a : anchors_)
+        if (grounded_in_turn_.count(a.id)) a.symbol.clear(), a.choice_confidence = 0;
+      grounded_in_turn_.clear();
+      return;
+    }
+    if (t - turn_at_ + 1e-9 >= options_.turn_hold) turn_at_ = -1, grounded_in_turn_.clear();
+  }
+  const double off = std::remainder(yaw - street_heading_, 2 * M_PI);
+  if (street_since_ > t) {  // turned, not yet round
+    if (std::abs(off) <= options_.turn_settle) street_since_ = t;
+    return;
+  }
+  if (std::abs(off) <= options_.turn_angle) return;
+  previous_heading_ = street_heading_;
+  previous_since_ = street_since_;
+  street_heading_ = std::remainder(street_heading_ + std::round(off / (M_PI / 2)) * (M_PI / 2), 2 * M_PI);
+  street_since_ = std::abs(std::remainder(yaw - street_heading_, 2 * M_PI)) <= options_.turn_settle
+                      ? t
+                      : std::numeric_limits<double>::infinity();
+  ++street_;
+  turn_at_ = t;
+  grounded_in_turn_.clear();
 }
 
 void AnchorManager::update(const std::vector<Percept>& percepts, const StereoFrame& frame, const Eigen::Isometry3d* base) {
@@ -394,6 +472,7 @@ void AnchorManager::update(const std::vector<Percept>& percepts, const StereoFra
     robot_.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     robot_.translation() = Eigen::Vector3d(frame.left_in_odom.translation().x(), frame.left_in_odom.translation().y(), 0);
   }
+  trackStreet(frame.time);
   for (Anchor& a : anchors_) a.seen = false;
   std::vector<Percept> accepted, weak;
   for (const Percept& p : percepts) {

@@ -55,7 +55,11 @@ void fill9(const Eigen::Matrix3d& m, Array& a) {
 
 RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map) {
   RouteContext ctx;
+  int street = 0;
   for (const ril_msgs::SymbolicAction& a : route.actions) {
+    std::vector<std::pair<std::string, std::string>> relations;
+    for (const ril_msgs::SpatialRelation& rel : a.relations) relations.emplace_back(rel.relation, rel.region);
+    if (turnsIntoStreet(a.action, relations)) ++street;
     for (const ril_msgs::SpatialRelation& rel : a.relations) {
       for (const std::string& id : rel.landmark_ids) {
         bool known = false;
@@ -71,6 +75,8 @@ RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs:
           s.region = rel.region;
           s.relation = rel.relation;
           s.segment = a.segment;
+          s.street = street;
+          s.at_start = a.command == "START";
           if (map)
             for (const ril_msgs::TopologicalEdge& e : map->edges)
               if (e.kind == ril_msgs::TopologicalEdge::RELATION && e.target == id) {

@@ -205,6 +205,84 @@ TEST(Anchoring, AGroundPatchSeenInPartsStandsAtTheCentreOfAllThatWasSeen) {
   EXPECT_LT((m.anchors()[1].position.head<2>() - union_centroid).norm(), 0.03) << m.anchors()[1].position.transpose();
 }
 
+// The base at (x, y) heading yaw, and the frame of its camera there.
+Eigen::Isometry3d baseAt(double x, double y, double yaw) {
+  Eigen::Isometry3d b = Eigen::Isometry3d::Identity();
+  b.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  b.translation() = Eigen::Vector3d(x, y, 0);
+  return b;
+}
+StereoFrame frameAt(double t, double x, double y, double yaw) {
+  StereoFrame f;
+  f.left_in_odom = heading(x, y, yaw);
+  f.time = t;
+  return f;
+}
+
+TEST(Anchoring, AfterATurnASymbolIsGroundedOnTheNewStreetOnly) {
+  // Walking north on x=0 to the crossroads at (0, 2), turning left (west) into y=2. The route:
+  // LM1, a crossroads on the start street that is never seen; the turn; LM2, a building on the
+  // RIGHT of the new street (PASS), LM3 the crossroads at its end. Standing at the crossroads
+  // before the turn, the robot has a building on its right and ahead: beside the street it is
+  // about to leave, beyond the crossroads. Once round, the building on the new street's right.
+  AnchorManager m;
+  RouteContext route;
+  route.symbols.push_back({"LM1", "CrossRoads", FeatureClass::kColor, false, "AT", "LOC", 2, "P2", 0});
+  route.symbols.push_back({"LM2", "Building", FeatureClass::kTexture, false, "RIGHT", "LOC", 3, "P3", 1});
+  route.symbols.push_back({"LM3", "CrossRoads", FeatureClass::kColor, false, "AT", "LOC", 3, "P4", 1});
+  m.setRoute(route);
+  const Eigen::Vector3d old_face(0.55, 3.0, 0.4), new_face(-1.0, 2.55, 0.4), next_crossroads(-2.0, 2.0, 0.0);
+  double t = 0;
+  for (int k = 0; k < 3; ++k, t += 0.1) {  // at the crossroads, heading north
+    const Eigen::Isometry3d b = baseAt(0, 2, M_PI / 2);
+    m.update({percept("Building", FeatureClass::kTexture, false, old_face, 0.9)}, frameAt(t, 0, 2, M_PI / 2), &b);
+  }
+  EXPECT_EQ(m.forSymbol("LM2"), nullptr) << "the building beside the street being left is not the one the route names";
+  for (int k = 0; k < 6; ++k, t += 0.1) {  // turned, heading west
+    const Eigen::Isometry3d b = baseAt(0, 2, M_PI);
+    m.update({percept("Building", FeatureClass::kTexture, false, new_face, 0.9),
+              percept("CrossRoads", FeatureClass::kColor, false, next_crossroads, 0.9)},
+             frameAt(t, 0, 2, M_PI), &b);
+  }
+  EXPECT_EQ(m.street(), 1);
+  const Anchor* lm2 = m.forSymbol("LM2");
+  ASSERT_NE(lm2, nullptr);
+  EXPECT_LT((lm2->position - new_face).norm(), 0.05) << lm2->position.transpose();
+  EXPECT_EQ(m.forSymbol("LM1"), nullptr) << "a crossroads of the street left is not grounded by one on the new street";
+  const Anchor* lm3 = m.forSymbol("LM3");
+  ASSERT_NE(lm3, nullptr) << "the symbol of the street left does not hold up the new street's";
+  EXPECT_LT((lm3->position - next_crossroads).norm(), 0.05);
+}
+
+TEST(Anchoring, TheStartsLandmarkIsBesideTheStartNotTheNextOneAhead) {
+  // "$START(LEFT, Building)": the robot stands beside it (out of the cameras' field); the
+  // building 2 m ahead on the left is another one. A PASS's building ahead takes it.
+  AnchorManager m;
+  RouteContext route;
+  RouteSymbol start{"LM1", "Building", FeatureClass::kTexture, false, "LEFT", "LOC", 1, "P1", 0};
+  start.at_start = true;
+  route.symbols.push_back(start);
+  route.symbols.push_back({"LM2", "Building", FeatureClass::kTexture, false, "LEFT", "LOC", 2, "P2", 0});
+  m.setRoute(route);
+  const Eigen::Isometry3d b = baseAt(0, 0, 0);
+  m.update({percept("Building", FeatureClass::kTexture, false, {2.0, 0.55, 0.4}, 0.9)}, frameAt(0, 0, 0, 0), &b);
+  EXPECT_EQ(m.forSymbol("LM1"), nullptr);
+  ASSERT_NE(m.forSymbol("LM2"), nullptr);
+}
+
+TEST(Anchoring, SteppingAsideIsNoTurn) {
+  // The heading off the street's by more than turn_angle for a moment (round something on the
+  // street) is not a turn into another street.
+  AnchorManager m;
+  double t = 0;
+  for (double yaw : {0.0, 1.2, 1.2, 0.0, 0.0}) {
+    const Eigen::Isometry3d b = baseAt(t, 0, yaw);
+    m.update({}, frameAt(t, t, 0, yaw), &b);
+    t += 0.1;
+  }
+  EXPECT_EQ(m.street(), 0);
+}
+
 TEST(Anchoring, DefiniteLandmarkSeenInTwoPlacesIsReported) {
   AnchorManager m;
   m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2, -1, 0.5}, 0.95)}, still(0.0));

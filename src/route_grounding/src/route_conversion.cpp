@@ -76,8 +76,12 @@ landmark_anchoring::RouteContext anchoringRoute(const ril::SymbolicRoute& route,
       if (s.id == id) return true;
     return false;
   };
+  int street = 0;
   for (const ril::SymbolicAction& a : route.actions) {
     const std::vector<uint32_t> listed = listedLandmarks(a);
+    std::vector<std::pair<std::string, std::string>> relations;
+    for (int r = 0; r < a.relation_count; ++r) relations.emplace_back(std::string(a.relations[r].relation), std::string(a.relations[r].region));
+    if (landmark_anchoring::turnsIntoStreet(ril::toString(a.action), relations)) ++street;
     for (int r = 0; r < a.relation_count; ++r) {
       const ril::RelationTerm& t = a.relations[r];
       for (int l = 0; l < t.landmark_count; ++l) {
@@ -95,6 +99,8 @@ landmark_anchoring::RouteContext anchoringRoute(const ril::SymbolicRoute& route,
           s.region = std::string(t.region);
           s.relation = std::string(t.relation);
           s.segment = a.segment;
+          s.street = street;
+          s.at_start = a.command == ril::Command::kStart;
           s.place = placeOf(map, id);
           ctx.symbols.push_back(s);
         }

@@ -65,7 +65,7 @@ std::string describe(const footstep_planner::RouteAction& a) {
 
 std::string describe(const la::RouteSymbol& s) {
   return s.id + " " + s.name + " " + la::toString(s.feature_class) + (s.definite ? " definite " : " indefinite ") + s.region +
-         " " + s.relation + " " + std::to_string(s.segment) + " " + s.place;
+         " " + s.relation + " " + std::to_string(s.segment) + " " + s.place + " street " + std::to_string(s.street) + (s.at_start ? " at start" : "");
 }
 
 template <typename T>

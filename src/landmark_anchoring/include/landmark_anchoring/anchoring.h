@@ -39,7 +39,17 @@ struct RouteSymbol {
   std::string relation;  // LOC, TO, ...
   unsigned segment = 0;  // route segment of the action that names it
   std::string place;     // topological map place it is seen from ("P4"); "" unknown
+  // The street it is seen on: the number of the route's turns (turnsIntoStreet) up to and
+  // including the action that names it (a turn's own landmark, `$TURN(LEFT, INTO, Street)`, is
+  // on the new street); -1 unknown.
+  int street = -1;
+  bool at_start = false;  // the START's: beside where the robot stands when the route begins
 };
+
+// Whether a route action turns the robot into another street: CH_ORIENT to LEFT, RIGHT or
+// BACKWARD (`$TURN`, `$ROTATE`), a GO to the n-th LEFT/RIGHT (`$GO(2, RIGHT)`) or located LEFT
+// or RIGHT (`$GO(LEFT)`: turn into that street). `relations`: (relation, region) of each.
+bool turnsIntoStreet(const std::string& primitive, const std::vector<std::pair<std::string, std::string>>& relations);
 
 struct RouteContext {
   std::vector<RouteSymbol> symbols;  // route order
@@ -99,6 +109,14 @@ struct AnchoringOptions {
   double weak_choice = 0.25;      // a weak candidate grounds a definite symbol not recognised from this
   bool merge_same_frame = true;   // percepts of one indefinite landmark in one frame (an occluded patch) are merged
   double footprint_cell = 0.04;   // m: cells of a ground patch's footprint (its anchor stands at their centroid)
+  // The robot's street, from its heading: it has turned into another street when its heading
+  // is more than turn_angle (rad) off the street's, unless it comes back within turn_hold (s);
+  // the new street's heading is the old one turned by the nearest multiple of 90 degrees. The
+  // robot is on the new street once its heading is within turn_settle (rad) of that street's.
+  double turn_angle = 1.0;
+  double turn_hold = 2.0;
+  double turn_settle = 0.35;
+  double start_radius = 1.0;      // m: a START landmark lies this close to the start (along the street)
 };
 
 class AnchorManager {
@@ -118,6 +136,8 @@ class AnchorManager {
   const Anchor* find(int id) const;
   const Anchor* forSymbol(const std::string& symbol) const;
   std::vector<const Anchor*> named(const std::string& name) const;
+  // The streets the robot has walked: 0 on the start street, +1 at every turn into another.
+  int street() const { return street_; }
   const std::vector<AnchorReport>& reports() const { return reports_; }  // of the latest frame
   const std::vector<AnchorReport>& history() const { return history_; }  // of every frame
 
@@ -140,6 +160,7 @@ class AnchorManager {
  private:
   void associate(const std::vector<Percept>& percepts, double t);
   void ground(const std::vector<Percept>& weak, double t);
+  void trackStreet(double t);
   void report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence, const std::string& text);
   Anchor& create(const Percept& p, double t);
   void fuse(Anchor& a, const Percept& p, double t);
@@ -155,6 +176,14 @@ class AnchorManager {
   int next_id_ = 1;
   double time_ = 0;
   Eigen::Isometry3d robot_ = Eigen::Isometry3d::Identity();  // base in odom, latest frame
+  bool street_known_ = false;
+  Eigen::Vector3d start_ = Eigen::Vector3d::Zero();  // the robot's first position (odom)
+  int street_ = 0;
+  double street_heading_ = 0;     // rad, odom
+  double street_since_ = 0;       // s: when the robot began to turn into it
+  double turn_at_ = -1;           // s: the turn into the street, while it may yet be undone (-1: none)
+  double previous_heading_ = 0, previous_since_ = 0;  // the street before it
+  std::set<int> grounded_in_turn_;  // anchors given an (indefinite) symbol since
 };
 
 }  // namespace landmark_anchoring
