@@ -470,9 +470,11 @@ std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task)
   // landmark is, and walking on past a block's middle brings the next block's into view. Nor
   // in a block whose middle the robot never had ahead on this street (it started there,
   // mid-block): the route says the landmark is ahead.
+  // The block is the one the robot was in fallback_margin back: it is that far past its middle
+  // while it is in the second half of it, or no farther into the next one.
   const double block = measured_block_.value_or(options_.block_length);
   std::optional<double> behind, next;
-  blockAround(in, &behind, &next);
+  blockAround(in, line_.along(in.robot.x, in.robot.y) - options_.fallback_margin, &behind, &next);
   double mid;
   if (behind && next)
     mid = (*behind + *next) / 2;
@@ -484,20 +486,21 @@ std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task)
     return std::nullopt;
   if (!fallback_noted_ && line_.along(in.robot.x, in.robot.y) < mid + options_.fallback_margin) return std::nullopt;
   if (line_.along(street_start_.x, street_start_.y) > mid - options_.fallback_margin) return std::nullopt;
+  if (mid < walk_start_along_) return std::nullopt;  // a block walked before this walk began
   if (!fallback_noted_)
     note(task.landmark.name + " not recognised: falling back on the route's topology, midway between the crossroads");
   fallback_noted_ = true;
   return onLine(mid);
 }
 
-// The crossroads on the street line around the robot (along the line, m): the last one behind
-// it or under it (or the one it last stood at), and the first one ahead; either may be unknown.
-void RouteFollower::blockAround(const FollowerInput& in, std::optional<double>* behind, std::optional<double>* next) const {
-  const double here = line_.along(in.robot.x, in.robot.y);
+// The crossroads on the street line around the point `at` along it (m): the last one at or
+// before it (or the one the robot last stood at), and the first one after; either may be unknown.
+void RouteFollower::blockAround(const FollowerInput& in, double at, std::optional<double>* behind,
+                                std::optional<double>* next) const {
   const auto take = [&](double x, double y) {
     if (std::abs(line_.lateral(x, y)) > 0.75 * options_.street_width) return;
     const double a = line_.along(x, y);
-    if (a <= here + options_.at_crossroads) {
+    if (a <= at) {
       if (!*behind || a > **behind) *behind = a;
     } else if (!*next || a < **next) {
       *next = a;
@@ -651,7 +654,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   double walked_from = walk_start_along_;
   if (task.end == End::kLandmark) {
     std::optional<double> behind, next;
-    blockAround(in, &behind, &next);
+    blockAround(in, along, &behind, &next);
     if (behind) walked_from = std::max(walked_from, *behind);
   }
   if (along - walked_from > options_.walk_limit * block * task.count) {

@@ -171,7 +171,7 @@ class RouteFollower {
   std::vector<SeenLandmark> crossroadsAhead(const FollowerInput& in) const;
   const SeenLandmark* findLandmark(const FollowerInput& in, const Task& task) const;
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);
-  void blockAround(const FollowerInput& in, std::optional<double>* behind, std::optional<double>* next) const;
+  void blockAround(const FollowerInput& in, double at, std::optional<double>* behind, std::optional<double>* next) const;
   bool send(const Pose2& goal, FollowerOutput* out);
   bool reached(const FollowerInput& in, const Pose2& goal, bool with_yaw) const;
   bool resend(const FollowerInput& in, FollowerOutput* out);
