@@ -464,33 +464,53 @@ std::optional<Pose2> RouteFollower::walkEnd(const FollowerInput& in, Task& task)
     fallback_noted_ = false;
     return onLine(line_.along(l->x, l->y));
   }
-  // Not recognised (yet): the landmark faces the street between two crossroads, so expect
-  // it midway in the block the robot walks through; once the robot has walked past that place
-  // without seeing it, go back there. Not before: the route does not say in which block the
-  // landmark is, and walking on past a block's middle brings the next block's into view. Nor
-  // in a block whose middle the robot never had ahead on this street (it started there,
-  // mid-block): the route says the landmark is ahead.
-  // The block is the one the robot was in fallback_margin back: it is that far past its middle
-  // while it is in the second half of it, or no farther into the next one.
-  const double block = measured_block_.value_or(options_.block_length);
-  std::optional<double> behind, next;
-  blockAround(in, line_.along(in.robot.x, in.robot.y) - options_.fallback_margin, &behind, &next);
-  double mid;
-  if (behind && next)
-    mid = (*behind + *next) / 2;
-  else if (next)
-    mid = *next - block / 2;
-  else if (behind)
-    mid = *behind + block / 2;
-  else
-    return std::nullopt;
-  if (!fallback_noted_ && line_.along(in.robot.x, in.robot.y) < mid + options_.fallback_margin) return std::nullopt;
-  if (line_.along(street_start_.x, street_start_.y) > mid - options_.fallback_margin) return std::nullopt;
-  if (mid < walk_start_along_) return std::nullopt;  // a block walked before this walk began
+  // Not recognised (yet). The landmark faces the street between two crossroads, ahead of the
+  // walk, and the cameras see about a block ahead: walking on brings each block's middle into
+  // view before the robot gets there, so a landmark not seen yet is further on, however many
+  // blocks the route leaves out. Only the first block of a street the robot turned into at a
+  // crossroads was never in view (from the crossroads the cameras do not reach so far to the
+  // side): once the street has ended (or the walk goes too far) without the landmark, it was
+  // there, so go back to its middle.
+  if (!fallback_noted_ && !streetEnded(in) && !walkedTooFar(in, task)) return std::nullopt;
+  const std::optional<double> mid = blindBlockMiddle(in);
+  if (!mid) return std::nullopt;
   if (!fallback_noted_)
-    note(task.landmark.name + " not recognised: falling back on the route's topology, midway between the crossroads");
+    note(task.landmark.name + " not recognised: falling back on the route's topology, midway in the first block of the street");
   fallback_noted_ = true;
-  return onLine(mid);
+  return onLine(*mid);
+}
+
+// The middle of the first block of the street, along the street line, if the robot turned into
+// it at a crossroads where this walk began.
+std::optional<double> RouteFollower::blindBlockMiddle(const FollowerInput& in) const {
+  if (!street_entry_) return std::nullopt;
+  const double entry = line_.along(street_entry_->x, street_entry_->y);
+  if (entry < walk_start_along_ - options_.at_crossroads) return std::nullopt;  // a block walked before this walk
+  std::optional<double> behind, next;
+  blockAround(in, entry + options_.at_crossroads, &behind, &next);
+  return next ? (entry + *next) / 2 : entry + measured_block_.value_or(options_.block_length) / 2;
+}
+
+// Whether the robot has walked fallback_margin past the street's last crossroads: one behind it
+// and none ahead on the street line.
+bool RouteFollower::streetEnded(const FollowerInput& in) const {
+  const double here = line_.along(in.robot.x, in.robot.y);
+  std::optional<double> behind, next;
+  blockAround(in, here, &behind, &next);
+  return behind && !next && here > *behind + options_.fallback_margin;
+}
+
+// Whether the walk has gone walk_limit blocks (to its n-th crossroads) without its end: lost. A
+// walk to a landmark goes on over the crossroads it meets: its blocks count from the last one.
+bool RouteFollower::walkedTooFar(const FollowerInput& in, const Task& task) const {
+  const double along = line_.along(in.robot.x, in.robot.y);
+  double walked_from = walk_start_along_;
+  if (task.end == End::kLandmark) {
+    std::optional<double> behind, next;
+    blockAround(in, along, &behind, &next);
+    if (behind) walked_from = std::max(walked_from, *behind);
+  }
+  return along - walked_from > options_.walk_limit * measured_block_.value_or(options_.block_length) * task.count;
 }
 
 // The crossroads on the street line around the point `at` along it (m): the last one at or
@@ -540,7 +560,6 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   if (!started_) {
     started_ = true;
     line_ = {in.robot.x, in.robot.y, std::cos(in.robot.yaw), std::sin(in.robot.yaw)};
-    street_start_ = in.robot;
     for (const std::string& p : plan()) note("plan: " + p);
   }
   if (in.fallen) {
@@ -582,7 +601,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
       const Pose2 centre = at_crossroads ? *last_crossroads_ : in.robot;
       const double c = std::cos(task.turn), s = std::sin(task.turn);
       line_ = {centre.x, centre.y, c * line_.ux - s * line_.uy, s * line_.ux + c * line_.uy};
-      street_start_ = centre;
+      street_entry_ = at_crossroads ? std::optional<Pose2>(centre) : std::nullopt;
       send({centre.x, centre.y, line_.heading()}, &out);
       sent_is_end_ = true;
       state_ = plan()[current_];
@@ -649,15 +668,7 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   // No end in sight: a goal ahead on the street line, renewed before the robot gets there;
   // but not for ever (past the city's last crossroads, say).
   const double along = line_.along(in.robot.x, in.robot.y);
-  const double block = measured_block_.value_or(options_.block_length);
-  // A walk to a landmark goes on over the crossroads it meets: not for ever past the last one.
-  double walked_from = walk_start_along_;
-  if (task.end == End::kLandmark) {
-    std::optional<double> behind, next;
-    blockAround(in, along, &behind, &next);
-    if (behind) walked_from = std::max(walked_from, *behind);
-  }
-  if (along - walked_from > options_.walk_limit * block * task.count) {
+  if (walkedTooFar(in, task)) {
     finish(&out, false, "lost: " + plan()[current_] + format(": its end not found after %.1f m, at (%.2f, %.2f)",
                                                              along - walk_start_along_, in.robot.x, in.robot.y));
     return out;

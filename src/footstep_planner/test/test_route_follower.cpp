@@ -229,6 +229,8 @@ TEST(RouteFollower, TakesTheSecondRightAndWalksOnToTheDestination) {
 }
 
 TEST(RouteFollower, UnrecognisedDestinationFallsBackOnTheBlock) {
+  // Turned right at I(3,1), the station never recognised: it was in the first block, which the
+  // robot never had in view; the robot walks on to the end of x=3 (I(3,0)) and back.
   const Walk run = walk(interpret(readFile(FIG2_RIL)), {0.0, 0.5 * kPitch, M_PI / 2}, "RailwayStation");
   ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
   expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
@@ -341,6 +343,28 @@ TEST(RouteFollower, AnEndLandmarkInTheNextBlockIsNotTakenForTheFirstBlocksMiddle
   ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
   EXPECT_NEAR(run.end.y, kPitch, 0.15);
   EXPECT_LE(std::abs(run.end.x - 1.5 * kPitch), 0.25 * kPitch) << joined(run.log);
+}
+
+TEST(RouteFollower, AnEndLandmarkBeyondTheCamerasReachAfterATurnIsWalkedTo) {
+  // Turned right at I(0,1) into y=1, the Parking three blocks on, seen from 1.9 m only: unseen
+  // in the first block (nor in the second), it lies further on, not in the first block.
+  const Walk run = walk(interpret("$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n$GO()\n"
+                                  "$STOP(LEFT, Parking)\n"),
+                        {0.0, 0.5 * kPitch, M_PI / 2}, "", 1, 0, 0, 1.9);
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  EXPECT_NEAR(run.end.y, kPitch, 0.15);
+  EXPECT_LE(std::abs(run.end.x - 2.5 * kPitch), 0.25 * kPitch) << joined(run.log);
+  EXPECT_EQ(joined(run.log).find("not recognised"), std::string::npos) << joined(run.log);
+}
+
+TEST(RouteFollower, AnUnrecognisedEndLandmarkOfAStreetWalkedStraightOnIsNotGuessed) {
+  // From the Karstadt heading east the robot had every block of y=1 in view: a Parking never
+  // recognised is in none of them it can tell, and the walk stops lost, not in some block.
+  const Walk run = walk(interpret("$START(RIGHT, KarStadt)\n$GO(TO, Parking)\n$STOP(LEFT, Parking)\n"),
+                        {0.5 * kPitch, kPitch, 0.0}, "Parking");
+  ASSERT_TRUE(run.finished);
+  EXPECT_FALSE(run.success) << joined(run.log);
+  EXPECT_NE(run.reason.find("lost"), std::string::npos) << run.reason;
 }
 
 TEST(RouteFollower, KeepsToTheMiddleOfTheStreet) {

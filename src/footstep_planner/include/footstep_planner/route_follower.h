@@ -61,7 +61,7 @@ struct FollowerOptions {
   double block_length = 2.0;      // m: crossroads spacing assumed until two have been seen
   double at_crossroads = 0.35;    // m: a crossroads this close is the one the robot stands at
   double across_beyond = 0.25;    // m: CROSS ends this far beyond the crossroads' far edge
-  double fallback_margin = 0.5;   // m: landmark not seen when this far past where it should be: fall back
+  double fallback_margin = 0.5;   // m: a landmark not seen when the robot is this far past the street's last crossroads: fall back
   double segment_timeout = 240;   // s (sim): a segment not done by then: lost
   double walk_limit = 1.5;        // a walk (to the n-th crossroads) longer than this times (n) blocks: lost
   // Keeping to the middle of the street: building fronts on both sides in the obstacle grid,
@@ -172,6 +172,9 @@ class RouteFollower {
   const SeenLandmark* findLandmark(const FollowerInput& in, const Task& task) const;
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);
   void blockAround(const FollowerInput& in, double at, std::optional<double>* behind, std::optional<double>* next) const;
+  std::optional<double> blindBlockMiddle(const FollowerInput& in) const;
+  bool streetEnded(const FollowerInput& in) const;
+  bool walkedTooFar(const FollowerInput& in, const Task& task) const;
   bool send(const Pose2& goal, FollowerOutput* out);
   bool reached(const FollowerInput& in, const Pose2& goal, bool with_yaw) const;
   bool resend(const FollowerInput& in, FollowerOutput* out);
@@ -191,7 +194,7 @@ class RouteFollower {
   double walk_start_along_ = 0;
   bool start_at_crossroads_ = false;  // the task began with the robot at last_crossroads_
   std::optional<Pose2> crossing_;     // the crossroads a CROSS walk crosses (on the street line)
-  Pose2 street_start_;                // where the robot began walking this street (the start, a turn)
+  std::optional<Pose2> street_entry_;  // the crossroads where the robot turned into this street, if at one
   Line line_;
   std::optional<Pose2> sent_;       // the last goal sent
   bool sent_is_end_ = false;        // it is the task's end (not a walking goal on the way)
