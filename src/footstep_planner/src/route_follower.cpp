@@ -414,8 +414,10 @@ bool RouteFollower::centreOnCrossroads(const FollowerInput& in) {
 
 // The goal moved sideways, as little as it takes, to where the obstacle grid has nothing within
 // ~goal_clearance of it (the planner finds no stance otherwise): the walking goals ahead of a
-// line a little off the middle, or beside an obstacle on the street.
-Pose2 RouteFollower::clearOf(const FollowerInput& in, const Pose2& goal) const {
+// line a little off the middle, or beside an obstacle on the street. A goal whose place along
+// the street the route leaves open may also move on by up to `slide` (m) if no place beside it
+// is free: past an obstacle too wide to stand beside.
+Pose2 RouteFollower::clearOf(const FollowerInput& in, const Pose2& goal, double slide) const {
   const OccupancyGrid* g = in.obstacles;
   if (!g || g->width == 0) return goal;
   const double r = options_.goal_clearance;
@@ -428,13 +430,14 @@ Pose2 RouteFollower::clearOf(const FollowerInput& in, const Pose2& goal) const {
       }
     return true;
   };
-  const double nx = -std::sin(goal.yaw), ny = std::cos(goal.yaw);  // left of the goal's heading
-  for (double d = 0; d <= options_.goal_sidestep + 1e-9; d += 0.05)
-    for (const double side : {1.0, -1.0}) {
-      const double x = goal.x + side * d * nx, y = goal.y + side * d * ny;
-      if (free(x, y)) return {x, y, goal.yaw};
-      if (d == 0) break;
-    }
+  const double ux = std::cos(goal.yaw), uy = std::sin(goal.yaw);  // ahead, and (-uy, ux) its left
+  for (double on = 0; on <= slide + 1e-9; on += 0.05)
+    for (double d = 0; d <= options_.goal_sidestep + 1e-9; d += 0.05)
+      for (const double side : {1.0, -1.0}) {
+        const double x = goal.x + on * ux - side * d * uy, y = goal.y + on * uy + side * d * ux;
+        if (free(x, y)) return {x, y, goal.yaw};
+        if (d == 0) break;
+      }
   return goal;
 }
 
@@ -621,7 +624,9 @@ FollowerOutput RouteFollower::update(const FollowerInput& in) {
   checkViews(in, task.views);
   const std::optional<Pose2> end = walkEnd(in, task);
   if (end) {
-    if (send(clearOf(in, *end), &out) || !sent_is_end_) state_ = plan()[current_] + ": end in sight";
+    // A crossing ends anywhere beyond the crossroads: the walk goes on from there.
+    const double slide = task.end == End::kAcross ? options_.lookahead : 0.0;
+    if (send(clearOf(in, *end, slide), &out) || !sent_is_end_) state_ = plan()[current_] + ": end in sight";
     sent_is_end_ = true;
     if (reached(in, *sent_, false) || (in.standing && !out.goal && !resend(in, &out))) {
       if (task.end == End::kCrossroads || task.end == End::kAcross) {

@@ -460,6 +460,32 @@ TEST(RouteFollower, WalkingGoalsStepAsideFromWhatTheGridShows) {
   EXPECT_NEAR(out.goal->yaw, 0.0, 1e-9);
 }
 
+TEST(RouteFollower, ACrossingsEndOnABoxMovesOnPastIt) {
+  // A crossroads 1 m ahead: the crossing ends 0.65 m beyond it, on a box (x 1.5..1.8) with no
+  // room beside it within the fronts (|y| >= 0.45). The crossing may end anywhere beyond the
+  // crossroads: past the box, 0.2 m clear of it. A walk's end at a crossroads does not move on.
+  OccupancyGrid grid(300, 200, 0.02, -1.0, -2.0);
+  for (int iy = 0; iy < grid.height; ++iy)
+    for (int ix = 0; ix < grid.width; ++ix) {
+      const double x = grid.cellCentreX(ix), y = grid.cellCentreY(iy);
+      if ((x > 1.5 && x < 1.8 && std::abs(y) < 0.1) || std::abs(y) >= 0.45) grid.at(ix, iy) = OccupancyGrid::kOccupied;
+    }
+  const auto endGoal = [&](const std::string& route, double crossroads_x) {
+    RouteFollower follower(interpret(route));
+    FollowerInput in;
+    in.obstacles = &grid;
+    in.landmarks = {{7, "", "CrossRoads", false, crossroads_x, 0.0, 0.9}};
+    return follower.update(in).goal;
+  };
+  const std::optional<Pose2> crossing = endGoal("$CROSS(CrossRoads)\n$BE(AT, CrossRoads)\n", 1.0);
+  ASSERT_TRUE(crossing);
+  EXPECT_GT(crossing->x, 1.8);
+  EXPECT_LE(crossing->x, 1.8 + 0.2 + 0.05);
+  const std::optional<Pose2> at_crossroads = endGoal("$GO(FORWARD, CrossRoads)\n", 1.65);
+  ASSERT_TRUE(at_crossroads);
+  EXPECT_NEAR(at_crossroads->x, 1.65, 1e-9);
+}
+
 TEST(RouteFollower, AWalkThatFindsNoCrossroadsStopsLost) {
   // No crossroads is ever seen: the walk to the first one would go on for ever.
   const Walk run = walk(interpret("$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n"), {0.0, 0.5 * kPitch, M_PI / 2},

@@ -167,7 +167,7 @@ class RouteFollower {
   bool centreOnFronts(const FollowerInput& in);
   bool centreOnCrossroads(const FollowerInput& in);
   void shiftLine(double left);  // m, left positive
-  Pose2 clearOf(const FollowerInput& in, const Pose2& goal) const;
+  Pose2 clearOf(const FollowerInput& in, const Pose2& goal, double slide = 0) const;
   std::vector<SeenLandmark> crossroadsAhead(const FollowerInput& in) const;
   const SeenLandmark* findLandmark(const FollowerInput& in, const Task& task) const;
   std::optional<Pose2> walkEnd(const FollowerInput& in, Task& task);
