@@ -35,9 +35,10 @@ Polygon rectangle(const Eigen::Vector3d& c, const Eigen::Vector3d& a, const Eige
   return {c - a - b, c + a - b, c + a + b, c - a + b};
 }
 
-bool pointInField(const Eigen::Vector3d& q, const Eigen::Isometry3d& camera, double hfov, double vfov) {
-  const Eigen::Vector3d c = camera.inverse() * q;
-  return c.z() > 0 && std::abs(c.x()) <= c.z() * std::tan(hfov / 2) && std::abs(c.y()) <= c.z() * std::tan(vfov / 2);
+// Whether q (world) lies in the field whose half-angles have these tangents.
+bool pointInField(const Eigen::Vector3d& q, const Eigen::Isometry3d& camera_from_world, double tan_h, double tan_v) {
+  const Eigen::Vector3d c = camera_from_world * q;
+  return c.z() > 0 && std::abs(c.x()) <= c.z() * tan_h && std::abs(c.y()) <= c.z() * tan_v;
 }
 
 // The knoxel the recogniser measures on a clear view of a landmark of `model`, of which `share`
@@ -104,7 +105,7 @@ bool facesItsStreet(const Landmark& l, const Eigen::Vector3d& c, const Eigen::Ve
 PerceptionStandIn::PerceptionStandIn(const WorldModel& world, const la::ModelLibrary& models, StandInOptions options)
     : options_(options) {
   for (const ode_humanoid_sim::WorldBox& b : world.staticBoxes())
-    if (b.bounds().max().z() > kGroundTop) occluders_.push_back({b.pose, b.size / 2, b.model});
+    if (b.bounds().max().z() > kGroundTop) occluders_.push_back({b.pose.inverse(), b.size / 2, b.model, b.pose.translation(), b.size.norm() / 2});
   for (const Landmark& l : world.landmarks()) {
     const la::AppearanceModel* model = models.find(l.name);
     if (!model) throw std::invalid_argument("no appearance model of landmark " + l.name + " (model " + l.model + ")");
@@ -152,9 +153,11 @@ bool PerceptionStandIn::occluded(const Eigen::Vector3d& from, const Eigen::Vecto
   const double length = (to - from).norm();
   if (length <= kRayMargin) return false;
   const double t_end = 1.0 - kRayMargin / length;
+  const Eigen::Vector3d ray = (to - from) / length;
   for (const Occluder& o : occluders_) {
-    if (o.model == own) continue;
-    const Eigen::Vector3d a = o.world_from_box.inverse() * from, b = o.world_from_box.inverse() * to;
+    const double t = std::clamp((o.centre - from).dot(ray), 0.0, length);
+    if ((from + t * ray - o.centre).squaredNorm() > o.radius * o.radius || o.model == own) continue;
+    const Eigen::Vector3d a = o.box_from_world * from, b = o.box_from_world * to;
     const Eigen::Vector3d d = b - a;
     double lo = 0, hi = t_end;  // slab test of the segment a + t d, t in [0, t_end]
     for (int i = 0; i < 3 && lo <= hi; ++i) {
@@ -189,14 +192,16 @@ bool PerceptionStandIn::sight(const Target& t, const Eigen::Isometry3d& camera, 
   if ((eye - t.centre).dot(t.normal) <= 0) return false;  // its back, or under it
   const double range = options_.figures[size_t(t.model->feature_class)].range;
   if ((eye - t.centre).norm() - (t.corners[0] - t.centre).norm() > range) return false;  // all of it too far
+  const Eigen::Isometry3d camera_from_world = camera.inverse();
+  const double tan_h = std::tan(options_.hfov / 2), tan_v = std::tan(options_.vfov / 2);
   const auto seen = [&](const Eigen::Vector3d& q) {
-    return pointInField(q, camera, options_.hfov, options_.vfov) && !occluded(eye, q, t.landmark->model);
+    return pointInField(q, camera_from_world, tan_h, tan_v) && !occluded(eye, q, t.landmark->model);
   };
   Sighting s;
   s.landmark = t.landmark;
   s.normal = t.normal;
   s.truncated = false;
-  for (const Eigen::Vector3d& q : t.corners) s.truncated |= !pointInField(q, camera, options_.hfov, options_.vfov);
+  for (const Eigen::Vector3d& q : t.corners) s.truncated |= !pointInField(q, camera_from_world, tan_h, tan_v);
   if (t.kind == Target::Kind::kFacade) {
     s.point = t.centre;  // the logo's or the silhouette's centre: it must be in view
     if (!seen(s.point)) return false;

@@ -101,9 +101,11 @@ class PerceptionStandIn {
     Eigen::Vector3d cell_a = Eigen::Vector3d::Zero(), cell_b = Eigen::Vector3d::Zero();  // a cell's half-axes
   };
   struct Occluder {
-    Eigen::Isometry3d world_from_box;
+    Eigen::Isometry3d box_from_world;
     Eigen::Vector3d half;
     std::string model;
+    Eigen::Vector3d centre;  // world: a ray farther than `radius` from it misses the box
+    double radius = 0;
   };
 
   void addLandmark(const ode_humanoid_sim::WorldModel& world, const ode_humanoid_sim::Landmark& l,
