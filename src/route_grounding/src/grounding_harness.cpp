@@ -115,16 +115,36 @@ OccupancyGrid GroundingHarness::obstacleGrid(const Eigen::Isometry3d& odom_from_
   return grid;
 }
 
-// The robot one frame on towards `goal`: `step` m along the straight line, facing along it (at
-// once there if step is 0 or it is that close, then with the goal's heading). True once there.
+// The robot one frame on towards `goal`: `step` m along the straight line, facing along it, and
+// once there `step` rad a frame on the spot to the goal's heading (at once if step is 0). True
+// once there.
 bool GroundingHarness::stepTowards(const Pose2& goal, double step, Pose2* robot) {
   const double dx = goal.x - robot->x, dy = goal.y - robot->y, d = std::hypot(dx, dy);
-  if (step <= 0 || d <= step) {
-    *robot = goal;
-    return true;
+  if (step > 0 && d > step) {
+    *robot = {robot->x + step * dx / d, robot->y + step * dy / d, std::atan2(dy, dx)};
+    return false;
   }
-  *robot = {robot->x + step * dx / d, robot->y + step * dy / d, std::atan2(dy, dx)};
-  return false;
+  const double turn = wrap(goal.yaw - robot->yaw);
+  if (step > 0 && std::abs(turn) > step) {
+    *robot = {goal.x, goal.y, wrap(robot->yaw + std::copysign(step, turn))};
+    return false;
+  }
+  *robot = goal;
+  return true;
+}
+
+// The robot's base on its way from `from` to `goal`, every teleport_sight m: facing the way, then
+// turning on the spot to the goal's heading (every teleport_sight rad); neither end.
+std::vector<Eigen::Isometry3d> GroundingHarness::wayViews(const Pose2& from, const Pose2& goal) const {
+  std::vector<Eigen::Isometry3d> out;
+  const double step = options_.teleport_sight, d = std::hypot(goal.x - from.x, goal.y - from.y);
+  const double way = d > step ? std::atan2(goal.y - from.y, goal.x - from.x) : from.yaw;
+  for (double s = step; s < d; s += step)
+    out.push_back(isometry(from.x + s * (goal.x - from.x) / d, from.y + s * (goal.y - from.y) / d, way));
+  const double turn = wrap(goal.yaw - way);
+  for (double t = step; t < std::abs(turn); t += step)
+    out.push_back(isometry(goal.x, goal.y, way + std::copysign(t, turn)));
+  return out;
 }
 
 // The planner's first check: a stance for the feet at the goal, clear of every obstacle.
@@ -185,6 +205,14 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
         walking_to = step.goal;
       else
         planner_failed = true;
+    }
+    if (walking_to && options_.walk_step <= 0 && options_.teleport_sight > 0) {
+      // Teleported: anchoring sees the way as the walking robot would, the follower only the goal.
+      for (const Eigen::Isometry3d& view : wayViews(robot, *walking_to)) {
+        frame.time += options_.frame_period / 100;
+        frame.left_in_odom = view * camera_on_base;
+        anchors.update(perception_.perceive(world_from_odom * frame.left_in_odom, odom_from_world, rng), frame, &view);
+      }
     }
     if (walking_to && stepTowards(*walking_to, options_.walk_step, &robot)) walking_to.reset();
     out.finished = step.finished;

@@ -4,9 +4,11 @@
 // ROS nodes give it to them (route_conversion.h); they run frame by frame at 10 Hz of sim
 // time. The robot is at each goal the follower gives by the next frame, standing (teleport;
 // exact odometry: odom is the world seen from the start pose), unless the goal has no free
-// stance, which the planner would refuse. With HarnessOptions::walk_step it walks there
-// instead, straight, that far a frame, so that perception sees the way (the real robot does). PerceptionStandIn reports what recognition would
-// see. Arrival is judged by shared/CITY.md's rule against the generator's Destination.
+// stance, which the planner would refuse; anchoring sees the way there as the walking robot
+// would (HarnessOptions::teleport_sight). With HarnessOptions::walk_step it walks there
+// instead, straight, that far a frame, and turns on the spot, so that the follower acts on
+// every view of the way too (the real robot does). PerceptionStandIn reports what recognition
+// would see. Arrival is judged by shared/CITY.md's rule against the generator's Destination.
 #pragma once
 
 #include <optional>
@@ -24,7 +26,10 @@ namespace route_grounding {
 
 struct HarnessOptions {
   double frame_period = 0.1;  // s of sim time: the cameras' 10 Hz
-  double walk_step = 0;       // m a frame towards the goal, facing the way; 0: teleport
+  double walk_step = 0;       // m a frame towards the goal, facing the way, then rad a frame turning on the spot; 0: teleport
+  // Teleporting, anchoring still sees the way, every this many m (and rad, turning on the spot at
+  // the goal), as the walking robot would: what lies between two goals is not skipped. 0: not.
+  double teleport_sight = 0.3;
   double time_limit = 600;    // s of sim time: a route not finished by then fails
   // The left camera on the robot (base_link, its heading x): the humanoid's eyes (URDF).
   Eigen::Vector3d eye = Eigen::Vector3d(0.055, 0.035, 0.534);
@@ -79,6 +84,7 @@ class GroundingHarness {
   footstep_planner::OccupancyGrid obstacleGrid(const Eigen::Isometry3d& odom_from_world) const;
   bool stanceFree(const footstep_planner::OccupancyGrid& grid, const footstep_planner::Pose2& goal) const;
   static bool stepTowards(const footstep_planner::Pose2& goal, double step, footstep_planner::Pose2* robot);
+  std::vector<Eigen::Isometry3d> wayViews(const footstep_planner::Pose2& from, const footstep_planner::Pose2& goal) const;
 
   const ode_humanoid_sim::WorldModel& world_;
   const ril_interpreter::Interpreter& interpreter_;
