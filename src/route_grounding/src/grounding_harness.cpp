@@ -133,6 +133,13 @@ bool GroundingHarness::stepTowards(const Pose2& goal, double step, Pose2* robot)
   return true;
 }
 
+// The sim time the humanoid takes from `from` to `to` (walking, then turning on the spot), at
+// least a frame's.
+double GroundingHarness::motionTime(const Pose2& from, const Pose2& to) const {
+  const double walk = std::hypot(to.x - from.x, to.y - from.y) / options_.walk_speed;
+  return std::max(options_.frame_period, walk + std::abs(wrap(to.yaw - from.yaw)) / options_.turn_speed);
+}
+
 // The robot's base on its way from `from` to `goal`, every teleport_sight m: facing the way, then
 // turning on the spot to the goal's heading (every teleport_sight rad); neither end.
 std::vector<Eigen::Isometry3d> GroundingHarness::wayViews(const Pose2& from, const Pose2& goal) const {
@@ -181,11 +188,11 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
   Pose2 robot;  // odom: the start pose is its origin
   std::optional<Pose2> walking_to;  // the goal under way (walk_step > 0)
   bool planner_failed = false;
-  const int frames = int(std::ceil(options_.time_limit / options_.frame_period));
-  for (out.frames = 0; out.frames < frames && !out.finished; ++out.frames) {
+  double time = 0;  // s of sim time
+  for (out.frames = 0; time < options_.time_limit && !out.finished; ++out.frames) {
     const Eigen::Isometry3d base = isometry(robot.x, robot.y, robot.yaw);
     la::StereoFrame frame;
-    frame.time = out.frames * options_.frame_period;
+    frame.time = time;
     frame.left_in_odom = base * camera_on_base;
     anchors.update(perception_.perceive(world_from_odom * frame.left_in_odom, odom_from_world, rng), frame, &base);
 
@@ -206,15 +213,17 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
       else
         planner_failed = true;
     }
-    if (walking_to && options_.walk_step <= 0 && options_.teleport_sight > 0) {
-      // Teleported: anchoring sees the way as the walking robot would, the follower only the goal.
-      for (const Eigen::Isometry3d& view : wayViews(robot, *walking_to)) {
-        frame.time += options_.frame_period / 100;
-        frame.left_in_odom = view * camera_on_base;
-        anchors.update(perception_.perceive(world_from_odom * frame.left_in_odom, odom_from_world, rng), frame, &view);
-      }
-    }
+    const Pose2 from = robot;
+    std::vector<Eigen::Isometry3d> way;  // teleported: anchoring sees the way, the follower only the goal
+    if (walking_to && options_.walk_step <= 0 && options_.teleport_sight > 0) way = wayViews(robot, *walking_to);
     if (walking_to && stepTowards(*walking_to, options_.walk_step, &robot)) walking_to.reset();
+    const double took = motionTime(from, robot);
+    for (size_t k = 0; k < way.size(); ++k) {
+      frame.time = time + took * double(k + 1) / double(way.size() + 1);
+      frame.left_in_odom = way[k] * camera_on_base;
+      anchors.update(perception_.perceive(world_from_odom * frame.left_in_odom, odom_from_world, rng), frame, &way[k]);
+    }
+    time += took;
     out.finished = step.finished;
     out.follower_success = step.success;
     out.reason = step.reason;

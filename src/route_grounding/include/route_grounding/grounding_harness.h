@@ -25,12 +25,17 @@
 namespace route_grounding {
 
 struct HarnessOptions {
-  double frame_period = 0.1;  // s of sim time: the cameras' 10 Hz
+  double frame_period = 0.1;  // s of sim time: the cameras' 10 Hz, a frame in which the robot stands
+  // The humanoid's pace: a frame in which the robot moves lasts as long as the humanoid takes
+  // for that motion, so that the times anchoring and the follower go by (an anchor lost after
+  // 1 s unseen, a turn held for 2 s) are the real robot's, not those of a robot 25 times as fast.
+  double walk_speed = 0.12;   // m/s
+  double turn_speed = 0.5;    // rad/s
   double walk_step = 0;       // m a frame towards the goal, facing the way, then rad a frame turning on the spot; 0: teleport
   // Teleporting, anchoring still sees the way, every this many m (and rad, turning on the spot at
   // the goal), as the walking robot would: what lies between two goals is not skipped. 0: not.
   double teleport_sight = 0.3;
-  double time_limit = 600;    // s of sim time: a route not finished by then fails
+  double time_limit = 1800;   // s of sim time: a route not finished by then fails
   // The left camera on the robot (base_link, its heading x): the humanoid's eyes (URDF).
   Eigen::Vector3d eye = Eigen::Vector3d(0.055, 0.035, 0.534);
   double grid_resolution = 0.05;  // m: the obstacle grid the follower gets (every box of the world)
@@ -85,6 +90,7 @@ class GroundingHarness {
   bool stanceFree(const footstep_planner::OccupancyGrid& grid, const footstep_planner::Pose2& goal) const;
   static bool stepTowards(const footstep_planner::Pose2& goal, double step, footstep_planner::Pose2* robot);
   std::vector<Eigen::Isometry3d> wayViews(const footstep_planner::Pose2& from, const footstep_planner::Pose2& goal) const;
+  double motionTime(const footstep_planner::Pose2& from, const footstep_planner::Pose2& to) const;
 
   const ode_humanoid_sim::WorldModel& world_;
   const ril_interpreter::Interpreter& interpreter_;
