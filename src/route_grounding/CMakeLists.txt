@@ -68,4 +68,10 @@ if(CATKIN_ENABLE_TESTING)
     ANCHORING_MODELS="${ANCHORING_MODELS}"
     FIG2_RIL="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.ril"
     FIG2_EN="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.en")
+
+  # Issue 16's bar: 99 % of generated routes arrive (1300 routes walked; well under a minute).
+  catkin_add_gtest(grounding_arrival_test test/test_arrival.cpp TIMEOUT 300)
+  target_link_libraries(grounding_arrival_test route_grounding_harness gtest_main)
+  target_compile_definitions(grounding_arrival_test PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
+    ANCHORING_MODELS="${ANCHORING_MODELS}")
 endif()

@@ -252,8 +252,7 @@ TEST(GroundingHarness, RunsAreDeterministicAndReported) {
     EXPECT_EQ(a.arrived, a.failure.empty());
     arrived += a.arrived;
   }
-  // The arrival itself is the benchmark's (grounding_bench), not a bar of this test: the
-  // follower's fixes of issue 16 come next.
+  // The arrival itself is grounding_arrival_test's bar.
   std::cout << arrived << " of 40 generated routes arrived\n";
 }
 
