@@ -177,7 +177,8 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
     out.reason = out.failure = refusal(route);
     return out;
   }
-  footstep_planner::RouteFollower follower(followerRoute(route, interpreter_.lexicon()), options_.follower);
+  out.actions = followerRoute(route, interpreter_.lexicon());
+  footstep_planner::RouteFollower follower(out.actions, options_.follower);
   la::AnchorManager anchors(options_.anchoring);
   anchors.setRoute(anchoringRoute(route, interpreter_.lexicon()));
   const Eigen::Isometry3d world_from_odom = isometry(start.x, start.y, start.yaw);

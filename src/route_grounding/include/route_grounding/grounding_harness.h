@@ -64,6 +64,7 @@ struct RunOutcome {
   std::string state;        // the follower's task when it ended
   Pose2D end;               // world
   std::optional<Pose2D> last_goal;  // world
+  std::vector<footstep_planner::RouteAction> actions;  // the route as the follower got it
   std::vector<std::string> log;     // the follower's
   std::vector<footstep_planner::ViewOutcome> views;  // the route's expectations (START, PASS, PAST)
   // Every anchor at the end: "anchor 3 CrossRoads LM5 at (2.01, 3.98) TRACKED", world frame.
