@@ -67,7 +67,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(grounding_harness_test PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
     ANCHORING_MODELS="${ANCHORING_MODELS}"
     FIG2_RIL="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.ril"
-    FIG2_EN="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.en")
+    FIG2_EN="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/routes/fig2_townhall_to_railway.en"
+    REPO_ROOT="${CMAKE_CURRENT_SOURCE_DIR}/../.." ROUTE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../tests/data/routes")
 
   # Issue 16's bar: 99 % of generated routes arrive (1300 routes walked; well under a minute).
   catkin_add_gtest(grounding_arrival_test test/test_arrival.cpp TIMEOUT 300)

@@ -2,9 +2,14 @@
 // against ril_msgs and the nodes' functions); the perception stand-in's geometry (a landmark in
 // range and in view is seen, outside the field or behind a building it is not) and its
 // percepts anchor as the recogniser's do; arrival is judged by CITY.md's rule; the paper's
-// Fig. 2 route, in RIL and in English, arrives from the Fig. 2 start; runs are deterministic.
+// Fig. 2 route, in RIL and in English, arrives from the Fig. 2 start, and so do the routes of
+// the route rostests; runs are deterministic.
 #include <gtest/gtest.h>
 
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -233,6 +238,53 @@ TEST(GroundingHarness, Fig2ArrivesWalking) {
   // 8 m of streets at 0.3 m a frame: more frames than the teleport's, each goal walked to.
   EXPECT_GT(o.frames, 27);
   EXPECT_GT(o.frames, harness().run(readFile(FIG2_RIL), kFig2Start, fig2Destination(), 1).frames);
+}
+
+// The destination of a route test's metadata (tests/data/routes/README.md): the street segment
+// between two crossroads "I(i,j)", at the landmark's facade, on the side it names.
+Destination destinationOf(const YAML::Node& d) {
+  const auto node = [](const std::string& s) {
+    int i = 0, j = 0;
+    std::sscanf(s.c_str(), "I(%d,%d)", &i, &j);
+    return Eigen::Vector2i(i, j);
+  };
+  Destination out;
+  out.segment = {node(d["between"][0].as<std::string>()), node(d["between"][1].as<std::string>())};
+  const Eigen::Vector2d from = out.segment.from.cast<double>() * city().pitch();
+  const Eigen::Vector2d u = (out.segment.to - out.segment.from).cast<double>().normalized();
+  out.landmark = d["landmark"].as<std::string>();
+  out.along = (city().landmark(out.landmark)->facade_centre.head<2>() - from).dot(u);
+  out.point = from + out.along * u;
+  out.tolerance = 0.25 * city().pitch();
+  out.heading = std::atan2(u.y(), u.x());
+  for (const char c : d["side"].as<std::string>()) out.side += char(std::toupper(c));
+  return out;
+}
+
+TEST(GroundingHarness, TheRouteTestsRoutesArrive) {
+  // The routes of tests/route_*.test (their metadata: start, destination), in RIL and in
+  // English, teleported and walking: what the whole stack walks there, grounded here.
+  HarnessOptions options;
+  options.walk_step = 0.3;
+  const GroundingHarness walking(city(), interpreter(), models(), options);
+  int runs = 0;
+  for (const char* name : {"fig2_townhall_to_railway", "experiment1_station_to_mcdonalds", "townhall_to_saturn",
+                           "saturn_to_mcdonalds", "mcdonalds_to_station", "lidl_around_to_saturn", "station_to_lidl",
+                           "faulty/one_wrong_instruction"}) {
+    const YAML::Node meta = YAML::LoadFile(std::string(ROUTE_TESTS_DIR) + "/" + name + ".yaml");
+    const Pose2D start{meta["start"]["x"].as<double>(), meta["start"]["y"].as<double>(), meta["start"]["yaw"].as<double>()};
+    for (const char* text : {"route", "english"}) {
+      if (!meta[text]) continue;
+      const std::string route = readFile(std::string(REPO_ROOT) + "/" + meta[text].as<std::string>());
+      for (const GroundingHarness* h : {&harness(), &walking}) {
+        const RunOutcome o = h->run(route, start, destinationOf(meta["destination"]), 1);
+        EXPECT_TRUE(o.arrived) << name << " (" << text << (h == &walking ? ", walking" : ", teleport") << "): " << o.failure
+                               << "\n" << joined(o.log);
+        ++runs;
+      }
+    }
+  }
+  EXPECT_EQ(runs, 30);
 }
 
 TEST(GroundingHarness, ARefusedRouteSaysWhy) {
