@@ -80,12 +80,16 @@ void RouteFollower::compile() {
     const RouteAction& a = actions_[i];
     const RouteRelation* first = a.relations.empty() ? nullptr : &a.relations.front();
     const RouteLandmark* lm = first && !first->landmarks.empty() ? &first->landmarks.front() : nullptr;
+    // A position's landmarks, each an expectation (BETWEEN A AND B: both, on no side named).
+    const auto expect = [&](std::vector<size_t>* into) {
+      for (const RouteLandmark& l : first->landmarks) {
+        views_.push_back({i, l.symbol, l.name, isSide(first->region) ? first->region : "", false, 0});
+        into->push_back(views_.size() - 1);
+      }
+    };
     if (a.primitive == "BE_AT" && a.command == "START") {
       // Where the robot starts: an expectation, not a motion.
-      if (lm) {
-        views_.push_back({i, lm->symbol, lm->name, isSide(first->region) ? first->region : "", false, 0});
-        start_views_.push_back(views_.size() - 1);
-      }
+      if (lm) expect(&start_views_);
       continue;
     }
     if (a.primitive == "GO") {
@@ -152,9 +156,7 @@ void RouteFollower::compile() {
       }
       if (i == last_be_at) walk.destination = true;
     } else if (a.primitive == "VIEW" && lm) {
-      Task& walk = walkOnFor(a.segment, i);
-      views_.push_back({i, lm->symbol, lm->name, isSide(first->region) ? first->region : "", false, 0});
-      walk.views.push_back(views_.size() - 1);
+      expect(&walkOnFor(a.segment, i).views);
     } else if (a.primitive == "CH_ORIENT") {
       std::string region;
       int count = 0;

@@ -265,6 +265,19 @@ TEST(RouteFollower, AViewOnTheWrongSideIsNotConfirmed) {
   EXPECT_NEAR(run.end.yaw, 0.0, 0.25);
 }
 
+TEST(RouteFollower, APassBetweenTwoLandmarksExpectsBoth) {
+  // "$PASS(BETWEEN, KarStadt, AND, Lidl)": the robot walks between them (docs/ril.md), so both
+  // are expected, on no side named; on y=1 going east both are in view.
+  const std::vector<RouteAction> route = interpret("$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$TURN(RIGHT)\n"
+                                                   "$GO(FORWARD)\n$PASS(BETWEEN, KarStadt, AND, Lidl)\n$STOP(AT, CrossRoads)\n");
+  EXPECT_EQ(RouteFollower(route).plan()[2], "segment 3: walk to crossroads #1 (destination); expect KarStadt; expect Lidl");
+  const Walk run = walk(route, {0.0, 0.5 * kPitch, M_PI / 2});
+  ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
+  int confirmed = 0;
+  for (const ViewOutcome& v : run.views) confirmed += (v.name == "KarStadt" || v.name == "Lidl") && v.confirmed;
+  EXPECT_EQ(confirmed, 2) << joined(run.log);
+}
+
 TEST(RouteFollower, GoRightAtTheCrossroadsTurnsIntoThatStreet) {
   // "$GO(RIGHT)" (LOC(d, RIGHT)) at the crossroads the robot walked to: turn into the street on
   // the right there and walk on along it (docs/ril.md), to the Karstadt on the right of y=1.
