@@ -123,7 +123,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_footstep_heuristic footstep_planner gtest_main)
   target_compile_definitions(test_footstep_heuristic PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   catkin_add_gtest(test_footstep_search test/test_footstep_search.cpp)
-  target_link_libraries(test_footstep_search footstep_planner gtest_main)
+  target_link_libraries(test_footstep_search footstep_planner footstep_planner_navigation gtest_main)
   target_compile_definitions(test_footstep_search PRIVATE STEP_LIMITS="${STEP_LIMITS}"
     CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 

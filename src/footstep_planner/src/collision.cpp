@@ -61,25 +61,15 @@ bool RectangleChecker::freePart(const DistanceMap& map, double cx, double cy, do
 
 bool RectangleChecker::freeCells(const DistanceMap& map, double cx, double cy, double c, double s, double hx,
                                  double hy) {
-  // Separating axes along the rectangle's sides: a cell square overlaps if its centre is within
-  // the rectangle grown by the square's half extent along each side's normal.
-  const OccupancyGrid& g = map.grid();
-  const double r = g.resolution, e = r / 2 * (std::abs(c) + std::abs(s));
-  const double bx = std::abs(c) * hx + std::abs(s) * hy, by = std::abs(s) * hx + std::abs(c) * hy;
-  const int x0 = std::max(0, int(std::floor((cx - bx - g.origin_x) / r))), x1 = std::min(g.width - 1, int(std::floor((cx + bx - g.origin_x) / r)));
-  const int y0 = std::max(0, int(std::floor((cy - by - g.origin_y) / r))), y1 = std::min(g.height - 1, int(std::floor((cy + by - g.origin_y) / r)));
-  for (int iy = y0; iy <= y1; ++iy)
-    for (int ix = x0; ix <= x1; ++ix) {
-      if (map.distanceAtCell(ix, iy) > 0) continue;
-      const double px = g.cellCentreX(ix) - cx, py = g.cellCentreY(iy) - cy;
-      if (std::abs(c * px + s * py) < hx + e && std::abs(-s * px + c * py) < hy + e) return false;
-    }
-  return true;
+  return map.grid().forEachCellUnder(cx, cy, c, s, hx, hy,
+                                     [&](int ix, int iy) { return map.distanceAtCell(ix, iy) > 0; });
 }
 
 FootChecker::FootChecker(const FootstepPlannerOptions& o)
     : shift_x_(o.origin_shift_x),
       shift_y_(o.origin_shift_y),
+      half_x_(o.foot_size_x / 2),
+      half_y_(o.foot_size_y / 2),
       inscribed_(std::min(o.foot_size_x, o.foot_size_y) / 2),
       rect_(o.foot_size_x / 2, o.foot_size_y / 2, o.collision_check) {}
 

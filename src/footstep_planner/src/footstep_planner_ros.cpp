@@ -6,6 +6,7 @@
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
@@ -254,16 +255,23 @@ bool FootstepPlannerRos::ensureStance(std::string* why) {
   }
 }
 
-const DistanceMap* FootstepPlannerRos::distanceMap(const Pose2& start, const Pose2& goal) {
+const DistanceMap* FootstepPlannerRos::distanceMap(const Stance& stance) {
   const double m = canvas_margin_;
+  const Pose2 start = midpoint(stance.left, stance.right), &goal = *goal_;
   const auto covers = [&](const Pose2& p) {
     const OccupancyGrid& g = distance_.grid();
     return p.x - m >= g.origin_x && p.y - m >= g.origin_y && p.x + m <= g.origin_x + g.width * g.resolution &&
            p.y + m <= g.origin_y + g.height * g.resolution;
   };
-  if (!distance_valid_ || distance_.empty() || !covers(start) || !covers(goal)) {
-    distance_ = DistanceMap(planningCanvas(grid_ ? &*grid_ : nullptr, {start, goal}, m, canvas_resolution_, foot_clearance_));
+  const auto same = [](const Pose2& a, const Pose2& b) { return a.x == b.x && a.y == b.y && a.yaw == b.yaw; };
+  const bool same_feet = same(stance.left, distance_stance_.left) && same(stance.right, distance_stance_.right);
+  if (!distance_valid_ || distance_.empty() || !same_feet || !covers(start) || !covers(goal)) {
+    const std::vector<Rectangle> standing = {feet_.footprint(stance.left, Foot::kLeft),
+                                             feet_.footprint(stance.right, Foot::kRight)};
+    distance_ = DistanceMap(
+        planningCanvas(grid_ ? &*grid_ : nullptr, {start, goal}, m, canvas_resolution_, foot_clearance_, standing));
     distance_valid_ = true;
+    distance_stance_ = stance;
   }
   return &distance_;
 }
@@ -290,7 +298,7 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     request.right = stance.right;
     request.goal = *goal_;
     request.first_foot = stance.first_foot;
-    out.result = planner_.plan(*distanceMap(midpoint(stance.left, stance.right), *goal_), request);
+    out.result = planner_.plan(*distanceMap(stance), request);
     out.code = statusCode(out.result.status);
     out.reason = out.result.reason;
     out.replace_from = stance.replace_from;
@@ -319,6 +327,7 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
     // The map and the request of a failed plan, to replay it with plan_footsteps.
     const std::string stem = failure_dir_ + "/failed_plan_" + std::to_string(++failures_saved_);
     try {
+      std::filesystem::create_directories(failure_dir_);  // the report makes it only at the end
       saveMapServerMap(distance_.grid(), stem + ".yaml");
       ROS_WARN("saved %s.yaml: plan_footsteps --map %s.yaml --start %.3f,%.3f,%.3f --goal %.3f,%.3f,%.3f", stem.c_str(),
                stem.c_str(), (stance_used_.left.x + stance_used_.right.x) / 2, (stance_used_.left.y + stance_used_.right.y) / 2,
@@ -338,7 +347,7 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
 void FootstepPlannerRos::checkPlanAgainstMap() {
   if (!goal_ || !execution_.walking()) return;
   const Stance stance = execution_.replanStance();
-  const DistanceMap* map = distanceMap(midpoint(stance.left, stance.right), *goal_);
+  const DistanceMap* map = distanceMap(stance);
   const int blocked = execution_.firstBlockedStep(
       execution_.nextStep(), [&](const Footstep& s) { return feet_.free(*map, s.target, s.foot); });
   if (blocked < 0) return;

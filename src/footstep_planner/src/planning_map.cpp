@@ -6,9 +6,21 @@
 #include <opencv2/imgproc.hpp>
 
 namespace footstep_planner {
+namespace {
+
+// Unmarks in `mask` (a cell per canvas cell) every cell whose square overlaps `r`.
+void keepFree(const OccupancyGrid& canvas, const Rectangle& r, cv::Mat* mask) {
+  canvas.forEachCellUnder(r, [&](int ix, int iy) {
+    mask->at<uint8_t>(iy, ix) = 0;
+    return true;
+  });
+}
+
+}  // namespace
 
 OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<ode_humanoid_sim::Pose2>& points,
-                             double margin, double resolution, double clearance) {
+                             double margin, double resolution, double clearance,
+                             const std::vector<Rectangle>& standing) {
   const bool has_grid = obstacles && obstacles->width > 0 && obstacles->height > 0;
   const double r = has_grid ? obstacles->resolution : resolution;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -43,6 +55,7 @@ OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<o
     cv::Mat cells(canvas.height, canvas.width, CV_8S, canvas.cells.data());
     cv::Mat occupied = cells == OccupancyGrid::kOccupied, grown;
     cv::dilate(occupied, grown, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, 0);
+    for (const Rectangle& foot : standing) keepFree(canvas, foot, &grown);
     cells.setTo(OccupancyGrid::kOccupied, grown);
   }
   return canvas;

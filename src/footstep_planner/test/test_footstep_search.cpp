@@ -9,8 +9,10 @@
 #include <limits>
 
 #include "footstep_planner/body_path.h"
+#include "footstep_planner/collision.h"
 #include "footstep_planner/footstep_search.h"
 #include "footstep_planner/plan_refinement.h"
+#include "footstep_planner/planning_map.h"
 #include "footstep_planner/test_maps.h"
 
 namespace footstep_planner {
@@ -238,6 +240,36 @@ TEST_F(FootstepSearch, StartInAWallIsInfeasible) {
   EXPECT_NE(p.reason.find("foot"), std::string::npos) << p.reason;
   const PlanResult off = planner.plan(maps_.at("narrow_gap"), request(asimo_, {-1.0, 1.0, 0}, {1.0, 3.0, 0}));
   EXPECT_EQ(off.status, PlanStatus::kInfeasibleStart);
+}
+
+TEST_F(FootstepSearch, AStartWithinTheClearanceStepsOutOfIt) {
+  // A wall at x >= 1.50; the robot stands beside it heading +y, its right foot's outer edge
+  // 0.04 m from the wall, within the 0.08 m clearance (the wall seen better since it stopped).
+  const FootstepPlannerOptions& o = humanoid_;
+  OccupancyGrid obstacles(300, 250, 0.01, 0.0, 0.0);
+  for (int iy = 0; iy < obstacles.height; ++iy)
+    for (int ix = 150; ix < 160; ++ix) obstacles.at(ix, iy) = OccupancyGrid::kOccupied;
+  const double x = 1.50 - 0.04 - o.foot_size_y / 2 - o.foot_separation / 2;
+  const PlanRequest r = request(o, {x, 0.8, M_PI / 2}, {0.9, 1.8, M_PI / 2});
+  const FootChecker feet(o);
+  const std::vector<Rectangle> standing = {feet.footprint(r.left, Foot::kLeft), feet.footprint(r.right, Foot::kRight)};
+  const DistanceMap full(planningCanvas(&obstacles, {r.goal}, 1.0, 0.01, 0.08));
+  const DistanceMap spared(planningCanvas(&obstacles, {r.goal}, 1.0, 0.01, 0.08, standing));
+  FootstepPlanner planner(o);
+  EXPECT_EQ(planner.plan(full, r).status, PlanStatus::kInfeasibleStart);
+  const PlanResult p = planner.plan(spared, r);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  expectValidPlan(spared.grid(), o, r, p, p.goal);
+  // No foot comes nearer the wall than the start's (up to a cell), and the goal stance keeps
+  // the whole clearance.
+  for (size_t i = 0; i < p.steps.size(); ++i) {
+    const Rectangle f = feet.footprint(p.steps[i].target, p.steps[i].foot);
+    const double reach = std::abs(std::cos(f.yaw)) * f.half_x + std::abs(std::sin(f.yaw)) * f.half_y;
+    EXPECT_LE(f.x + reach, 1.50 - 0.04 + 0.01) << "step " << i;
+  }
+  ASSERT_GE(p.steps.size(), 2u);
+  for (size_t i = p.steps.size() - 2; i < p.steps.size(); ++i)
+    EXPECT_FALSE(footHitsObstacle(full.grid(), o, p.steps[i].target, p.steps[i].foot)) << "step " << i;
 }
 
 TEST_F(FootstepSearch, SameInputsSamePlan) {

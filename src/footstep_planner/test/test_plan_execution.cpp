@@ -141,11 +141,40 @@ TEST(PlanningCanvas, ClearanceGrowsObstacles) {
   for (int iy = 0; iy < c.height; ++iy)
     for (int ix = 0; ix < c.width; ++ix) {
       const double d = std::hypot(ix - 10, iy - 10) * 0.01;  // between cell centres
-      if (d < 0.0299) EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kOccupied) << ix << "," << iy;
-      if (d > 0.0301) EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kFree) << ix << "," << iy;
+      if (d < 0.0299) {
+        EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kOccupied) << ix << "," << iy;
+      } else if (d > 0.0301) {
+        EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kFree) << ix << "," << iy;
+      }
       occupied += c.at(ix, iy) == OccupancyGrid::kOccupied;
     }
   EXPECT_GT(occupied, 20);
+}
+
+TEST(PlanningCanvas, ClearanceSparesTheStandingFeetButNotTheirObstacles) {
+  // A wall along x = 0.50 (cells 50, centres 0.505); a foot 0.20 by 0.10 m, 0.04 m from its
+  // face, inside the 0.08 m clearance; a second foot over the wall itself.
+  OccupancyGrid obstacles(100, 100, 0.01, 0.0, 0.0);
+  for (int iy = 0; iy < 100; ++iy) obstacles.at(50, iy) = OccupancyGrid::kOccupied;
+  const Rectangle near{0.41, 0.30, 0, 0.05, 0.10}, over{0.50, 0.70, 0, 0.05, 0.10};
+  const OccupancyGrid c = planningCanvas(&obstacles, {}, 0.0, 0.01, 0.08, {near, over});
+  const auto within = [](const Rectangle& r, double x, double y, double grow) {  // a cell's centre
+    return std::abs(x - r.x) < r.half_x + grow && std::abs(y - r.y) < r.half_y + grow;
+  };
+  int spared = 0;
+  for (int iy = 0; iy < c.height; ++iy)
+    for (int ix = 0; ix < c.width; ++ix) {
+      const double x = c.cellCentreX(ix), y = c.cellCentreY(iy), d = std::abs(ix - 50) * 0.01;
+      if (ix == 50) {
+        EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kOccupied) << ix << "," << iy;
+      } else if (within(near, x, y, 0) || within(over, x, y, 0)) {
+        EXPECT_EQ(c.at(ix, iy), OccupancyGrid::kFree) << ix << "," << iy;
+        spared += d < 0.085;
+      } else if (!within(near, x, y, 0.01) && !within(over, x, y, 0.01)) {  // not a cell at the feet's edge
+        EXPECT_EQ(c.at(ix, iy), d < 0.085 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree) << ix << "," << iy;
+      }
+    }
+  EXPECT_GT(spared, 200);  // both feet's cells within the clearance
 }
 
 TEST(PlanningCanvas, WithoutObstaclesAllFree) {

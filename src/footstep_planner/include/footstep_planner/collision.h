@@ -34,10 +34,15 @@ class FootChecker {
   }
   // The centre of the foot's rectangle (origin shift mirrored for the right foot).
   ode_humanoid_sim::Pose2 centre(const ode_humanoid_sim::Pose2& sole, ode_humanoid_sim::Foot foot) const;
+  // The foot's rectangle on the ground.
+  Rectangle footprint(const ode_humanoid_sim::Pose2& sole, ode_humanoid_sim::Foot foot) const {
+    const ode_humanoid_sim::Pose2 c = centre(sole, foot);
+    return {c.x, c.y, c.yaw, half_x_, half_y_};
+  }
   double inscribedRadius() const { return inscribed_; }
 
  private:
-  double shift_x_, shift_y_, inscribed_;
+  double shift_x_, shift_y_, half_x_, half_y_, inscribed_;
   RectangleChecker rect_;
 };
 

@@ -77,7 +77,9 @@ class FootstepPlannerRos {
   // A new grid, status or frame: the map check and the acknowledgement, once the frame is complete.
   void onFrameData();
   bool ensureStance(std::string* why);
-  const DistanceMap* distanceMap(const Pose2& start, const Pose2& goal);
+  // The planning canvas of grid_ around a plan from `stance` to goal_ (the feet of `stance` kept
+  // free of the clearance: planningCanvas), made again when any of these change.
+  const DistanceMap* distanceMap(const Stance& stance);
   ril_msgs::FootstepPlannerStatus statusMsg(const Outcome& outcome, const std::string& trigger) const;
 
   // Parameters.
@@ -107,6 +109,7 @@ class FootstepPlannerRos {
   uint32_t executed_received_ = 0;        // executed steps of the plan received
   DistanceMap distance_;
   bool distance_valid_ = false;  // distance_ is of grid_ and covers the last start and goal
+  Stance distance_stance_;       // whose feet distance_ keeps free
   ros::Time frame_pending_;      // lock-step: the newest frame not acknowledged yet
   ros::Time last_frame_;         // the newest frame seen (time going back: a reset)
   bool has_frame_pending_ = false;

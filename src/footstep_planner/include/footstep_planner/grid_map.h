@@ -3,11 +3,19 @@
 // YAML, as humanoid_navigation's maps), and the Euclidean distance to the nearest obstacle.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace footstep_planner {
+
+// A rectangle on the ground: its centre and heading (its x axis), its half sizes (m, rad).
+struct Rectangle {
+  double x, y, yaw;
+  double half_x, half_y;
+};
 
 // Cell (ix, iy) covers [origin_x + ix r, origin_x + (ix + 1) r) x [origin_y + iy r, ...),
 // r = resolution; row iy = 0 is the lowest y (map_server's image is stored top row first,
@@ -37,7 +45,34 @@ struct OccupancyGrid {
   bool cellOf(double x, double y, int* ix, int* iy) const;
   double cellCentreX(int ix) const { return origin_x + (ix + 0.5) * resolution; }
   double cellCentreY(int iy) const { return origin_y + (iy + 0.5) * resolution; }
+  // Calls visit(ix, iy) for each cell whose square overlaps the rectangle of half sizes hx, hy
+  // (m) centred at (cx, cy), its x axis along (c, s) = (cos, sin) of its heading, until visit
+  // returns false (then false). Separating axes along the rectangle's sides: a square overlaps
+  // if its centre lies within the rectangle grown by the square's half extent along each normal.
+  template <class Visit>
+  bool forEachCellUnder(double cx, double cy, double c, double s, double hx, double hy, Visit visit) const;
+  template <class Visit>
+  bool forEachCellUnder(const Rectangle& r, Visit visit) const {
+    return forEachCellUnder(r.x, r.y, std::cos(r.yaw), std::sin(r.yaw), r.half_x, r.half_y, visit);
+  }
 };
+
+template <class Visit>
+bool OccupancyGrid::forEachCellUnder(double cx, double cy, double c, double s, double hx, double hy,
+                                     Visit visit) const {
+  const double r = resolution, e = r / 2 * (std::abs(c) + std::abs(s));
+  const double bx = std::abs(c) * hx + std::abs(s) * hy, by = std::abs(s) * hx + std::abs(c) * hy;
+  const int x0 = std::max(0, int(std::floor((cx - bx - origin_x) / r)));
+  const int x1 = std::min(width - 1, int(std::floor((cx + bx - origin_x) / r)));
+  const int y0 = std::max(0, int(std::floor((cy - by - origin_y) / r)));
+  const int y1 = std::min(height - 1, int(std::floor((cy + by - origin_y) / r)));
+  for (int iy = y0; iy <= y1; ++iy)
+    for (int ix = x0; ix <= x1; ++ix) {
+      const double px = cellCentreX(ix) - cx, py = cellCentreY(iy) - cy;
+      if (std::abs(c * px + s * py) < hx + e && std::abs(-s * px + c * py) < hy + e && !visit(ix, iy)) return false;
+    }
+  return true;
+}
 
 // Reads a map_server map: the YAML (image, resolution, origin [x, y, yaw], negate,
 // occupied_thresh, free_thresh; optional mode trinary (default) / scale / raw, read as
