@@ -161,7 +161,10 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
   // Latched: robot_state_publisher starting while lock-step holds still gets the joints.
   joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10, true);
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10);
+  // Latched, as walking_status: a lock-step consumer waits for the robot's state at each frame's
+  // stamp, and one whose subscription connects after the first frame's was sent (a loaded
+  // start-up) would wait for it for ever, holding the simulation.
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10, true);
   // Latched too: a judge that comes while lock-step holds (a refused route) still learns where
   // the robot stands.
   truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 10, true);
@@ -170,7 +173,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
         std::string(side ? "r" : "l") + "_foot_contact", 10);
   targets_sub_ = nh.subscribe("joint_targets", 10, &SimRos::onJointTargets, this);
   if (walking_) {
-    walking_pub_ = nh.advertise<ril_msgs::WalkingStatus>("walking_status", 10);
+    walking_pub_ = nh.advertise<ril_msgs::WalkingStatus>("walking_status", 10, true);
     executed_pub_ = nh.advertise<ril_msgs::ExecutedStep>("executed_steps", 100);
     plan_sub_ = nh.subscribe("footstep_plan", 10, &SimRos::onFootstepPlan, this);
     services_.push_back(pnh.advertiseService("execute_plan", &SimRos::onExecutePlan, this));
