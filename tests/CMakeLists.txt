@@ -33,4 +33,11 @@ if(CATKIN_ENABLE_TESTING)
     DEPENDS ${tests_dir}/scripts/make_unrecognisable_world.py ${tests_dir}/../worlds/miniature_city.world)
   add_custom_target(unrecognisable_world ALL DEPENDS ${unrecognisable_world})
   add_rostest(route_unrecognisable.test ARGS output_dir:=${route_runs}/unrecognisable world:=${unrecognisable_world})
+  # Issue 16: generated routes of new shapes, walked the same way (tests/generated/*.test and
+  # data/routes/generated/, written by route_grounding's generate_route_runs).
+  file(GLOB generated_runs CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/generated/*.test)
+  foreach(test ${generated_runs})
+    get_filename_component(run ${test} NAME_WE)
+    add_rostest(${test} ARGS output_dir:=${route_runs}/${run})
+  endforeach()
 endif()

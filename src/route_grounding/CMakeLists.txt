@@ -48,7 +48,15 @@ target_link_libraries(grounding_bench route_grounding_harness)
 target_compile_definitions(grounding_bench PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
   ANCHORING_MODELS="${ANCHORING_MODELS}")
 
-install(TARGETS route_grounding_generator route_grounding_harness grounding_bench
+# Generated routes as route rostests' data (tests/generated/; not a test, its output is committed):
+# devel/lib/route_grounding/generate_route_runs --seed 16 --pick 10 --out tests/data/routes/generated
+#   --tests tests/generated
+add_executable(generate_route_runs tools/generate_route_runs.cpp)
+target_link_libraries(generate_route_runs route_grounding_harness)
+target_compile_definitions(generate_route_runs PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
+  ANCHORING_MODELS="${ANCHORING_MODELS}")
+
+install(TARGETS route_grounding_generator route_grounding_harness grounding_bench generate_route_runs
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -64,9 +64,13 @@ std::string lower(std::string s) {
 }  // namespace
 
 struct RouteGenerator::Impl {
-  Impl(const WorldModel& world, GeneratorOptions o) : grid(world), options(std::move(o)) {}
+  Impl(const WorldModel& world, GeneratorOptions o) : grid(world), options(std::move(o)) {
+    for (const Spot& s : grid.spots())
+      if (grid.clearance(s.point) >= options.start_clearance) start_spots.push_back(s);
+  }
   StreetGrid grid;
   GeneratorOptions options;
+  std::vector<Spot> start_spots;  // the spots a route may start at
 };
 
 namespace {
@@ -74,8 +78,9 @@ namespace {
 // Builds one route; every plan checks that it applies before it emits anything.
 class Builder {
  public:
-  Builder(const StreetGrid& grid, const GeneratorOptions& options, std::mt19937& rng)
-      : grid_(grid), options_(options), rng_(rng), margin_(0.1 * grid.pitch()) {}
+  Builder(const StreetGrid& grid, const std::vector<Spot>& start_spots, const GeneratorOptions& options,
+          std::mt19937& rng)
+      : grid_(grid), start_spots_(start_spots), options_(options), rng_(rng), margin_(0.1 * grid.pitch()) {}
 
   bool build() {
     start();
@@ -234,7 +239,7 @@ class Builder {
 
   // ---- the start
   void start() {
-    const Spot& spot = pick(grid_.spots());
+    const Spot& spot = pick(start_spots_);
     const int along_dir = spot.a.x() != spot.b.x() ? 0 : 1;
     s_.dir = chance(0.5) ? along_dir : along_dir + 2;
     s_.node = s_.dir == along_dir ? spot.a : spot.b;
@@ -711,6 +716,7 @@ class Builder {
   }
 
   const StreetGrid& grid_;
+  const std::vector<Spot>& start_spots_;
   const GeneratorOptions& options_;
   std::mt19937& rng_;
   const double margin_;
@@ -731,13 +737,16 @@ RouteGenerator::RouteGenerator(const WorldModel& world, GeneratorOptions options
   const GeneratorOptions& o = impl_->options;
   if (o.min_moves < 1 || o.max_moves < o.min_moves)
     throw GeneratorError("GeneratorOptions: need 1 <= min_moves <= max_moves");
+  if (impl_->start_spots.empty())
+    throw GeneratorError("world '" + world.source() + "': no landmark's place on a street is " +
+                         std::to_string(o.start_clearance) + " m clear of obstacles: no route can start");
 }
 
 RouteGenerator::~RouteGenerator() = default;
 
 GeneratedRoute RouteGenerator::generate(std::mt19937& rng) const {
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    Builder b(impl_->grid, impl_->options, rng);
+    Builder b(impl_->grid, impl_->start_spots, impl_->options, rng);
     if (b.build()) return b.take();
   }
   throw GeneratorError("no route could be made in " + std::to_string(kAttempts) +

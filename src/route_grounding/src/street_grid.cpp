@@ -1,6 +1,8 @@
 #include "street_grid.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "route_grounding/route_generator.h"
 
@@ -30,11 +32,24 @@ StreetGrid::StreetGrid(const ode_humanoid_sim::WorldModel& world) : pitch_(world
     if (l.definite && definite_count[l.name] == 1) addDefinite(l);  // a name told twice is no landmark
     else if (!l.definite && l.has_block) addBuilding(l);
   }
+  for (const ode_humanoid_sim::WorldBox& b : world.staticBoxes())
+    if (b.bounds().max().z() > kGroundTop) boxes_.push_back(b);
   bool any_definite = false;
   for (const Spot& s : spots_) any_definite |= s.definite();
   if (!any_definite)
     throw GeneratorError(where + "no definite landmark with a facade facing a street between two "
                                  "neighbouring crossroads");
+}
+
+double StreetGrid::clearance(const Eigen::Vector2d& p) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const ode_humanoid_sim::WorldBox& b : boxes_) {
+    // In the box's frame, seen from above: the excess over its half sizes along each axis.
+    const Eigen::Vector3d q = b.pose.inverse() * Eigen::Vector3d(p.x(), p.y(), b.pose.translation().z());
+    const Eigen::Vector2d out = (q.head<2>().cwiseAbs() - b.size.head<2>() / 2).cwiseMax(0.0);
+    nearest = std::min(nearest, out.norm());
+  }
+  return nearest;
 }
 
 StreetGrid::Key StreetGrid::keyOf(const Eigen::Vector2i& n, int dir) {

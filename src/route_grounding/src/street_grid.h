@@ -49,6 +49,9 @@ class StreetGrid {
   const std::vector<Spot>& spots() const { return spots_; }
   // The definite landmark whose block is `block`, or null.
   const ode_humanoid_sim::Landmark* definiteInBlock(const Eigen::Vector2i& block) const;
+  // The distance (m) from `p` to the nearest static box of the world above the ground, seen
+  // from above (infinity if none).
+  double clearance(const Eigen::Vector2d& p) const;
 
  private:
   using Key = std::pair<std::pair<int, int>, int>;  // (lower node, axis 0 = x-street)
@@ -61,6 +64,7 @@ class StreetGrid {
   double pitch_ = 0;
   std::set<std::pair<int, int>> nodes_;
   std::vector<Spot> spots_;
+  std::vector<ode_humanoid_sim::WorldBox> boxes_;  // above the ground
   std::map<Key, std::vector<Spot>> beside_;
   std::map<std::pair<int, int>, const ode_humanoid_sim::Landmark*> definite_blocks_;
   static const std::vector<Spot> kNone;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "ril_interpreter/format.h"
@@ -144,6 +145,24 @@ TEST(RouteGenerator, EveryClaimAndDestinationHoldsInTheWorld) {
     EXPECT_EQ(r.forms.size(), size_t(std::count(r.ril.begin(), r.ril.end(), '\n')));
   }
   EXPECT_EQ(failures, 0);
+}
+
+// The robot is put at the start: no box of the world but the ground within the start
+// clearance of it (the barrier O1 stands on the centre line of y=1 beside a landmark's place).
+TEST(RouteGenerator, NoRouteStartsInAnObstacle) {
+  const double clearance = GeneratorOptions().start_clearance;
+  std::set<std::pair<double, double>> starts;
+  for (const GeneratedRoute& r : routes()) {
+    starts.insert({r.start.x, r.start.y});
+    for (const ode_humanoid_sim::WorldBox& b : city().staticBoxes()) {
+      if (b.bounds().max().z() <= kGroundTop) continue;
+      // The start in the box's frame, against the box grown by the clearance (corners rounded).
+      const Eigen::Vector3d q = b.pose.inverse() * Eigen::Vector3d(r.start.x, r.start.y, b.pose.translation().z());
+      const double dx = std::max(0.0, std::abs(q.x()) - b.size.x() / 2), dy = std::max(0.0, std::abs(q.y()) - b.size.y() / 2);
+      EXPECT_GE(std::hypot(dx, dy), clearance) << describe(r) << "starts beside " << b.name;
+    }
+  }
+  EXPECT_GE(starts.size(), 15u);  // still starting at most of the landmarks' places
 }
 
 // A route whose STOP names a side, and one that passes a landmark on a side.

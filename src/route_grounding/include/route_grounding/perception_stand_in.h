@@ -24,12 +24,9 @@
 #include "landmark_anchoring/conceptual_space.h"
 #include "landmark_anchoring/recognition.h"
 #include "ode_humanoid_sim/world_model.h"
+#include "route_grounding/route_generator.h"
 
 namespace route_grounding {
-
-// A static box of the world whose top is this low is the ground, a street or a patch: it hides
-// nothing and stands in nobody's way.
-constexpr double kGroundTop = 0.02;  // m
 
 // What the recogniser reaches for one feature class: its range, its recall per view and its
 // position error as a fraction of the distance (median, 95th percentile, largest measured).

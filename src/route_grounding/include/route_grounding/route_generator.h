@@ -84,9 +84,16 @@ struct GeneratedRoute {
   std::vector<Eigen::Vector2d> waypoints;  // start, every turn, the destination (m)
 };
 
+// A static box of the world whose top is this low is the ground, a street or a patch: it hides
+// nothing and stands in nobody's way.
+constexpr double kGroundTop = 0.02;  // m
+
 struct GeneratorOptions {
   int min_moves = 2;  // motions and turns before the STOP
   int max_moves = 5;
+  // m: no box of the world but the ground this near a route's start point (the robot is put
+  // there; an obstacle on the street, such as the city's barrier O1, would stand in it).
+  double start_clearance = 0.3;
   double tolerance_fraction = 0.25;  // of the pitch: CITY.md's destination rule
   // English noun phrases of a landmark name (lexicon synonyms); "the"/"a" is added. A name
   // missing here is told by its canonical name.
