@@ -637,9 +637,10 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   prev_update_t_ = t;
 
   // Torso attitude into the stance ankles: a forward (backward) lean pitches the feet down
-  // (up) against it, a sideways one rolls them.
+  // (up) against it, a sideways one rolls them. In odom, where `yaw` is: in the world frame a
+  // robot placed heading west read a forward lean as a backward one and fell at its first steps.
   if (options_.attitude_gain > 0) {
-    const Eigen::Matrix3d r = sim.linkInWorld(model_.root()).linear();
+    const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
     const Eigen::Matrix3d rel = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
     const double pitch = std::atan2(rel(0, 2), rel(2, 2));  // > 0 leaning forward
     const double roll = std::atan2(-rel(1, 2), rel(2, 2));  // > 0 leaning to the right

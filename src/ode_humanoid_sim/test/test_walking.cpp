@@ -513,6 +513,22 @@ TEST_F(Walking, WalksInTheOdomFrameAfterBeingPlacedAnew) {
   expectAccurate("placed anew");
 }
 
+// Placed heading west, where the world's yaw wraps from +pi to -pi (a route's start: 3.141593,
+// just beyond pi): the walk is the same as along any other heading.
+class PlacedHeading : public Walking, public ::testing::WithParamInterface<double> {};
+TEST_P(PlacedHeading, WalksAMetreAhead) {
+  sim.place(1.0, 2.0, GetParam());
+  ctl.reset();
+  stand();
+  const Pose2 b = body();
+  walk(planPath(b, {compose(b, {1.0, 0, 0})}), 40);
+  EXPECT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
+  const Eigen::Vector3d base = basePosition(sim);
+  EXPECT_NEAR(base.x(), 1.0 + std::cos(GetParam()) * 1.016, 0.05);
+  EXPECT_NEAR(base.y(), 2.0 + std::sin(GetParam()) * 1.016, 0.05);
+}
+INSTANTIATE_TEST_SUITE_P(Walking, PlacedHeading, ::testing::Values(0.0, M_PI / 2, 3.141593, -M_PI, -3.141593));
+
 // A plan given at the first update: the first step waits for the walking posture.
 TEST_F(Walking, TakesAPlanRightAtTheStart) {
   run(0.001);
