@@ -6,7 +6,8 @@ tests/data/sketches, tests/worlds/routes, ...), NAME.json (and NAME.svg, the sam
 SVG) in tests/data/sketches. Every route needs its JSON sketch.
 
 Two kinds of route are treated apart:
-- tests/data/routes/faulty/ is skipped (see `FAULTY`);
+- tests/data/routes/faulty/ and tests/data/routes/generated/ are skipped (see `FAULTY`,
+  `GENERATED`);
 - a route that uses $CROSS, $FOLLOW or $ROTATE cannot be drawn exactly (see `UNDRAWABLE`):
   its sketch draws the same route with the paper's three sketch actions, and must agree with
   its verbal versions action by action (same segments, same primitives, same positions and
@@ -25,6 +26,8 @@ SKETCHES = TESTS / "data" / "sketches"
 GOLDEN_SCRIPTS = {"fig2_townhall_to_railway": TESTS / "data" / "golden" / "fig4_townhall_to_railway.sym"}
 
 FAULTY = (TESTS / "data" / "routes" / "faulty").resolve()
+# Generated routes have no sketch (test_generated_routes.py reads their RIL and English).
+GENERATED = (TESTS / "data" / "routes" / "generated").resolve()
 """Routes with wrong instructions (issue 7: one wrong instruction run with defaults, two
 consecutive ones refused). They have no equivalent sketch by nature: a sketch is read into
 well-formed RIL only, so it cannot hold an unknown command or a missing argument, and a
@@ -42,7 +45,7 @@ def route_files():
     """{name: [files]} for the verbal routes under tests/, each real file once."""
     routes, seen = {}, set()
     for folder, subfolders, files in os.walk(TESTS, followlinks=True):
-        if pathlib.Path(folder).resolve() == FAULTY:
+        if pathlib.Path(folder).resolve() in (FAULTY, GENERATED):
             subfolders[:] = []
             continue
         for f in sorted(files):

@@ -125,7 +125,26 @@ void write(const std::string& path, const std::string& text) {
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-std::string metadata(const rg::GeneratedRoute& r, const std::string& stem, const Args& args) {
+// The obstacles the walk passes: those on a street segment whose middle a leg of it crosses
+// (tests/data/routes/README.md's `obstacles`).
+std::vector<std::string> obstaclesPassed(const rg::GeneratedRoute& r, const ode_humanoid_sim::WorldModel& world) {
+  std::vector<std::string> out;
+  for (const ode_humanoid_sim::Obstacle& o : world.obstacles()) {
+    const Eigen::Vector2d middle = (o.between[0] + o.between[1]).cast<double>() * world.pitch() / 2;
+    for (size_t i = 1; i < r.waypoints.size(); ++i) {
+      const Eigen::Vector2d a = r.waypoints[i - 1], b = r.waypoints[i];
+      const double along = (middle - a).dot(b - a) / (b - a).squaredNorm();
+      if (along > 0 && along < 1 && (a + along * (b - a) - middle).norm() < 1e-6) {
+        out.push_back(o.name);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::string metadata(const rg::GeneratedRoute& r, const std::string& stem, const ode_humanoid_sim::WorldModel& world,
+                     const Args& args) {
   const rg::Destination& d = r.destination;
   const bool along_x = d.segment.from.x() == d.segment.to.x();  // a street x = i runs along y
   char buf[256];
@@ -145,8 +164,13 @@ std::string metadata(const rg::GeneratedRoute& r, const std::string& stem, const
   m += "destination: {landmark: " + d.landmark + ", side: " + lower(destinationSide(r)) + ", street: \"" +
        (along_x ? "x=" + std::to_string(d.segment.from.x()) : "y=" + std::to_string(d.segment.from.y())) +
        "\", between: [\"" + crossroads(d.segment.from) + "\", \"" + crossroads(d.segment.to) + "\"]}\n";
-  m += "expect: arrive\nobstacles: []\nreports: []\nforms:\n";
+  m += "expect: arrive\nobstacles: [";
+  const std::vector<std::string> passed = obstaclesPassed(r, world);
+  for (size_t i = 0; i < passed.size(); ++i) m += (i ? ", " : "") + passed[i];
+  m += "]\nreports: []\nforms:\n";
   for (const rg::FormUse& f : r.forms) m += "  - \"" + f.label() + "\"\n";
+  m += "notes: >\n  Generated: route " + std::to_string(r.index) + " of seed " + std::to_string(args.seed) +
+       "'s stream, picked for the forms above; no sketch (the generator draws none).\n";
   return m;
 }
 
@@ -215,7 +239,7 @@ int main(int argc, char** argv) {
       const std::string stem = "gen_" + std::to_string(args.seed) + "_" + std::to_string(r.index);
       write(args.out + "/" + stem + ".ril", r.ril);
       write(args.out + "/" + stem + ".en", r.english + "\n");
-      write(args.out + "/" + stem + ".yaml", metadata(r, stem, args));
+      write(args.out + "/" + stem + ".yaml", metadata(r, stem, world, args));
       if (!args.tests.empty()) write(args.tests + "/" + stem + ".test", rostest(r, stem, k % 2 == 1));
       std::printf("%s: %.1f m, %zu forms, to %s; %s\n", stem.c_str(), pathLength(r), r.forms.size(),
                   r.destination.landmark.c_str(), k % 2 == 1 ? "English" : "RIL");

@@ -16,3 +16,5 @@ forms:
   - "PASS(Landmark,Direction) LEFT on a new street after a left turn"
   - "GO(FORWARD) on a new street after a left turn, at a crossroads, just turned"
   - "STOP(Direction,Landmark,FRONT,Building) LEFT on a new street after a left turn, at a crossroads, just turned"
+notes: >
+  Generated: route 170 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

@@ -15,3 +15,5 @@ forms:
   - "PASS(Landmark) on a new street after a left turn"
   - "GO() on a new street after a left turn, at a crossroads, just turned"
   - "STOP(Direction,Landmark,FRONT,Building) RIGHT on a new street after a left turn, at a crossroads, just turned"
+notes: >
+  Generated: route 277 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

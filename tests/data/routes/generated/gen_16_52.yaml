@@ -13,3 +13,5 @@ forms:
   - "TURN(Count,Direction) LEFT on the start street, mid-block"
   - "FOLLOW(Street,TO,Landmark) on a new street after a left turn, at a crossroads, just turned"
   - "STOP(Direction,Landmark) RIGHT on a new street after a left turn, mid-block"
+notes: >
+  Generated: route 52 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

@@ -13,3 +13,5 @@ forms:
   - "TURN(Direction,AT,CrossRoads) RIGHT on the start street, mid-block"
   - "GO(TO,Landmark) on a new street after a right turn, at a crossroads, just turned"
   - "STOP(Direction,Landmark,FRONT,Building) LEFT on a new street after a right turn, mid-block"
+notes: >
+  Generated: route 728 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

@@ -16,3 +16,5 @@ forms:
   - "TURN(Direction,INTO,Street) RIGHT on a new street after a left turn, at a crossroads"
   - "GO(FORWARD) on a new street after a right turn, at a crossroads, just turned"
   - "STOP(Direction,Landmark) RIGHT on a new street after a right turn, at a crossroads, just turned"
+notes: >
+  Generated: route 894 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

@@ -15,3 +15,5 @@ forms:
   - "GO(FORWARD,CrossRoads) on a new street after a right turn, at a crossroads, just turned"
   - "CROSS(ACROSS,CrossRoads) on a new street after a right turn, at a crossroads"
   - "STOP(Direction,Landmark,FRONT,Building) LEFT after a crossing, mid-block"
+notes: >
+  Generated: route 916 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

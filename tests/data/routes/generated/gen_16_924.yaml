@@ -17,3 +17,5 @@ forms:
   - "TURN(Direction) RIGHT on the start street, at a crossroads"
   - "GO(FORWARD) on a new street after a right turn, at a crossroads, just turned"
   - "STOP(Direction,Landmark) LEFT on a new street after a right turn, at a crossroads, just turned"
+notes: >
+  Generated: route 924 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).

@@ -13,3 +13,5 @@ forms:
   - "FOLLOW(Street,TO,CrossRoads) on the start street, mid-block"
   - "GO(Direction) LEFT on the start street, at a crossroads"
   - "STOP(Direction,Landmark) RIGHT on a new street after a left turn, at a crossroads, just turned"
+notes: >
+  Generated: route 984 of seed 16's stream, picked for the forms above; no sketch (the generator draws none).
