@@ -229,6 +229,30 @@ struct Later {
 };
 constexpr Later later;
 
+// The sole of `foot` standing side by side with the other at body pose `body`.
+Pose2 standingSoleOf(const FootstepPlannerOptions& o, const Pose2& body, Foot foot) {
+  const double half = o.foot_separation / 2;
+  return compose(body, {0, foot == Foot::kLeft ? half : -half, 0});
+}
+
+Pose2 bodyOf(const Pose2& left, const Pose2& right) {
+  return {(left.x + right.x) / 2, (left.y + right.y) / 2,
+          wrapAngle(right.yaw + wrapAngle(left.yaw - right.yaw) / 2)};
+}
+
+// One plan() call: its clock, time budget and result so far.
+struct PlanCall {
+  Clock::time_point t0 = Clock::now();
+  double budget = 0;  // s
+  PlanResult result;
+  PlanResult finish(PlanStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.time_total = seconds(t0);
+    return result;
+  }
+};
+
 }  // namespace
 
 struct FootstepPlanner::Impl {
@@ -664,6 +688,23 @@ struct FootstepPlanner::Impl {
     }
     return Stop::kDone;
   }
+
+  // The pieces of one plan() call (defined below).
+  std::string startError(const DistanceMap& on, const PlanRequest& request) const;
+  bool stanceFree(const DistanceMap& on, const Pose2& body) const;
+  bool freeGoal(const DistanceMap& on, const Pose2& wanted, Pose2* goal, std::string* note) const;
+  bool reachable(const Pose2& sole, Foot f) const;
+  bool reachableStandIn(const DistanceMap& on, const PlanRequest& request, const Pose2& goal, Pose2* body,
+                        double* distance) const;
+  bool seedStarts(const PlanRequest& request, const Pose2& goal);
+  int extract(int last, std::vector<Footstep>* steps) const;
+  double finishSteps(const PlanRequest& request, std::vector<Footstep>* steps) const;
+  void record(const PlanRequest& request, PlanCall* call, bool completed);
+  void refine(const DistanceMap& on, const PlanRequest& request, PlanResult* result) const;
+  std::string limitReason(Stop stop, double budget) const;
+  PlanResult search(const DistanceMap& on, const PlanRequest& request, const Pose2& goal, PlanCall* call);
+  PlanResult closestStance(const DistanceMap& on, const PlanRequest& request, const Pose2& goal, Stop stop,
+                           PlanCall* call);
 };
 
 FootstepPlanner::FootstepPlanner(FootstepPlannerOptions options)
@@ -682,305 +723,321 @@ double FootstepPlanner::costToGoBound(const DistanceMap& map, const Pose2& goal,
   return impl_->heuristic(sole, last, goal);
 }
 
-Pose2 FootstepPlanner::standingSole(const Pose2& body, Foot foot) const {
-  const double half = options_.foot_separation / 2;
-  return compose(body, {0, foot == Foot::kLeft ? half : -half, 0});
+Pose2 FootstepPlanner::standingSole(const Pose2& body, Foot foot) const { return standingSoleOf(options_, body, foot); }
+
+std::string FootstepPlanner::Impl::startError(const DistanceMap& on, const PlanRequest& request) const {
+  for (const Pose2& p : {request.left, request.right, request.goal})
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return "a pose of the request is not finite";
+  if (on.empty()) return "the map is empty";
+  if (request.first_foot != -1 && request.first_foot != int(Foot::kLeft) && request.first_foot != int(Foot::kRight))
+    return "first_foot must be -1, 0 (left) or 1 (right)";
+  const Pose2 start_sole[2] = {request.left, request.right};
+  for (const Foot f : {Foot::kLeft, Foot::kRight})
+    if (!feet.free(on, start_sole[int(f)], f))
+      return std::string("the ") + ode_humanoid_sim::toString(f) + " foot of the start overlaps an obstacle or leaves the map";
+  return "";
 }
 
-namespace {
-
-Pose2 bodyOf(const Pose2& left, const Pose2& right) {
-  return {(left.x + right.x) / 2, (left.y + right.y) / 2,
-          wrapAngle(right.yaw + wrapAngle(left.yaw - right.yaw) / 2)};
+bool FootstepPlanner::Impl::stanceFree(const DistanceMap& on, const Pose2& body) const {
+  return feet.free(on, standingSoleOf(o, body, Foot::kLeft), Foot::kLeft) &&
+         feet.free(on, standingSoleOf(o, body, Foot::kRight), Foot::kRight);
 }
 
-}  // namespace
+// The goal stance, or the free one within the tolerance nearest to it (`note` says how far).
+bool FootstepPlanner::Impl::freeGoal(const DistanceMap& on, const Pose2& wanted, Pose2* goal, std::string* note) const {
+  *goal = wanted;
+  if (stanceFree(on, wanted)) return true;
+  struct Candidate {
+    double score;
+    Pose2 pose;
+  };
+  std::vector<Candidate> candidates;
+  const int nxy = int(o.goal_tolerance_xy / o.cell_size), nyaw = int(o.goal_tolerance_yaw / bin_width);
+  for (int i = -nxy; i <= nxy; ++i)
+    for (int j = -nxy; j <= nxy; ++j)
+      for (int k = -nyaw; k <= nyaw; ++k) {
+        const double dx = i * o.cell_size, dy = j * o.cell_size;
+        if (std::hypot(dx, dy) > o.goal_tolerance_xy + 1e-9) continue;
+        candidates.push_back({std::hypot(dx, dy) + 0.1 * std::abs(k * bin_width),
+                              {wanted.x + dx, wanted.y + dy, wrapAngle(wanted.yaw + k * bin_width)}});
+      }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  const auto it = std::find_if(candidates.begin(), candidates.end(),
+                               [&](const Candidate& c) { return stanceFree(on, c.pose); });
+  if (it == candidates.end()) return false;
+  *note = fmt("the goal stance collides; the free stance %.3f m, %.3f rad from it is planned to",
+              std::hypot(it->pose.x - wanted.x, it->pose.y - wanted.y), std::abs(wrapAngle(it->pose.yaw - wanted.yaw)));
+  *goal = it->pose;
+  return true;
+}
+
+// Whether a foot's centre at `sole` has a way to its goal (the prepared heuristic's field).
+bool FootstepPlanner::Impl::reachable(const Pose2& sole, Foot f) const {
+  const Pose2 c = feet.centre(sole, f);
+  return std::isfinite(field[int(f)].at(c.x, c.y));
+}
+
+// For a goal no foot of the start has a way to: the free stance nearest to it (its cells in
+// order of distance, eight headings each) that both feet of the start reach, and how far it is.
+bool FootstepPlanner::Impl::reachableStandIn(const DistanceMap& on, const PlanRequest& request, const Pose2& goal,
+                                             Pose2* body, double* distance) const {
+  DistanceField from_start = field[0];
+  std::vector<std::pair<double, double>> seeds;
+  for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+    const Pose2 c = feet.centre(f == Foot::kLeft ? request.left : request.right, f);
+    seeds.push_back({c.x, c.y});
+  }
+  from_start.run(seeds);
+  std::vector<std::pair<double, int>> cells;
+  for (int i = 0; i < from_start.w * from_start.h; ++i)
+    if (std::isfinite(from_start.dist[i]))
+      cells.push_back({std::hypot(from_start.ox + (i % from_start.w + 0.5) * from_start.cell - goal.x,
+                                  from_start.oy + (i / from_start.w + 0.5) * from_start.cell - goal.y),
+                       i});
+  std::sort(cells.begin(), cells.end());
+  for (const auto& [d, i] : cells)
+    for (int k = 0; k < 8; ++k) {
+      const Pose2 candidate{from_start.ox + (i % from_start.w + 0.5) * from_start.cell,
+                            from_start.oy + (i / from_start.w + 0.5) * from_start.cell,
+                            wrapAngle(goal.yaw + (k % 2 ? 1 : -1) * ((k + 1) / 2) * M_PI / 4)};
+      if (!stanceFree(on, candidate)) continue;
+      bool both = true;
+      for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+        const Pose2 c = feet.centre(standingSoleOf(o, candidate, f), f);
+        both = both && std::isfinite(from_start.at(c.x, c.y));
+      }
+      if (!both) continue;
+      *body = candidate;
+      *distance = d;
+      return true;
+    }
+  return false;
+}
+
+// A fresh search: the start states (the stance foot stays, the other moves first), false if
+// the foot that must move first has no way to the goal.
+bool FootstepPlanner::Impl::seedStarts(const PlanRequest& request, const Pose2& goal) {
+  index.clear();
+  nodes.clear();
+  nodes.reserve(size_t(o.max_states) + 64);  // no reallocation peak
+  heap.clear();
+  // Nor of the open list's (a state re-entered when improved): pages reserved but not yet
+  // written are not resident.
+  heap.reserve(2 * size_t(o.max_states));
+  start_poses.clear();
+  goal_sole[0] = standingSoleOf(o, goal, Foot::kLeft);
+  goal_sole[1] = standingSoleOf(o, goal, Foot::kRight);
+  goal_g = kInf;
+  goal_parent = -1;
+  eps = o.initial_epsilon;
+  const Pose2 start_sole[2] = {request.left, request.right};
+  for (const Foot stance : {Foot::kLeft, Foot::kRight}) {
+    if (request.first_foot >= 0 && int(ode_humanoid_sim::other(stance)) != request.first_foot) continue;
+    Node n;
+    n.set(Node::kRight, stance == Foot::kRight);
+    n.set(Node::kFree, true);
+    n.start = int8_t(start_poses.size());
+    start_poses.push_back(start_sole[int(stance)]);
+    n.g = 0;
+    n.h = float(heuristic(start_sole[int(stance)], stance, goal));
+    if (!std::isfinite(n.h)) continue;
+    nodes.push_back(n);
+    push(int(nodes.size()) - 1);
+  }
+  return !heap.empty();
+}
+
+// The steps of the path to state `last` (its start state excluded); returns that start state.
+int FootstepPlanner::Impl::extract(int last, std::vector<Footstep>* steps) const {
+  std::vector<int> chain;
+  for (int n = last; n >= 0; n = nodes[n].parent) chain.push_back(n);
+  std::reverse(chain.begin(), chain.end());
+  steps->clear();
+  for (size_t i = 1; i < chain.size(); ++i) steps->push_back({nodes[chain[i]].foot(), nodePose(nodes[chain[i]]), 0});
+  return chain.front();
+}
+
+// Durations and the cost of the steps, as executed from the request's stance (steps that move
+// nothing dropped).
+double FootstepPlanner::Impl::finishSteps(const PlanRequest& request, std::vector<Footstep>* steps) const {
+  Pose2 feet_now[2] = {request.left, request.right};
+  double cost = 0;
+  std::vector<Footstep> kept;
+  for (Footstep s : *steps) {
+    Pose2& moving = feet_now[int(s.foot)];
+    const double travel = std::hypot(s.target.x - moving.x, s.target.y - moving.y);
+    if (travel < 1e-9 && std::abs(wrapAngle(s.target.yaw - moving.yaw)) < 1e-9) continue;
+    cost += o.stepCost(feet_now[1 - int(s.foot)], s.target);
+    // 5 % below the speed limit: the controller measures the swing from its own estimate
+    // of where the feet are, a few millimetres off the stance planned from.
+    s.duration = std::max({o.step_duration, o.min_duration, travel / o.max_foot_speed * 1.05});
+    moving = s.target;
+    kept.push_back(s);
+  }
+  steps->swap(kept);
+  return cost;
+}
+
+// The plan to goal_parent. An iteration that ended (completed) proves it within its eps; one
+// cut short by a limit may have found a cheaper plan, still within the last proven bound.
+void FootstepPlanner::Impl::record(const PlanRequest& request, PlanCall* call, bool completed) {
+  PlanResult& result = call->result;
+  std::vector<Footstep> steps;
+  extract(goal_parent, &steps);
+  const Foot last = nodes[goal_parent].foot(), other = ode_humanoid_sim::other(last);
+  steps.push_back({other, goal_sole[int(other)], 0});
+  steps.push_back({last, goal_sole[int(last)], 0});
+  const double cost = finishSteps(request, &steps);
+  if (completed) result.iterations.push_back({seconds(call->t0), eps, cost});
+  if (result.solutions > 0 && cost >= result.cost - 1e-9) {
+    if (completed) result.epsilon = eps;  // the same plan, now proven within a smaller bound
+    return;
+  }
+  if (result.solutions == 0) result.time_to_first = seconds(call->t0);
+  result.steps = std::move(steps);
+  result.cost = cost;
+  if (completed) result.epsilon = eps;
+  ++result.solutions;
+}
+
+// Off the lattice (plan_refinement.h): cheaper steps between the same start and stance.
+void FootstepPlanner::Impl::refine(const DistanceMap& on, const PlanRequest& request, PlanResult* result) const {
+  result->lattice_cost = result->cost;
+  if (!o.refine) return;
+  refinePlan(o, feet, on, request.left, request.right, &result->steps);
+  result->cost = finishSteps(request, &result->steps);
+}
+
+// The limit that ended the search ("": none, it converged or stopped at its first plan).
+std::string FootstepPlanner::Impl::limitReason(Stop stop, double budget) const {
+  switch (stop) {
+    case Stop::kTime: return fmt("the time budget of %.3f s (%.0f states)", budget, double(nodes.size()));
+    case Stop::kExpansions: return fmt("the limit of %.0f expansions (search/max_expansions)", double(max_expansions));
+    case Stop::kStates: return fmt("the limit of %.0f states (search/max_states)", double(o.max_states));
+    case Stop::kDone: break;
+  }
+  return "";
+}
+
+// ARA* from the request's stance to the goal stance `goal`.
+PlanResult FootstepPlanner::Impl::search(const DistanceMap& on, const PlanRequest& request, const Pose2& goal,
+                                         PlanCall* call) {
+  PlanResult& result = call->result;
+  if (!seedStarts(request, goal)) return call->finish(PlanStatus::kApproximate, "the foot that moves first has no way to the goal");
+  Stop stop = improvePath(goal, call->t0, call->budget, &result.expansions);
+  // The expansion limit ended the first search before any plan (fine turns around an
+  // obstacle may need more): it goes on, once, to search/max_expansions_retry times the limit.
+  // The same expansions as a search begun with that limit, without repeating the first ones.
+  if (stop == Stop::kExpansions && goal_parent < 0 && o.max_expansions_retry > 1) {
+    max_expansions = long(std::ceil(o.max_expansions_retry * double(max_expansions)));
+    stop = improvePath(goal, call->t0, call->budget, &result.expansions);
+  }
+  if (stop == Stop::kDone && goal_parent >= 0) record(request, call, true);
+  while (stop == Stop::kDone && goal_parent >= 0 && eps > 1 && !o.search_until_first_solution) {
+    eps = std::max(1.0, eps - o.epsilon_decrease);
+    nextIteration();
+    stop = improvePath(goal, call->t0, call->budget, &result.expansions);
+    if (stop == Stop::kDone) record(request, call, true);
+  }
+  if (result.solutions == 0 && goal_parent >= 0) {
+    record(request, call, true);  // found within the budget, the iteration not completed
+    result.epsilon = eps;
+  } else if (stop != Stop::kDone && goal_parent >= 0) {
+    record(request, call, false);
+  }
+  if (result.solutions > 0) {
+    refine(on, request, &result);
+    const std::string stopped = limitReason(stop, call->budget);
+    return call->finish(PlanStatus::kSolved,
+                        stopped.empty() ? result.reason : fmt("stopped at epsilon %.2f by ", result.epsilon) + stopped);
+  }
+  if (stop == Stop::kTime || stop == Stop::kExpansions)
+    return call->finish(PlanStatus::kTimeout, "no plan within " + limitReason(stop, call->budget));
+  return closestStance(on, request, goal, stop, call);
+}
+
+// No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
+PlanResult FootstepPlanner::Impl::closestStance(const DistanceMap& on, const PlanRequest& request, const Pose2& goal,
+                                                Stop stop, PlanCall* call) {
+  PlanResult& result = call->result;
+  int best = -1;
+  for (size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].is(Node::kFree) && std::isfinite(nodes[i].g) && (best < 0 || nodes[i].h < nodes[best].h)) best = int(i);
+  std::vector<Footstep> steps;
+  extract(best, &steps);
+  const Foot last = nodes[best].foot(), other = ode_humanoid_sim::other(last);
+  const Pose2 sole = nodePose(nodes[best]);
+  const Pose2 beside = compose(sole, {0, last == Foot::kLeft ? -o.foot_separation : o.foot_separation, 0});
+  if (feet.free(on, beside, other)) steps.push_back({other, beside, 0});
+  result.cost = finishSteps(request, &steps);
+  result.steps = std::move(steps);
+  refine(on, request, &result);
+  result.epsilon = eps;
+  result.goal = bodyOf(last == Foot::kLeft ? sole : beside, last == Foot::kLeft ? beside : sole);
+  const std::string why = stop == Stop::kStates ? "the search reached " + limitReason(stop, call->budget)
+                                                : std::string("no footstep sequence reaches the goal");
+  return call->finish(PlanStatus::kApproximate,
+                      why + fmt("; the plan ends at the closest stance reached, %.3f m from the goal",
+                                std::hypot(result.goal.x - goal.x, result.goal.y - goal.y)));
+}
 
 PlanResult FootstepPlanner::plan(const DistanceMap& map, const PlanRequest& request) {
-  const Clock::time_point t0 = Clock::now();
-  PlanResult result;
+  PlanCall call;
   Impl& m = *impl_;
-  const FootstepPlannerOptions& o = options_;
-  const double budget = request.time_budget >= 0 ? request.time_budget : o.allocated_time;
-  m.max_expansions = request.max_expansions >= 0 ? request.max_expansions : o.max_expansions;
-  const auto finish = [&](PlanStatus status, std::string reason) {
-    result.status = status;
-    result.reason = std::move(reason);
-    result.time_total = seconds(t0);
-    return result;
-  };
+  call.budget = request.time_budget >= 0 ? request.time_budget : options_.allocated_time;
+  m.max_expansions = request.max_expansions >= 0 ? request.max_expansions : options_.max_expansions;
   try {
-    const Pose2 start_sole[2] = {request.left, request.right};
-    for (const Pose2& p : {request.left, request.right, request.goal})
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
-        return finish(PlanStatus::kInfeasibleStart, "a pose of the request is not finite");
-    if (map.empty()) return finish(PlanStatus::kInfeasibleStart, "the map is empty");
-    if (request.first_foot != -1 && request.first_foot != int(Foot::kLeft) && request.first_foot != int(Foot::kRight))
-      return finish(PlanStatus::kInfeasibleStart, "first_foot must be -1, 0 (left) or 1 (right)");
-    for (const Foot f : {Foot::kLeft, Foot::kRight})
-      if (!m.feet.free(map, start_sole[int(f)], f))
-        return finish(PlanStatus::kInfeasibleStart,
-                      std::string("the ") + ode_humanoid_sim::toString(f) + " foot of the start overlaps an obstacle or leaves the map");
-
-    // The goal stance, or the nearest free one within the tolerance.
-    const auto stanceFree = [&](const Pose2& body) {
-      return m.feet.free(map, standingSole(body, Foot::kLeft), Foot::kLeft) &&
-             m.feet.free(map, standingSole(body, Foot::kRight), Foot::kRight);
-    };
-    Pose2 goal = request.goal;
-    if (!stanceFree(goal)) {
-      struct Candidate {
-        double score;
-        Pose2 pose;
-      };
-      std::vector<Candidate> candidates;
-      const int nxy = int(o.goal_tolerance_xy / o.cell_size), nyaw = int(o.goal_tolerance_yaw / m.bin_width);
-      for (int i = -nxy; i <= nxy; ++i)
-        for (int j = -nxy; j <= nxy; ++j)
-          for (int k = -nyaw; k <= nyaw; ++k) {
-            const double dx = i * o.cell_size, dy = j * o.cell_size;
-            if (std::hypot(dx, dy) > o.goal_tolerance_xy + 1e-9) continue;
-            candidates.push_back({std::hypot(dx, dy) + 0.1 * std::abs(k * m.bin_width),
-                                  {goal.x + dx, goal.y + dy, wrapAngle(goal.yaw + k * m.bin_width)}});
-          }
-      std::stable_sort(candidates.begin(), candidates.end(),
-                       [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
-      const auto it = std::find_if(candidates.begin(), candidates.end(),
-                                   [&](const Candidate& c) { return stanceFree(c.pose); });
-      if (it == candidates.end())
-        return finish(PlanStatus::kInfeasibleGoal,
-                      fmt("no free stance at the goal: both feet standing within %.3f m and %.3f rad of it overlap an "
-                          "obstacle or leave the map",
-                          o.goal_tolerance_xy, o.goal_tolerance_yaw));
-      result.reason = fmt("the goal stance collides; the free stance %.3f m, %.3f rad from it is planned to",
-                          std::hypot(it->pose.x - goal.x, it->pose.y - goal.y),
-                          std::abs(wrapAngle(it->pose.yaw - goal.yaw)));
-      goal = it->pose;
-    }
-
+    if (const std::string why = m.startError(map, request); !why.empty())
+      return call.finish(PlanStatus::kInfeasibleStart, why);
+    Pose2 goal;
+    if (!m.freeGoal(map, request.goal, &goal, &call.result.reason))
+      return call.finish(PlanStatus::kInfeasibleGoal,
+                         fmt("no free stance at the goal: both feet standing within %.3f m and %.3f rad of it overlap an "
+                             "obstacle or leave the map",
+                             options_.goal_tolerance_xy, options_.goal_tolerance_yaw));
     m.prepareHeuristic(map, goal);
     m.map = &map;
-
     // The goal cannot be reached from the start (no way for a foot's centre): plan to the
     // reachable stance nearest to it instead.
-    const auto reachable = [&](const Pose2& sole, Foot f) {
-      const Pose2 c = m.feet.centre(sole, f);
-      return std::isfinite(m.field[int(f)].at(c.x, c.y));
-    };
-    if (!reachable(request.left, Foot::kLeft) && !reachable(request.right, Foot::kRight)) {
-      if (m.depth > 0) return finish(PlanStatus::kApproximate, "the stand-in goal cannot be reached either");
-      DistanceField from_start = m.field[0];
-      std::vector<std::pair<double, double>> seeds;
-      for (const Foot f : {Foot::kLeft, Foot::kRight}) {
-        const Pose2 c = m.feet.centre(start_sole[int(f)], f);
-        seeds.push_back({c.x, c.y});
+    if (!m.reachable(request.left, Foot::kLeft) && !m.reachable(request.right, Foot::kRight)) {
+      if (m.depth > 0) return call.finish(PlanStatus::kApproximate, "the stand-in goal cannot be reached either");
+      Pose2 stand_in;
+      double distance = 0;
+      if (!m.reachableStandIn(map, request, goal, &stand_in, &distance))
+        return call.finish(PlanStatus::kApproximate, "the goal cannot be reached and no other stance is free");
+      PlanRequest closer = request;
+      closer.goal = stand_in;
+      closer.time_budget = std::max(0.0, call.budget - seconds(call.t0));
+      ++m.depth;
+      PlanResult r = plan(map, closer);
+      --m.depth;
+      r.time_total = seconds(call.t0);
+      if (r.ok()) {
+        r.status = PlanStatus::kApproximate;
+        r.reason = fmt("the goal cannot be reached from the start (no free way for the feet); the plan ends at the "
+                       "closest reachable stance, %.3f m from the goal",
+                       distance);
       }
-      from_start.run(seeds);
-      std::vector<std::pair<double, int>> cells;
-      for (int i = 0; i < from_start.w * from_start.h; ++i)
-        if (std::isfinite(from_start.dist[i]))
-          cells.push_back({std::hypot(from_start.ox + (i % from_start.w + 0.5) * from_start.cell - goal.x,
-                                      from_start.oy + (i / from_start.w + 0.5) * from_start.cell - goal.y),
-                           i});
-      std::sort(cells.begin(), cells.end());
-      for (const auto& [d, i] : cells) {
-        for (int k = 0; k < 8; ++k) {
-          const Pose2 body{from_start.ox + (i % from_start.w + 0.5) * from_start.cell,
-                           from_start.oy + (i / from_start.w + 0.5) * from_start.cell,
-                           wrapAngle(goal.yaw + (k % 2 ? 1 : -1) * ((k + 1) / 2) * M_PI / 4)};
-          if (!stanceFree(body)) continue;
-          bool both = true;  // both feet of the stand-in reachable from the start
-          for (const Foot f : {Foot::kLeft, Foot::kRight}) {
-            const Pose2 c = m.feet.centre(standingSole(body, f), f);
-            both = both && std::isfinite(from_start.at(c.x, c.y));
-          }
-          if (!both) continue;
-          PlanRequest closer = request;
-          closer.goal = body;
-          closer.time_budget = std::max(0.0, budget - seconds(t0));
-          ++m.depth;
-          PlanResult r = plan(map, closer);
-          --m.depth;
-          r.time_total = seconds(t0);
-          if (r.ok()) {
-            r.status = PlanStatus::kApproximate;
-            r.reason = fmt("the goal cannot be reached from the start (no free way for the feet); the plan ends at the "
-                           "closest reachable stance, %.3f m from the goal",
-                           d);
-          }
-          return r;
-        }
-      }
-      return finish(PlanStatus::kApproximate, "the goal cannot be reached and no other stance is free");
+      return r;
     }
-    result.goal = goal;
+    call.result.goal = goal;
     // The robot already stands there.
-    {
-      const Pose2 gl = standingSole(goal, Foot::kLeft), gr = standingSole(goal, Foot::kRight);
-      if (std::hypot(gl.x - request.left.x, gl.y - request.left.y) < 1e-6 &&
-          std::hypot(gr.x - request.right.x, gr.y - request.right.y) < 1e-6 &&
-          std::abs(wrapAngle(gl.yaw - request.left.yaw)) < 1e-6 && std::abs(wrapAngle(gr.yaw - request.right.yaw)) < 1e-6) {
-        result.epsilon = 1;
-        result.solutions = 1;
-        result.time_to_first = seconds(t0);
-        return finish(PlanStatus::kSolved, "");
-      }
+    const Pose2 gl = standingSole(goal, Foot::kLeft), gr = standingSole(goal, Foot::kRight);
+    if (std::hypot(gl.x - request.left.x, gl.y - request.left.y) < 1e-6 &&
+        std::hypot(gr.x - request.right.x, gr.y - request.right.y) < 1e-6 &&
+        std::abs(wrapAngle(gl.yaw - request.left.yaw)) < 1e-6 && std::abs(wrapAngle(gr.yaw - request.right.yaw)) < 1e-6) {
+      call.result.epsilon = 1;
+      call.result.solutions = 1;
+      call.result.time_to_first = seconds(call.t0);
+      return call.finish(PlanStatus::kSolved, "");
     }
-
     // The body path (OMPL), alongside.
-    result.body_path = planBodyPath(map, o, bodyOf(request.left, request.right), goal, &result.body_path_reason);
-
-    // ARA*.
-    m.index.clear();
-    m.nodes.clear();
-    m.nodes.reserve(size_t(o.max_states) + 64);  // no reallocation peak
-    m.heap.clear();
-    // Nor of the open list's (a state re-entered when improved): pages reserved but not yet
-    // written are not resident.
-    m.heap.reserve(2 * size_t(o.max_states));
-    m.start_poses.clear();
-    m.goal_sole[0] = standingSole(goal, Foot::kLeft);
-    m.goal_sole[1] = standingSole(goal, Foot::kRight);
-    m.goal_g = kInf;
-    m.goal_parent = -1;
-    m.eps = o.initial_epsilon;
-    for (const Foot stance : {Foot::kLeft, Foot::kRight}) {
-      // The stance foot stays: the other one moves first.
-      if (request.first_foot >= 0 && int(ode_humanoid_sim::other(stance)) != request.first_foot) continue;
-      Node n;
-      n.set(Node::kRight, stance == Foot::kRight);
-      n.set(Node::kFree, true);
-      n.start = int8_t(m.start_poses.size());
-      m.start_poses.push_back(start_sole[int(stance)]);
-      n.g = 0;
-      n.h = float(m.heuristic(start_sole[int(stance)], stance, goal));
-      if (!std::isfinite(n.h)) continue;
-      m.nodes.push_back(n);
-      m.push(int(m.nodes.size()) - 1);
-    }
-    if (m.heap.empty())
-      return finish(PlanStatus::kApproximate, "the foot that moves first has no way to the goal");
-
-    // Steps of the path found (start state excluded), from the goal back.
-    const auto extract = [&](int last, std::vector<Footstep>* steps) {
-      std::vector<int> chain;
-      for (int n = last; n >= 0; n = m.nodes[n].parent) chain.push_back(n);
-      std::reverse(chain.begin(), chain.end());
-      steps->clear();
-      for (size_t i = 1; i < chain.size(); ++i)
-        steps->push_back({m.nodes[chain[i]].foot(), m.nodePose(m.nodes[chain[i]]), 0});
-      return chain.front();
-    };
-    // Durations and the cost of the steps, as executed from the request's stance.
-    const auto finishSteps = [&](std::vector<Footstep>* steps) {
-      Pose2 feet_now[2] = {request.left, request.right};
-      double cost = 0;
-      std::vector<Footstep> kept;
-      for (Footstep s : *steps) {
-        Pose2& moving = feet_now[int(s.foot)];
-        const double travel = std::hypot(s.target.x - moving.x, s.target.y - moving.y);
-        if (travel < 1e-9 && std::abs(wrapAngle(s.target.yaw - moving.yaw)) < 1e-9) continue;
-        cost += o.stepCost(feet_now[1 - int(s.foot)], s.target);
-        // 5 % below the speed limit: the controller measures the swing from its own estimate
-        // of where the feet are, a few millimetres off the stance planned from.
-        s.duration = std::max({o.step_duration, o.min_duration, travel / o.max_foot_speed * 1.05});
-        moving = s.target;
-        kept.push_back(s);
-      }
-      steps->swap(kept);
-      return cost;
-    };
-    // The plan to goal_parent. An iteration that ended (completed) proves it within its eps; one
-    // cut short by a limit may have found a cheaper plan, still within the last proven bound.
-    const auto record = [&](bool completed = true) {
-      std::vector<Footstep> steps;
-      extract(m.goal_parent, &steps);
-      const Foot last = m.nodes[m.goal_parent].foot(), other = ode_humanoid_sim::other(last);
-      steps.push_back({other, m.goal_sole[int(other)], 0});
-      steps.push_back({last, m.goal_sole[int(last)], 0});
-      const double cost = finishSteps(&steps);
-      if (completed) result.iterations.push_back({seconds(t0), m.eps, cost});
-      if (result.solutions > 0 && cost >= result.cost - 1e-9) {
-        if (completed) result.epsilon = m.eps;  // the same plan, now proven within a smaller bound
-        return;
-      }
-      if (result.solutions == 0) result.time_to_first = seconds(t0);
-      result.steps = std::move(steps);
-      result.cost = cost;
-      if (completed) result.epsilon = m.eps;
-      ++result.solutions;
-    };
-
-    Impl::Stop stop = m.improvePath(goal, t0, budget, &result.expansions);
-    // The expansion limit ended the first search before any plan (fine turns around an
-    // obstacle may need more): it goes on, once, to search/max_expansions_retry times the limit.
-    // The same expansions as a search begun with that limit, without repeating the first ones.
-    if (stop == Impl::Stop::kExpansions && m.goal_parent < 0 && o.max_expansions_retry > 1) {
-      m.max_expansions = long(std::ceil(o.max_expansions_retry * double(m.max_expansions)));
-      stop = m.improvePath(goal, t0, budget, &result.expansions);
-    }
-    if (stop == Impl::Stop::kDone && m.goal_parent >= 0) record();
-    while (stop == Impl::Stop::kDone && m.goal_parent >= 0 && m.eps > 1 && !o.search_until_first_solution) {
-      m.eps = std::max(1.0, m.eps - o.epsilon_decrease);
-      m.nextIteration();
-      stop = m.improvePath(goal, t0, budget, &result.expansions);
-      if (stop == Impl::Stop::kDone) record();
-    }
-    if (result.solutions == 0 && m.goal_parent >= 0) {
-      record();  // found within the budget, the iteration not completed
-      result.epsilon = m.eps;
-    } else if (stop != Impl::Stop::kDone && m.goal_parent >= 0) {
-      record(false);
-    }
-    // Off the lattice (plan_refinement.h): cheaper steps between the same start and stance.
-    const auto refine = [&] {
-      result.lattice_cost = result.cost;
-      if (!o.refine) return;
-      refinePlan(o, m.feet, map, request.left, request.right, &result.steps);
-      result.cost = finishSteps(&result.steps);
-    };
-    // The limit that ended the search (none: it converged, or stopped at its first plan).
-    const auto limit = [&]() -> std::string {
-      switch (stop) {
-        case Impl::Stop::kTime: return fmt("the time budget of %.3f s (%.0f states)", budget, double(m.nodes.size()));
-        case Impl::Stop::kExpansions: return fmt("the limit of %.0f expansions (search/max_expansions)", double(m.max_expansions));
-        case Impl::Stop::kStates: return fmt("the limit of %.0f states (search/max_states)", double(o.max_states));
-        case Impl::Stop::kDone: break;
-      }
-      return "";
-    };
-    if (result.solutions > 0) {
-      refine();
-      const std::string stopped = limit();
-      return finish(PlanStatus::kSolved,
-                    stopped.empty() ? result.reason : fmt("stopped at epsilon %.2f by ", result.epsilon) + stopped);
-    }
-
-    if (stop == Impl::Stop::kTime || stop == Impl::Stop::kExpansions)
-      return finish(PlanStatus::kTimeout, "no plan within " + limit());
-    // No plan: the reachable stance nearest to the goal (by the heuristic), feet closed there.
-    int best = -1;
-    for (size_t i = 0; i < m.nodes.size(); ++i)
-      if (m.nodes[i].is(Node::kFree) && std::isfinite(m.nodes[i].g) && (best < 0 || m.nodes[i].h < m.nodes[best].h)) best = int(i);
-    std::vector<Footstep> steps;
-    extract(best, &steps);
-    const Foot last = m.nodes[best].foot(), other = ode_humanoid_sim::other(last);
-    const Pose2 sole = m.nodePose(m.nodes[best]);
-    const Pose2 beside = compose(sole, {0, last == Foot::kLeft ? -o.foot_separation : o.foot_separation, 0});
-    if (m.feet.free(map, beside, other)) steps.push_back({other, beside, 0});
-    result.cost = finishSteps(&steps);
-    result.steps = std::move(steps);
-    refine();
-    result.epsilon = m.eps;
-    result.goal = bodyOf(last == Foot::kLeft ? sole : beside, last == Foot::kLeft ? beside : sole);
-    const std::string why = stop == Impl::Stop::kStates ? "the search reached " + limit()
-                                                        : std::string("no footstep sequence reaches the goal");
-    return finish(PlanStatus::kApproximate,
-                  why + fmt("; the plan ends at the closest stance reached, %.3f m from the goal",
-                            std::hypot(result.goal.x - goal.x, result.goal.y - goal.y)));
+    call.result.body_path = planBodyPath(map, options_, bodyOf(request.left, request.right), goal, &call.result.body_path_reason);
+    return m.search(map, request, goal, &call);
   } catch (const std::exception& e) {
-    result.steps.clear();
-    return finish(PlanStatus::kTimeout, std::string("planning failed: ") + e.what());
+    call.result.steps.clear();
+    return call.finish(PlanStatus::kTimeout, std::string("planning failed: ") + e.what());
   }
 }
 
