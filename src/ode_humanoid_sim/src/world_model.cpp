@@ -222,47 +222,53 @@ WorldModel WorldModel::fromSdfString(const std::string& xml, const std::string& 
   return load(xml, false, source, base_dir);
 }
 
-WorldModel WorldModel::load(const std::string& xml_or_path, bool is_file,
-                            const std::string& source, const std::string& base_dir) {
-  sdf::Root root;
-  {
+// One world file: libsdformat's reading of it, then <ril:city>, the light, and each model's
+// boxes, landmarks and obstacles into `out`.
+struct WorldModel::Loader {
+  const std::string& source;
+  const std::string& base_dir;
+  bool is_file;
+  WorldModel out;
+
+  // The model's visuals by their own name, for a landmark's facade.
+  struct NamedVisual {
+    std::string local_name;
+    size_t scene_index;
+    Eigen::Vector3d size;
+  };
+
+  // libsdformat's errors, with the XML line each names, as one WorldError.
+  static sdf::Root parse(const std::string& xml_or_path, bool is_file, const std::string& source) {
+    sdf::Root root;
     ConsoleCapture console;
     const sdf::Errors errors = is_file ? root.Load(xml_or_path) : root.LoadSdfString(xml_or_path);
-    if (!errors.empty()) {
-      std::string reason = "libsdformat cannot load it:";
-      static const std::regex xml_line("Line number=(\\d+)");
-      for (const std::string& line : console.lines()) {
-        std::smatch m;
-        if (std::regex_search(line, m, xml_line)) reason += " [malformed XML at line " + m.str(1) + "]";
-        reason += " " + line + ";";
-      }
-      size_t shown = 0;
-      for (const sdf::Error& e : errors) {
-        if (++shown > 4) break;
-        reason += " ";
-        if (e.LineNumber()) reason += "line " + std::to_string(*e.LineNumber()) + ": ";
-        reason += e.Message();
-        if (e.XmlPath()) reason += " (" + *e.XmlPath() + ")";
-        reason += ";";
-      }
-      reason.pop_back();
-      throw WorldError(source, reason);
+    if (errors.empty()) {
+      console.forward();
+      return root;
     }
-    console.forward();
+    std::string reason = "libsdformat cannot load it:";
+    static const std::regex xml_line("Line number=(\\d+)");
+    for (const std::string& line : console.lines()) {
+      std::smatch m;
+      if (std::regex_search(line, m, xml_line)) reason += " [malformed XML at line " + m.str(1) + "]";
+      reason += " " + line + ";";
+    }
+    size_t shown = 0;
+    for (const sdf::Error& e : errors) {
+      if (++shown > 4) break;
+      reason += " ";
+      if (e.LineNumber()) reason += "line " + std::to_string(*e.LineNumber()) + ": ";
+      reason += e.Message();
+      if (e.XmlPath()) reason += " (" + *e.XmlPath() + ")";
+      reason += ";";
+    }
+    reason.pop_back();
+    throw WorldError(source, reason);
   }
-  if (root.WorldCount() == 0) throw WorldError(source, "no <world> element");
-  const sdf::World* world = root.WorldByIndex(0);
-  const sdf::ElementPtr wel = world->Element();
-  const std::string wwhere = lineOf(wel) + "world '" + world->Name() + "': ";
 
-  WorldModel out;
-  out.name_ = world->Name();
-  out.source_ = source;
-
-  // <ril:city>
-  sdf::ElementPtr city = wel->FindElement("ril:city");
-  if (!city) throw WorldError(source, wwhere + "missing <ril:city pitch=.. street_width=..> element");
-  {
+  void readCity(const sdf::ElementPtr& wel, const std::string& wwhere) {
+    sdf::ElementPtr city = wel->FindElement("ril:city");
+    if (!city) throw WorldError(source, wwhere + "missing <ril:city pitch=.. street_width=..> element");
     RilElement c(city, wwhere + "<ril:city>: ", source);
     out.pitch_ = c.positive("pitch");
     out.street_width_ = c.positive("street_width");
@@ -270,33 +276,32 @@ WorldModel WorldModel::load(const std::string& xml_or_path, bool is_file,
       c.fail("street_width " + c.get("street_width") + " is not less than pitch " + c.get("pitch"));
   }
 
-  // light
-  if (wel->HasElement("scene")) {
-    const ignition::math::Color a = world->Scene()->Ambient(), b = world->Scene()->Background();
-    out.scene_.ambient = Eigen::Vector3f(a.R(), a.G(), a.B());
-    out.scene_.sky_color = Eigen::Vector3f(b.R(), b.G(), b.B());
-  }
-  for (uint64_t i = 0; i < world->LightCount(); ++i) {
-    const sdf::Light* light = world->LightByIndex(i);
-    if (light->Type() != sdf::LightType::DIRECTIONAL) continue;
-    const ignition::math::Vector3d d = light->RawPose().Rot() * light->Direction();
-    if (d.Length() > 1e-9) out.scene_.sun_direction = Eigen::Vector3d(d.X(), d.Y(), d.Z()).normalized();
-    const ignition::math::Color c = light->Diffuse();
-    out.scene_.sun_color = Eigen::Vector3f(c.R(), c.G(), c.B());
-    break;
+  void readLight(const sdf::World& world) {
+    if (world.Element()->HasElement("scene")) {
+      const ignition::math::Color a = world.Scene()->Ambient(), b = world.Scene()->Background();
+      out.scene_.ambient = Eigen::Vector3f(a.R(), a.G(), a.B());
+      out.scene_.sky_color = Eigen::Vector3f(b.R(), b.G(), b.B());
+    }
+    for (uint64_t i = 0; i < world.LightCount(); ++i) {
+      const sdf::Light* light = world.LightByIndex(i);
+      if (light->Type() != sdf::LightType::DIRECTIONAL) continue;
+      const ignition::math::Vector3d d = light->RawPose().Rot() * light->Direction();
+      if (d.Length() > 1e-9) out.scene_.sun_direction = Eigen::Vector3d(d.X(), d.Y(), d.Z()).normalized();
+      const ignition::math::Color c = light->Diffuse();
+      out.scene_.sun_color = Eigen::Vector3f(c.R(), c.G(), c.B());
+      break;
+    }
   }
 
-  auto resolveTexture = [&](const std::string& uri, const sdf::Material& material,
-                            const std::string& where) {
+  std::string resolveTexture(const std::string& uri, const sdf::Material& material, const std::string& where) const {
     std::string p = uri;
     if (p.rfind("file://", 0) == 0) p = p.substr(7);
     if (p.find("://") != std::string::npos)
       throw WorldError(source, where + "texture '" + uri + "': only file paths are supported");
     fs::path path(p);
     if (path.is_relative()) {
-      const fs::path dir = !material.FilePath().empty() && is_file
-                               ? fs::path(material.FilePath()).parent_path()
-                               : fs::path(base_dir);
+      const fs::path dir =
+          !material.FilePath().empty() && is_file ? fs::path(material.FilePath()).parent_path() : fs::path(base_dir);
       path = dir / path;
     }
     // As the file system resolves it: a world reached through a symlink and ".." (a catkin
@@ -307,166 +312,194 @@ WorldModel WorldModel::load(const std::string& xml_or_path, bool is_file,
     if (!fs::is_regular_file(path, ec))
       throw WorldError(source, where + "texture '" + uri + "' does not exist (" + path.string() + ")");
     return path.string();
-  };
+  }
 
-  for (uint64_t mi = 0; mi < world->ModelCount(); ++mi) {
-    const sdf::Model* model = world->ModelByIndex(mi);
-    const std::string mwhere = lineOf(model->Element()) + "model '" + model->Name() + "': ";
-    if (!model->Static())
+  Eigen::Vector3d boxOf(const sdf::Geometry* g, const std::string& where) const {
+    if (g == nullptr || g->Type() != sdf::GeometryType::BOX || g->BoxShape() == nullptr)
+      throw WorldError(source, where + "geometry is <" + std::string(g ? geometryName(g->Type()) : "none") +
+                                   ">: only <box> is supported");
+    const ignition::math::Vector3d s = g->BoxShape()->Size();
+    return Eigen::Vector3d(s.X(), s.Y(), s.Z());
+  }
+
+  // A pose relative to the model, as a world pose.
+  Eigen::Isometry3d poseOf(const sdf::SemanticPose& pose, const Eigen::Isometry3d& model_pose,
+                           const std::string& where) const {
+    ignition::math::Pose3d p;
+    const sdf::Errors perr = pose.Resolve(p, "__model__");
+    if (!perr.empty()) throw WorldError(source, where + "pose: " + perr.front().Message());
+    return model_pose * toEigen(p);
+  }
+
+  // A visual into the scene (its colour, its albedo texture and tile).
+  void readVisual(const sdf::Model& model, const sdf::Link& link, const sdf::Visual& v,
+                  const Eigen::Isometry3d& model_pose, std::vector<NamedVisual>* visuals) {
+    const std::string where = lineOf(v.Element()) + "model '" + model.Name() + "' link '" + link.Name() + "' visual '" +
+                              v.Name() + "': ";
+    SceneBox box;
+    box.name = model.Name() + "/" + link.Name() + "/" + v.Name();
+    box.size = boxOf(v.Geom(), where);
+    box.pose = poseOf(v.SemanticPose(), model_pose, where);
+    if (const sdf::Material* mat = v.Material()) {
+      const ignition::math::Color c = mat->Diffuse();
+      box.color = Eigen::Vector3f(c.R(), c.G(), c.B());
+      if (const sdf::Pbr* pbr = mat->PbrMaterial()) {
+        for (sdf::PbrWorkflowType t : {sdf::PbrWorkflowType::METAL, sdf::PbrWorkflowType::SPECULAR}) {
+          const sdf::PbrWorkflow* wf = pbr->Workflow(t);
+          if (wf != nullptr && !wf->AlbedoMap().empty()) {
+            box.texture = resolveTexture(wf->AlbedoMap(), *mat, where);
+            break;
+          }
+        }
+      }
+    }
+    if (sdf::ElementPtr tex = v.Element()->FindElement("ril:texture"))
+      box.texture_tile = RilElement(tex, where + "<ril:texture>: ", source).positive("tile");
+    visuals->push_back({v.Name(), out.scene_.boxes.size(), box.size});
+    out.scene_.boxes.push_back(std::move(box));
+  }
+
+  WorldBox readCollision(const sdf::Model& model, const sdf::Link& link, const sdf::Collision& c,
+                         const Eigen::Isometry3d& model_pose) const {
+    const std::string where = lineOf(c.Element()) + "model '" + model.Name() + "' link '" + link.Name() +
+                              "' collision '" + c.Name() + "': ";
+    WorldBox box;
+    box.name = model.Name() + "/" + link.Name() + "/" + c.Name();
+    box.model = model.Name();
+    box.size = boxOf(c.Geom(), where);
+    box.pose = poseOf(c.SemanticPose(), model_pose, where);
+    return box;
+  }
+
+  // Where a landmark is (block, intersection, the street it faces and between which
+  // intersections), each attribute checked against the others.
+  static void readPlace(const RilElement& r, Landmark* l) {
+    if (l->definite) {
+      for (const char* key : {"block", "faces", "between", "facade"}) r.get(key);  // all present
+    } else if (!r.has("block") && !r.has("at")) {
+      r.fail("missing attribute 'block' or 'at' (an indefinite landmark is in a block or at an intersection)");
+    }
+    if (r.has("block")) {
+      l->has_block = true;
+      l->block = r.block();
+    }
+    if (r.has("at")) {
+      l->has_at = true;
+      l->at = r.intersection("at");
+    }
+    if (!r.has("faces") || !r.street("faces", !l->definite, &l->street)) return;
+    l->has_street = true;
+    if (l->has_block) {
+      const int lo = l->street.axis == 'x' ? l->block.x() : l->block.y();
+      if (l->street.index != lo && l->street.index != lo + 1)
+        r.fail("faces='" + r.get("faces") + "' is not a street beside block B(" + std::to_string(l->block.x()) + "," +
+               std::to_string(l->block.y()) + ")");
+    }
+    if (r.has("between")) {
+      l->between = r.between();
+      r.checkOnStreet(l->street, l->between);
+    } else if (l->definite) {
+      r.get("between");
+    }
+  }
+
+  // The facade: the visual of the model it names, its outer face.
+  void readFacade(const RilElement& r, const std::vector<NamedVisual>& visuals, Landmark* l) const {
+    const std::string f = r.get("facade");
+    const NamedVisual* found = nullptr;
+    for (const NamedVisual& nv : visuals)
+      if (nv.local_name == f) {
+        if (found) r.fail("facade '" + f + "' names more than one visual");
+        found = &nv;
+      }
+    if (!found) r.fail("facade '" + f + "' is not a visual of the model");
+    const SceneBox& fb = out.scene_.boxes[found->scene_index];
+    l->has_facade = true;
+    l->facade_visual = fb.name;
+    l->facade_normal = -fb.pose.linear().col(1);
+    l->facade_centre = fb.pose.translation() + l->facade_normal * (fb.size.y() / 2);
+    l->facade_size = Eigen::Vector2d(fb.size.x(), fb.size.z());
+    l->facade_texture = fb.texture;
+  }
+
+  void readLandmark(const sdf::ElementPtr& e, const std::string& model_name, const std::string& mwhere,
+                    const std::vector<NamedVisual>& visuals) {
+    const sdf::ParamPtr name_attr = e->GetAttribute("name");
+    const std::string label =
+        name_attr && !name_attr->GetAsString().empty() ? " name='" + name_attr->GetAsString() + "'" : "";
+    RilElement r(e, mwhere + "<ril:landmark" + label + ">: ", source);
+    Landmark l;
+    l.model = model_name;
+    l.name = r.get("name");
+    const std::string cls = r.get("class");
+    if (cls == "Shape") l.feature_class = FeatureClass::kShape;
+    else if (cls == "Color") l.feature_class = FeatureClass::kColor;
+    else if (cls == "Symbol") l.feature_class = FeatureClass::kSymbol;
+    else if (cls == "Texture") l.feature_class = FeatureClass::kTexture;
+    else r.fail("unknown class '" + cls + "' (expected Shape, Color, Symbol or Texture)");
+    l.definite = r.boolean("definite");
+    readPlace(r, &l);
+    if (r.has("facade")) readFacade(r, visuals, &l);
+    out.landmarks_.push_back(std::move(l));
+  }
+
+  void readObstacle(const sdf::ElementPtr& e, const std::string& model_name, const std::string& mwhere,
+                    const std::vector<WorldBox>& collisions) {
+    RilElement r(e, mwhere + "<ril:obstacle>: ", source);
+    Obstacle o;
+    o.model = model_name;
+    o.name = r.get("name");
+    r.street("street", false, &o.street);
+    o.between = r.between();
+    r.checkOnStreet(o.street, o.between);
+    if (collisions.empty()) r.fail("the obstacle model has no collision box");
+    o.boxes = collisions;
+    for (const WorldBox& b : collisions) o.bounds.extend(b.bounds());
+    out.obstacles_.push_back(std::move(o));
+  }
+
+  void readModel(const sdf::Model& model) {
+    const std::string mwhere = lineOf(model.Element()) + "model '" + model.Name() + "': ";
+    if (!model.Static())
       throw WorldError(source, mwhere + "is not static (the simulator has static world geometry only)");
-    if (model->ModelCount() > 0)
-      throw WorldError(source, mwhere + "nested models are not supported");
+    if (model.ModelCount() > 0) throw WorldError(source, mwhere + "nested models are not supported");
     ignition::math::Pose3d raw;
-    sdf::Errors perr = model->SemanticPose().Resolve(raw);
+    const sdf::Errors perr = model.SemanticPose().Resolve(raw);
     if (!perr.empty()) throw WorldError(source, mwhere + "pose: " + perr.front().Message());
     const Eigen::Isometry3d model_pose = toEigen(raw);
 
     std::vector<WorldBox> collisions;
-    struct NamedVisual {
-      std::string local_name;
-      size_t scene_index;
-      Eigen::Vector3d size;
-    };
     std::vector<NamedVisual> visuals;
-    auto boxOf = [&](const sdf::Geometry* g, const std::string& where) {
-      if (g == nullptr || g->Type() != sdf::GeometryType::BOX || g->BoxShape() == nullptr)
-        throw WorldError(source, where + "geometry is <" +
-                                     std::string(g ? geometryName(g->Type()) : "none") +
-                                     ">: only <box> is supported");
-      const ignition::math::Vector3d s = g->BoxShape()->Size();
-      return Eigen::Vector3d(s.X(), s.Y(), s.Z());
-    };
-    for (uint64_t li = 0; li < model->LinkCount(); ++li) {
-      const sdf::Link* link = model->LinkByIndex(li);
-      for (uint64_t vi = 0; vi < link->VisualCount(); ++vi) {
-        const sdf::Visual* v = link->VisualByIndex(vi);
-        const std::string where =
-            lineOf(v->Element()) + "model '" + model->Name() + "' link '" + link->Name() +
-            "' visual '" + v->Name() + "': ";
-        SceneBox box;
-        box.name = model->Name() + "/" + link->Name() + "/" + v->Name();
-        box.size = boxOf(v->Geom(), where);
-        ignition::math::Pose3d p;
-        perr = v->SemanticPose().Resolve(p, "__model__");
-        if (!perr.empty()) throw WorldError(source, where + "pose: " + perr.front().Message());
-        box.pose = model_pose * toEigen(p);
-        if (const sdf::Material* mat = v->Material()) {
-          const ignition::math::Color c = mat->Diffuse();
-          box.color = Eigen::Vector3f(c.R(), c.G(), c.B());
-          if (const sdf::Pbr* pbr = mat->PbrMaterial()) {
-            for (sdf::PbrWorkflowType t : {sdf::PbrWorkflowType::METAL, sdf::PbrWorkflowType::SPECULAR}) {
-              const sdf::PbrWorkflow* wf = pbr->Workflow(t);
-              if (wf != nullptr && !wf->AlbedoMap().empty()) {
-                box.texture = resolveTexture(wf->AlbedoMap(), *mat, where);
-                break;
-              }
-            }
-          }
-        }
-        if (sdf::ElementPtr tex = v->Element()->FindElement("ril:texture"))
-          box.texture_tile = RilElement(tex, where + "<ril:texture>: ", source).positive("tile");
-        visuals.push_back({v->Name(), out.scene_.boxes.size(), box.size});
-        out.scene_.boxes.push_back(std::move(box));
-      }
-      for (uint64_t ci = 0; ci < link->CollisionCount(); ++ci) {
-        const sdf::Collision* c = link->CollisionByIndex(ci);
-        const std::string where =
-            lineOf(c->Element()) + "model '" + model->Name() + "' link '" + link->Name() +
-            "' collision '" + c->Name() + "': ";
-        WorldBox box;
-        box.name = model->Name() + "/" + link->Name() + "/" + c->Name();
-        box.model = model->Name();
-        box.size = boxOf(c->Geom(), where);
-        ignition::math::Pose3d p;
-        perr = c->SemanticPose().Resolve(p, "__model__");
-        if (!perr.empty()) throw WorldError(source, where + "pose: " + perr.front().Message());
-        box.pose = model_pose * toEigen(p);
-        collisions.push_back(box);
-      }
+    for (uint64_t li = 0; li < model.LinkCount(); ++li) {
+      const sdf::Link& link = *model.LinkByIndex(li);
+      for (uint64_t vi = 0; vi < link.VisualCount(); ++vi)
+        readVisual(model, link, *link.VisualByIndex(vi), model_pose, &visuals);
+      for (uint64_t ci = 0; ci < link.CollisionCount(); ++ci)
+        collisions.push_back(readCollision(model, link, *link.CollisionByIndex(ci), model_pose));
     }
     out.static_boxes_.insert(out.static_boxes_.end(), collisions.begin(), collisions.end());
 
-    const sdf::ElementPtr mel = model->Element();
-    for (sdf::ElementPtr e = mel->FindElement("ril:landmark"); e;
-         e = e->GetNextElement("ril:landmark")) {
-      const sdf::ParamPtr name_attr = e->GetAttribute("name");
-      const std::string label =
-          name_attr && !name_attr->GetAsString().empty() ? " name='" + name_attr->GetAsString() + "'" : "";
-      RilElement r(e, mwhere + "<ril:landmark" + label + ">: ", source);
-      Landmark l;
-      l.model = model->Name();
-      l.name = r.get("name");
-      const std::string cls = r.get("class");
-      if (cls == "Shape") l.feature_class = FeatureClass::kShape;
-      else if (cls == "Color") l.feature_class = FeatureClass::kColor;
-      else if (cls == "Symbol") l.feature_class = FeatureClass::kSymbol;
-      else if (cls == "Texture") l.feature_class = FeatureClass::kTexture;
-      else r.fail("unknown class '" + cls + "' (expected Shape, Color, Symbol or Texture)");
-      l.definite = r.boolean("definite");
-      if (l.definite) {
-        for (const char* key : {"block", "faces", "between", "facade"}) r.get(key);  // all present
-      } else if (!r.has("block") && !r.has("at")) {
-        r.fail("missing attribute 'block' or 'at' (an indefinite landmark is in a block or at "
-               "an intersection)");
-      }
-      if (r.has("block")) {
-        l.has_block = true;
-        l.block = r.block();
-      }
-      if (r.has("at")) {
-        l.has_at = true;
-        l.at = r.intersection("at");
-      }
-      if (r.has("faces") && r.street("faces", !l.definite, &l.street)) {
-        l.has_street = true;
-        if (l.has_block) {
-          const int lo = l.street.axis == 'x' ? l.block.x() : l.block.y();
-          if (l.street.index != lo && l.street.index != lo + 1)
-            r.fail("faces='" + r.get("faces") + "' is not a street beside block B(" +
-                   std::to_string(l.block.x()) + "," + std::to_string(l.block.y()) + ")");
-        }
-        if (r.has("between")) {
-          l.between = r.between();
-          r.checkOnStreet(l.street, l.between);
-        } else if (l.definite) {
-          r.get("between");
-        }
-      }
-      if (r.has("facade")) {
-        const std::string f = r.get("facade");
-        const NamedVisual* found = nullptr;
-        for (const NamedVisual& nv : visuals)
-          if (nv.local_name == f) {
-            if (found) r.fail("facade '" + f + "' names more than one visual");
-            found = &nv;
-          }
-        if (!found) r.fail("facade '" + f + "' is not a visual of the model");
-        const SceneBox& fb = out.scene_.boxes[found->scene_index];
-        l.has_facade = true;
-        l.facade_visual = fb.name;
-        l.facade_normal = -fb.pose.linear().col(1);
-        l.facade_centre = fb.pose.translation() + l.facade_normal * (fb.size.y() / 2);
-        l.facade_size = Eigen::Vector2d(fb.size.x(), fb.size.z());
-        l.facade_texture = fb.texture;
-      }
-      out.landmarks_.push_back(std::move(l));
-    }
-    for (sdf::ElementPtr e = mel->FindElement("ril:obstacle"); e;
-         e = e->GetNextElement("ril:obstacle")) {
-      RilElement r(e, mwhere + "<ril:obstacle>: ", source);
-      Obstacle o;
-      o.model = model->Name();
-      o.name = r.get("name");
-      r.street("street", false, &o.street);
-      o.between = r.between();
-      r.checkOnStreet(o.street, o.between);
-      if (collisions.empty()) r.fail("the obstacle model has no collision box");
-      o.boxes = collisions;
-      for (const WorldBox& b : collisions) o.bounds.extend(b.bounds());
-      out.obstacles_.push_back(std::move(o));
-    }
+    const sdf::ElementPtr mel = model.Element();
+    for (sdf::ElementPtr e = mel->FindElement("ril:landmark"); e; e = e->GetNextElement("ril:landmark"))
+      readLandmark(e, model.Name(), mwhere, visuals);
+    for (sdf::ElementPtr e = mel->FindElement("ril:obstacle"); e; e = e->GetNextElement("ril:obstacle"))
+      readObstacle(e, model.Name(), mwhere, collisions);
   }
-  return out;
+};
+
+WorldModel WorldModel::load(const std::string& xml_or_path, bool is_file, const std::string& source,
+                            const std::string& base_dir) {
+  const sdf::Root root = Loader::parse(xml_or_path, is_file, source);
+  if (root.WorldCount() == 0) throw WorldError(source, "no <world> element");
+  const sdf::World* world = root.WorldByIndex(0);
+  const std::string wwhere = lineOf(world->Element()) + "world '" + world->Name() + "': ";
+  Loader loader{source, base_dir, is_file, WorldModel()};
+  loader.out.name_ = world->Name();
+  loader.out.source_ = source;
+  loader.readCity(world->Element(), wwhere);
+  loader.readLight(*world);
+  for (uint64_t mi = 0; mi < world->ModelCount(); ++mi) loader.readModel(*world->ModelByIndex(mi));
+  return std::move(loader.out);
 }
 
 }  // namespace ode_humanoid_sim

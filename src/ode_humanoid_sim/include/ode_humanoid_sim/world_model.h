@@ -118,6 +118,7 @@ class WorldModel {
  private:
   static WorldModel load(const std::string& xml_or_path, bool is_file, const std::string& source,
                          const std::string& base_dir);
+  struct Loader;  // reads one world file into a WorldModel (world_model.cpp)
 
   std::string name_, source_;
   double pitch_ = 0.0, street_width_ = 0.0;
