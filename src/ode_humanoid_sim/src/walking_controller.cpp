@@ -527,29 +527,7 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
 void WalkingController::update(const Simulator& sim, std::vector<double>* joint_targets) {
   const double t = sim.timeNs() * 1e-9;
   const std::vector<double> q = sim.robot().positions();
-  if (!initialized_) {
-    q_des_ = init_q_ = q;
-    // odom and the world, as they stand now (see the header).
-    world_to_odom_ = flattened(sim.baseInOdom()) * flattened(sim.linkInWorld(model_.root())).inverse();
-    for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
-    init_start_ = t;
-    init_height_ = sim.baseInOdom().translation().z();
-    const Eigen::Vector3d com = world_to_odom_ * sim.linkInWorld(model_.root()) * comInBase(q);
-    for (int a = 0; a < 2; ++a) {
-      cart_[a] = CartState();
-      cart_[a].x(0) = com(a);
-      cart_at_sample_[a] = cart_[a].x;
-      jerk_[a] = 0;
-    }
-    sample_t_ = next_sample_t_ = t;
-    zmp_from_ = com.head<2>();
-    phase_ = Phase::kStand;
-    phase_start_ = t;
-    last_t_ = t;
-    buildReference(t);
-    initialized_ = true;
-    prev_update_t_ = t;
-  }
+  if (!initialized_) initialize(sim, t, q);
   if (fallen_ || checkFall(sim)) {
     *joint_targets = q_des_;
     return;
@@ -557,8 +535,48 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   last_t_ = t;
   advancePhase(sim, t);
   measureZmp(sim);
+  const Eigen::Vector2d com = previewCom(t);
+  Eigen::Isometry3d sole[2];
+  const double yaw = soleTargets(t, sole);
+  const std::vector<double> qd = legJoints(t, yaw, sole, com);
+  const double dt = t - prev_update_t_;
+  servoTargets(qd, q, dt);
+  q_des_ = qd;
+  prev_update_t_ = t;
+  attitudeFeedback(sim, yaw);
+  headingFeedback(sim, yaw);
+  footDamping(sim, dt);
+  *joint_targets = out_;
+}
 
-  // Preview control at its own period; the CoM in between from the cart's cubic.
+// The robot as it stands at the first update: odom and the world, the feet, the CoM.
+void WalkingController::initialize(const Simulator& sim, double t, const std::vector<double>& q) {
+  q_des_ = init_q_ = q;
+  // odom and the world, as they stand now (see the header).
+  world_to_odom_ = flattened(sim.baseInOdom()) * flattened(sim.linkInWorld(model_.root())).inverse();
+  for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
+  init_start_ = t;
+  init_height_ = sim.baseInOdom().translation().z();
+  const Eigen::Vector3d com = world_to_odom_ * sim.linkInWorld(model_.root()) * comInBase(q);
+  for (int a = 0; a < 2; ++a) {
+    cart_[a] = CartState();
+    cart_[a].x(0) = com(a);
+    cart_at_sample_[a] = cart_[a].x;
+    jerk_[a] = 0;
+  }
+  sample_t_ = next_sample_t_ = t;
+  zmp_from_ = com.head<2>();
+  phase_ = Phase::kStand;
+  phase_start_ = t;
+  last_t_ = t;
+  buildReference(t);
+  initialized_ = true;
+  prev_update_t_ = t;
+}
+
+// Preview control at its own period; the CoM in between from the cart's cubic. Sets the
+// planned ZMP and CoM; returns the CoM.
+Eigen::Vector2d WalkingController::previewCom(double t) {
   while (t + 1e-9 >= next_sample_t_) {
     for (int a = 0; a < 2; ++a) {
       for (int j = 0; j <= preview_.horizon(); ++j) ref_[a][j] = zmpAt(next_sample_t_ + j * preview_.options().dt)(a);
@@ -572,27 +590,30 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   Eigen::Vector2d com;
   for (int a = 0; a < 2; ++a) com(a) = ZmpPreviewController::predict(cart_at_sample_[a], jerk_[a], t - sample_t_)(0);
   com_planned_ = com;
+  return com;
+}
 
-
-  // Feet now.
-  Eigen::Isometry3d sole[2];
+// The soles now (the swing foot on its way, lifted), and the base's heading between them.
+double WalkingController::soleTargets(double t, Eigen::Isometry3d sole[2]) const {
   for (int s = 0; s < 2; ++s) sole[s] = toPose3(foot_[s], 0.0);
-  double yaw = foot_[0].yaw + 0.5 * wrapAngle(foot_[1].yaw - foot_[0].yaw);
-  if (phase_ == Phase::kSingle) {
-    const Footstep& st = steps_[step_];
-    const int side = static_cast<int>(st.foot);
-    const double s = std::clamp((t - phase_start_) / ssTime(step_), 0.0, 1.0);
-    const double h = swingProgress(s);
-    Pose2 p = swingPose(h);
-    p = compose(p, swingBulge(s));
-    const double lift = options_.step_height * std::pow(std::sin(M_PI * s), 2);
-    sole[side] = toPose3(p, lift);
-    const Pose2& stance = foot_[1 - side];
-    yaw = stance.yaw + 0.5 * wrapAngle(p.yaw - stance.yaw);
-  }
+  if (phase_ != Phase::kSingle) return foot_[0].yaw + 0.5 * wrapAngle(foot_[1].yaw - foot_[0].yaw);
+  const Footstep& st = steps_[step_];
+  const int side = static_cast<int>(st.foot);
+  const double s = std::clamp((t - phase_start_) / ssTime(step_), 0.0, 1.0);
+  const double h = swingProgress(s);
+  Pose2 p = swingPose(h);
+  p = compose(p, swingBulge(s));
+  const double lift = options_.step_height * std::pow(std::sin(M_PI * s), 2);
+  sole[side] = toPose3(p, lift);
+  const Pose2& stance = foot_[1 - side];
+  return stance.yaw + 0.5 * wrapAngle(p.yaw - stance.yaw);
+}
 
-  // The base: at walking height (reached from the start posture in init_time), heading between
-  // the feet, placed so that the whole-body CoM is on the reference.
+// The joints: the base at walking height (reached from the start posture in init_time),
+// heading `yaw`, placed so that the whole-body CoM is on the reference; the legs by IK to the
+// soles; arms and head to zero.
+std::vector<double> WalkingController::legJoints(double t, double yaw, const Eigen::Isometry3d sole[2],
+                                                 const Eigen::Vector2d& com) {
   const double height = init_height_ + (options_.base_height - init_height_) * smooth((t - init_start_) / options_.init_time);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -613,9 +634,12 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   }
   for (int s = 0; s < 2; ++s)
     if (ik[s].status != IkStatus::kExact) ++ik_failures_;
+  return qd;
+}
 
-  // Velocity feed-forward for the servos: target = q + qdot / gain (bounded).
-  const double dt = t - prev_update_t_;
+// The servos' targets from the desired joints `qd` (q_des_ still the previous ones).
+void WalkingController::servoTargets(const std::vector<double>& qd, const std::vector<double>& q, double dt) {
+  // Velocity feed-forward: target = q + qdot / gain (bounded).
   out_ = qd;
   if (dt > 0) {
     for (int s = 0; s < 2; ++s)
@@ -633,57 +657,56 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
         out_[j] += acc;
       }
   }
-  q_des_ = qd;
-  prev_update_t_ = t;
+}
 
-  // Torso attitude into the stance ankles: a forward (backward) lean pitches the feet down
-  // (up) against it, a sideways one rolls them. In odom, where `yaw` is: in the world frame a
-  // robot placed heading west read a forward lean as a backward one and fell at its first steps.
-  if (options_.attitude_gain > 0) {
-    const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
-    const Eigen::Matrix3d rel = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
-    const double pitch = std::atan2(rel(0, 2), rel(2, 2));  // > 0 leaning forward
-    const double roll = std::atan2(-rel(1, 2), rel(2, 2));  // > 0 leaning to the right
-    for (int s = 0; s < 2; ++s) {
-      if (phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) == s) continue;
-      out_[legs_[s].jointIndices()[4]] += options_.attitude_gain * pitch;
-      out_[legs_[s].jointIndices()[5]] += options_.attitude_gain * roll;
+// Torso attitude into the stance ankles: a forward (backward) lean pitches the feet down
+// (up) against it, a sideways one rolls them. In odom, where `yaw` is: in the world frame a
+// robot placed heading west read a forward lean as a backward one and fell at its first steps.
+void WalkingController::attitudeFeedback(const Simulator& sim, double yaw) {
+  if (!(options_.attitude_gain > 0)) return;
+  const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
+  const Eigen::Matrix3d rel = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
+  const double pitch = std::atan2(rel(0, 2), rel(2, 2));  // > 0 leaning forward
+  const double roll = std::atan2(-rel(1, 2), rel(2, 2));  // > 0 leaning to the right
+  for (int s = 0; s < 2; ++s) {
+    if (phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) == s) continue;
+    out_[legs_[s].jointIndices()[4]] += options_.attitude_gain * pitch;
+    out_[legs_[s].jointIndices()[5]] += options_.attitude_gain * roll;
+  }
+}
+
+// Torso heading: the swing foot is placed from the torso, so a torso turned away from its
+// reference (the stance foot twisting on the ground, the swing leg's reaction) would set the
+// foot down turned as much; its hip yaw turns the other way.
+void WalkingController::headingFeedback(const Simulator& sim, double yaw) {
+  if (!(options_.heading_gain > 0 && phase_ == Phase::kSingle)) return;
+  const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
+  const double error = wrapAngle(std::atan2(r(1, 0), r(0, 0)) - yaw);
+  out_[legs_[static_cast<int>(steps_[step_].foot)].jointIndices()[0]] += std::clamp(options_.heading_gain * error, -0.3, 0.3);
+}
+
+// Foot damping control on the stance foot in single support: its measured centre of
+// pressure is pulled towards the planned ZMP by turning the ankle against the excess
+// (toes up when the pressure is too far forward, the loaded edge up when it is too far out);
+// the offsets leak away, and do so on the swing foot and in double support.
+void WalkingController::footDamping(const Simulator& sim, double dt) {
+  if (!(options_.cop_gain > 0 && dt > 0)) return;
+  for (int s = 0; s < 2; ++s) {
+    double* off = ankle_offset_[s];
+    off[0] -= off[0] * dt / 0.3;
+    off[1] -= off[1] * dt / 0.3;
+    const bool stance = phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) != s;
+    if (stance && foot_fz_[s] > options_.contact_force) {
+      const Eigen::Isometry3d sole = world_to_odom_ * sim.linkInWorld(sole_link_[s]);
+      const Eigen::Vector2d want =
+          (sole.inverse() * Eigen::Vector3d(zmp_planned_.x(), zmp_planned_.y(), sole.translation().z())).head<2>();
+      const Eigen::Vector2d e = foot_cop_[s] - want;
+      off[0] = std::clamp(off[0] - options_.cop_gain * e.x() * dt, -0.1, 0.1);
+      off[1] = std::clamp(off[1] + options_.cop_gain * e.y() * dt, -0.1, 0.1);
     }
+    out_[legs_[s].jointIndices()[4]] += off[0];
+    out_[legs_[s].jointIndices()[5]] += off[1];
   }
-
-  // Torso heading: the swing foot is placed from the torso, so a torso turned away from its
-  // reference (the stance foot twisting on the ground, the swing leg's reaction) would set the
-  // foot down turned as much; its hip yaw turns the other way.
-  if (options_.heading_gain > 0 && phase_ == Phase::kSingle) {
-    const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
-    const double error = wrapAngle(std::atan2(r(1, 0), r(0, 0)) - yaw);
-    out_[legs_[static_cast<int>(steps_[step_].foot)].jointIndices()[0]] +=
-        std::clamp(options_.heading_gain * error, -0.3, 0.3);
-  }
-
-  // Foot damping control on the stance foot in single support: its measured centre of
-  // pressure is pulled towards the planned ZMP by turning the ankle against the excess
-  // (toes up when the pressure is too far forward, the loaded edge up when it is too far out);
-  // the offsets leak away, and do so on the swing foot and in double support.
-  if (options_.cop_gain > 0 && dt > 0) {
-    for (int s = 0; s < 2; ++s) {
-      double* off = ankle_offset_[s];
-      off[0] -= off[0] * dt / 0.3;
-      off[1] -= off[1] * dt / 0.3;
-      const bool stance = phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) != s;
-      if (stance && foot_fz_[s] > options_.contact_force) {
-        const Eigen::Isometry3d sole = world_to_odom_ * sim.linkInWorld(sole_link_[s]);
-        const Eigen::Vector2d want =
-            (sole.inverse() * Eigen::Vector3d(zmp_planned_.x(), zmp_planned_.y(), sole.translation().z())).head<2>();
-        const Eigen::Vector2d e = foot_cop_[s] - want;
-        off[0] = std::clamp(off[0] - options_.cop_gain * e.x() * dt, -0.1, 0.1);
-        off[1] = std::clamp(off[1] + options_.cop_gain * e.y() * dt, -0.1, 0.1);
-      }
-      out_[legs_[s].jointIndices()[4]] += off[0];
-      out_[legs_[s].jointIndices()[5]] += off[1];
-    }
-  }
-  *joint_targets = out_;
 }
 
 }  // namespace ode_humanoid_sim

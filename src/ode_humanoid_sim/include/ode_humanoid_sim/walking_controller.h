@@ -144,6 +144,15 @@ class WalkingController {
   void planSwing();
   Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
   Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]
+  // The pieces of update(), in its order.
+  void initialize(const Simulator& sim, double t, const std::vector<double>& q);
+  Eigen::Vector2d previewCom(double t);
+  double soleTargets(double t, Eigen::Isometry3d sole[2]) const;  // returns the base's heading
+  std::vector<double> legJoints(double t, double yaw, const Eigen::Isometry3d sole[2], const Eigen::Vector2d& com);
+  void servoTargets(const std::vector<double>& qd, const std::vector<double>& q, double dt);
+  void attitudeFeedback(const Simulator& sim, double yaw);
+  void headingFeedback(const Simulator& sim, double yaw);
+  void footDamping(const Simulator& sim, double dt);
 
   RobotModel model_;
   StepLimits limits_;
