@@ -746,186 +746,223 @@ struct Recognizer::Impl {
   }
 
   // ------------------------------------------------------------------ Texture
-  void recogniseTextures(std::vector<Percept>& out) {
+  // Texture: a facade family's windows. A window is a dark, nearly rectangular region framed by
+  // pale, unsaturated wall; neighbouring windows of similar size make a facade.
+  struct Window {
+    cv::Rect box;
+    cv::Point2d centre;
+    int label;
+    bool partial;  // cut by the image border
+  };
+  int windowRing() const { return std::max(2, static_cast<int>(std::lround(2 * scale))); }
+
+  // The windows of the frame for model `m`; `wallish` gets the pale, unsaturated wall.
+  std::vector<Window> windowsOf(const AppearanceModel& m, cv::Mat* wallish) const {
     const cv::Size size = hsv.size();
-    for (const AppearanceModel* m : textures) {
-      std::vector<cv::Mat> ch;
-      cv::split(hsv, ch);
-      const cv::Mat& S = ch[1];
-      const cv::Mat& V = ch[2];
-      cv::Mat vmax;
-      const int r = std::max(5, static_cast<int>(std::lround(40 * scale)));  // wider than a window seen from close
-      cv::dilate(V, vmax, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
-      cv::Mat vf, mf, dark, wallish, frame_px;
-      V.convertTo(vf, CV_32F);
-      vmax.convertTo(mf, CV_32F);
-      const double thr = m->dark_ratio + 0.16;
-      dark = (vf < thr * mf) & (S <= 120) & (vmax >= 60);
-      wallish = (vf >= 0.75 * mf) & (S <= m->wall_sat_max);
-      cv::Mat labels, stats, centroids;
-      const int n = cv::connectedComponentsWithStats(dark, labels, stats, centroids, 8, CV_32S);
-      struct Win {
-        cv::Rect box;
-        cv::Point2d centre;
-        int label;
-        bool partial;  // cut by the image border
-      };
-      std::vector<Win> wins;
-      const int ring = std::max(2, static_cast<int>(std::lround(2 * scale)));
-      for (int c = 1; c < n; ++c) {
-        const int a = stats.at<int>(c, cv::CC_STAT_AREA);
-        if (a < area(10) || a > area(4000)) continue;
-        const cv::Rect box(stats.at<int>(c, 0), stats.at<int>(c, 1), stats.at<int>(c, 2), stats.at<int>(c, 3));
-        if (a < 0.6 * box.area()) continue;  // a window is (nearly) a rectangle
-        const double aspect = box.height / static_cast<double>(box.width);
-        if (aspect < 0.3 || aspect > 5) continue;
-        const bool partial = touchesBorder(box, size);
-        // Framed by a pale, unsaturated wall.
-        const cv::Rect outer = cv::Rect(box.x - ring, box.y - ring, box.width + 2 * ring, box.height + 2 * ring) &
-                               cv::Rect(0, 0, size.width, size.height);
-        const cv::Mat lab = labels(outer);
-        const cv::Mat wl = wallish(outer);
-        int ring_n = 0, ring_wall = 0;
-        for (int y = 0; y < outer.height; ++y)
-          for (int x = 0; x < outer.width; ++x) {
-            if (lab.at<int>(y, x) == c) continue;
-            const int gx = x + outer.x, gy = y + outer.y;
-            if (gx >= box.x && gx < box.x + box.width && gy >= box.y && gy < box.y + box.height) continue;
-            ++ring_n;
-            ring_wall += wl.at<uint8_t>(y, x) ? 1 : 0;
-          }
-        if (ring_n == 0 || ring_wall < 0.6 * ring_n) continue;
-        wins.push_back({box, {centroids.at<double>(c, 0), centroids.at<double>(c, 1)}, c, partial});
+    std::vector<cv::Mat> ch;
+    cv::split(hsv, ch);
+    const cv::Mat& S = ch[1];
+    const cv::Mat& V = ch[2];
+    cv::Mat vmax;
+    const int r = std::max(5, static_cast<int>(std::lround(40 * scale)));  // wider than a window seen from close
+    cv::dilate(V, vmax, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * r + 1, 2 * r + 1)));
+    cv::Mat vf, mf, dark;
+    V.convertTo(vf, CV_32F);
+    vmax.convertTo(mf, CV_32F);
+    const double thr = m.dark_ratio + 0.16;
+    dark = (vf < thr * mf) & (S <= 120) & (vmax >= 60);
+    *wallish = (vf >= 0.75 * mf) & (S <= m.wall_sat_max);
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(dark, labels, stats, centroids, 8, CV_32S);
+    std::vector<Window> wins;
+    const int ring = windowRing();
+    for (int c = 1; c < n; ++c) {
+      const int a = stats.at<int>(c, cv::CC_STAT_AREA);
+      if (a < area(10) || a > area(4000)) continue;
+      const cv::Rect box(stats.at<int>(c, 0), stats.at<int>(c, 1), stats.at<int>(c, 2), stats.at<int>(c, 3));
+      if (a < 0.6 * box.area()) continue;  // a window is (nearly) a rectangle
+      const double aspect = box.height / static_cast<double>(box.width);
+      if (aspect < 0.3 || aspect > 5) continue;
+      const bool partial = touchesBorder(box, size);
+      // Framed by a pale, unsaturated wall.
+      const cv::Rect outer = cv::Rect(box.x - ring, box.y - ring, box.width + 2 * ring, box.height + 2 * ring) &
+                             cv::Rect(0, 0, size.width, size.height);
+      const cv::Mat lab = labels(outer);
+      const cv::Mat wl = (*wallish)(outer);
+      int ring_n = 0, ring_wall = 0;
+      for (int y = 0; y < outer.height; ++y)
+        for (int x = 0; x < outer.width; ++x) {
+          if (lab.at<int>(y, x) == c) continue;
+          const int gx = x + outer.x, gy = y + outer.y;
+          if (gx >= box.x && gx < box.x + box.width && gy >= box.y && gy < box.y + box.height) continue;
+          ++ring_n;
+          ring_wall += wl.at<uint8_t>(y, x) ? 1 : 0;
+        }
+      if (ring_n == 0 || ring_wall < 0.6 * ring_n) continue;
+      wins.push_back({box, {centroids.at<double>(c, 0), centroids.at<double>(c, 1)}, c, partial});
+    }
+    return wins;
+  }
+
+  // Neighbouring windows of similar size, in groups of at least min_windows.
+  static std::vector<std::vector<int>> windowGroups(const std::vector<Window>& wins, int min_windows) {
+    std::vector<int> parent(wins.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    std::function<int(int)> root = [&](int i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
+    for (size_t i = 0; i < wins.size(); ++i)
+      for (size_t j = i + 1; j < wins.size(); ++j) {
+        const Window &a = wins[i], &b = wins[j];
+        const double sa = std::max(a.box.width, a.box.height), sb = std::max(b.box.width, b.box.height);
+        if (std::max(sa, sb) > 3 * std::min(sa, sb)) continue;
+        if (cv::norm(a.centre - b.centre) > 2.6 * std::max(sa, sb)) continue;
+        parent[root(static_cast<int>(i))] = root(static_cast<int>(j));
       }
-      // Group neighbouring windows of similar size.
-      std::vector<int> parent(wins.size());
-      std::iota(parent.begin(), parent.end(), 0);
-      std::function<int(int)> root = [&](int i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
-      for (size_t i = 0; i < wins.size(); ++i)
-        for (size_t j = i + 1; j < wins.size(); ++j) {
-          const Win &a = wins[i], &b = wins[j];
-          const double sa = std::max(a.box.width, a.box.height), sb = std::max(b.box.width, b.box.height);
-          if (std::max(sa, sb) > 3 * std::min(sa, sb)) continue;
-          if (cv::norm(a.centre - b.centre) > 2.6 * std::max(sa, sb)) continue;
-          parent[root(static_cast<int>(i))] = root(static_cast<int>(j));
-        }
-      std::vector<std::vector<int>> groups(wins.size());
-      for (size_t i = 0; i < wins.size(); ++i) groups[root(static_cast<int>(i))].push_back(static_cast<int>(i));
-      std::vector<std::vector<int>> queue;
-      for (std::vector<int>& g : groups)
-        if (static_cast<int>(g.size()) >= opt.min_windows) queue.push_back(std::move(g));
-      // A window's own disparity: matches on its glass edges.
-      auto windowDisparity = [&](const cv::Rect& b, double prior, double* d) {
-        std::vector<double> ds;
-        const double margin = std::max(3.0 * scale, 0.35 * prior);
-        for (double f : {0.25, 0.5, 0.75})
-          for (int u : {b.x, b.x + b.width - 1}) {
-            double di;
-            if (stereo.match(u, static_cast<int>(b.y + f * b.height), &di, nullptr, prior - margin, prior + margin))
-              ds.push_back(di);
-          }
-        if (ds.size() < 2) return false;
-        std::nth_element(ds.begin(), ds.begin() + ds.size() / 2, ds.end());
-        *d = ds[ds.size() / 2];
-        return true;
-      };
+    std::vector<std::vector<int>> groups(wins.size());
+    for (size_t i = 0; i < wins.size(); ++i) groups[root(static_cast<int>(i))].push_back(static_cast<int>(i));
+    std::vector<std::vector<int>> out;
+    for (std::vector<int>& g : groups)
+      if (static_cast<int>(g.size()) >= min_windows) out.push_back(std::move(g));
+    return out;
+  }
+
+  // A window's own disparity: matches on its glass edges.
+  bool windowDisparity(const cv::Rect& b, double prior, double* d) {
+    std::vector<double> ds;
+    const double margin = std::max(3.0 * scale, 0.35 * prior);
+    for (double f : {0.25, 0.5, 0.75})
+      for (int u : {b.x, b.x + b.width - 1}) {
+        double di;
+        if (stereo.match(u, static_cast<int>(b.y + f * b.height), &di, nullptr, prior - margin, prior + margin))
+          ds.push_back(di);
+      }
+    if (ds.size() < 2) return false;
+    std::nth_element(ds.begin(), ds.begin() + ds.size() / 2, ds.end());
+    *d = ds[ds.size() / 2];
+    return true;
+  }
+
+  // The windows of `g` not on the plane `s` stereo found for the group (a corner in view: they
+  // belong to another face).
+  std::vector<int> offPlane(const std::vector<Window>& wins, const std::vector<int>& g, const Surface& s) {
+    std::vector<int> off;
+    for (int i : g) {
+      double d;
+      const cv::Rect b = wins[i].box;
+      const double at = s.disparity.at(b.x + 0.5 * b.width, b.y + 0.5 * b.height);
+      if (windowDisparity(b, at, &d) && std::abs(d - at) > std::max(0.5, 0.06 * d)) off.push_back(i);
+    }
+    return off;
+  }
+
+  // The share of the group's whole windows whose size on the wall fits the family's, and the
+  // width (m) they span along it; false if none could be measured.
+  bool windowFit(const AppearanceModel& m, const std::vector<Window>& wins, const std::vector<int>& g, const Surface& s,
+                 double* fit_share, double* span) const {
+    int fit = 0, counted = 0;
+    float x0 = 1e9f, x1 = -1e9f;
+    for (int i : g) {
+      if (wins[i].partial) continue;  // a cut window has no size
+      const cv::Rect b = wins[i].box;
+      Eigen::Vector3d c00, c10, c01;
+      if (!s.point(frame->camera, b.x, b.y + b.height * 0.5, &c00) ||
+          !s.point(frame->camera, b.x + b.width, b.y + b.height * 0.5, &c10) ||
+          !s.point(frame->camera, b.x + b.width * 0.5, b.y, &c01))
+        continue;
+      Eigen::Vector3d c11;
+      if (!s.point(frame->camera, b.x + b.width * 0.5, b.y + b.height, &c11)) continue;
+      const double w = (c10 - c00).norm(), h = (c11 - c01).norm();
+      ++counted;
+      if (w >= 0.7 * m.window_width_m[0] && w <= 1.3 * m.window_width_m[1] && h >= 0.7 * m.window_height_m[0] &&
+          h <= 1.3 * m.window_height_m[1])
+        ++fit;
+      x0 = std::min(x0, s.planar(c00).x);
+      x1 = std::max(x1, s.planar(c10).x);
+      x0 = std::min(x0, s.planar(c10).x);
+      x1 = std::max(x1, s.planar(c00).x);
+    }
+    if (counted < 1) return false;
+    *fit_share = fit / static_cast<double>(counted);
+    *span = x1 - x0;
+    return true;
+  }
+
+  // The percept of window group `g` for model `m`, if it is a facade of the family; a group
+  // spanning two faces is split into `queue` instead.
+  bool facadePercept(const AppearanceModel& m, const std::vector<Window>& wins, const std::vector<int>& g,
+                     const cv::Mat& wallish, std::vector<std::vector<int>>* queue, Percept* p) {
+    const cv::Size size = hsv.size();
+    const int ring = windowRing();
+    cv::Rect box = wins[g[0]].box;
+    for (int i : g) box |= wins[i].box;
+    const int grow = ring + 1;
+    box = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & cv::Rect(0, 0, size.width, size.height);
+    cv::Mat wmask = cv::Mat::zeros(box.size(), CV_8UC1);
+    for (int i : g) {
+      const cv::Rect b = wins[i].box;
+      cv::rectangle(wmask, cv::Rect(b.x - box.x - ring, b.y - box.y - ring, b.width + 2 * ring, b.height + 2 * ring), 255, cv::FILLED);
+    }
+    // The wall between the windows is the family's plaster (pale, unsaturated).
+    const cv::Mat wl = wallish(box);
+    int between = 0, plaster = 0;
+    for (int y = 0; y < box.height; ++y)
+      for (int x = 0; x < box.width; ++x) {
+        if (wmask.at<uint8_t>(y, x)) continue;
+        ++between;
+        plaster += wl.at<uint8_t>(y, x) ? 1 : 0;
+      }
+    if (between > 0 && plaster < 0.5 * between) return false;
+    p->roi = box;
+    p->truncated = false;
+    cv::Point2d mean(0, 0);
+    for (int i : g) mean += wins[i].centre;
+    mean *= 1.0 / g.size();
+    p->pixel = nearestInMask(wmask, box, mean.x, mean.y);
+    std::vector<cv::Point> pts;
+    for (int i : g) {
+      const cv::Rect b = wins[i].box;
+      pts.push_back(b.tl());
+      pts.push_back(b.br());
+      pts.emplace_back(b.x + b.width, b.y);
+      pts.emplace_back(b.x, b.y + b.height);
+    }
+    std::vector<cv::Point> hull;
+    cv::convexHull(pts, hull);
+    for (const cv::Point& q : hull) p->outline.emplace_back(static_cast<float>(q.x), static_cast<float>(q.y));
+    p->hue = roiHistogram(hsv, box, wmask);
+    Surface s = localise(p, wmask, box, true);
+    if (!s.valid || std::abs(s.n_away.dot(up_cam)) > 0.35) return false;  // windows are in a wall
+    // Windows of another face (a corner in view) do not sit on this plane: they make a group
+    // of their own.
+    const std::vector<int> off = offPlane(wins, g, s);
+    if (!off.empty()) {
+      std::vector<int> on;
+      for (int i : g)
+        if (std::find(off.begin(), off.end(), i) == off.end()) on.push_back(i);
+      if (static_cast<int>(off.size()) >= opt.min_windows) queue->push_back(off);
+      if (static_cast<int>(on.size()) >= opt.min_windows) queue->push_back(on);
+      return false;
+    }
+    // Windows of two faces may be grouped: the percept stands for the face stereo found,
+    // where its matched points are.
+    relocate(p, s, s.disparity.inlier_u, s.disparity.inlier_v);
+    // Texture descriptor: the windows' sizes on the wall against the facade family's.
+    Measurement me;
+    me.model = &m;
+    if (!windowFit(m, wins, g, s, &me.texture_match, &me.size_m)) return false;
+    std::vector<Measurement> ms{me};
+    if (!decide(p, ms)) return false;
+    return true;
+  }
+
+  void recogniseTextures(std::vector<Percept>& out) {
+    for (const AppearanceModel* m : textures) {
+      cv::Mat wallish;
+      const std::vector<Window> wins = windowsOf(*m, &wallish);
+      std::vector<std::vector<int>> queue = windowGroups(wins, opt.min_windows);
       for (size_t qi = 0; qi < queue.size() && qi < 64; ++qi) {
-        const std::vector<int> g = queue[qi];
-        cv::Rect box = wins[g[0]].box;
-        for (int i : g) box |= wins[i].box;
-        const int grow = ring + 1;
-        box = cv::Rect(box.x - grow, box.y - grow, box.width + 2 * grow, box.height + 2 * grow) & cv::Rect(0, 0, size.width, size.height);
-        cv::Mat wmask = cv::Mat::zeros(box.size(), CV_8UC1);
-        for (int i : g) {
-          const cv::Rect b = wins[i].box;
-          cv::rectangle(wmask, cv::Rect(b.x - box.x - ring, b.y - box.y - ring, b.width + 2 * ring, b.height + 2 * ring), 255, cv::FILLED);
-        }
-        // The wall between the windows is the family's plaster (pale, unsaturated).
-        {
-          const cv::Mat wl = wallish(box);
-          int between = 0, plaster = 0;
-          for (int y = 0; y < box.height; ++y)
-            for (int x = 0; x < box.width; ++x) {
-              if (wmask.at<uint8_t>(y, x)) continue;
-              ++between;
-              plaster += wl.at<uint8_t>(y, x) ? 1 : 0;
-            }
-          if (between > 0 && plaster < 0.5 * between) continue;
-        }
+        const std::vector<int> g = queue[qi];  // a copy: the queue may grow
         Percept p;
-        p.roi = box;
-        p.truncated = false;
-        cv::Point2d mean(0, 0);
-        for (int i : g) mean += wins[i].centre;
-        mean *= 1.0 / g.size();
-        p.pixel = nearestInMask(wmask, box, mean.x, mean.y);
-        std::vector<cv::Point> pts;
-        for (int i : g) {
-          const cv::Rect b = wins[i].box;
-          pts.push_back(b.tl());
-          pts.push_back(b.br());
-          pts.emplace_back(b.x + b.width, b.y);
-          pts.emplace_back(b.x, b.y + b.height);
-        }
-        std::vector<cv::Point> hull;
-        cv::convexHull(pts, hull);
-        for (const cv::Point& q : hull) p.outline.emplace_back(static_cast<float>(q.x), static_cast<float>(q.y));
-        p.hue = roiHistogram(hsv, box, wmask);
-        Surface s = localise(&p, wmask, box, true);
-        if (!s.valid || std::abs(s.n_away.dot(up_cam)) > 0.35) continue;  // windows are in a wall
-        // Windows of another face (a corner in view) do not sit on this plane: they make a
-        // group of their own.
-        {
-          std::vector<int> on, off;
-          for (int i : g) {
-            double d;
-            const cv::Rect b = wins[i].box;
-            if (windowDisparity(b, s.disparity.at(b.x + 0.5 * b.width, b.y + 0.5 * b.height), &d) &&
-                std::abs(d - s.disparity.at(b.x + 0.5 * b.width, b.y + 0.5 * b.height)) > std::max(0.5, 0.06 * d))
-              off.push_back(i);
-            else
-              on.push_back(i);
-          }
-          if (!off.empty()) {
-            if (static_cast<int>(off.size()) >= opt.min_windows) queue.push_back(off);
-            if (static_cast<int>(on.size()) >= opt.min_windows) queue.push_back(on);
-            continue;
-          }
-        }
-        // Windows of two faces may be grouped: the percept stands for the face stereo found,
-        // where its matched points are.
-        relocate(&p, s, s.disparity.inlier_u, s.disparity.inlier_v);
-        // Texture descriptor: the windows' sizes on the wall against the facade family's.
-        int fit = 0, counted = 0;
-        float x0 = 1e9f, x1 = -1e9f;
-        for (int i : g) {
-          if (wins[i].partial) continue;  // a cut window has no size
-          const cv::Rect b = wins[i].box;
-          Eigen::Vector3d c00, c10, c01;
-          if (!s.point(frame->camera, b.x, b.y + b.height * 0.5, &c00) ||
-              !s.point(frame->camera, b.x + b.width, b.y + b.height * 0.5, &c10) ||
-              !s.point(frame->camera, b.x + b.width * 0.5, b.y, &c01))
-            continue;
-          Eigen::Vector3d c11;
-          if (!s.point(frame->camera, b.x + b.width * 0.5, b.y + b.height, &c11)) continue;
-          const double w = (c10 - c00).norm(), h = (c11 - c01).norm();
-          ++counted;
-          if (w >= 0.7 * m->window_width_m[0] && w <= 1.3 * m->window_width_m[1] && h >= 0.7 * m->window_height_m[0] &&
-              h <= 1.3 * m->window_height_m[1])
-            ++fit;
-          x0 = std::min(x0, s.planar(c00).x);
-          x1 = std::max(x1, s.planar(c10).x);
-          x0 = std::min(x0, s.planar(c10).x);
-          x1 = std::max(x1, s.planar(c00).x);
-        }
-        if (counted < 1) continue;
-        Measurement me;
-        me.model = m;
-        me.texture_match = fit / static_cast<double>(counted);
-        me.size_m = x1 - x0;
-        std::vector<Measurement> ms{me};
-        if (!decide(&p, ms)) continue;
-        out.push_back(std::move(p));
+        if (facadePercept(*m, wins, g, wallish, &queue, &p)) out.push_back(std::move(p));
       }
     }
   }
