@@ -35,6 +35,9 @@ add_library(ril_interpreter
   src/topological_map.cpp
   src/format.cpp
   src/sketch.cpp
+  src/sketch_parser.cpp
+  src/sketch_reasoner.cpp
+  src/sketch_writer.cpp
   src/sketch_svg.cpp
 )
 target_include_directories(ril_interpreter PUBLIC include)
