@@ -21,12 +21,18 @@ set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/models)
 set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml)
 
 # ROS-free core: appearance models, stereo localisation, recognition, conceptual space,
-# anchoring.
+# anchoring. recognition.cpp runs one recogniser per feature class (src/recognition/, whose
+# header is private to the library).
 add_library(landmark_anchoring
   src/appearance.cpp
   src/stereo.cpp
   src/conceptual_space.cpp
   src/recognition.cpp
+  src/recognition/context.cpp
+  src/recognition/symbol_recogniser.cpp
+  src/recognition/color_recogniser.cpp
+  src/recognition/shape_recogniser.cpp
+  src/recognition/texture_recogniser.cpp
   src/lexicon_models.cpp
   src/anchoring.cpp
 )
