@@ -45,8 +45,10 @@ target_include_directories(footstep_planner_maps PUBLIC include ${ode_humanoid_s
 target_link_libraries(footstep_planner_maps opencv_core opencv_imgproc PNG::PNG yaml-cpp)
 
 # ---- ROS-free core: footstep set, collision check, body path (OMPL), anytime footstep search ----
+# The search: its ARA* loop (footstep_search.cpp), heuristic (footstep_heuristic.cpp) and state
+# table (state_table.cpp); their private headers stay in src/, not installed.
 add_library(footstep_planner src/footstep_set.cpp src/collision.cpp src/body_path.cpp src/footstep_search.cpp
-            src/plan_refinement.cpp)
+            src/footstep_heuristic.cpp src/state_table.cpp src/plan_refinement.cpp)
 target_include_directories(footstep_planner PUBLIC include ${ode_humanoid_sim_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(footstep_planner footstep_planner_maps ${STEP_LIBRARY} ${OMPL_LIBRARIES} yaml-cpp)
 
