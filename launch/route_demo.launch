@@ -47,9 +47,12 @@
          transforms however loaded the machine is) -->
     <arg name="reproducible" value="true"/>
     <arg name="tf_timeout" value="5.0"/>
+    <!-- the route the follower follows, as it hands it on -->
+    <arg name="route_topic" value="/route_follower/route"/>
+    <arg name="map_topic" value="/route_follower/topological_map"/>
     <arg name="output" value="$(arg output)"/>
   </include>
-  <include file="$(find footstep_planner)/launch/obstacle_map.launch">
+  <include file="$(find obstacle_map)/launch/obstacle_map.launch">
     <arg name="grid_every_frame" value="true"/>
     <arg name="occupancy_threshold" value="0.8"/>
     <arg name="tf_timeout" value="5.0"/>
@@ -69,17 +72,17 @@
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>
-  <include file="$(find footstep_planner)/launch/route_follower.launch">
+  <include file="$(find route_follower)/launch/route_follower.launch">
     <arg name="lock_step" value="true"/>
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <!-- ril_follow sends the route once route_report listens (a refused route's result comes at
        once) and ends after it; both are required, so a client that dies ends the run at once -->
-  <node if="$(arg send_route)" pkg="footstep_planner" type="ril_follow" name="ril_follow" output="screen"
+  <node if="$(arg send_route)" pkg="route_follower" type="ril_follow" name="ril_follow" output="screen"
         required="$(arg end_with_report)"
         args="$(arg route) --result-json $(arg output_dir)/result.json --wait-for route_report"/>
-  <node pkg="footstep_planner" type="route_report" name="route_report" output="$(arg output)"
+  <node pkg="route_evaluation" type="route_report" name="route_report" output="$(arg output)"
         required="$(arg end_with_report)">
     <param name="world_file" value="$(arg world)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
@@ -87,7 +90,7 @@
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
         args="-O $(arg output_dir)/run.bag /clock /tf /tf_static /odom /ground_truth/pose /joint_states
               /walking_status /executed_steps /stereo/left/image_raw /stereo/left/camera_info
-              /stereo/right/image_raw /stereo/right/camera_info /ril/route /ril/symbolic_route
-              /ril/topological_map /anchoring/anchors /obstacle_grid /ground_markings /footstep_planner/status
+              /stereo/right/image_raw /stereo/right/camera_info /route_follower/route
+              /route_follower/topological_map /anchoring/anchors /obstacle_grid /ground_markings /footstep_planner/status
               /footstep_planner/plan /follow_route/goal /follow_route/feedback /follow_route/result"/>
 </launch>

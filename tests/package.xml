@@ -15,7 +15,10 @@
   <test_depend>ode_humanoid_sim</test_depend>
   <test_depend>landmark_anchoring</test_depend>
 
-  <!-- city_judge.py reads the world with footstep_planner.city_world -->
   <test_depend>footstep_planner</test_depend>
+  <test_depend>obstacle_map</test_depend>
+  <test_depend>route_follower</test_depend>
+  <!-- city_judge.py reads the world with route_evaluation.city_world -->
+  <test_depend>route_evaluation</test_depend>
   <test_depend>python3-selenium</test_depend>
 </package>

@@ -9,16 +9,16 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros tf2_msgs ril_msgs ril_interpreter)
+set(ROS_COMPONENTS roscpp roslib sensor_msgs geometry_msgs message_filters tf2_ros tf2_msgs ril_msgs
+  ril_interpreter ril_common)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
-find_package(ode_humanoid_sim REQUIRED)  # its headers (stereo_camera.h); libraries named where used
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d flann)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES landmark_anchoring landmark_anchoring_ros CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/models)
-set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml)
+set(RIL_LEXICON ${ril_interpreter_SOURCE_PREFIX}/config/lexicon.yaml)
 
 # ROS-free core: appearance models, stereo localisation, recognition, conceptual space,
 # anchoring. recognition.cpp runs one recogniser per feature class (src/recognition/, whose
@@ -36,8 +36,7 @@ add_library(landmark_anchoring
   src/lexicon_models.cpp
   src/anchoring.cpp
 )
-target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
-  ${ode_humanoid_sim_INCLUDE_DIRS})
+target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 # The interpreter's ROS-free lexicon (its library target when built in this workspace).
 if(TARGET ril_interpreter)
   set(RIL_INTERPRETER_CORE ril_interpreter)
@@ -45,14 +44,13 @@ else()
   set(RIL_INTERPRETER_CORE ${ril_interpreter_LIBRARIES})
 endif()
 target_include_directories(landmark_anchoring PRIVATE ${ril_interpreter_INCLUDE_DIRS})
-target_link_libraries(landmark_anchoring PUBLIC opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d
+target_link_libraries(landmark_anchoring PUBLIC ril_common opencv_core opencv_imgproc opencv_imgcodecs opencv_features2d
   opencv_calib3d opencv_flann PRIVATE ${RIL_INTERPRETER_CORE})
 
 # ROS interface (parameters, topics, tf, lock-step, the query service) and the node.
-add_library(landmark_anchoring_ros src/anchoring_ros.cpp)
+add_library(landmark_anchoring_ros src/anchoring_ros.cpp src/msg_conversion.cpp)
 target_include_directories(landmark_anchoring_ros PUBLIC include ${catkin_INCLUDE_DIRS})
-# The simulator's lock-step consumer side (this workspace's target).
-target_link_libraries(landmark_anchoring_ros landmark_anchoring ode_humanoid_sim_lock_step ${catkin_LIBRARIES})
+target_link_libraries(landmark_anchoring_ros landmark_anchoring ril_common_ros ${catkin_LIBRARIES})
 add_dependencies(landmark_anchoring_ros ${catkin_EXPORTED_TARGETS})
 add_executable(anchoring_node src/nodes/anchoring_node.cpp)
 target_link_libraries(anchoring_node landmark_anchoring_ros)

@@ -20,6 +20,8 @@
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
   <depend>ril_msgs</depend>
+  <depend>ril_common</depend>
   <test_depend>gtest</test_depend>
-  <depend>ode_humanoid_sim</depend>
+  <!-- the recognition tests and the bench: the simulator's renderer of the city -->
+  <test_depend>ode_humanoid_sim</test_depend>
 </package>

@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp roslib image_transport tf2_ros tf2_eigen sensor_msgs geometry_msgs
-  nav_msgs rosgraph_msgs std_srvs ril_msgs)
+  nav_msgs rosgraph_msgs std_srvs ril_msgs ril_common)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
@@ -17,8 +17,8 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim_footsteps ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking ode_humanoid_sim_render
-  ode_humanoid_sim_lock_step
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking
+  ode_humanoid_sim_render
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
@@ -30,7 +30,7 @@ add_library(ode_humanoid_sim
 )
 target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
   ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ode_humanoid_sim ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} assimp::assimp)
+target_link_libraries(ode_humanoid_sim PUBLIC ril_common ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} assimp::assimp)
 target_compile_options(ode_humanoid_sim PUBLIC ${ODE_CFLAGS_OTHER})
 
 install(TARGETS ode_humanoid_sim
@@ -48,12 +48,7 @@ install(TARGETS ode_humanoid_sim_world
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
-# ROS-free core: footstep plans and step limits (footsteps.h, input_error.h) alone, without ODE
-# or urdfdom: what the footstep planner needs of this package.
 find_package(yaml-cpp REQUIRED)
-add_library(ode_humanoid_sim_footsteps src/footsteps.cpp)
-target_include_directories(ode_humanoid_sim_footsteps PUBLIC include)
-target_link_libraries(ode_humanoid_sim_footsteps yaml-cpp)
 
 # ROS-free core: the walking controller (leg IK, ZMP preview control, state machine).
 add_library(ode_humanoid_sim_walking
@@ -61,8 +56,8 @@ add_library(ode_humanoid_sim_walking
   src/preview_control.cpp
   src/walking_controller.cpp
 )
-target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim ode_humanoid_sim_footsteps yaml-cpp)
-install(TARGETS ode_humanoid_sim_footsteps ode_humanoid_sim_walking
+target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
+install(TARGETS ode_humanoid_sim_walking
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -84,16 +79,10 @@ install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ROS interface (parameters, topics, tf, services) and the node.
-# The frame consumers' side of the lock-step (anchoring, obstacle map, planner, follower) and of
-# the stereo topics (anchoring, obstacle map).
-add_library(ode_humanoid_sim_lock_step src/lock_step_consumer.cpp src/camera_consumer.cpp)
-target_include_directories(ode_humanoid_sim_lock_step PUBLIC include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(ode_humanoid_sim_lock_step ${catkin_LIBRARIES} opencv_core opencv_imgproc)
-add_dependencies(ode_humanoid_sim_lock_step ${catkin_EXPORTED_TARGETS})
-add_library(ode_humanoid_sim_ros src/sim_ros.cpp)
+add_library(ode_humanoid_sim_ros src/sim_ros.cpp src/msg_conversion.cpp)
 target_include_directories(ode_humanoid_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ode_humanoid_sim_ros ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
-  ode_humanoid_sim_walking ${catkin_LIBRARIES})
+  ode_humanoid_sim_walking ril_common_ros ${catkin_LIBRARIES})
 add_dependencies(ode_humanoid_sim_ros ${catkin_EXPORTED_TARGETS})
 add_executable(sim_node src/nodes/sim_node.cpp)
 target_link_libraries(sim_node ode_humanoid_sim_ros)
@@ -103,7 +92,7 @@ target_include_directories(sim_snapshot PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(sim_snapshot ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
   opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(sim_snapshot PRIVATE ODE_HUMANOID_SIM_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-install(TARGETS ode_humanoid_sim_ros ode_humanoid_sim_lock_step sim_node sim_snapshot
+install(TARGETS ode_humanoid_sim_ros sim_node sim_snapshot
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -126,9 +115,6 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(world_render_test PRIVATE
     CITY_WORLD="${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world")
 
-  catkin_add_gtest(camera_consumer_test test/test_camera_consumer.cpp)
-  target_link_libraries(camera_consumer_test ode_humanoid_sim_lock_step gtest_main)
-
   catkin_add_gtest(world_test
     test/test_world_model.cpp
   )
@@ -140,7 +126,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(walking_test
     test/test_leg_ik.cpp
     test/test_preview_control.cpp
-    test/test_footsteps.cpp
     test/test_walking.cpp
     TIMEOUT 300
   )

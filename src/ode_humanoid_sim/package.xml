@@ -26,6 +26,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>std_srvs</depend>
   <depend>ril_msgs</depend>
+  <depend>ril_common</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -11,13 +11,16 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# Their lexicon and appearance models (<package>_SOURCE_PREFIX, devel space).
+find_package(ril_interpreter REQUIRED)
+find_package(landmark_anchoring REQUIRED)
 
 catkin_package(INCLUDE_DIRS include LIBRARIES route_grounding_generator route_grounding_harness
   CATKIN_DEPENDS ode_humanoid_sim)
 
-set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/../ril_interpreter/config/lexicon.yaml)
+set(RIL_LEXICON ${ril_interpreter_SOURCE_PREFIX}/config/lexicon.yaml)
 set(CITY_WORLD ${CMAKE_CURRENT_SOURCE_DIR}/../../worlds/miniature_city.world)
-set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/../landmark_anchoring/models)
+set(ANCHORING_MODELS ${landmark_anchoring_SOURCE_PREFIX}/models)
 
 # ROS-free core: the route generator and the check of a route against the world. It links the
 # simulator's world loader (this workspace's target).
@@ -39,7 +42,7 @@ add_library(route_grounding_harness
 )
 target_include_directories(route_grounding_harness PUBLIC include)
 target_link_libraries(route_grounding_harness PUBLIC route_grounding_generator ril_interpreter landmark_anchoring
-  footstep_planner_navigation)
+  route_follower)
 
 # Arrival per form and context over generated routes (not a test; docs/benchmarks.md):
 # devel/lib/route_grounding/grounding_bench --routes N --seed S [--english]
@@ -70,7 +73,7 @@ if(CATKIN_ENABLE_TESTING)
   # The harness, and its conversion of the route checked against the nodes' own (ril_msgs: the
   # ROS libraries of the interpreter, the follower and the anchoring; no roscore).
   catkin_add_gtest(grounding_harness_test test/test_grounding_harness.cpp TIMEOUT 300)
-  target_link_libraries(grounding_harness_test route_grounding_harness ril_interpreter_ros footstep_planner_ros
+  target_link_libraries(grounding_harness_test route_grounding_harness ril_interpreter_ros route_follower_ros
     landmark_anchoring_ros gtest_main)
   target_compile_definitions(grounding_harness_test PRIVATE CITY_WORLD="${CITY_WORLD}" RIL_LEXICON="${RIL_LEXICON}"
     ANCHORING_MODELS="${ANCHORING_MODELS}"

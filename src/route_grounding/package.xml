@@ -16,6 +16,7 @@
   <depend>yaml-cpp</depend>
   <depend>ril_interpreter</depend>
   <depend>landmark_anchoring</depend>
-  <depend>footstep_planner</depend>
+  <depend>route_follower</depend>
+  <depend>ril_common</depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -12,8 +12,10 @@
   <include file="$(find landmark_anchoring)/launch/anchoring.launch">
     <arg name="reproducible" value="true"/>
     <arg name="tf_timeout" value="5.0"/>
+    <arg name="route_topic" value="/route_follower/route"/>
+    <arg name="map_topic" value="/route_follower/topological_map"/>
   </include>
-  <include file="$(find footstep_planner)/launch/route_follower.launch">
+  <include file="$(find route_follower)/launch/route_follower.launch">
     <arg name="wait_for_map" value="true"/>
     <arg name="replay" value="true"/>
   </include>

@@ -1,4 +1,4 @@
-"""footstep_planner.report, the run report of route_report, on runs made up by hand (no roscore):
+"""route_evaluation.report, the run report of route_report, on runs made up by hand (no roscore):
 things land in the image where their world coordinates say (checked against the city drawn
 from the world file and against colours computed here), odom data goes through the world ->
 odom transform nearest its stamp, footsteps are the sole's rectangle 2 cm ahead of the sole
@@ -11,7 +11,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from footstep_planner import city_world, report
+from route_evaluation import city_world, report
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 WORLD = ROOT / "worlds" / "miniature_city.world"
@@ -198,7 +198,7 @@ def test_a_run_with_nothing_still_writes_a_report_saying_what_is_missing(tmp_pat
     assert doc["final_pose"] is None and doc["sim_time"] is None and doc["anchors"] == []
     text = " | ".join(doc["missing"])
     for what in ("~world_file", "follow_route result", "ground_truth/pose", "executed_steps",
-                 "ril/symbolic_route", "obstacle_grid"):
+                 "route_follower/route", "obstacle_grid"):
         assert what in text, what
     assert doc["files"] == {"report_png": "report.png"}
     assert json.loads((tmp_path / "out" / "summary.json").read_text())["missing"] == doc["missing"]

@@ -22,8 +22,8 @@ yaw in radians from +x, counter-clockwise.
 import math
 import pathlib
 
-from footstep_planner import city_world
-from footstep_planner.city_world import (  # noqa: F401  (the judge's API, as before)
+from route_evaluation import city_world
+from route_evaluation.city_world import (  # noqa: F401  (the judge's API, as before)
     NS, SOLE_SIZE, Landmark, Obstacle, Rect, parse_between, parse_intersection, parse_street,
     sole_polygon, street_name)
 

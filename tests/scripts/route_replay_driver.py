@@ -39,7 +39,7 @@ def main():
     live_goal, live_result = live_run(bag_path)
     rospy.init_node("route_replay_driver")
     routes = threading.Event()
-    rospy.Subscriber("/ril/symbolic_route", SymbolicRoute, lambda m: routes.set())
+    rospy.Subscriber("/route_follower/route", SymbolicRoute, lambda m: routes.set())
     client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
     # actionlib waits in ROS time, which stands at 0 until the bag's clock plays: in a thread,
     # joined in wall time.

@@ -27,7 +27,7 @@ import unittest
 import actionlib
 import rospy
 import rostest
-from footstep_planner.ros_graph import wait_for_subscriber
+from route_follower.ros_graph import wait_for_subscriber
 from geometry_msgs.msg import PoseStamped
 from ril_msgs.msg import ExecutedStep, FollowRouteAction, FollowRouteGoal, WalkingStatus
 

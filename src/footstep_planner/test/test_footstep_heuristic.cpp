@@ -12,7 +12,7 @@
 namespace footstep_planner {
 namespace {
 
-using ode_humanoid_sim::compose;
+using ril_common::compose;
 
 FootstepPlannerOptions latticeOptions(bool heuristic) {
   FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
@@ -27,28 +27,28 @@ FootstepPlannerOptions latticeOptions(bool heuristic) {
 }
 
 // 1.6 m x 1.6 m, 1 cm cells, a border and one box.
-DistanceMap smallMap() {
-  OccupancyGrid g(160, 160, 0.01, 0, 0);
+ril_common::DistanceMap smallMap() {
+  ril_common::OccupancyGrid g(160, 160, 0.01, 0, 0);
   for (int iy = 0; iy < g.height; ++iy)
     for (int ix = 0; ix < g.width; ++ix) {
       const bool border = ix < 3 || iy < 3 || ix >= g.width - 3 || iy >= g.height - 3;
       const bool box = ix >= 70 && ix < 100 && iy >= 60 && iy < 95;
-      if (border || box) g.at(ix, iy) = OccupancyGrid::kOccupied;
+      if (border || box) g.at(ix, iy) = ril_common::OccupancyGrid::kOccupied;
     }
-  return DistanceMap(g);
+  return ril_common::DistanceMap(g);
 }
 
 // The cost of a step as the planner defines it (humanoid_navigation's): the swing sole's
 // distance from the stance sole + step_cost + diff_angle_cost |turn|.
-double stepCost(const FootstepPlannerOptions& o, const Pose2& stance, const Pose2& target) {
+double stepCost(const FootstepPlannerOptions& o, const ril_common::Pose2& stance, const ril_common::Pose2& target) {
   return std::hypot(target.x - stance.x, target.y - stance.y) + o.step_cost +
-         o.diff_angle_cost * std::abs(ode_humanoid_sim::wrapAngle(target.yaw - stance.yaw));
+         o.diff_angle_cost * std::abs(ril_common::wrapAngle(target.yaw - stance.yaw));
 }
 
 TEST(FootstepHeuristic, BelowTheOptimalCostToGoAndEpsilonOneIsOptimal) {
-  const DistanceMap map = smallMap();
+  const ril_common::DistanceMap map = smallMap();
   struct Query {
-    Pose2 start, goal;
+    ril_common::Pose2 start, goal;
   };
   const std::vector<Query> queries = {
       {{0.3, 0.3, 0.0}, {1.3, 0.4, 0.0}},            // straight ahead
@@ -61,8 +61,8 @@ TEST(FootstepHeuristic, BelowTheOptimalCostToGoAndEpsilonOneIsOptimal) {
   const FootstepPlannerOptions& o = astar.options();
   for (const Query& q : queries) {
     PlanRequest r;
-    r.left = astar.standingSole(q.start, Foot::kLeft);
-    r.right = astar.standingSole(q.start, Foot::kRight);
+    r.left = astar.standingSole(q.start, ril_common::Foot::kLeft);
+    r.right = astar.standingSole(q.start, ril_common::Foot::kRight);
     r.goal = q.goal;
     const PlanResult best = dijkstra.plan(map, r);
     ASSERT_EQ(best.status, PlanStatus::kSolved) << best.reason;
@@ -76,16 +76,16 @@ TEST(FootstepHeuristic, BelowTheOptimalCostToGoAndEpsilonOneIsOptimal) {
     // Along the optimal plan: the stance after each step but the closing two (whose poses are the
     // goal's, off the state grid), against the cost of the steps after it.
     std::vector<double> costs;
-    Pose2 feet[2] = {r.left, r.right};
-    for (const Footstep& s : best.steps) {
+    ril_common::Pose2 feet[2] = {r.left, r.right};
+    for (const ril_common::Footstep& s : best.steps) {
       costs.push_back(stepCost(o, feet[1 - int(s.foot)], s.target));
       feet[int(s.foot)] = s.target;
     }
     double total = 0;
     for (const double c : costs) total += c;
     EXPECT_NEAR(total, best.cost, 1e-9);
-    for (const Foot f : {Foot::kLeft, Foot::kRight}) {
-      const double h = astar.costToGoBound(map, q.goal, f == Foot::kLeft ? r.left : r.right, f);
+    for (const ril_common::Foot f : {ril_common::Foot::kLeft, ril_common::Foot::kRight}) {
+      const double h = astar.costToGoBound(map, q.goal, f == ril_common::Foot::kLeft ? r.left : r.right, f);
       EXPECT_LE(h, best.cost + 1e-9);
       // Not a trivial bound: it knows least of walking sideways and backwards (~45 % there).
       EXPECT_GT(h, 0.4 * best.cost);

@@ -18,13 +18,13 @@
 namespace footstep_planner {
 namespace {
 
-using ode_humanoid_sim::compose;
-using ode_humanoid_sim::relative;
-using ode_humanoid_sim::wrapAngle;
+using ril_common::compose;
+using ril_common::relative;
+using ril_common::wrapAngle;
 
 struct Query {
   std::string map;
-  Pose2 start, goal;  // body poses
+  ril_common::Pose2 start, goal;  // body poses
 };
 
 const std::vector<Query>& queries() {
@@ -37,43 +37,43 @@ const std::vector<Query>& queries() {
   return q;
 }
 
-Pose2 sole(const FootstepPlannerOptions& o, const Pose2& body, Foot f) {
-  return compose(body, {0, (f == Foot::kLeft ? 0.5 : -0.5) * o.foot_separation, 0});
+ril_common::Pose2 sole(const FootstepPlannerOptions& o, const ril_common::Pose2& body, ril_common::Foot f) {
+  return compose(body, {0, (f == ril_common::Foot::kLeft ? 0.5 : -0.5) * o.foot_separation, 0});
 }
 
-PlanRequest request(const FootstepPlannerOptions& o, const Pose2& start, const Pose2& goal) {
+PlanRequest request(const FootstepPlannerOptions& o, const ril_common::Pose2& start, const ril_common::Pose2& goal) {
   PlanRequest r;
-  r.left = sole(o, start, Foot::kLeft);
-  r.right = sole(o, start, Foot::kRight);
+  r.left = sole(o, start, ril_common::Foot::kLeft);
+  r.right = sole(o, start, ril_common::Foot::kRight);
   r.goal = goal;
   return r;
 }
 
 // An occupied (or off-map) cell under the foot rectangle, sampled every 5 mm and on its outline.
-bool footHitsObstacle(const OccupancyGrid& g, const FootstepPlannerOptions& o, const Pose2& s, Foot f) {
-  const Pose2 c = compose(s, {o.origin_shift_x, f == Foot::kLeft ? o.origin_shift_y : -o.origin_shift_y, 0});
+bool footHitsObstacle(const ril_common::OccupancyGrid& g, const FootstepPlannerOptions& o, const ril_common::Pose2& s, ril_common::Foot f) {
+  const ril_common::Pose2 c = compose(s, {o.origin_shift_x, f == ril_common::Foot::kLeft ? o.origin_shift_y : -o.origin_shift_y, 0});
   const int nx = int(std::ceil(o.foot_size_x / 0.005)), ny = int(std::ceil(o.foot_size_y / 0.005));
   for (int i = 0; i <= nx; ++i)
     for (int j = 0; j <= ny; ++j) {
-      const Pose2 p = compose(c, {(double(i) / nx - 0.5) * o.foot_size_x, (double(j) / ny - 0.5) * o.foot_size_y, 0});
+      const ril_common::Pose2 p = compose(c, {(double(i) / nx - 0.5) * o.foot_size_x, (double(j) / ny - 0.5) * o.foot_size_y, 0});
       int ix, iy;
-      if (!g.cellOf(p.x, p.y, &ix, &iy) || OccupancyGrid::isObstacle(g.at(ix, iy))) return true;
+      if (!g.cellOf(p.x, p.y, &ix, &iy) || ril_common::OccupancyGrid::isObstacle(g.at(ix, iy))) return true;
     }
   return false;
 }
 
 // Every step: alternate feet, inside the set's bounds, no foot on an obstacle, a duration the
 // controller accepts; the last two stand side by side at `goal`.
-void expectValidPlan(const OccupancyGrid& g, const FootstepPlannerOptions& o, const PlanRequest& r,
-                     const PlanResult& p, const Pose2& goal) {
-  Pose2 feet[2] = {r.left, r.right};
+void expectValidPlan(const ril_common::OccupancyGrid& g, const FootstepPlannerOptions& o, const PlanRequest& r,
+                     const PlanResult& p, const ril_common::Pose2& goal) {
+  ril_common::Pose2 feet[2] = {r.left, r.right};
   for (size_t i = 0; i < p.steps.size(); ++i) {
-    const Footstep& s = p.steps[i];
+    const ril_common::Footstep& s = p.steps[i];
     if (i > 0) {
       EXPECT_NE(s.foot, p.steps[i - 1].foot) << "step " << i;
     }
-    const Pose2 rel = relative(feet[1 - int(s.foot)], s.target);
-    const double side = s.foot == Foot::kLeft ? 1 : -1;
+    const ril_common::Pose2 rel = relative(feet[1 - int(s.foot)], s.target);
+    const double side = s.foot == ril_common::Foot::kLeft ? 1 : -1;
     const double x = rel.x, y = side * rel.y, th = side * rel.yaw;
     // Inside foot/max/..., or one of the set's steps (which may lie beyond them) up to the
     // state grid's rounding: half a cell's diagonal, half an angle bin.
@@ -91,11 +91,11 @@ void expectValidPlan(const OccupancyGrid& g, const FootstepPlannerOptions& o, co
     EXPECT_GE(s.duration * o.max_foot_speed, travel * (1 - 1e-9));
     feet[int(s.foot)] = s.target;
   }
-  for (const Foot f : {Foot::kLeft, Foot::kRight}) {
-    const Pose2 want = sole(o, goal, f);
-    EXPECT_NEAR(feet[int(f)].x, want.x, 1e-6) << ode_humanoid_sim::toString(f);
-    EXPECT_NEAR(feet[int(f)].y, want.y, 1e-6) << ode_humanoid_sim::toString(f);
-    EXPECT_NEAR(wrapAngle(feet[int(f)].yaw - want.yaw), 0, 1e-6) << ode_humanoid_sim::toString(f);
+  for (const ril_common::Foot f : {ril_common::Foot::kLeft, ril_common::Foot::kRight}) {
+    const ril_common::Pose2 want = sole(o, goal, f);
+    EXPECT_NEAR(feet[int(f)].x, want.x, 1e-6) << ril_common::toString(f);
+    EXPECT_NEAR(feet[int(f)].y, want.y, 1e-6) << ril_common::toString(f);
+    EXPECT_NEAR(wrapAngle(feet[int(f)].yaw - want.yaw), 0, 1e-6) << ril_common::toString(f);
   }
 }
 
@@ -118,19 +118,19 @@ class FootstepSearch : public ::testing::Test {
     asimo_ = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
     asimo_.allocated_time = 2.0;
     humanoid_ = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_humanoid.yaml");
-    for (const std::string& name : test_maps::names()) maps_[name] = DistanceMap(test_maps::make(name));
+    for (const std::string& name : test_maps::names()) maps_[name] = ril_common::DistanceMap(test_maps::make(name));
   }
   static FootstepPlannerOptions asimo_, humanoid_;
-  static std::map<std::string, DistanceMap> maps_;
+  static std::map<std::string, ril_common::DistanceMap> maps_;
 };
 FootstepPlannerOptions FootstepSearch::asimo_, FootstepSearch::humanoid_;
-std::map<std::string, DistanceMap> FootstepSearch::maps_;
+std::map<std::string, ril_common::DistanceMap> FootstepSearch::maps_;
 
 TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImprove) {
   FootstepPlanner planner(asimo_);
   for (const Query& q : queries()) {
     SCOPED_TRACE(q.map);
-    const DistanceMap& map = maps_.at(q.map);
+    const ril_common::DistanceMap& map = maps_.at(q.map);
     const PlanRequest r = request(asimo_, q.start, q.goal);
     const PlanResult p = planner.plan(map, r);
     ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
@@ -150,8 +150,8 @@ TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImprove) {
     EXPECT_EQ(p.epsilon, p.iterations.back().epsilon);
     // The cost is the set's: each step's length from the stance sole plus step_cost.
     double cost = 0;
-    Pose2 feet[2] = {r.left, r.right};
-    for (const Footstep& s : p.steps) {
+    ril_common::Pose2 feet[2] = {r.left, r.right};
+    for (const ril_common::Footstep& s : p.steps) {
       cost += std::hypot(s.target.x - feet[1 - int(s.foot)].x, s.target.y - feet[1 - int(s.foot)].y) + asimo_.step_cost;
       feet[int(s.foot)] = s.target;
     }
@@ -165,23 +165,23 @@ TEST_F(FootstepSearch, AsimoPlansOnGeneratedMapsAreValidAndImprove) {
 
 TEST_F(FootstepSearch, HumanoidPlanPassesTheWalkingControllersCheck) {
   FootstepPlanner planner(humanoid_);
-  const ode_humanoid_sim::StepLimits limits = ode_humanoid_sim::loadStepLimits(STEP_LIMITS);
-  const DistanceMap& map = maps_.at("narrow_gap");
+  const ril_common::StepLimits limits = ril_common::loadStepLimits(STEP_LIMITS);
+  const ril_common::DistanceMap& map = maps_.at("narrow_gap");
   const PlanRequest r = request(humanoid_, {2.4, 1.5, 0.3}, {3.3, 2.5, M_PI / 2});
   const PlanResult p = planner.plan(map, r);
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
   expectValidPlan(map.grid(), humanoid_, r, p, r.goal);
-  const auto v = ode_humanoid_sim::checkSteps(limits, r.left, r.right, p.steps);
+  const auto v = ril_common::checkSteps(limits, r.left, r.right, p.steps);
   EXPECT_TRUE(v.ok()) << v.message;
   std::printf("[ timing ] humanoid gap: first %.2f ms, final %.1f ms eps %.2f, %ld expansions, %zu steps\n",
               1e3 * p.time_to_first, 1e3 * p.time_total, p.epsilon, p.expansions, p.steps.size());
 }
 
 TEST_F(FootstepSearch, EasyMapConvergesToEpsilonOne) {
-  OccupancyGrid room(200, 200, 0.01, 0, 0);
+  ril_common::OccupancyGrid room(200, 200, 0.01, 0, 0);
   FootstepPlanner planner(asimo_);
   const PlanRequest r = request(asimo_, {0.5, 0.5, 0}, {1.5, 1.2, 0.5});
-  const PlanResult p = planner.plan(DistanceMap(room), r);
+  const PlanResult p = planner.plan(ril_common::DistanceMap(room), r);
   ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
   EXPECT_DOUBLE_EQ(p.epsilon, 1.0);
   EXPECT_EQ(p.reason, "") << "converged: no limit to name";
@@ -193,10 +193,10 @@ TEST_F(FootstepSearch, EasyMapConvergesToEpsilonOne) {
 
 TEST_F(FootstepSearch, UnreachableGoalIsApproximateWithReason) {
   // The goal is shut in a box of walls in the middle of a room.
-  OccupancyGrid g(300, 300, 0.01, 0, 0);
+  ril_common::OccupancyGrid g(300, 300, 0.01, 0, 0);
   for (int i = 150; i < 270; ++i)
-    for (int k = 0; k < 5; ++k) g.at(i, 150 + k) = g.at(i, 265 + k) = g.at(150 + k, i) = g.at(265 + k, i) = OccupancyGrid::kOccupied;
-  const DistanceMap map(g);
+    for (int k = 0; k < 5; ++k) g.at(i, 150 + k) = g.at(i, 265 + k) = g.at(150 + k, i) = g.at(265 + k, i) = ril_common::OccupancyGrid::kOccupied;
+  const ril_common::DistanceMap map(g);
   FootstepPlanner planner(asimo_);
   const PlanRequest r = request(asimo_, {0.5, 0.5, 0}, {2.1, 2.1, 0});
   const PlanResult p = planner.plan(map, r);
@@ -246,15 +246,15 @@ TEST_F(FootstepSearch, AStartWithinTheClearanceStepsOutOfIt) {
   // A wall at x >= 1.50; the robot stands beside it heading +y, its right foot's outer edge
   // 0.04 m from the wall, within the 0.08 m clearance (the wall seen better since it stopped).
   const FootstepPlannerOptions& o = humanoid_;
-  OccupancyGrid obstacles(300, 250, 0.01, 0.0, 0.0);
+  ril_common::OccupancyGrid obstacles(300, 250, 0.01, 0.0, 0.0);
   for (int iy = 0; iy < obstacles.height; ++iy)
-    for (int ix = 150; ix < 160; ++ix) obstacles.at(ix, iy) = OccupancyGrid::kOccupied;
+    for (int ix = 150; ix < 160; ++ix) obstacles.at(ix, iy) = ril_common::OccupancyGrid::kOccupied;
   const double x = 1.50 - 0.04 - o.foot_size_y / 2 - o.foot_separation / 2;
   const PlanRequest r = request(o, {x, 0.8, M_PI / 2}, {0.9, 1.8, M_PI / 2});
   const FootChecker feet(o);
-  const std::vector<Rectangle> standing = {feet.footprint(r.left, Foot::kLeft), feet.footprint(r.right, Foot::kRight)};
-  const DistanceMap full(planningCanvas(&obstacles, {r.goal}, 1.0, 0.01, 0.08));
-  const DistanceMap spared(planningCanvas(&obstacles, {r.goal}, 1.0, 0.01, 0.08, standing));
+  const std::vector<ril_common::Rectangle> standing = {feet.footprint(r.left, ril_common::Foot::kLeft), feet.footprint(r.right, ril_common::Foot::kRight)};
+  const ril_common::DistanceMap full(planningCanvas(&obstacles, {r.goal}, 1.0, 0.01, 0.08));
+  const ril_common::DistanceMap spared(planningCanvas(&obstacles, {r.goal}, 1.0, 0.01, 0.08, standing));
   FootstepPlanner planner(o);
   EXPECT_EQ(planner.plan(full, r).status, PlanStatus::kInfeasibleStart);
   const PlanResult p = planner.plan(spared, r);
@@ -263,7 +263,7 @@ TEST_F(FootstepSearch, AStartWithinTheClearanceStepsOutOfIt) {
   // No foot comes nearer the wall than the start's (up to a cell), and the goal stance keeps
   // the whole clearance.
   for (size_t i = 0; i < p.steps.size(); ++i) {
-    const Rectangle f = feet.footprint(p.steps[i].target, p.steps[i].foot);
+    const ril_common::Rectangle f = feet.footprint(p.steps[i].target, p.steps[i].foot);
     const double reach = std::abs(std::cos(f.yaw)) * f.half_x + std::abs(std::sin(f.yaw)) * f.half_y;
     EXPECT_LE(f.x + reach, 1.50 - 0.04 + 0.01) << "step " << i;
   }
@@ -371,7 +371,7 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
 TEST_F(FootstepSearch, FirstFootHonoured) {
   FootstepPlanner planner(asimo_);
   const Query& q = queries()[3];
-  for (const Foot f : {Foot::kLeft, Foot::kRight}) {
+  for (const ril_common::Foot f : {ril_common::Foot::kLeft, ril_common::Foot::kRight}) {
     PlanRequest r = request(asimo_, q.start, q.goal);
     r.first_foot = int(f);
     const PlanResult p = planner.plan(maps_.at(q.map), r);
@@ -389,9 +389,9 @@ TEST_F(FootstepSearch, BodyPathKeepsTheStandingFootprintFree) {
   ASSERT_GE(p.body_path.size(), 2u);
   EXPECT_NEAR(p.body_path.front().x, q.start.x, 1e-6);
   EXPECT_NEAR(p.body_path.back().y, q.goal.y, 1e-6);
-  const OccupancyGrid& g = maps_.at(q.map).grid();
-  for (const Pose2& b : p.body_path)
-    for (const Foot f : {Foot::kLeft, Foot::kRight})
+  const ril_common::OccupancyGrid& g = maps_.at(q.map).grid();
+  for (const ril_common::Pose2& b : p.body_path)
+    for (const ril_common::Foot f : {ril_common::Foot::kLeft, ril_common::Foot::kRight})
       EXPECT_FALSE(footHitsObstacle(g, asimo_, sole(asimo_, b, f), f)) << b.x << ", " << b.y;
 }
 
@@ -399,10 +399,10 @@ TEST_F(FootstepSearch, BodyPathKeepsTheStandingFootprintFree) {
 // time, however loaded the machine; too few iterations for the query: no path, and the reason.
 TEST_F(FootstepSearch, BodyPathIsBoundedByIterations) {
   const Query& q = queries()[0];  // the U corridor: RRT-Connect needs 143 iterations here
-  const DistanceMap& map = maps_.at(q.map);
+  const ril_common::DistanceMap& map = maps_.at(q.map);
   std::string why_a = "-", why_b = "-";
-  const std::vector<Pose2> a = planBodyPath(map, asimo_, q.start, q.goal, &why_a);
-  const std::vector<Pose2> b = planBodyPath(map, asimo_, q.start, q.goal, &why_b);
+  const std::vector<ril_common::Pose2> a = planBodyPath(map, asimo_, q.start, q.goal, &why_a);
+  const std::vector<ril_common::Pose2> b = planBodyPath(map, asimo_, q.start, q.goal, &why_b);
   ASSERT_GE(a.size(), 2u) << why_a;
   EXPECT_EQ(why_a, "");
   ASSERT_EQ(a.size(), b.size());
@@ -433,7 +433,7 @@ TEST_F(FootstepSearch, RefinedPlansAreCheaperAndValid) {
   FootstepPlanner refined(refine), lattice(raw);
   for (const Query& q : queries()) {
     SCOPED_TRACE(q.map);
-    const DistanceMap& map = maps_.at(q.map);
+    const ril_common::DistanceMap& map = maps_.at(q.map);
     const PlanRequest r = request(asimo_, q.start, q.goal);
     const PlanResult p = refined.plan(map, r), l = lattice.plan(map, r);
     ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
@@ -450,26 +450,26 @@ TEST_F(FootstepSearch, RefinedPlansAreCheaperAndValid) {
 // move into the wall) and keeps its start and its closing stance.
 TEST(PlanRefinement, DropsStepsOfAShortStridedWalkBesideAWall) {
   const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
-  OccupancyGrid g(250, 200, 0.01, 0, 0);
+  ril_common::OccupancyGrid g(250, 200, 0.01, 0, 0);
   // The right soles stand at y = 0.93, their rectangles' edge at 0.88: a wall 1 cm beyond it.
   for (int ix = 0; ix < 250; ++ix)
-    for (int iy = 85; iy < 87; ++iy) g.at(ix, iy) = OccupancyGrid::kOccupied;
-  const DistanceMap map(g);
-  const Pose2 start{0.5, 1.0, 0}, goal{1.7, 1.0, 0};
+    for (int iy = 85; iy < 87; ++iy) g.at(ix, iy) = ril_common::OccupancyGrid::kOccupied;
+  const ril_common::DistanceMap map(g);
+  const ril_common::Pose2 start{0.5, 1.0, 0}, goal{1.7, 1.0, 0};
   const PlanRequest r = request(o, start, goal);
-  std::vector<Footstep> steps;
-  Pose2 feet[2] = {r.left, r.right};
+  std::vector<ril_common::Footstep> steps;
+  ril_common::Pose2 feet[2] = {r.left, r.right};
   for (int i = 1; feet[0].x < goal.x - 1e-9 || feet[1].x < goal.x - 1e-9; ++i) {
-    const Foot f = i % 2 ? Foot::kLeft : Foot::kRight;
-    Pose2 to = feet[int(f)];
+    const ril_common::Foot f = i % 2 ? ril_common::Foot::kLeft : ril_common::Foot::kRight;
+    ril_common::Pose2 to = feet[int(f)];
     to.x = std::min(goal.x, feet[1 - int(f)].x + 0.1);
     steps.push_back({f, to, o.step_duration});
     feet[int(f)] = to;
   }
-  const auto cost = [&](const std::vector<Footstep>& plan) {
+  const auto cost = [&](const std::vector<ril_common::Footstep>& plan) {
     double c = 0;
-    Pose2 at[2] = {r.left, r.right};
-    for (const Footstep& s : plan) {
+    ril_common::Pose2 at[2] = {r.left, r.right};
+    for (const ril_common::Footstep& s : plan) {
       c += std::hypot(s.target.x - at[1 - int(s.foot)].x, s.target.y - at[1 - int(s.foot)].y) + o.step_cost;
       at[int(s.foot)] = s.target;
     }
@@ -485,8 +485,8 @@ TEST(PlanRefinement, DropsStepsOfAShortStridedWalkBesideAWall) {
   EXPECT_LT(cost(p.steps), cost(steps) - 2 * o.step_cost * stats.pairs_removed + 1e-9);
   EXPECT_EQ(p.steps.front().foot, steps.front().foot);
   // Durations are the caller's (the planner's): each swing within the speed limit.
-  Pose2 at[2] = {r.left, r.right};
-  for (Footstep& s : p.steps) {
+  ril_common::Pose2 at[2] = {r.left, r.right};
+  for (ril_common::Footstep& s : p.steps) {
     s.duration = std::max(o.min_duration, std::hypot(s.target.x - at[int(s.foot)].x, s.target.y - at[int(s.foot)].y) / o.max_foot_speed);
     at[int(s.foot)] = s.target;
   }
@@ -494,7 +494,7 @@ TEST(PlanRefinement, DropsStepsOfAShortStridedWalkBesideAWall) {
   std::printf("[ refine ] %zu steps of 0.1 m strides -> %zu steps, cost %.3f -> %.3f\n", steps.size(), p.steps.size(),
               cost(steps), cost(p.steps));
   // The same input, the same refinement.
-  std::vector<Footstep> again = steps;
+  std::vector<ril_common::Footstep> again = steps;
   refinePlan(o, FootChecker(o), map, r.left, r.right, &again);
   ASSERT_EQ(again.size(), p.steps.size());
   for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].target.x, p.steps[i].target.x);

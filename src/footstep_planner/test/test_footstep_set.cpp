@@ -7,18 +7,18 @@
 #include <fstream>
 
 #include "footstep_planner/footstep_set.h"
-#include "ode_humanoid_sim/input_error.h"
+#include "ril_common/input_error.h"
 
 namespace footstep_planner {
 namespace {
 
-using ode_humanoid_sim::Foot;
-using ode_humanoid_sim::Footstep;
-using ode_humanoid_sim::Pose2;
+using ril_common::Foot;
+using ril_common::Footstep;
+using ril_common::Pose2;
 
 TEST(FootstepSet, HumanoidStepsPassTheWalkingControllersLimitsForBothFeet) {
   const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_humanoid.yaml");
-  const ode_humanoid_sim::StepLimits limits = ode_humanoid_sim::loadStepLimits(STEP_LIMITS);
+  const ril_common::StepLimits limits = ril_common::loadStepLimits(STEP_LIMITS);
   EXPECT_DOUBLE_EQ(o.foot_separation, limits.standing_separation);
   EXPECT_DOUBLE_EQ(o.foot_size_x, limits.foot_length);
   EXPECT_DOUBLE_EQ(o.foot_size_y, limits.foot_width);
@@ -28,26 +28,26 @@ TEST(FootstepSet, HumanoidStepsPassTheWalkingControllersLimitsForBothFeet) {
   ASSERT_GE(o.footsteps.size(), 8u);
   // From a standing stance, at some heading: each step of the set, by either foot.
   const Pose2 body{1.3, -0.4, 0.7};
-  const Pose2 left = ode_humanoid_sim::compose(body, {0, limits.standing_separation / 2, 0});
-  const Pose2 right = ode_humanoid_sim::compose(body, {0, -limits.standing_separation / 2, 0});
+  const Pose2 left = ril_common::compose(body, {0, limits.standing_separation / 2, 0});
+  const Pose2 right = ril_common::compose(body, {0, -limits.standing_separation / 2, 0});
   for (size_t i = 0; i < o.footsteps.size(); ++i) {
     const StepDisplacement& d = o.footsteps[i];
     for (const Foot swing : {Foot::kLeft, Foot::kRight}) {
       const Pose2& stance = swing == Foot::kLeft ? right : left;
       const Pose2& from = swing == Foot::kLeft ? left : right;
       const double side = swing == Foot::kLeft ? 1 : -1;
-      Footstep step{swing, ode_humanoid_sim::compose(stance, {d.x, side * d.y, side * d.theta}), 0};
+      Footstep step{swing, ril_common::compose(stance, {d.x, side * d.y, side * d.theta}), 0};
       const double travel = std::hypot(step.target.x - from.x, step.target.y - from.y);
       step.duration = std::max(o.step_duration, travel / limits.max_foot_speed * 1.0001);
-      const auto v = ode_humanoid_sim::checkSteps(limits, left, right, {step});
+      const auto v = ril_common::checkSteps(limits, left, right, {step});
       EXPECT_TRUE(v.ok()) << "entry " << i << ": " << v.message;
     }
   }
   // The bounds of the planner's own (closing) steps: at their corners, still inside.
   for (const double x : {o.max_inverse_step.x, o.max_step.x})
     for (const double y : {o.max_inverse_step.y, o.max_step.y}) {
-      Footstep step{Foot::kLeft, ode_humanoid_sim::compose(right, {x, y, 0}), 3.0};
-      EXPECT_TRUE(ode_humanoid_sim::checkSteps(limits, left, right, {step}).ok()) << x << ", " << y;
+      Footstep step{Foot::kLeft, ril_common::compose(right, {x, y, 0}), 3.0};
+      EXPECT_TRUE(ril_common::checkSteps(limits, left, right, {step}).ok()) << x << ", " << y;
     }
   EXPECT_LE(o.max_step.theta, limits.max_yaw);
   EXPECT_GE(o.max_inverse_step.theta, -limits.max_yaw);
@@ -108,7 +108,7 @@ std::string loadError(const std::string& text) {
   const TempFile f(text);
   try {
     loadFootstepPlannerOptions(f.path());
-  } catch (const ode_humanoid_sim::InputError& e) {
+  } catch (const ril_common::InputError& e) {
     EXPECT_EQ(e.source(), f.path());
     return e.reason();
   }
@@ -153,7 +153,7 @@ TEST(FootstepSet, ErrorsNameTheFileAndKey) {
   try {
     loadFootstepPlannerOptions("/nonexistent/footsteps.yaml");
     ADD_FAILURE() << "no error";
-  } catch (const ode_humanoid_sim::InputError& e) {
+  } catch (const ril_common::InputError& e) {
     EXPECT_EQ(e.source(), "/nonexistent/footsteps.yaml");
   }
 }

@@ -6,6 +6,8 @@
   <arg name="lost_after" default="1.0"/>
   <arg name="reproducible" default="false" doc="wait for the robot's pose and joint frames of each frame (bags replayed exactly)"/>
   <arg name="tf_timeout" default="0.5" doc="s of wall time to wait for a frame's transforms"/>
+  <arg name="route_topic" default="ril/symbolic_route" doc="the route to anchor for (route_demo: the follower's)"/>
+  <arg name="map_topic" default="ril/topological_map" doc="its topological map"/>
   <arg name="output" default="screen"/>
   <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="true">
     <param name="lexicon" value="$(arg lexicon)"/>
@@ -13,5 +15,7 @@
     <param name="lost_after" value="$(arg lost_after)"/>
     <param name="reproducible" value="$(arg reproducible)"/>
     <param name="tf_timeout" value="$(arg tf_timeout)"/>
+    <param name="route_topic" value="$(arg route_topic)"/>
+    <param name="map_topic" value="$(arg map_topic)"/>
   </node>
 </launch>

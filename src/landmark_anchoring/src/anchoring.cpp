@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <cstdarg>
 #include <cstdio>
 #include <limits>
@@ -17,6 +18,11 @@ const char* toString(AnchorState s) {
     case AnchorState::kReacquired: return "REACQUIRED";
   }
   return "?";
+}
+
+void checkOptions(const AnchoringOptions& o) {
+  if (!(o.lost_after > 0) || !(o.gate > 0) || !(o.conflict_distance > 0))
+    throw std::invalid_argument("lost_after, gate and conflict_distance must be > 0");
 }
 
 const char* toString(AnchorReport::Kind k) {

@@ -10,141 +10,11 @@
 #include <stdexcept>
 
 #include "landmark_anchoring/lexicon_models.h"
-#include "ode_humanoid_sim/camera_consumer.h"
+#include "landmark_anchoring/msg_conversion.h"
+#include "ril_common/ros/camera_consumer.h"
+#include "ril_common/ros/msg_conversion.h"
 
 namespace landmark_anchoring {
-namespace {
-
-Eigen::Isometry3d fromMsg(const geometry_msgs::Transform& t) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
-  out.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  return out;
-}
-
-geometry_msgs::TransformStamped transformMsg(const Eigen::Vector3d& p, const std::string& parent, const std::string& child,
-                                             const ros::Time& stamp) {
-  geometry_msgs::TransformStamped t;
-  t.header.frame_id = parent;
-  t.header.stamp = stamp;
-  t.child_frame_id = child;
-  t.transform.translation.x = p.x();
-  t.transform.translation.y = p.y();
-  t.transform.translation.z = p.z();
-  t.transform.rotation.w = 1.0;
-  return t;
-}
-
-std::vector<std::string> qualityNames() {
-  std::vector<std::string> out;
-  for (int i = 0; i < kQualityCount; ++i) out.push_back(qualityName(i));
-  return out;
-}
-
-template <typename Array>
-void fill3(const Eigen::Vector3d& v, Array& a) {
-  for (int i = 0; i < 3; ++i) a[i] = v[i];
-}
-template <typename Array>
-void fill9(const Eigen::Matrix3d& m, Array& a) {
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) a[r * 3 + c] = m(r, c);
-}
-
-}  // namespace
-
-RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map) {
-  RouteContext ctx;
-  int street = 0;
-  for (const ril_msgs::SymbolicAction& a : route.actions) {
-    std::vector<std::pair<std::string, std::string>> relations;
-    for (const ril_msgs::SpatialRelation& rel : a.relations) relations.emplace_back(rel.relation, rel.region);
-    if (turnsIntoStreet(a.action, relations)) ++street;
-    for (const ril_msgs::SpatialRelation& rel : a.relations) {
-      for (const std::string& id : rel.landmark_ids) {
-        bool known = false;
-        for (const RouteSymbol& s : ctx.symbols) known |= s.id == id;
-        if (known) continue;
-        for (const ril_msgs::LandmarkRef& l : a.landmarks) {
-          if (l.id != id) continue;
-          RouteSymbol s;
-          s.id = id;
-          s.name = l.name;
-          if (!featureClassFromString(l.feature_class, &s.feature_class)) s.feature_class = FeatureClass::kShape;
-          s.definite = l.definite;
-          s.region = rel.region;
-          s.relation = rel.relation;
-          s.segment = a.segment;
-          s.street = street;
-          s.at_start = a.command == "START";
-          if (map)
-            for (const ril_msgs::TopologicalEdge& e : map->edges)
-              if (e.kind == ril_msgs::TopologicalEdge::RELATION && e.target == id) {
-                s.place = e.source;
-                break;
-              }
-          ctx.symbols.push_back(s);
-        }
-      }
-    }
-  }
-  return ctx;
-}
-
-ril_msgs::Percept toMsg(const Percept& p, const std::string& side) {
-  ril_msgs::Percept m;
-  m.name = p.name;
-  m.feature_class = toString(p.feature_class);
-  m.definite = p.definite;
-  m.weak = p.weak;
-  m.confidence = p.confidence;
-  m.runner_up = p.runner_up;
-  m.runner_up_confidence = p.runner_up_confidence;
-  m.x = p.roi.x;
-  m.y = p.roi.y;
-  m.width = p.roi.width;
-  m.height = p.roi.height;
-  m.u = p.pixel.x;
-  m.v = p.pixel.y;
-  m.truncated = p.truncated;
-  m.quality_names = qualityNames();
-  m.knoxel.assign(p.knoxel.q.begin(), p.knoxel.q.end());
-  m.localised = p.localised;
-  fill3(p.position, m.position);
-  fill9(p.covariance, m.covariance);
-  m.distance = p.distance;
-  m.bearing = p.bearing;
-  m.side = side;
-  m.stereo_points = p.stereo_points;
-  return m;
-}
-
-ril_msgs::Anchor toMsg(const Anchor& a, const AnchorManager& mgr, const std::string& prefix) {
-  ril_msgs::Anchor m;
-  m.id = a.id;
-  m.frame_id = prefix + std::to_string(a.id);
-  m.symbol = a.symbol;
-  m.name = a.name;
-  m.feature_class = toString(a.feature_class);
-  m.definite = a.definite;
-  m.state = static_cast<uint8_t>(a.state);
-  fill3(a.position, m.position);
-  fill9(a.covariance, m.covariance);
-  m.confidence = a.confidence;
-  m.choice_confidence = a.choice_confidence;
-  m.note = a.note;
-  m.quality_names = qualityNames();
-  m.signature.assign(a.signature.q.begin(), a.signature.q.end());
-  m.first_seen = ros::Time(a.first_seen);
-  m.last_seen = ros::Time(a.last_seen);
-  m.observations = static_cast<uint32_t>(a.observations);
-  m.times_lost = static_cast<uint32_t>(a.times_lost);
-  m.times_reacquired = static_cast<uint32_t>(a.times_reacquired);
-  m.side = mgr.sideOf(a.side_bearing);
-  m.bearing = a.side_bearing;
-  m.percept = toMsg(a.percept, mgr.sideOf(mgr.bearingOf(a.percept.position)));
-  return m;
-}
 
 AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
   const std::string share = ros::package::getPath("landmark_anchoring");
@@ -161,15 +31,11 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   RecognizerOptions ro;
   ro.accept = pnh.param("accept", ro.accept);
   ro.candidate = pnh.param("candidate", ro.candidate);
-  if (!(ro.accept > 0 && ro.accept <= 1) || !(ro.candidate >= 0 && ro.candidate <= ro.accept))
-    throw std::runtime_error("~accept must be in (0, 1] and ~candidate in [0, ~accept]");
   recognizer_ = std::make_unique<Recognizer>(models_, ro);
   AnchoringOptions ao;
   ao.lost_after = pnh.param("lost_after", ao.lost_after);
   ao.gate = pnh.param("gate", ao.gate);
   ao.conflict_distance = pnh.param("conflict_distance", ao.conflict_distance);
-  if (!(ao.lost_after > 0) || !(ao.gate > 0) || !(ao.conflict_distance > 0))
-    throw std::runtime_error("~lost_after, ~gate and ~conflict_distance must be > 0");
   anchors_ = AnchorManager(ao);
 
   const int queue = pnh.param("queue_size", 100);
@@ -183,7 +49,7 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   map_sub_ = nh.subscribe(pnh.param<std::string>("map_topic", "ril/topological_map"), 1, &AnchoringRos::onMap, this);
   percepts_pub_ = pnh.advertise<ril_msgs::Percepts>("percepts", 10);
   anchors_pub_ = pnh.advertise<ril_msgs::Anchors>("anchors", 10, true);
-  ack_ = ode_humanoid_sim::FrameAcknowledger(nh, pnh, "anchoring/frame_ack");
+  ack_ = ril_common::FrameAcknowledger(nh, pnh, "anchoring/frame_ack");
   query_srv_ = pnh.advertiseService("query_landmark", &AnchoringRos::onQuery, this);
   ros::SubscribeOptions so = ros::SubscribeOptions::create<tf2_msgs::TFMessage>(
       "/tf", 500, boost::bind(&AnchoringRos::onTf, this, boost::placeholders::_1), ros::VoidPtr(), &tf_queue_);
@@ -245,7 +111,7 @@ bool AnchoringRos::lookup(const std::string& parent, const std::string& child, c
   // Waits in wall time: in lock-step, sim time stands still until this frame is acknowledged.
   const bool quiet = timeout >= 0;  // a wait that may fail
   std::string error;
-  if (!ode_humanoid_sim::waitForTransform(tf_buffer_, parent, child, stamp, quiet ? timeout : tf_timeout_, &error)) {
+  if (!ril_common::waitForTransform(tf_buffer_, parent, child, stamp, quiet ? timeout : tf_timeout_, &error)) {
     if (quiet) return false;
     // (Throttled in wall time: sim time may stand still.)
     static ros::WallTime last;
@@ -255,7 +121,7 @@ bool AnchoringRos::lookup(const std::string& parent, const std::string& child, c
     }
     return false;
   }
-  *pose = fromMsg(tf_buffer_.lookupTransform(parent, child, stamp).transform);
+  *pose = ril_common::isometryFromMsg(tf_buffer_.lookupTransform(parent, child, stamp).transform);
   return true;
 }
 
@@ -265,7 +131,7 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
   const ros::Time stamp = left->header.stamp;
   StereoFrame frame;
   try {
-    const ode_humanoid_sim::StereoPair pair = ode_humanoid_sim::stereoPairOf(*left, *right, *left_info, *right_info);
+    const ril_common::StereoPair pair = ril_common::stereoPairOf(*left, *right, *left_info, *right_info);
     if (pair.left.channels() != 3 || pair.right.channels() != 3)
       throw std::invalid_argument("image encoding '" + left->encoding + "', '" + right->encoding +
                                   "' (expected rgb8 or bgr8: recognition needs colour)");

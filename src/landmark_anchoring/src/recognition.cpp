@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "recognition/context.h"
 
@@ -12,6 +13,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+const RecognizerOptions& checked(const RecognizerOptions& o) {
+  checkOptions(o);
+  return o;
+}
 
 }  // namespace
 
@@ -43,8 +49,13 @@ struct Recognizer::Impl {
         textures(recognition::textureRecogniser(context)) {}
 };
 
+void checkOptions(const RecognizerOptions& o) {
+  if (!(o.accept > 0 && o.accept <= 1) || !(o.candidate >= 0 && o.candidate <= o.accept))
+    throw std::invalid_argument("accept must be in (0, 1] and candidate in [0, accept]");
+}
+
 Recognizer::Recognizer(const ModelLibrary& models, RecognizerOptions options)
-    : models_(models), options_(options), impl_(std::make_unique<Impl>(models_, options_)) {}
+    : models_(models), options_(checked(options)), impl_(std::make_unique<Impl>(models_, options_)) {}
 
 Recognizer::~Recognizer() = default;
 

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   }
   const RobotModel robot = RobotModel::fromUrdfFile(HUMANOID_URDF);
   const WorldModel world = WorldModel::fromSdfFile(CITY_WORLD);
-  const StepLimits limits = loadStepLimits(STEP_LIMITS);
+  const ril_common::StepLimits limits = ril_common::loadStepLimits(STEP_LIMITS);
   const PinholeCamera camera = PinholeCamera::fromHorizontalFov(width, height, 1.0472);
   Renderer renderer(width, height);
   renderer.setScene(world.scene());
@@ -48,12 +48,12 @@ int main(int argc, char** argv) {
       sim.step();
     }
     // odom starts at the start pose: x ahead (north), the soles 5 cm either side.
-    FootstepPlan plan;
+    ril_common::FootstepPlan plan;
     for (int k = 0; k < steps; ++k) {
-      const Foot foot = k % 2 ? Foot::kRight : Foot::kLeft;
-      plan.steps.push_back({foot, {(k + 1) * stride, foot == Foot::kLeft ? 0.05 : -0.05, 0.0}, duration});
+      const ril_common::Foot foot = k % 2 ? ril_common::Foot::kRight : ril_common::Foot::kLeft;
+      plan.steps.push_back({foot, {(k + 1) * stride, foot == ril_common::Foot::kLeft ? 0.05 : -0.05, 0.0}, duration});
     }
-    plan.steps.push_back({steps % 2 ? Foot::kRight : Foot::kLeft,
+    plan.steps.push_back({steps % 2 ? ril_common::Foot::kRight : ril_common::Foot::kLeft,
                           {steps * stride, steps % 2 ? -0.05 : 0.05, 0.0}, duration});  // feet together
     const PlanStatus status = walking.setPlan(plan);
     if (!status.accepted) {

@@ -40,11 +40,11 @@ std::vector<WorldBox> bumps(std::mt19937& rng, int count, double height, double 
 
 // Random points of the square to walk through, facing each from the last, until the plan has
 // at least `steps` steps.
-std::vector<Footstep> randomWalk(std::mt19937& rng, const StepLimits& limits, const Pose2& body, int steps) {
+std::vector<ril_common::Footstep> randomWalk(std::mt19937& rng, const ril_common::StepLimits& limits, const ril_common::Pose2& body, int steps) {
   std::uniform_real_distribution<double> pos(-1.5, 1.5);
-  std::vector<Pose2> waypoints;
-  Pose2 last = body;
-  std::vector<Footstep> plan;
+  std::vector<ril_common::Pose2> waypoints;
+  ril_common::Pose2 last = body;
+  std::vector<ril_common::Footstep> plan;
   while (static_cast<int>(plan.size()) < steps) {
     const double x = pos(rng), y = pos(rng);
     const double yaw = std::atan2(y - last.y, x - last.x);
@@ -62,7 +62,7 @@ struct WalkResult {
   std::string reason;
 };
 
-WalkResult walk(const RobotModel& robot, const StepLimits& limits, const WalkingOptions& options,
+WalkResult walk(const RobotModel& robot, const ril_common::StepLimits& limits, const WalkingOptions& options,
                 std::vector<WorldBox> ground, std::mt19937& rng, int steps) {
   Simulator sim(robot, std::move(ground), SimulatorOptions());
   WalkingController ctl(robot, limits, options);
@@ -77,9 +77,9 @@ WalkResult walk(const RobotModel& robot, const StepLimits& limits, const Walking
     }
   };
   run(1.5, false);
-  const Pose2 l = ctl.footReference(Foot::kLeft), r = ctl.footReference(Foot::kRight);
-  const Pose2 body{0.5 * (l.x + r.x), 0.5 * (l.y + r.y), l.yaw + 0.5 * wrapAngle(r.yaw - l.yaw)};
-  const std::vector<Footstep> plan = randomWalk(rng, limits, body, steps);
+  const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
+  const ril_common::Pose2 body{0.5 * (l.x + r.x), 0.5 * (l.y + r.y), l.yaw + 0.5 * ril_common::wrapAngle(r.yaw - l.yaw)};
+  const std::vector<ril_common::Footstep> plan = randomWalk(rng, limits, body, steps);
   WalkResult result;
   const PlanStatus status = ctl.setPlan({plan});
   if (!status.accepted) {
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     else if (arg == "--step-height") options.step_height = std::atof(argv[i + 1]);
   }
   const RobotModel robot = RobotModel::fromUrdfFile(HUMANOID_URDF);
-  const StepLimits limits = loadStepLimits(STEP_LIMITS);
+  const ril_common::StepLimits limits = ril_common::loadStepLimits(STEP_LIMITS);
   std::printf("walk_robustness_bench: %d walks of %d+ steps per bump height, seed %u, 400 bumps in a 4 m square, "
               "step height %.3f m\n", walks, steps, seed, options.step_height);
   std::printf("%10s %8s %8s %12s\n", "bump mm", "walks", "falls", "steps walked");

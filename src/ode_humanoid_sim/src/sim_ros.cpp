@@ -12,50 +12,17 @@
 #include <stdexcept>
 #include <thread>
 
+#include "ode_humanoid_sim/msg_conversion.h"
+#include "ril_common/ros/msg_conversion.h"
+#include "ril_common/ros/params.h"
+
 namespace ode_humanoid_sim {
+
+using ril_common::positiveParam;
+
 namespace {
 
 constexpr const char* kSides[2] = {"left", "right"};
-
-double positive(ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  const double value = pnh.param(name, fallback);
-  if (!(value > 0)) throw std::runtime_error("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
-
-// (tf2_eigen's own conversion of an Isometry3d gives unnormalised quaternions here.)
-geometry_msgs::Pose poseMsg(const Eigen::Isometry3d& t) {
-  const Eigen::Quaterniond q = Eigen::Quaterniond(t.linear()).normalized();
-  geometry_msgs::Pose msg;
-  msg.position.x = t.translation().x();
-  msg.position.y = t.translation().y();
-  msg.position.z = t.translation().z();
-  msg.orientation.x = q.x();
-  msg.orientation.y = q.y();
-  msg.orientation.z = q.z();
-  msg.orientation.w = q.w();
-  return msg;
-}
-
-geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const std::string& parent,
-                                             const std::string& child, const ros::Time& stamp) {
-  const geometry_msgs::Pose pose = poseMsg(t);
-  geometry_msgs::TransformStamped msg;
-  msg.transform.translation.x = pose.position.x;
-  msg.transform.translation.y = pose.position.y;
-  msg.transform.translation.z = pose.position.z;
-  msg.transform.rotation = pose.orientation;
-  msg.header.frame_id = parent;
-  msg.header.stamp = stamp;
-  msg.child_frame_id = child;
-  return msg;
-}
-
-geometry_msgs::Pose2D pose2DOf(const Pose2& p) {
-  geometry_msgs::Pose2D m;
-  m.x = p.x, m.y = p.y, m.theta = p.yaw;
-  return m;
-}
 
 }  // namespace
 
@@ -66,8 +33,8 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
                          : RobotModel::fromUrdfFile(pnh.param<std::string>(
                                "urdf_file", ros::package::getPath("ode_humanoid_sim") + "/urdf/humanoid.urdf"));
   SimulatorOptions options;
-  options.physics.step = 1.0 / positive(pnh, "physics_rate", 1000.0);
-  options.camera_rate = positive(pnh, "camera_rate", 10.0);
+  options.physics.step = 1.0 / positiveParam(pnh, "physics_rate", 1000.0);
+  options.camera_rate = positiveParam(pnh, "camera_rate", 10.0);
   const int seed = pnh.param("seed", 1);
   options.physics.solver_seed = static_cast<unsigned long>(seed);
   options.odometry.seed = static_cast<unsigned>(seed);
@@ -80,7 +47,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   pnh.param<std::vector<std::string>>("lock_step_topics", options.lock_step_consumers, {});
   real_time_factor_ = pnh.param("real_time_factor", 0.0);
   if (real_time_factor_ < 0) throw std::runtime_error("~real_time_factor must be >= 0 (0: as fast as possible)");
-  state_period_ns_ = std::llround(1e9 / positive(pnh, "state_rate", 100.0));
+  state_period_ns_ = std::llround(1e9 / positiveParam(pnh, "state_rate", 100.0));
   paused_ = pnh.param("paused", false);
   startup_settle_ = pnh.param("startup_settle", startup_settle_);
   if (!(startup_settle_ >= 0)) throw std::runtime_error("~startup_settle must be >= 0");
@@ -103,7 +70,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
         "step_limits", ros::package::getPath("ode_humanoid_sim") + "/config/step_limits.yaml");
     WalkingOptions walking;
     walking.heading_gain = pnh.param("heading_gain", walking.heading_gain);
-    walking_ = std::make_unique<WalkingController>(robot, loadStepLimits(limits), walking);
+    walking_ = std::make_unique<WalkingController>(robot, ril_common::loadStepLimits(limits), walking);
     // The legs: every joint between the root and a sole.
     for (const char* sole : {"l_sole", "r_sole"}) {
       for (int link = robot.linkIndex(sole); link != robot.root();) {
@@ -116,9 +83,9 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   }
 
   if (pnh.param("cameras", true)) {
-    const int width = static_cast<int>(positive(pnh, "image_width", 320));
-    const int height = static_cast<int>(positive(pnh, "image_height", 240));
-    camera_ = PinholeCamera::fromHorizontalFov(width, height, positive(pnh, "horizontal_fov", 1.0472));
+    const int width = static_cast<int>(positiveParam(pnh, "image_width", 320.0));
+    const int height = static_cast<int>(positiveParam(pnh, "image_height", 240.0));
+    camera_ = PinholeCamera::fromHorizontalFov(width, height, positiveParam(pnh, "horizontal_fov", 1.0472));
     renderer_ = std::make_unique<Renderer>(width, height);
     renderer_->setScene(world.scene());
     const auto q0 = std::vector<double>(sim_->model().joints().size(), 0.0);
@@ -126,23 +93,9 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     const double baseline = (poses[optical_link_[1]].translation() - poses[optical_link_[0]].translation()).norm();
     image_transport::ImageTransport it(nh);
     for (int side = 0; side < 2; ++side) {
-      sensor_msgs::CameraInfo& info = info_[side];
-      info.header.frame_id = std::string("stereo_") + kSides[side] + "_optical_frame";
-      info.width = width;
-      info.height = height;
-      info.distortion_model = "plumb_bob";
-      info.D.assign(5, 0.0);
-      info.K = {camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1};
-      info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-      info.P = {camera_.fx, 0, camera_.cx, side == 1 ? -camera_.fx * baseline : 0.0,
-                0, camera_.fy, camera_.cy, 0, 0, 0, 1, 0};
-      sensor_msgs::Image& image = image_[side];
-      image.header.frame_id = info.header.frame_id;
-      image.width = width;
-      image.height = height;
-      image.encoding = "rgb8";
-      image.step = 3 * width;
-      image.data.resize(3 * width * height);
+      const std::string frame = std::string("stereo_") + kSides[side] + "_optical_frame";
+      info_[side] = cameraInfoMsg(camera_, side == 1 ? baseline : 0.0, frame);
+      image_[side] = imageMsg(camera_, frame);
       // image_transport drops (and so does not latch) a frame nobody subscribes to, so a
       // consumer that subscribes after it would never get the frame lock-step waits for: each
       // new subscriber is sent the last frame.
@@ -370,11 +323,7 @@ void SimRos::publishExecutedSteps() {
     const ExecutedStep& e = executed[executed_published_];
     ril_msgs::ExecutedStep msg;
     msg.index = e.index;
-    msg.commanded.foot = e.commanded.foot == Foot::kLeft ? ril_msgs::Footstep::LEFT : ril_msgs::Footstep::RIGHT;
-    msg.commanded.x = e.commanded.target.x;
-    msg.commanded.y = e.commanded.target.y;
-    msg.commanded.yaw = e.commanded.target.yaw;
-    msg.commanded.duration = e.commanded.duration;
+    msg.commanded = ril_common::footstepToMsg(e.commanded);
     msg.x = e.measured.x;
     msg.y = e.measured.y;
     msg.yaw = e.measured.yaw;
@@ -400,26 +349,20 @@ void SimRos::publishWalking() {
   msg.planned_com_x = walking_->plannedCom().x();
   msg.planned_com_y = walking_->plannedCom().y();
   msg.last_plan_result = last_plan_result_;
-  msg.left_sole = pose2DOf(walking_->footReference(Foot::kLeft));
-  msg.right_sole = pose2DOf(walking_->footReference(Foot::kRight));
+  msg.left_sole = ril_common::pose2DToMsg(walking_->footReference(ril_common::Foot::kLeft));
+  msg.right_sole = ril_common::pose2DToMsg(walking_->footReference(ril_common::Foot::kRight));
   walking_pub_.publish(msg);
 }
 
 PlanStatus SimRos::takePlan(const ril_msgs::FootstepPlan& msg) {
-  std::vector<Footstep> steps;
-  for (const ril_msgs::Footstep& f : msg.steps) {
-    Footstep step;
-    step.foot = f.foot == ril_msgs::Footstep::RIGHT ? Foot::kRight : Foot::kLeft;
-    step.target = {f.x, f.y, f.yaw};
-    step.duration = f.duration;
-    steps.push_back(step);
-  }
+  std::vector<ril_common::Footstep> steps;
+  for (const ril_msgs::Footstep& f : msg.steps) steps.push_back(ril_common::footstepFromMsg(f));
   PlanStatus status;
   if (std::any_of(msg.steps.begin(), msg.steps.end(),
                   [](const ril_msgs::Footstep& f) { return f.foot > ril_msgs::Footstep::RIGHT; })) {
     status.message = "field 'foot' must be LEFT (0) or RIGHT (1)";
   } else if (msg.replace_from < 0) {
-    status = walking_->setPlan(FootstepPlan{steps});
+    status = walking_->setPlan(ril_common::FootstepPlan{steps});
   } else {
     status = walking_->replacePlan(msg.replace_from, steps);
   }

@@ -8,6 +8,9 @@
 #include "ode_humanoid_sim/odometry.h"
 
 namespace ode_humanoid_sim {
+
+using ril_common::wrapAngle;
+
 namespace {
 
 const WalkingOptions& checked(const WalkingOptions& o) {
@@ -48,27 +51,27 @@ double smooth(double s) {  // minimum-jerk 0 -> 1
 // and coming straight down for the rest made more random walks fall, flat or on bumps).
 double swingProgress(double s) { return smooth((s - 0.1) / 0.8); }
 
-Eigen::Isometry3d toPose3(const Pose2& p, double z) {
+Eigen::Isometry3d toPose3(const ril_common::Pose2& p, double z) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   t.translation() = Eigen::Vector3d(p.x, p.y, z);
   return t;
 }
 
-Pose2 toPose2(const Eigen::Isometry3d& t) {
+ril_common::Pose2 toPose2(const Eigen::Isometry3d& t) {
   const Eigen::Isometry3d f = flattened(t);
   const Eigen::Vector3d x = t.linear().col(0);
   return {f.translation().x(), f.translation().y(), std::atan2(x.y(), x.x())};
 }
 
 PreviewOptions previewOptions(const RobotModel& model, const WalkingOptions& o, const LegKinematics legs[2],
-                              const StepLimits& limits) {
+                              const ril_common::StepLimits& limits) {
   // The CoM height of the walking posture: feet side by side, base at base_height.
   std::vector<double> q(model.joints().size(), 0.0);
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation().z() = o.base_height;
   for (int s = 0; s < 2; ++s) {
-    Pose2 sole{0, (s == 0 ? 0.5 : -0.5) * limits.standing_separation, 0};
+    ril_common::Pose2 sole{0, (s == 0 ? 0.5 : -0.5) * limits.standing_separation, 0};
     const LegIkResult r = legs[s].solve(base, toPose3(sole, 0));
     if (r.status != IkStatus::kExact)
       throw std::invalid_argument(std::string("walking options: base_height: the legs cannot stand there (") +
@@ -112,7 +115,7 @@ const char* toString(SupportPhase s) {
   return "?";
 }
 
-WalkingController::WalkingController(const RobotModel& model, const StepLimits& limits,
+WalkingController::WalkingController(const RobotModel& model, const ril_common::StepLimits& limits,
                                      const WalkingOptions& options)
     : model_(model),
       limits_(limits),
@@ -153,7 +156,7 @@ WalkingState WalkingController::state() const {
 
 SupportPhase WalkingController::supportPhase() const {
   if (phase_ != Phase::kSingle) return SupportPhase::kDouble;
-  return steps_[step_].foot == Foot::kLeft ? SupportPhase::kRight : SupportPhase::kLeft;
+  return steps_[step_].foot == ril_common::Foot::kLeft ? SupportPhase::kRight : SupportPhase::kLeft;
 }
 
 int WalkingController::nextStepIndex() const {
@@ -167,12 +170,12 @@ int WalkingController::currentStep() const {
 double WalkingController::dsTime(int i) const { return options_.double_support_ratio * steps_[i].duration; }
 double WalkingController::ssTime(int i) const { return steps_[i].duration - dsTime(i); }
 
-Eigen::Vector2d WalkingController::footCentre(const Pose2& sole, int side, double inset) const {
-  const Pose2 c = compose(sole, {limits_.foot_front_offset, (side == 0 ? -1.0 : 1.0) * inset, 0});
+Eigen::Vector2d WalkingController::footCentre(const ril_common::Pose2& sole, int side, double inset) const {
+  const ril_common::Pose2 c = compose(sole, {limits_.foot_front_offset, (side == 0 ? -1.0 : 1.0) * inset, 0});
   return {c.x, c.y};
 }
 
-Eigen::Vector2d WalkingController::middle(const Pose2 feet[2]) const {
+Eigen::Vector2d WalkingController::middle(const ril_common::Pose2 feet[2]) const {
   return 0.5 * (footCentre(feet[0], 0, 0) + footCentre(feet[1], 1, 0));
 }
 
@@ -180,7 +183,7 @@ Eigen::Vector2d WalkingController::middle(const Pose2 feet[2]) const {
 // to the end of the plan (held after the last knot).
 void WalkingController::buildReference(double now) {
   knots_.clear();
-  Pose2 feet[2] = {foot_[0], foot_[1]};
+  ril_common::Pose2 feet[2] = {foot_[0], foot_[1]};
   double t = phase_start_;
   int first = step_;
   switch (phase_) {
@@ -247,17 +250,17 @@ Eigen::Vector3d WalkingController::comInBase(const std::vector<double>& q) const
   return c / total_mass_;
 }
 
-Pose2 WalkingController::measuredSole(const Simulator& sim, int side) const {
+ril_common::Pose2 WalkingController::measuredSole(const Simulator& sim, int side) const {
   return toPose2(world_to_odom_ * sim.linkInWorld(sole_link_[side]));
 }
 
-PlanStatus WalkingController::setPlan(const FootstepPlan& plan) {
+PlanStatus WalkingController::setPlan(const ril_common::FootstepPlan& plan) {
   // Standing, or about to start a plan from standing: the numbering starts anew.
   const bool fresh = phase_ == Phase::kStand || (phase_ == Phase::kPrep && step_ == 0 && pending_measure_ < 0);
   if (!fresh) return replacePlan(nextStepIndex(), plan.steps);
   if (!initialized_ || fallen_)
     return {false, -1, "", fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first"};
-  const StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
+  const ril_common::StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
   if (!v.ok()) return {false, v.step, v.limit, v.message};
   steps_ = plan.steps;
   step_ = 0;
@@ -276,7 +279,7 @@ void WalkingController::startPrep() {
   phase_start_ = std::max(last_t_, init_start_ + options_.init_time - options_.start_time);
 }
 
-PlanStatus WalkingController::replacePlan(int from_step, const std::vector<Footstep>& steps) {
+PlanStatus WalkingController::replacePlan(int from_step, const std::vector<ril_common::Footstep>& steps) {
   if (!initialized_ || fallen_)
     return {false, -1, "", fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first"};
   if (from_step < nextStepIndex())
@@ -290,11 +293,11 @@ PlanStatus WalkingController::replacePlan(int from_step, const std::vector<Foots
   return accept(from_step, steps);
 }
 
-PlanStatus WalkingController::accept(int from_step, const std::vector<Footstep>& steps) {
+PlanStatus WalkingController::accept(int from_step, const std::vector<ril_common::Footstep>& steps) {
   // The feet where the kept steps leave them.
-  Pose2 feet[2] = {foot_[0], foot_[1]};
+  ril_common::Pose2 feet[2] = {foot_[0], foot_[1]};
   for (int j = step_; j < from_step; ++j) feet[static_cast<int>(steps_[j].foot)] = steps_[j].target;
-  const StepViolation v = checkSteps(limits_, feet[0], feet[1], steps, from_step);
+  const ril_common::StepViolation v = checkSteps(limits_, feet[0], feet[1], steps, from_step);
   if (!v.ok()) return {false, v.step, v.limit, v.message};
   steps_.resize(from_step);
   steps_.insert(steps_.end(), steps.begin(), steps.end());
@@ -306,28 +309,28 @@ PlanStatus WalkingController::accept(int from_step, const std::vector<Footstep>&
 
 void WalkingController::appendClosingStep() {
   // After the last kept step, the other foot goes beside the last one moved.
-  Pose2 feet[2] = {foot_[0], foot_[1]};
+  ril_common::Pose2 feet[2] = {foot_[0], foot_[1]};
   for (int j = step_; j < static_cast<int>(steps_.size()); ++j)
     feet[static_cast<int>(steps_[j].foot)] = steps_[j].target;
-  const Foot last = steps_.empty() ? Foot::kLeft : steps_.back().foot;
+  const ril_common::Foot last = steps_.empty() ? ril_common::Foot::kLeft : steps_.back().foot;
   const int l = static_cast<int>(last), o = 1 - l;
-  const Pose2 beside = compose(feet[l], {0, (o == 0 ? 1.0 : -1.0) * limits_.standing_separation, 0});
-  const Pose2 d = relative(feet[o], beside);
+  const ril_common::Pose2 beside = compose(feet[l], {0, (o == 0 ? 1.0 : -1.0) * limits_.standing_separation, 0});
+  const ril_common::Pose2 d = relative(feet[o], beside);
   if (std::hypot(d.x, d.y) < 0.005 && std::abs(d.yaw) < 0.02) return;  // together already
-  Footstep close;
+  ril_common::Footstep close;
   close.foot = other(last);
   close.target = beside;
   close.duration = steps_.empty() ? 0.5 : steps_.back().duration;
   steps_.push_back(close);
 }
 
-Pose2 WalkingController::swingPose(double h) const {
-  const Pose2& a = swing_start_;
-  const Pose2& b = steps_[step_].target;
+ril_common::Pose2 WalkingController::swingPose(double h) const {
+  const ril_common::Pose2& a = swing_start_;
+  const ril_common::Pose2& b = steps_[step_].target;
   return {a.x + h * (b.x - a.x), a.y + h * (b.y - a.y), a.yaw + h * wrapAngle(b.yaw - a.yaw)};
 }
 
-Pose2 WalkingController::swingBulge(double s) const {
+ril_common::Pose2 WalkingController::swingBulge(double s) const {
   // Sideways, away from the stance foot (in the swing foot's own frame), with the lift: only
   // off the ground, most at mid-swing.
   const int side = static_cast<int>(steps_[step_].foot);
@@ -340,7 +343,7 @@ Pose2 WalkingController::swingBulge(double s) const {
 void WalkingController::planSwing() {
   constexpr double kClearance = 0.015;
   const int side = static_cast<int>(steps_[step_].foot);
-  const Pose2& stance = foot_[1 - side];
+  const ril_common::Pose2& stance = foot_[1 - side];
   bulge_ = 0;
   for (int iter = 0; iter < 8; ++iter) {
     double worst = 1e9;
@@ -453,7 +456,7 @@ void WalkingController::measureZmp(const Simulator& sim) {
 void WalkingController::advancePhase(const Simulator& sim, double t) {
   const auto measurePending = [&]() {
     if (pending_measure_ < 0) return;
-    const Footstep& s = steps_[pending_measure_];
+    const ril_common::Footstep& s = steps_[pending_measure_];
     const int side = static_cast<int>(s.foot);
     ExecutedStep e;
     e.index = pending_measure_;
@@ -597,15 +600,15 @@ Eigen::Vector2d WalkingController::previewCom(double t) {
 double WalkingController::soleTargets(double t, Eigen::Isometry3d sole[2]) const {
   for (int s = 0; s < 2; ++s) sole[s] = toPose3(foot_[s], 0.0);
   if (phase_ != Phase::kSingle) return foot_[0].yaw + 0.5 * wrapAngle(foot_[1].yaw - foot_[0].yaw);
-  const Footstep& st = steps_[step_];
+  const ril_common::Footstep& st = steps_[step_];
   const int side = static_cast<int>(st.foot);
   const double s = std::clamp((t - phase_start_) / ssTime(step_), 0.0, 1.0);
   const double h = swingProgress(s);
-  Pose2 p = swingPose(h);
+  ril_common::Pose2 p = swingPose(h);
   p = compose(p, swingBulge(s));
   const double lift = options_.step_height * std::pow(std::sin(M_PI * s), 2);
   sole[side] = toPose3(p, lift);
-  const Pose2& stance = foot_[1 - side];
+  const ril_common::Pose2& stance = foot_[1 - side];
   return stance.yaw + 0.5 * wrapAngle(p.yaw - stance.yaw);
 }
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/footsteps.h"
 
 namespace ode_humanoid_sim {
 
@@ -15,37 +15,37 @@ namespace ode_humanoid_sim {
 // turns are made by the foot on that side (the other one closes up), by at most `side_step`
 // and `turn`, a turning foot set out a little so that its heel clears the other foot. Ends
 // with the feet side by side.
-inline std::vector<Footstep> planPath(const StepLimits& limits, Pose2 body, const std::vector<Pose2>& waypoints,
+inline std::vector<ril_common::Footstep> planPath(const ril_common::StepLimits& limits, ril_common::Pose2 body, const std::vector<ril_common::Pose2>& waypoints,
                                       double duration = 0.5, double stride = 0.06, double side_step = 0.04,
                                       double turn = 0.3, int first_foot = -1) {
   const double half = limits.standing_separation / 2;
-  const auto nominal = [&](const Pose2& b, Foot f) {
-    return compose(b, {0, (f == Foot::kLeft ? 1.0 : -1.0) * half, 0});
+  const auto nominal = [&](const ril_common::Pose2& b, ril_common::Foot f) {
+    return compose(b, {0, (f == ril_common::Foot::kLeft ? 1.0 : -1.0) * half, 0});
   };
-  Pose2 feet[2] = {nominal(body, Foot::kLeft), nominal(body, Foot::kRight)};
-  std::vector<Footstep> steps;
-  const auto add = [&](Foot f, const Pose2& target) {
+  ril_common::Pose2 feet[2] = {nominal(body, ril_common::Foot::kLeft), nominal(body, ril_common::Foot::kRight)};
+  std::vector<ril_common::Footstep> steps;
+  const auto add = [&](ril_common::Foot f, const ril_common::Pose2& target) {
     steps.push_back({f, target, duration});
     feet[static_cast<int>(f)] = target;
   };
-  Foot next = first_foot == 1 ? Foot::kRight : Foot::kLeft;
+  ril_common::Foot next = first_foot == 1 ? ril_common::Foot::kRight : ril_common::Foot::kLeft;
   bool first = first_foot < 0;
-  for (const Pose2& w : waypoints) {
+  for (const ril_common::Pose2& w : waypoints) {
     for (int guard = 0; guard < 2000; ++guard) {
-      const Pose2 d = relative(body, w);
+      const ril_common::Pose2 d = relative(body, w);
       if (std::hypot(d.x, d.y) < 1e-4 && std::abs(d.yaw) < 1e-4) break;
       if (first) {  // lead with the foot on the side of the turn or the sideways move
-        next = (std::abs(d.yaw) > 1e-4 ? d.yaw : d.y) >= 0 ? Foot::kLeft : Foot::kRight;
+        next = (std::abs(d.yaw) > 1e-4 ? d.yaw : d.y) >= 0 ? ril_common::Foot::kLeft : ril_common::Foot::kRight;
         first = false;
       }
-      const double side = next == Foot::kLeft ? 1.0 : -1.0;
-      Pose2 inc;
+      const double side = next == ril_common::Foot::kLeft ? 1.0 : -1.0;
+      ril_common::Pose2 inc;
       inc.x = std::clamp(d.x, -0.7 * limits.max_backward, stride);
       if (d.yaw * side > 0) inc.yaw = std::clamp(d.yaw, -turn, turn);
       const double out = inc.yaw != 0 ? 0.01 + 0.06 * std::abs(std::sin(inc.yaw)) : 0.0;
       if (d.y * side > 0) inc.y = std::clamp(d.y, -side_step, side_step);
       // Sideways within side_step of where the stance foot is (it may stand out itself).
-      Pose2 target;
+      ril_common::Pose2 target;
       for (int k = 0; k < 20; ++k) {
         target = compose(compose(body, inc), {0, side * (half + out), 0});
         const double excess =
@@ -59,7 +59,7 @@ inline std::vector<Footstep> planPath(const StepLimits& limits, Pose2 body, cons
     }
   }
   for (int k = 0; k < 2; ++k, next = other(next)) {  // close up
-    const Pose2 n = nominal(body, next), d = relative(feet[static_cast<int>(next)], n);
+    const ril_common::Pose2 n = nominal(body, next), d = relative(feet[static_cast<int>(next)], n);
     if (std::hypot(d.x, d.y) > 1e-4 || std::abs(d.yaw) > 1e-4) add(next, n);
   }
   return steps;

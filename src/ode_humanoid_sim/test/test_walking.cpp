@@ -8,7 +8,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/footsteps.h"
 #include "ode_humanoid_sim/walking_controller.h"
 #include "step_paths.h"
 #include "test_util.h"
@@ -16,8 +16,8 @@
 namespace ode_humanoid_sim {
 namespace {
 
-const StepLimits& stepLimits() {
-  static const StepLimits limits = loadStepLimits(std::string(CONFIG_DIR) + "/step_limits.yaml");
+const ril_common::StepLimits& stepLimits() {
+  static const ril_common::StepLimits limits = ril_common::loadStepLimits(std::string(CONFIG_DIR) + "/step_limits.yaml");
   return limits;
 }
 
@@ -26,9 +26,9 @@ double yawOf(const Eigen::Isometry3d& t) {
   return std::atan2(x.y(), x.x());
 }
 
-Pose2 groundTruth(const Eigen::Isometry3d& t) { return {t.translation().x(), t.translation().y(), yawOf(t)}; }
+ril_common::Pose2 groundTruth(const Eigen::Isometry3d& t) { return {t.translation().x(), t.translation().y(), yawOf(t)}; }
 
-std::vector<Footstep> planPath(Pose2 body, const std::vector<Pose2>& waypoints, double duration = 0.5,
+std::vector<ril_common::Footstep> planPath(ril_common::Pose2 body, const std::vector<ril_common::Pose2>& waypoints, double duration = 0.5,
                                double stride = 0.06, double side_step = 0.04, double turn = 0.3,
                                int first_foot = -1) {
   return ode_humanoid_sim::planPath(stepLimits(), body, waypoints, duration, stride, side_step, turn, first_foot);
@@ -68,14 +68,14 @@ class Walking : public ::testing::Test {
       while (seen < ctl.executedSteps().size()) {
         const ExecutedStep& e = ctl.executedSteps()[seen++];
         const int side = static_cast<int>(e.commanded.foot);
-        const Pose2 moved = groundTruth(sim.linkInWorld(sole[side]));
-        const Pose2 stance = groundTruth(sim.linkInWorld(sole[1 - side]));
-        const Pose2 actual = relative(stance, moved);
-        const Pose2 wanted = relative(stance_cmd[1 - side], e.commanded.target);
+        const ril_common::Pose2 moved = groundTruth(sim.linkInWorld(sole[side]));
+        const ril_common::Pose2 stance = groundTruth(sim.linkInWorld(sole[1 - side]));
+        const ril_common::Pose2 actual = relative(stance, moved);
+        const ril_common::Pose2 wanted = relative(stance_cmd[1 - side], e.commanded.target);
         err.pos.push_back(std::hypot(e.measured.x - e.commanded.target.x, e.measured.y - e.commanded.target.y));
-        err.yaw.push_back(std::abs(wrapAngle(e.measured.yaw - e.commanded.target.yaw)));
+        err.yaw.push_back(std::abs(ril_common::wrapAngle(e.measured.yaw - e.commanded.target.yaw)));
         err.gt_pos.push_back(std::hypot(actual.x - wanted.x, actual.y - wanted.y));
-        err.gt_yaw.push_back(std::abs(wrapAngle(actual.yaw - wanted.yaw)));
+        err.gt_yaw.push_back(std::abs(ril_common::wrapAngle(actual.yaw - wanted.yaw)));
         stance_cmd[side] = e.commanded.target;
       }
       // The simulator's kinematic odometry against ground truth, in the odom frame it started in.
@@ -93,8 +93,8 @@ class Walking : public ::testing::Test {
                     std::acos(std::clamp(b.linear()(2, 2), -1.0, 1.0)), ctl.plannedCom().x(), ctl.plannedCom().y(),
                     ctl.plannedZmp().x(), ctl.plannedZmp().y(), ctl.measuredZmp().x(), ctl.measuredZmp().y(),
                     sim.soleForce(0), sim.soleForce(1));
-        const Pose2 gl = groundTruth(sim.linkInWorld(sole[0])), gr = groundTruth(sim.linkInWorld(sole[1]));
-        const Pose2 rl = ctl.footReference(Foot::kLeft), rr = ctl.footReference(Foot::kRight);
+        const ril_common::Pose2 gl = groundTruth(sim.linkInWorld(sole[0])), gr = groundTruth(sim.linkInWorld(sole[1]));
+        const ril_common::Pose2 rl = ctl.footReference(ril_common::Foot::kLeft), rr = ctl.footReference(ril_common::Foot::kRight);
         std::printf("   soles L %.3f %.3f %.3f (ref %.3f %.3f %.3f) R %.3f %.3f %.3f (ref %.3f %.3f %.3f) z %.3f %.3f\n", gl.x, gl.y,
                     gl.yaw, rl.x, rl.y, rl.yaw, gr.x, gr.y, gr.yaw, rr.x, rr.y, rr.yaw,
                     sim.linkInWorld(sole[0]).translation().z(), sim.linkInWorld(sole[1]).translation().z());
@@ -107,17 +107,17 @@ class Walking : public ::testing::Test {
   void stand() {
     run(1.5);
     ASSERT_EQ(ctl.state(), WalkingState::kStanding);
-    stance_cmd[0] = ctl.footReference(Foot::kLeft);
-    stance_cmd[1] = ctl.footReference(Foot::kRight);
+    stance_cmd[0] = ctl.footReference(ril_common::Foot::kLeft);
+    stance_cmd[1] = ctl.footReference(ril_common::Foot::kRight);
   }
 
-  Pose2 body() const {
-    const Pose2 l = ctl.footReference(Foot::kLeft), r = ctl.footReference(Foot::kRight);
-    return {0.5 * (l.x + r.x), 0.5 * (l.y + r.y), l.yaw + 0.5 * wrapAngle(r.yaw - l.yaw)};
+  ril_common::Pose2 body() const {
+    const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
+    return {0.5 * (l.x + r.x), 0.5 * (l.y + r.y), l.yaw + 0.5 * ril_common::wrapAngle(r.yaw - l.yaw)};
   }
 
   // Walks a plan to its end; returns the sim time it took.
-  double walk(const std::vector<Footstep>& steps, double timeout) {
+  double walk(const std::vector<ril_common::Footstep>& steps, double timeout) {
     const double t0 = sim.timeNs() * 1e-9;
     const PlanStatus s = ctl.setPlan({steps});
     EXPECT_TRUE(s.accepted) << s.message;
@@ -147,7 +147,7 @@ class Walking : public ::testing::Test {
   WalkingController ctl;
   std::vector<double> q;
   size_t seen = 0;
-  Pose2 stance_cmd[2];
+  ril_common::Pose2 stance_cmd[2];
   TouchdownErrors err;
   double max_tilt = 0;
   double zmp_sq = 0;  // measured against planned ZMP while walking
@@ -172,9 +172,9 @@ TEST_F(Walking, StandsAtWalkingHeight) {
 
 TEST_F(Walking, StepsInPlace) {
   stand();
-  std::vector<Footstep> steps;
+  std::vector<ril_common::Footstep> steps;
   for (int i = 0; i < 8; ++i) {
-    const Foot f = i % 2 ? Foot::kRight : Foot::kLeft;
+    const ril_common::Foot f = i % 2 ? ril_common::Foot::kRight : ril_common::Foot::kLeft;
     steps.push_back({f, ctl.footReference(f), 0.5});
   }
   walk(steps, 10);
@@ -187,7 +187,7 @@ Eigen::Vector3d basePosition(const Simulator& sim) { return sim.linkInWorld(huma
 
 TEST_F(Walking, WalksTenMetresStraight) {
   stand();
-  const std::vector<Footstep> steps = planPath(body(), {{10.0, 0, 0}});
+  const std::vector<ril_common::Footstep> steps = planPath(body(), {{10.0, 0, 0}});
   const double t = walk(steps, 120);
   const Eigen::Vector3d base = basePosition(sim);
   std::printf("[ figures  ] 10 m: base at x %.3f y %.3f m after %.1f s sim, %zu steps of %.2f s: %.3f m/s\n",
@@ -208,8 +208,8 @@ TEST_F(Walking, WalksAtTheLimits) {
   stand();
   const double stride = stepLimits().max_forward - 1e-6;
   const double duration = 2 * stride / stepLimits().max_foot_speed + 1e-3;
-  const Pose2 b = body();
-  const std::vector<Footstep> steps = planPath(b, {compose(b, {2.0, 0, 0})}, duration, stride);
+  const ril_common::Pose2 b = body();
+  const std::vector<ril_common::Footstep> steps = planPath(b, {compose(b, {2.0, 0, 0})}, duration, stride);
   const double t = walk(steps, 60);
   const Eigen::Vector3d base = basePosition(sim);
   std::printf("[ figures  ] at the limits: stride %.3f m, %.3f s steps: %.3f m in %.1f s, %.3f m/s walking\n", stride,
@@ -222,9 +222,9 @@ TEST_F(Walking, WalksAtTheLimits) {
 TEST_F(Walking, StepsSidewaysAndTurnsAtTheLimits) {
   stand();
   const double d = stepLimits().min_duration;
-  const Pose2 b = body();
-  const Pose2 aside = compose(b, {0, 0.3, 0});
-  std::vector<Footstep> steps =
+  const ril_common::Pose2 b = body();
+  const ril_common::Pose2 aside = compose(b, {0, 0.3, 0});
+  std::vector<ril_common::Footstep> steps =
       planPath(b, {aside, compose(aside, {0, 0, M_PI / 2})}, d, 0.06, stepLimits().max_lateral - 1e-6,
                stepLimits().max_yaw - 1e-6);
   walk(steps, 60);
@@ -232,7 +232,7 @@ TEST_F(Walking, StepsSidewaysAndTurnsAtTheLimits) {
   std::printf("[ figures  ] sideways and turning at the limits (%.2f s steps): base at x %.3f y %.3f heading %.1f deg\n",
               d, base.x(), base.y(), baseYaw(sim) * 180 / M_PI);
   EXPECT_NEAR(base.y(), aside.y, 0.03);
-  EXPECT_LT(std::abs(wrapAngle(baseYaw(sim) - M_PI / 2)), 3 * M_PI / 180);
+  EXPECT_LT(std::abs(ril_common::wrapAngle(baseYaw(sim) - M_PI / 2)), 3 * M_PI / 180);
   expectAccurate("sideways and turning at the limits");
 }
 
@@ -241,11 +241,11 @@ class TurnInPlace : public Walking, public ::testing::WithParamInterface<double>
 TEST_P(TurnInPlace, EndsOnTheNewHeading) {
   stand();
   const double angle = GetParam() * M_PI / 180;
-  const Pose2 b = body();
+  const ril_common::Pose2 b = body();
   walk(planPath(b, {{b.x, b.y, b.yaw + angle}}), 60);
   std::printf("[ figures  ] turn %+.0f deg: heading %+.2f deg, base moved %.3f m, %zu steps\n", GetParam(),
               baseYaw(sim) * 180 / M_PI, basePosition(sim).head<2>().norm(), ctl.executedSteps().size());
-  EXPECT_LT(std::abs(wrapAngle(baseYaw(sim) - (b.yaw + angle))), 3 * M_PI / 180);
+  EXPECT_LT(std::abs(ril_common::wrapAngle(baseYaw(sim) - (b.yaw + angle))), 3 * M_PI / 180);
   EXPECT_LT((basePosition(sim).head<2>() - Eigen::Vector2d(b.x, b.y)).norm(), 0.05);
   expectAccurate("turn in place");
 }
@@ -254,7 +254,7 @@ INSTANTIATE_TEST_SUITE_P(Walking, TurnInPlace, ::testing::Values(90.0, -90.0, 18
 
 TEST_F(Walking, WalksSidewaysHalfAMetre) {
   stand();
-  const Pose2 b = body();
+  const ril_common::Pose2 b = body();
   walk(planPath(b, {compose(b, {0, 0.5, 0})}), 60);
   const Eigen::Vector3d base = basePosition(sim);
   std::printf("[ figures  ] sideways: base at x %.3f y %.3f m, %zu steps\n", base.x(), base.y(),
@@ -266,22 +266,22 @@ TEST_F(Walking, WalksSidewaysHalfAMetre) {
 
 TEST_F(Walking, WalksATwoMetreSquareTurningAtTheCorners) {
   stand();
-  const Pose2 b = body();
-  std::vector<Pose2> corners;
-  Pose2 p = b;
+  const ril_common::Pose2 b = body();
+  std::vector<ril_common::Pose2> corners;
+  ril_common::Pose2 p = b;
   for (int side = 0; side < 4; ++side) {
     p = compose(p, {2.0, 0, 0});
     corners.push_back(p);
     p = compose(p, {0, 0, M_PI / 2});
     corners.push_back(p);
   }
-  const std::vector<Footstep> steps = planPath(b, corners);
+  const std::vector<ril_common::Footstep> steps = planPath(b, corners);
   const double t = walk(steps, 200);
   const Eigen::Vector3d base = basePosition(sim);
   std::printf("[ figures  ] square: back at x %.3f y %.3f m heading %.2f deg after %.1f s, %zu steps\n",
               base.x() - b.x, base.y() - b.y, baseYaw(sim) * 180 / M_PI, t, steps.size());
   EXPECT_LT((base.head<2>() - Eigen::Vector2d(b.x, b.y)).norm(), 0.05);
-  EXPECT_LT(std::abs(wrapAngle(baseYaw(sim) - b.yaw)), 3 * M_PI / 180);
+  EXPECT_LT(std::abs(ril_common::wrapAngle(baseYaw(sim) - b.yaw)), 3 * M_PI / 180);
   expectAccurate("square");
 }
 
@@ -308,12 +308,12 @@ TEST_F(Slalom, WeavesBetweenThreePosts) {
   // y = a - a cos(pi x), a = 0.22: 0.44 at x = 1, 0 at 2, 0.44 at 3 (left, right, left of the
   // posts), level at the start and the end (x = 4), the heading along it.
   const double a = 0.22;
-  std::vector<Pose2> path;
+  std::vector<ril_common::Pose2> path;
   for (double x = 0.1; x <= 4.0 + 1e-9; x += 0.1)
     path.push_back({x, a - a * std::cos(M_PI * x), std::atan(a * M_PI * std::sin(M_PI * x))});
-  const std::vector<Footstep> steps = planPath(body(), path);
+  const std::vector<ril_common::Footstep> steps = planPath(body(), path);
   if (trace)
-    for (const Footstep& f : steps) std::printf("step %s %.3f %.3f %.3f\n", toString(f.foot), f.target.x, f.target.y, f.target.yaw);
+    for (const ril_common::Footstep& f : steps) std::printf("step %s %.3f %.3f %.3f\n", toString(f.foot), f.target.x, f.target.y, f.target.yaw);
   const PlanStatus s = ctl.setPlan({steps});
   ASSERT_TRUE(s.accepted) << s.message;
   double nearest = 1e9, side[3] = {0, 0, 0};
@@ -342,9 +342,9 @@ TEST_F(Slalom, WeavesBetweenThreePosts) {
 TEST_F(Walking, TwoHundredStepsWithoutAFall) {
   stand();
   // Out and back twice along 2.5 m, turning round at the ends.
-  Pose2 b = body();
-  std::vector<Pose2> legs;
-  std::vector<Footstep> steps;
+  ril_common::Pose2 b = body();
+  std::vector<ril_common::Pose2> legs;
+  std::vector<ril_common::Footstep> steps;
   while (steps.size() < 200) {
     b = compose(b, {2.5, 0, 0});
     legs.push_back(b);
@@ -361,10 +361,10 @@ TEST_F(Walking, TwoHundredStepsWithoutAFall) {
 
 TEST_F(Walking, RefusesAnInfeasibleStepAndKeepsStanding) {
   stand();
-  const Pose2 l = ctl.footReference(Foot::kLeft), r = ctl.footReference(Foot::kRight);
-  const std::vector<Footstep> steps = {{Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5},
-                                       {Foot::kRight, compose(r, {0.10, 0, 0}), 0.5},
-                                       {Foot::kLeft, compose(l, {0.25, 0, 0}), 0.5}};  // 0.15 ahead
+  const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
+  const std::vector<ril_common::Footstep> steps = {{ril_common::Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5},
+                                       {ril_common::Foot::kRight, compose(r, {0.10, 0, 0}), 0.5},
+                                       {ril_common::Foot::kLeft, compose(l, {0.25, 0, 0}), 0.5}};  // 0.15 ahead
   const PlanStatus s = ctl.setPlan({steps});
   EXPECT_FALSE(s.accepted);
   EXPECT_EQ(s.step, 2);
@@ -380,8 +380,8 @@ TEST_F(Walking, RefusesAnInfeasibleStepAndKeepsStanding) {
 
 TEST_F(Walking, TakesOverAReplacedPlanAtTheNextStepBoundary) {
   stand();
-  const Pose2 b = body();
-  const std::vector<Footstep> straight = planPath(b, {compose(b, {2.0, 0, 0})});
+  const ril_common::Pose2 b = body();
+  const std::vector<ril_common::Footstep> straight = planPath(b, {compose(b, {2.0, 0, 0})});
   ASSERT_TRUE(ctl.setPlan({straight}).accepted);
   run(30, [&] { return ctl.executedSteps().size() >= 8; });
   ASSERT_EQ(ctl.state(), WalkingState::kWalking);
@@ -392,11 +392,11 @@ TEST_F(Walking, TakesOverAReplacedPlanAtTheNextStepBoundary) {
   EXPECT_FALSE(late.accepted);
   EXPECT_NE(late.message.find("has started already"), std::string::npos) << late.message;
   // From the next step on: veer off to the left by 45 degrees, 1 m.
-  Pose2 feet[2] = {ctl.footReference(Foot::kLeft), ctl.footReference(Foot::kRight)};
+  ril_common::Pose2 feet[2] = {ctl.footReference(ril_common::Foot::kLeft), ctl.footReference(ril_common::Foot::kRight)};
   for (int j = current; j < next; ++j) feet[static_cast<int>(straight[j].foot)] = straight[j].target;
-  const Pose2 from = {0.5 * (feet[0].x + feet[1].x), 0.5 * (feet[0].y + feet[1].y), 0};
-  const Pose2 goal = {from.x + 0.7, from.y + 0.7, M_PI / 4};
-  const std::vector<Footstep> veer =
+  const ril_common::Pose2 from = {0.5 * (feet[0].x + feet[1].x), 0.5 * (feet[0].y + feet[1].y), 0};
+  const ril_common::Pose2 goal = {from.x + 0.7, from.y + 0.7, M_PI / 4};
+  const std::vector<ril_common::Footstep> veer =
       planPath(from, {{from.x, from.y, M_PI / 4}, goal}, 0.5, 0.06, 0.04, 0.3,
                static_cast<int>(other(straight[current].foot)));
   const PlanStatus s = ctl.replacePlan(next, veer);
@@ -420,7 +420,7 @@ TEST_F(Walking, TakesOverAReplacedPlanAtTheNextStepBoundary) {
 
 TEST_F(Walking, StopsOnRequestWithTheFeetTogether) {
   stand();
-  const Pose2 b = body();
+  const ril_common::Pose2 b = body();
   ASSERT_TRUE(ctl.setPlan({planPath(b, {compose(b, {2.0, 0, 0})})}).accepted);
   run(30, [&] { return ctl.executedSteps().size() >= 5; });
   const int current = ctl.currentStep();
@@ -430,9 +430,9 @@ TEST_F(Walking, StopsOnRequestWithTheFeetTogether) {
   ASSERT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
   // The current step, then one to close up.
   EXPECT_EQ(ctl.executedSteps().size(), static_cast<size_t>(current) + 2);
-  const Pose2 l = groundTruth(sim.linkInWorld(humanoid().linkIndex("l_sole")));
-  const Pose2 r = groundTruth(sim.linkInWorld(humanoid().linkIndex("r_sole")));
-  const Pose2 d = relative(r, l);
+  const ril_common::Pose2 l = groundTruth(sim.linkInWorld(humanoid().linkIndex("l_sole")));
+  const ril_common::Pose2 r = groundTruth(sim.linkInWorld(humanoid().linkIndex("r_sole")));
+  const ril_common::Pose2 d = relative(r, l);
   EXPECT_NEAR(d.x, 0.0, 0.01);
   EXPECT_NEAR(d.y, stepLimits().standing_separation, 0.01);
   EXPECT_NEAR(d.yaw, 0.0, 0.02);
@@ -451,7 +451,7 @@ TEST_F(Walking, ReportsAFallWithItsReason) {
   ASSERT_EQ(ctl.state(), WalkingState::kFallen);
   EXPECT_NE(ctl.fallReason().find("torso tilt"), std::string::npos) << ctl.fallReason();
   // Fallen, it takes no plan.
-  const PlanStatus s = ctl.setPlan({{{Foot::kLeft, ctl.footReference(Foot::kLeft), 0.5}}});
+  const PlanStatus s = ctl.setPlan({{{ril_common::Foot::kLeft, ctl.footReference(ril_common::Foot::kLeft), 0.5}}});
   EXPECT_FALSE(s.accepted);
   EXPECT_NE(s.message.find("fallen"), std::string::npos);
 }
@@ -479,8 +479,8 @@ TEST(WalkingDeterminism, SameInputsGiveBitIdenticalWalks) {
     std::vector<double> q;
     for (int i = 0; i < 4500; ++i) {
       if (i == 1) {
-        const Pose2 l = ctl.footReference(Foot::kLeft), r = ctl.footReference(Foot::kRight);
-        ctl.setPlan({{{Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5}, {Foot::kRight, compose(r, {0.05, 0, 0}), 0.5}}});
+        const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
+        ctl.setPlan({{{ril_common::Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5}, {ril_common::Foot::kRight, compose(r, {0.05, 0, 0}), 0.5}}});
       }
       ctl.update(sim, &q);
       sim.setTargets(q);
@@ -498,11 +498,11 @@ TEST(WalkingDeterminism, SameInputsGiveBitIdenticalWalks) {
 
 // Put down elsewhere: the simulator's odom starts anew under the robot, and so do the plans.
 TEST_F(Walking, WalksInTheOdomFrameAfterBeingPlacedAnew) {
-  EXPECT_FALSE(ctl.setPlan({{{Foot::kLeft, {0, 0.05, 0}, 0.5}}}).accepted);  // no update yet
+  EXPECT_FALSE(ctl.setPlan({{{ril_common::Foot::kLeft, {0, 0.05, 0}, 0.5}}}).accepted);  // no update yet
   sim.place(1.0, -0.5, M_PI / 2);
   ctl.reset();
   stand();
-  const Pose2 b = body();
+  const ril_common::Pose2 b = body();
   EXPECT_NEAR(b.x, 0.0, 0.03);
   EXPECT_NEAR(b.yaw, 0.0, 0.01);
   walk(planPath(b, {compose(b, {0.3, 0, 0})}), 30);
@@ -520,7 +520,7 @@ TEST_P(PlacedHeading, WalksAMetreAhead) {
   sim.place(1.0, 2.0, GetParam());
   ctl.reset();
   stand();
-  const Pose2 b = body();
+  const ril_common::Pose2 b = body();
   walk(planPath(b, {compose(b, {1.0, 0, 0})}), 40);
   EXPECT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();
   const Eigen::Vector3d base = basePosition(sim);
@@ -532,7 +532,7 @@ INSTANTIATE_TEST_SUITE_P(Walking, PlacedHeading, ::testing::Values(0.0, M_PI / 2
 // A plan given at the first update: the first step waits for the walking posture.
 TEST_F(Walking, TakesAPlanRightAtTheStart) {
   run(0.001);
-  const Pose2 b = body();
+  const ril_common::Pose2 b = body();
   ASSERT_TRUE(ctl.setPlan({planPath(b, {compose(b, {0.3, 0, 0})})}).accepted);
   run(20, [&] { return ctl.state() == WalkingState::kStanding; });
   EXPECT_EQ(ctl.state(), WalkingState::kStanding) << ctl.fallReason();

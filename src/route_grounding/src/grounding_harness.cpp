@@ -9,8 +9,8 @@ namespace route_grounding {
 
 namespace la = landmark_anchoring;
 namespace ril = ril_interpreter;
-using footstep_planner::OccupancyGrid;
-using footstep_planner::Pose2;
+using ril_common::OccupancyGrid;
+using ril_common::Pose2;
 
 namespace {
 
@@ -118,7 +118,7 @@ OccupancyGrid GroundingHarness::obstacleGrid(const Eigen::Isometry3d& odom_from_
 // The robot one frame on towards `goal`: `step` m along the straight line, facing along it, and
 // once there `step` rad a frame on the spot to the goal's heading (at once if step is 0). True
 // once there.
-bool GroundingHarness::stepTowards(const Pose2& goal, double step, Pose2* robot) {
+bool GroundingHarness::stepTowards(const ril_common::Pose2& goal, double step, ril_common::Pose2* robot) {
   const double dx = goal.x - robot->x, dy = goal.y - robot->y, d = std::hypot(dx, dy);
   if (step > 0 && d > step) {
     *robot = {robot->x + step * dx / d, robot->y + step * dy / d, std::atan2(dy, dx)};
@@ -135,14 +135,14 @@ bool GroundingHarness::stepTowards(const Pose2& goal, double step, Pose2* robot)
 
 // The sim time the humanoid takes from `from` to `to` (walking, then turning on the spot), at
 // least a frame's.
-double GroundingHarness::motionTime(const Pose2& from, const Pose2& to) const {
+double GroundingHarness::motionTime(const ril_common::Pose2& from, const ril_common::Pose2& to) const {
   const double walk = std::hypot(to.x - from.x, to.y - from.y) / options_.walk_speed;
   return std::max(options_.frame_period, walk + std::abs(wrap(to.yaw - from.yaw)) / options_.turn_speed);
 }
 
 // The robot's base on its way from `from` to `goal`, every teleport_sight m: facing the way, then
 // turning on the spot to the goal's heading (every teleport_sight rad); neither end.
-std::vector<Eigen::Isometry3d> GroundingHarness::wayViews(const Pose2& from, const Pose2& goal) const {
+std::vector<Eigen::Isometry3d> GroundingHarness::wayViews(const ril_common::Pose2& from, const ril_common::Pose2& goal) const {
   std::vector<Eigen::Isometry3d> out;
   const double step = options_.teleport_sight, d = std::hypot(goal.x - from.x, goal.y - from.y);
   const double way = d > step ? std::atan2(goal.y - from.y, goal.x - from.x) : from.yaw;
@@ -155,7 +155,7 @@ std::vector<Eigen::Isometry3d> GroundingHarness::wayViews(const Pose2& from, con
 }
 
 // The planner's first check: a stance for the feet at the goal, clear of every obstacle.
-bool GroundingHarness::stanceFree(const OccupancyGrid& grid, const Pose2& goal) const {
+bool GroundingHarness::stanceFree(const OccupancyGrid& grid, const ril_common::Pose2& goal) const {
   const double c = options_.stance_clearance;
   for (double dy = -c; dy <= c + 1e-9; dy += grid.resolution)
     for (double dx = -c; dx <= c + 1e-9; dx += grid.resolution) {
@@ -178,7 +178,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
     return out;
   }
   out.actions = followerRoute(route, interpreter_.lexicon());
-  footstep_planner::RouteFollower follower(out.actions, options_.follower);
+  route_follower::RouteFollower follower(out.actions, options_.follower);
   la::AnchorManager anchors(options_.anchoring);
   anchors.setRoute(anchoringRoute(route, interpreter_.lexicon()));
   const Eigen::Isometry3d world_from_odom = isometry(start.x, start.y, start.yaw);
@@ -186,8 +186,8 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
   const Eigen::Isometry3d camera_on_base = cameraOnBase(options_.eye);
   const OccupancyGrid grid = obstacleGrid(odom_from_world);
   std::mt19937 rng(seed);
-  Pose2 robot;  // odom: the start pose is its origin
-  std::optional<Pose2> walking_to;  // the goal under way (walk_step > 0)
+  ril_common::Pose2 robot;  // odom: the start pose is its origin
+  std::optional<ril_common::Pose2> walking_to;  // the goal under way (walk_step > 0)
   bool planner_failed = false;
   double time = 0;  // s of sim time
   for (out.frames = 0; time < options_.time_limit && !out.finished; ++out.frames) {
@@ -197,7 +197,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
     frame.left_in_odom = base * camera_on_base;
     anchors.update(perception_.perceive(world_from_odom * frame.left_in_odom, odom_from_world, rng), frame, &base);
 
-    footstep_planner::FollowerInput in;
+    route_follower::FollowerInput in;
     in.time = frame.time;
     in.robot = robot;
     in.standing = !walking_to;
@@ -205,7 +205,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
     in.planner_failed = planner_failed;
     in.planner_reason = "no free stance at the goal";
     in.obstacles = &grid;
-    const footstep_planner::FollowerOutput step = follower.update(in);
+    const route_follower::FollowerOutput step = follower.update(in);
     planner_failed = false;
     if (step.goal) {
       out.last_goal = poseOf(world_from_odom * isometry(step.goal->x, step.goal->y, step.goal->yaw));
@@ -214,7 +214,7 @@ RunOutcome GroundingHarness::run(const std::string& text, const Pose2D& start, c
       else
         planner_failed = true;
     }
-    const Pose2 from = robot;
+    const ril_common::Pose2 from = robot;
     std::vector<Eigen::Isometry3d> way;  // teleported: anchoring sees the way, the follower only the goal
     if (walking_to && options_.walk_step <= 0 && options_.teleport_sight > 0) way = wayViews(robot, *walking_to);
     if (walking_to && stepTowards(*walking_to, options_.walk_step, &robot)) walking_to.reset();

@@ -29,10 +29,10 @@ std::vector<uint32_t> listedLandmarks(const ril::SymbolicAction& a) {
 
 }  // namespace
 
-std::vector<footstep_planner::RouteAction> followerRoute(const ril::SymbolicRoute& route, const ril::Lexicon& lexicon) {
-  std::vector<footstep_planner::RouteAction> out;
+std::vector<route_follower::RouteAction> followerRoute(const ril::SymbolicRoute& route, const ril::Lexicon& lexicon) {
+  std::vector<route_follower::RouteAction> out;
   for (const ril::SymbolicAction& a : route.actions) {
-    footstep_planner::RouteAction action;
+    route_follower::RouteAction action;
     action.segment = int(a.segment);
     action.primitive = ril::toString(a.action);
     action.command = ril::toString(a.command);
@@ -40,7 +40,7 @@ std::vector<footstep_planner::RouteAction> followerRoute(const ril::SymbolicRout
     const std::vector<uint32_t> listed = listedLandmarks(a);
     for (int r = 0; r < a.relation_count; ++r) {
       const ril::RelationTerm& t = a.relations[r];
-      footstep_planner::RouteRelation relation;
+      route_follower::RouteRelation relation;
       relation.relation = std::string(t.relation);
       relation.region = std::string(t.region);
       relation.count = int(t.count);
@@ -110,8 +110,8 @@ landmark_anchoring::RouteContext anchoringRoute(const ril::SymbolicRoute& route,
   return ctx;
 }
 
-std::vector<footstep_planner::SeenLandmark> followerLandmarks(const landmark_anchoring::AnchorManager& anchors) {
-  std::vector<footstep_planner::SeenLandmark> out;
+std::vector<route_follower::SeenLandmark> followerLandmarks(const landmark_anchoring::AnchorManager& anchors) {
+  std::vector<route_follower::SeenLandmark> out;
   for (const landmark_anchoring::Anchor& a : anchors.anchors())
     out.push_back({a.id, a.symbol, a.name, a.definite, a.position.x(), a.position.y(), a.confidence});
   return out;

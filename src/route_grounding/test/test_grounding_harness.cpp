@@ -13,8 +13,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "footstep_planner/route_follower_ros.h"
-#include "landmark_anchoring/anchoring_ros.h"
+#include "route_follower/msg_conversion.h"
+#include "landmark_anchoring/msg_conversion.h"
 #include "landmark_anchoring/lexicon_models.h"
 #include "ril_interpreter/ros_conversions.h"
 #include "ril_interpreter/topological_map.h"
@@ -58,11 +58,11 @@ std::string joined(const std::vector<std::string>& lines) {
 
 // ---- the conversion is the nodes' ----
 
-std::string describe(const footstep_planner::RouteAction& a) {
+std::string describe(const route_follower::RouteAction& a) {
   std::string s = std::to_string(a.segment) + " " + a.primitive + " " + a.command + " [" + a.script + "]";
-  for (const footstep_planner::RouteRelation& r : a.relations) {
+  for (const route_follower::RouteRelation& r : a.relations) {
     s += " " + r.relation + "(" + r.region + "," + std::to_string(r.count);
-    for (const footstep_planner::RouteLandmark& l : r.landmarks) s += "," + l.symbol + "=" + l.name + (l.definite ? "!" : "");
+    for (const route_follower::RouteLandmark& l : r.landmarks) s += "," + l.symbol + "=" + l.name + (l.definite ? "!" : "");
     s += ")";
   }
   return s;
@@ -87,7 +87,7 @@ TEST(RouteConversion, IsTheNodesOwnOnGeneratedRoutes) {
       const ril_msgs::SymbolicRoute msg = ril::toMsg(route, interpreter().lexicon());
       const ril_msgs::TopologicalMap map = ril::toMsg(ril::buildTopologicalMap(route, interpreter().lexicon()), route,
                                                       interpreter().lexicon());
-      ASSERT_EQ(describeAll(followerRoute(route, interpreter().lexicon())), describeAll(footstep_planner::routeFromMsg(msg)))
+      ASSERT_EQ(describeAll(followerRoute(route, interpreter().lexicon())), describeAll(route_follower::routeFromMsg(msg)))
           << *text;
       ASSERT_EQ(describeAll(anchoringRoute(route, interpreter().lexicon()).symbols),
                 describeAll(la::routeFromMsgs(msg, &map).symbols))
@@ -316,7 +316,7 @@ TEST(Conversion, AnchorsReachTheFollowerAsThroughTheNodes) {
   anchors.update(harness().perception().perceive(frame.left_in_odom, Eigen::Isometry3d::Identity(), rng), frame);
   ril_msgs::Anchors msg;
   for (const la::Anchor& a : anchors.anchors()) msg.anchors.push_back(la::toMsg(a, anchors, "anchor_"));
-  const auto describe = [](const std::vector<footstep_planner::SeenLandmark>& ls) {
+  const auto describe = [](const std::vector<route_follower::SeenLandmark>& ls) {
     std::vector<std::string> out;
     for (const auto& l : ls)
       out.push_back(std::to_string(l.id) + l.symbol + l.name + std::to_string(l.definite) + std::to_string(l.x) +
@@ -324,7 +324,7 @@ TEST(Conversion, AnchorsReachTheFollowerAsThroughTheNodes) {
     return out;
   };
   ASSERT_FALSE(msg.anchors.empty());
-  EXPECT_EQ(describe(followerLandmarks(anchors)), describe(footstep_planner::landmarksFromMsg(msg)));
+  EXPECT_EQ(describe(followerLandmarks(anchors)), describe(route_follower::landmarksFromMsg(msg)));
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ void printFailure(const rg::GeneratedRoute& r, const rg::RunOutcome& o, bool eng
   const size_t from = o.log.size() > 6 && !everything ? o.log.size() - 6 : 0;  // the follower's last words
   for (size_t i = from; i < o.log.size(); ++i) std::cout << "    log: " << o.log[i] << "\n";
   if (!everything) return;
-  for (const footstep_planner::ViewOutcome& v : o.views) std::cout << "    expectation: " << v.text() << "\n";
+  for (const route_follower::ViewOutcome& v : o.views) std::cout << "    expectation: " << v.text() << "\n";
   for (const std::string& a : o.anchors) std::cout << "    " << a << "\n";
 }
 
@@ -114,7 +114,7 @@ struct Results {
 };
 
 // START, PASS of a Building or a definite landmark, or a GO's PAST: what an expectation is.
-std::string viewKind(const rg::RunOutcome& o, const footstep_planner::ViewOutcome& v) {
+std::string viewKind(const rg::RunOutcome& o, const route_follower::ViewOutcome& v) {
   const std::string& command = o.actions[v.action].command;
   if (command == "PASS") return v.name == "Building" ? "PASS of a Building" : "PASS of a definite landmark";
   return command == "START" ? "START" : command + "(..., PAST, Landmark)";
@@ -140,7 +140,7 @@ Results runRoutes(const rg::GroundingHarness& harness, const std::vector<rg::Gen
     count(forms, o.arrived, &res.per_form);
     count(contexts, o.arrived, &res.per_context);
     if (o.arrived)  // (a route that fails never comes to its later expectations)
-      for (const footstep_planner::ViewOutcome& v : o.views) {
+      for (const route_follower::ViewOutcome& v : o.views) {
         count({v.name, "(all)"}, v.confirmed, &res.views);
         count({viewKind(o, v)}, v.confirmed, &res.view_kinds);
       }

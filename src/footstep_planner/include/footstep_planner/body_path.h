@@ -11,16 +11,16 @@
 #include <vector>
 
 #include "footstep_planner/footstep_set.h"
-#include "footstep_planner/grid_map.h"
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/grid_map.h"
+#include "ril_common/footsteps.h"
 
 namespace footstep_planner {
 
 // Poses of the body (mid-point of the soles, heading) from start to goal, at most `spacing` m
 // apart; empty, with the reason, when RRT-Connect finds none within options.body_path_iterations.
-std::vector<ode_humanoid_sim::Pose2> planBodyPath(const DistanceMap& map, const FootstepPlannerOptions& options,
-                                                  const ode_humanoid_sim::Pose2& start,
-                                                  const ode_humanoid_sim::Pose2& goal, std::string* reason,
+std::vector<ril_common::Pose2> planBodyPath(const ril_common::DistanceMap& map, const FootstepPlannerOptions& options,
+                                                  const ril_common::Pose2& start,
+                                                  const ril_common::Pose2& goal, std::string* reason,
                                                   double spacing = 0.05);
 
 }  // namespace footstep_planner

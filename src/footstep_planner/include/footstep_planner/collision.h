@@ -6,8 +6,8 @@
 #pragma once
 
 #include "footstep_planner/footstep_set.h"
-#include "footstep_planner/grid_map.h"
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/grid_map.h"
+#include "ril_common/footsteps.h"
 
 namespace footstep_planner {
 
@@ -16,11 +16,11 @@ class RectangleChecker {
   // A rectangle 2 half_x by 2 half_y (m) around its centre; accuracy as accuracy/collision_check.
   RectangleChecker(double half_x, double half_y, int accuracy = 2) : hx_(half_x), hy_(half_y), accuracy_(accuracy) {}
   // Is the rectangle centred at `centre` (its x axis along centre.yaw) free on `map`?
-  bool free(const DistanceMap& map, const ode_humanoid_sim::Pose2& centre) const;
+  bool free(const ril_common::DistanceMap& map, const ril_common::Pose2& centre) const;
 
  private:
-  bool freePart(const DistanceMap& map, double cx, double cy, double c, double s, double hx, double hy) const;
-  static bool freeCells(const DistanceMap& map, double cx, double cy, double c, double s, double hx, double hy);
+  bool freePart(const ril_common::DistanceMap& map, double cx, double cy, double c, double s, double hx, double hy) const;
+  static bool freeCells(const ril_common::DistanceMap& map, double cx, double cy, double c, double s, double hx, double hy);
   double hx_, hy_;
   int accuracy_;
 };
@@ -29,14 +29,14 @@ class RectangleChecker {
 class FootChecker {
  public:
   explicit FootChecker(const FootstepPlannerOptions& o);
-  bool free(const DistanceMap& map, const ode_humanoid_sim::Pose2& sole, ode_humanoid_sim::Foot foot) const {
+  bool free(const ril_common::DistanceMap& map, const ril_common::Pose2& sole, ril_common::Foot foot) const {
     return rect_.free(map, centre(sole, foot));
   }
   // The centre of the foot's rectangle (origin shift mirrored for the right foot).
-  ode_humanoid_sim::Pose2 centre(const ode_humanoid_sim::Pose2& sole, ode_humanoid_sim::Foot foot) const;
+  ril_common::Pose2 centre(const ril_common::Pose2& sole, ril_common::Foot foot) const;
   // The foot's rectangle on the ground.
-  Rectangle footprint(const ode_humanoid_sim::Pose2& sole, ode_humanoid_sim::Foot foot) const {
-    const ode_humanoid_sim::Pose2 c = centre(sole, foot);
+  ril_common::Rectangle footprint(const ril_common::Pose2& sole, ril_common::Foot foot) const {
+    const ril_common::Pose2 c = centre(sole, foot);
     return {c.x, c.y, c.yaw, half_x_, half_y_};
   }
   double inscribedRadius() const { return inscribed_; }

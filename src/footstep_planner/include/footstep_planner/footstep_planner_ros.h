@@ -26,19 +26,12 @@
 #include "footstep_planner/collision.h"
 #include "footstep_planner/footstep_search.h"
 #include "footstep_planner/plan_execution.h"
-#include "ode_humanoid_sim/lock_step_consumer.h"
+#include "footstep_planner/planning_map.h"
+#include "ril_common/ros/lock_step_consumer.h"
 
 namespace footstep_planner {
 
-// Translations between ROS messages and the core (no state). gridFromMsg throws
-// std::invalid_argument naming the field at fault (size, resolution, a rotated origin).
-OccupancyGrid gridFromMsg(const nav_msgs::OccupancyGrid& msg);
-ril_msgs::FootstepPlan planToMsg(const std::vector<Footstep>& steps, int replace_from, const ros::Time& stamp,
-                                 const std::string& frame);
-nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp, const std::string& frame);
-Pose2 poseFromMsg(const geometry_msgs::Pose& pose);
-Pose2 poseFromMsg(const geometry_msgs::Pose2D& pose);
-geometry_msgs::Pose poseToMsg(const Pose2& pose);  // on the ground, heading yaw
+// The status message's code of a planning outcome.
 uint8_t statusCode(PlanStatus status);
 
 class FootstepPlannerRos {
@@ -63,7 +56,7 @@ class FootstepPlannerRos {
   void onFrame(const sensor_msgs::CameraInfo::ConstPtr& msg);
 
   // The goal in the planning frame, or nothing (with the reason) if tf cannot say.
-  std::optional<Pose2> goalInFrame(const geometry_msgs::PoseStamped& goal, std::string* why);
+  std::optional<ril_common::Pose2> goalInFrame(const geometry_msgs::PoseStamped& goal, std::string* why);
   // Plans to goal_ from where the feet are (or will be), hands the plan to the controller if
   // `execute`, publishes path, plan and status.
   Outcome plan(const std::string& trigger, bool execute);
@@ -79,14 +72,12 @@ class FootstepPlannerRos {
   bool ensureStance(std::string* why);
   // The planning canvas of grid_ around a plan from `stance` to goal_ (the feet of `stance` kept
   // free of the clearance: planningCanvas), made again when any of these change.
-  const DistanceMap* distanceMap(const Stance& stance);
+  const ril_common::DistanceMap* distanceMap(const Stance& stance);
   ril_msgs::FootstepPlannerStatus statusMsg(const Outcome& outcome, const std::string& trigger) const;
 
   // Parameters.
   std::string frame_;
   double goal_tolerance_xy_, goal_tolerance_yaw_;  // m, rad: a goal this close is the same goal
-  double canvas_margin_, canvas_resolution_;       // m
-  double foot_clearance_;                          // m: obstacles grown by this for the feet
   std::string failure_dir_;                        // where a failed plan's map goes ("": nowhere)
   int failures_saved_ = 0;
   Stance stance_used_;                             // of the last plan
@@ -97,19 +88,17 @@ class FootstepPlannerRos {
   FootstepPlanner planner_;
   FootChecker feet_;
   PlanExecution execution_;
-  std::optional<Pose2> goal_;
+  std::optional<ril_common::Pose2> goal_;
   geometry_msgs::PoseStamped goal_msg_;
   int replans_ = 0;
 
   std::optional<ros::Time> grid_stamp_;  // of the latest grid taken
-  std::optional<OccupancyGrid> grid_;
+  std::optional<ril_common::OccupancyGrid> grid_;
   bool map_unchecked_ = false;            // the plan not yet checked against grid_
   std::optional<ros::Time> status_stamp_;  // of the latest walking status
   uint32_t status_executed_ = 0;          // executed steps of the plan, as that status counts them
   uint32_t executed_received_ = 0;        // executed steps of the plan received
-  DistanceMap distance_;
-  bool distance_valid_ = false;  // distance_ is of grid_ and covers the last start and goal
-  Stance distance_stance_;       // whose feet distance_ keeps free
+  CanvasCache canvas_;  // ~map_margin, ~map_resolution, ~foot_clearance (m)
   ros::Time frame_pending_;      // lock-step: the newest frame not acknowledged yet
   ros::Time last_frame_;         // the newest frame seen (time going back: a reset)
   bool has_frame_pending_ = false;
@@ -121,7 +110,7 @@ class FootstepPlannerRos {
   ros::CallbackQueue frame_queue_;
   ros::WallTimer frame_timer_;  // serves frame_queue_ from the node's queue
   ros::Publisher plan_pub_, path_pub_, status_pub_;
-  ode_humanoid_sim::FrameAcknowledger ack_;
+  ril_common::FrameAcknowledger ack_;
   ros::ServiceServer plan_srv_;
   ros::ServiceClient execute_client_;
 };

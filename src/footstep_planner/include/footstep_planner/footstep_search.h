@@ -20,14 +20,14 @@
 #include <vector>
 
 #include "footstep_planner/footstep_set.h"
-#include "footstep_planner/grid_map.h"
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/grid_map.h"
+#include "ril_common/footsteps.h"
 
 namespace footstep_planner {
 
-using ode_humanoid_sim::Foot;
-using ode_humanoid_sim::Footstep;
-using ode_humanoid_sim::Pose2;
+using ril_common::Foot;
+using ril_common::Footstep;
+using ril_common::Pose2;
 
 enum class PlanStatus {
   kSolved,           // reached the goal within its tolerance
@@ -81,13 +81,13 @@ class FootstepPlanner {
   FootstepPlanner(FootstepPlanner&&) noexcept;
   FootstepPlanner& operator=(FootstepPlanner&&) noexcept;
 
-  PlanResult plan(const DistanceMap& map, const PlanRequest& request);
+  PlanResult plan(const ril_common::DistanceMap& map, const PlanRequest& request);
   const FootstepPlannerOptions& options() const { return options_; }
 
   // The search's heuristic: a lower bound of the cost of any plan to body goal `goal` (as
   // planned to, not replaced by a free stand-in) from a stance whose foot placed last, `last`,
   // is at `sole` on the state grid (kInf: no way for its centre). For tests and benchmarks.
-  double costToGoBound(const DistanceMap& map, const Pose2& goal, const Pose2& sole, Foot last);
+  double costToGoBound(const ril_common::DistanceMap& map, const Pose2& goal, const Pose2& sole, Foot last);
 
   // The sole poses of a stance standing side by side at body pose `body`.
   Pose2 standingSole(const Pose2& body, Foot foot) const;

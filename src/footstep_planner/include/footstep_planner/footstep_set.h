@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/footsteps.h"
 
 namespace footstep_planner {
 
@@ -73,21 +73,21 @@ struct FootstepPlannerOptions {
   bool withinBounds(const StepDisplacement& left_step) const;
   // The step from the stance sole to the swing foot's new sole as the left foot makes it (a
   // right foot's mirrored): what withinBounds() takes.
-  static StepDisplacement stepAsLeft(const ode_humanoid_sim::Pose2& stance, const ode_humanoid_sim::Pose2& swing_sole,
-                                     ode_humanoid_sim::Foot swing);
+  static StepDisplacement stepAsLeft(const ril_common::Pose2& stance, const ril_common::Pose2& swing_sole,
+                                     ril_common::Foot swing);
   // The cost of a step (humanoid_navigation's): the swing sole's distance from the stance sole
   // + step_cost + diff_angle_cost |turn|.
-  double stepCost(const ode_humanoid_sim::Pose2& stance, const ode_humanoid_sim::Pose2& target) const;
+  double stepCost(const ril_common::Pose2& stance, const ril_common::Pose2& target) const;
 };
 
 // Loads a humanoid_navigation-shaped YAML (see config/): keys nested ("foot: {size: ...}") or
 // flat with slashes ("footsteps/x: [...]"), as rosparam reads both. Throws
-// ode_humanoid_sim::InputError naming the file and key.
+// ril_common::InputError naming the file and key.
 FootstepPlannerOptions loadFootstepPlannerOptions(const std::string& yaml_path);
 
 // The gap between the two foot rectangles (m; negative: overlap), the left sole at `left` and
 // the right one at `right`, each rectangle with its (mirrored) origin shift.
-double feetGap(const FootstepPlannerOptions& o, const ode_humanoid_sim::Pose2& left,
-               const ode_humanoid_sim::Pose2& right);
+double feetGap(const FootstepPlannerOptions& o, const ril_common::Pose2& left,
+               const ril_common::Pose2& right);
 
 }  // namespace footstep_planner

@@ -6,13 +6,14 @@
 #include <functional>
 #include <vector>
 
-#include "ode_humanoid_sim/footsteps.h"
+#include "footstep_planner/footstep_search.h"
+#include "ril_common/footsteps.h"
 
 namespace footstep_planner {
 
-using ode_humanoid_sim::Foot;
-using ode_humanoid_sim::Footstep;
-using ode_humanoid_sim::Pose2;
+using ril_common::Foot;
+using ril_common::Footstep;
+using ril_common::Pose2;
 
 // Where a plan starts: both soles, and the foot that must move first (-1: either).
 struct Stance {
@@ -22,6 +23,10 @@ struct Stance {
   // current plan from step k on (FootstepPlan::replace_from).
   int replace_from = -1;
 };
+
+// Whether a plan of this status is handed to the controller: a solved one, and an approximate
+// one (ending at the closest reachable stance) when `approximate_too`.
+bool executable(PlanStatus status, bool approximate_too);
 
 class PlanExecution {
  public:
@@ -59,6 +64,12 @@ class PlanExecution {
   // The first step from `from` on that `is_free` rejects, or -1 if none: to see whether a
   // changed map blocks the rest of the plan.
   int firstBlockedStep(int from, const std::function<bool(const Footstep&)>& is_free) const;
+
+  // A plan the controller refused is worth making again from one step later (replanStance's
+  // lead + 1) if it named no step (no limit broken: a step started while the plan was made)
+  // and the robot walks. A plan is tried at most kPlanAttempts times so.
+  static constexpr int kPlanAttempts = 2;
+  bool retryRefused(int refused_step) const { return refused_step < 0 && walking_; }
 
  private:
   bool has_stance_ = false;

@@ -16,8 +16,8 @@
 
 #include "footstep_planner/collision.h"
 #include "footstep_planner/footstep_set.h"
-#include "footstep_planner/grid_map.h"
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/grid_map.h"
+#include "ril_common/footsteps.h"
 
 namespace footstep_planner {
 
@@ -29,8 +29,8 @@ struct RefinementStats {
 // Refines `steps` (in order, alternating feet, the first from the stance `left`, `right`; the
 // last two are the closing stance and stay). Durations are left as they are: the caller sets
 // them. Plans with fewer than three steps, or not alternating, are left unchanged.
-RefinementStats refinePlan(const FootstepPlannerOptions& options, const FootChecker& feet, const DistanceMap& map,
-                           const ode_humanoid_sim::Pose2& left, const ode_humanoid_sim::Pose2& right,
-                           std::vector<ode_humanoid_sim::Footstep>* steps);
+RefinementStats refinePlan(const FootstepPlannerOptions& options, const FootChecker& feet, const ril_common::DistanceMap& map,
+                           const ril_common::Pose2& left, const ril_common::Pose2& right,
+                           std::vector<ril_common::Footstep>* steps);
 
 }  // namespace footstep_planner

@@ -6,8 +6,10 @@
 
 #include <vector>
 
-#include "footstep_planner/grid_map.h"
-#include "ode_humanoid_sim/footsteps.h"
+#include "footstep_planner/collision.h"
+#include "footstep_planner/plan_execution.h"
+#include "ril_common/footsteps.h"
+#include "ril_common/grid_map.h"
 
 namespace footstep_planner {
 
@@ -20,8 +22,32 @@ namespace footstep_planner {
 // feet stand now, as costmap_2d's footprint clearing): an obstacle seen better since the robot
 // stopped beside it does not wall in a robot that is already there, whose next steps keep the
 // clearance; an occupied cell under a foot stays occupied.
-OccupancyGrid planningCanvas(const OccupancyGrid* obstacles, const std::vector<ode_humanoid_sim::Pose2>& points,
+ril_common::OccupancyGrid planningCanvas(const ril_common::OccupancyGrid* obstacles, const std::vector<ril_common::Pose2>& points,
                              double margin, double resolution, double clearance = 0.0,
-                             const std::vector<Rectangle>& standing = {});
+                             const std::vector<ril_common::Rectangle>& standing = {});
+
+// The distance map of the planning canvas, kept while it serves the next plan: made anew when
+// the grid changed (invalidate), the feet stand elsewhere (their cells are kept free of the
+// clearance), or the start (between the feet) or the goal comes within `margin` of its edge.
+class CanvasCache {
+ public:
+  // margin, resolution, clearance: m, as planningCanvas's.
+  CanvasCache(double margin, double resolution, double clearance)
+      : margin_(margin), resolution_(resolution), clearance_(clearance) {}
+
+  const ril_common::DistanceMap& get(const ril_common::OccupancyGrid* obstacles, const Stance& stance,
+                                     const ril_common::Pose2& goal, const FootChecker& feet);
+  void invalidate() { valid_ = false; }
+  // The last map made (empty before the first).
+  const ril_common::DistanceMap& last() const { return map_; }
+
+ private:
+  bool serves(const Stance& stance, const ril_common::Pose2& start, const ril_common::Pose2& goal) const;
+
+  double margin_, resolution_, clearance_;
+  ril_common::DistanceMap map_;
+  bool valid_ = false;  // map_ is of the current grid
+  Stance stance_;       // whose feet map_ keeps free
+};
 
 }  // namespace footstep_planner

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out);
     for (const std::string& name : footstep_planner::test_maps::names()) {
       const std::string yaml = out + "/" + name + ".yaml";
-      footstep_planner::saveMapServerMap(footstep_planner::test_maps::make(name, resolution), yaml);
+      ril_common::saveMapServerMap(footstep_planner::test_maps::make(name, resolution), yaml);
       std::cout << yaml << "\n";
     }
   } catch (const std::exception& e) {

@@ -23,13 +23,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "footstep_planner/footstep_search.h"
-#include "footstep_planner/grid_map.h"
-#include "footstep_planner/image_io.h"
-#include "ode_humanoid_sim/input_error.h"
+#include "ril_common/grid_map.h"
+#include "ril_common/image_io.h"
+#include "ril_common/input_error.h"
 
 namespace fp = footstep_planner;
-using ode_humanoid_sim::Foot;
-using ode_humanoid_sim::Pose2;
+using ril_common::Foot;
+using ril_common::Pose2;
 
 namespace {
 
@@ -128,19 +128,19 @@ Memory measureMemory(F&& plan) {
 cv::RotatedRect footRectangle(const fp::FootstepPlannerOptions& o, Foot foot, const Pose2& p,
                               const std::function<cv::Point2f(double, double)>& pixel, double px_per_m) {
   const double shift_y = foot == Foot::kLeft ? o.origin_shift_y : -o.origin_shift_y;
-  const Pose2 c = ode_humanoid_sim::compose(p, {o.origin_shift_x, shift_y, 0.0});
+  const Pose2 c = ril_common::compose(p, {o.origin_shift_x, shift_y, 0.0});
   return cv::RotatedRect(pixel(c.x, c.y), cv::Size2f(o.foot_size_x * px_per_m, o.foot_size_y * px_per_m),
                          float(-p.yaw * 180.0 / M_PI));  // image y points down
 }
 
-void drawPlan(const std::string& path, const fp::OccupancyGrid& grid, const fp::FootstepPlannerOptions& o,
+void drawPlan(const std::string& path, const ril_common::OccupancyGrid& grid, const fp::FootstepPlannerOptions& o,
               const fp::PlanRequest& request, const fp::PlanResult& result) {
   const int scale = std::max(1, 800 / std::max(grid.width, grid.height));
   cv::Mat img(grid.height, grid.width, CV_8UC3);
   for (int iy = 0; iy < grid.height; ++iy) {
     for (int ix = 0; ix < grid.width; ++ix) {
       const int8_t v = grid.at(ix, iy);
-      const uint8_t g = fp::OccupancyGrid::isObstacle(v) ? 0 : v < 0 ? 205 : uint8_t(254 - 2 * v);
+      const uint8_t g = ril_common::OccupancyGrid::isObstacle(v) ? 0 : v < 0 ? 205 : uint8_t(254 - 2 * v);
       img.at<cv::Vec3b>(grid.height - 1 - iy, ix) = {g, g, g};
     }
   }
@@ -166,9 +166,9 @@ void drawPlan(const std::string& path, const fp::OccupancyGrid& grid, const fp::
   cv::circle(img, g, 5, kGoal, 2, cv::LINE_AA);
   cv::line(img, g, g + cv::Point2f(float(15 * std::cos(request.goal.yaw)), float(-15 * std::sin(request.goal.yaw))),
            kGoal, 2, cv::LINE_AA);
-  fp::Image8 png(img.cols, img.rows, 3);
+  ril_common::Image8 png(img.cols, img.rows, 3);
   std::copy(img.datastart, img.dataend, png.pixels.begin());  // continuous, BGR
-  fp::writePng(path, png, /*bgr=*/true);
+  ril_common::writePng(path, png, /*bgr=*/true);
 }
 
 nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.yaw}; }
@@ -198,12 +198,12 @@ void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPl
   j["memory_plan_peak_mb"] = memory.plan_peak;
   j["steps"] = nlohmann::json::array();
   for (const fp::Footstep& s : r.steps)
-    j["steps"].push_back({{"foot", ode_humanoid_sim::toString(s.foot)}, {"pose", poseJson(s.target)}, {"duration", s.duration}});
+    j["steps"].push_back({{"foot", ril_common::toString(s.foot)}, {"pose", poseJson(s.target)}, {"duration", s.duration}});
   j["body_path"] = nlohmann::json::array();
   for (const Pose2& p : r.body_path) j["body_path"].push_back(poseJson(p));
   std::ofstream out(path);
   out << j.dump(1) << "\n";
-  if (!out) throw ode_humanoid_sim::InputError(path, "cannot write the JSON");
+  if (!out) throw ril_common::InputError(path, "cannot write the JSON");
 }
 
 }  // namespace
@@ -217,10 +217,10 @@ int main(int argc, char** argv) {
     std::cerr << kUsage;
     return *e.what() ? 2 : 0;
   }
-  fp::OccupancyGrid grid;
+  ril_common::OccupancyGrid grid;
   fp::FootstepPlannerOptions options;
   try {
-    grid = fp::loadMapServerMap(a.map);
+    grid = ril_common::loadMapServerMap(a.map);
     options = fp::loadFootstepPlannerOptions(a.footsteps);
   } catch (const std::exception& e) {
     std::cerr << "plan_footsteps: " << e.what() << "\n";
@@ -228,11 +228,11 @@ int main(int argc, char** argv) {
   }
 
   fp::PlanRequest request;
-  request.left = ode_humanoid_sim::compose(a.start, {0.0, options.foot_separation / 2, 0.0});
-  request.right = ode_humanoid_sim::compose(a.start, {0.0, -options.foot_separation / 2, 0.0});
+  request.left = ril_common::compose(a.start, {0.0, options.foot_separation / 2, 0.0});
+  request.right = ril_common::compose(a.start, {0.0, -options.foot_separation / 2, 0.0});
   request.goal = a.goal;
   request.time_budget = a.budget;
-  const fp::DistanceMap map(grid);
+  const ril_common::DistanceMap map(grid);
   fp::FootstepPlanner planner(options);
   fp::PlanResult r;
   const Memory memory = measureMemory([&] { r = planner.plan(map, request); });

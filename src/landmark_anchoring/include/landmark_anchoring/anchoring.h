@@ -119,9 +119,13 @@ struct AnchoringOptions {
   double start_radius = 1.0;      // m: a START landmark lies this close to the start (along the street)
 };
 
+// Throws std::invalid_argument unless lost_after, gate and conflict_distance are > 0.
+void checkOptions(const AnchoringOptions& options);
+
 class AnchorManager {
  public:
-  explicit AnchorManager(AnchoringOptions options = {}) : options_(options) {}
+  // Throws std::invalid_argument for options checkOptions refuses.
+  explicit AnchorManager(AnchoringOptions options = {}) : options_(options) { checkOptions(options_); }
 
   void setRoute(RouteContext route);
   const RouteContext& route() const { return route_; }

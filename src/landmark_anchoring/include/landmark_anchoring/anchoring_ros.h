@@ -27,18 +27,11 @@
 #include <string>
 
 #include "landmark_anchoring/anchoring.h"
+#include "landmark_anchoring/msg_conversion.h"
 #include "landmark_anchoring/recognition.h"
-#include "ode_humanoid_sim/lock_step_consumer.h"
+#include "ril_common/ros/lock_step_consumer.h"
 
 namespace landmark_anchoring {
-
-// Translation between ROS messages and the core (no state; the camera's messages:
-// ode_humanoid_sim/camera_consumer.h).
-// The route's landmark symbols in route order, with the region and segment of the action that
-// first names them and (from the map, if given) the place they are seen from.
-RouteContext routeFromMsgs(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map);
-ril_msgs::Percept toMsg(const Percept& p, const std::string& side);
-ril_msgs::Anchor toMsg(const Anchor& a, const AnchorManager& m, const std::string& frame_prefix);
 
 class AnchoringRos {
  public:
@@ -89,7 +82,7 @@ class AnchoringRos {
   ros::CallbackQueue tf_queue_;
   std::unique_ptr<ros::AsyncSpinner> tf_spinner_;
   ros::Publisher percepts_pub_, anchors_pub_;
-  ode_humanoid_sim::FrameAcknowledger ack_;
+  ril_common::FrameAcknowledger ack_;
   ros::ServiceServer query_srv_;
 };
 

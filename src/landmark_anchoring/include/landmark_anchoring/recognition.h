@@ -80,12 +80,16 @@ struct RecognizerOptions {
   bool debug = false;  // print every candidate's measurements to stderr
 };
 
+// Throws std::invalid_argument unless accept is in (0, 1] and candidate in [0, accept].
+void checkOptions(const RecognizerOptions& options);
+
 struct RecognitionTiming {
   double total_ms = 0, prepare_ms = 0, symbol_ms = 0, color_ms = 0, shape_ms = 0, texture_ms = 0;
 };
 
 class Recognizer {
  public:
+  // Throws std::invalid_argument for options checkOptions refuses.
   explicit Recognizer(const ModelLibrary& models, RecognizerOptions options = {});
   ~Recognizer();
 

@@ -13,11 +13,11 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "ode_humanoid_sim/stereo_camera.h"
+#include "ril_common/stereo_camera.h"
 
 namespace landmark_anchoring {
 
-using ode_humanoid_sim::StereoCamera;
+using ril_common::StereoCamera;
 
 // One stereo frame: the images of both cameras (RGB8, as sim_node publishes them), the
 // camera, where the left optical frame was in `odom` when the pair was taken, and when.

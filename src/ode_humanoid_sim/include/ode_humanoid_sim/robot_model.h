@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "ode_humanoid_sim/input_error.h"
+#include "ril_common/input_error.h"
 
 namespace ode_humanoid_sim {
 
-using ModelError = InputError;  // a bad URDF or mesh
+using ModelError = ril_common::InputError;  // a bad URDF or mesh
 
 struct CollisionShape {
   enum class Kind { kBox, kCylinder, kSphere, kMesh };

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "ode_humanoid_sim/footsteps.h"
+#include "ril_common/footsteps.h"
 #include "ode_humanoid_sim/leg_ik.h"
 #include "ode_humanoid_sim/preview_control.h"
 #include "ode_humanoid_sim/robot_model.h"
@@ -66,8 +66,8 @@ const char* toString(SupportPhase s);
 
 struct ExecutedStep {
   int index = -1;        // in the plan
-  Footstep commanded;
-  Pose2 measured;        // the sole in odom, at the end of the double support after touch-down
+  ril_common::Footstep commanded;
+  ril_common::Pose2 measured;        // the sole in odom, at the end of the double support after touch-down
   double touchdown_time = 0.0;  // s, sim time at the end of the swing
 };
 
@@ -75,13 +75,13 @@ struct PlanStatus {
   bool accepted = false;
   int step = -1;        // refused for a step: its plan index; else -1
   std::string limit;    // the step limit broken (a key of step_limits.yaml), or "" for other reasons
-  std::string message;  // why, in words (StepViolation::message for a broken limit)
+  std::string message;  // why, in words (ril_common::StepViolation::message for a broken limit)
 };
 
 class WalkingController {
  public:
   // Throws std::invalid_argument naming a bad option, ModelError if the model lacks the legs.
-  WalkingController(const RobotModel& model, const StepLimits& limits, const WalkingOptions& options = {});
+  WalkingController(const RobotModel& model, const ril_common::StepLimits& limits, const WalkingOptions& options = {});
 
   // Once per physics step, before Simulator::step(): reads the robot's state from `sim` and
   // writes the targets of all joints (by model joint index) to joint_targets.
@@ -92,11 +92,11 @@ class WalkingController {
   // the steps not started yet, as replacePlan(nextStepIndex(), plan.steps). Refused (nothing
   // changes) if a step breaks the limits, or before the first update() (the feet are not
   // known yet), or fallen.
-  PlanStatus setPlan(const FootstepPlan& plan);
+  PlanStatus setPlan(const ril_common::FootstepPlan& plan);
   // Replaces the steps from plan index from_step on (and drops the ones after) by `steps`;
   // from_step must not be below nextStepIndex() (a started step runs to its end) nor above the
   // plan's size. Taken over at the next step boundary.
-  PlanStatus replacePlan(int from_step, const std::vector<Footstep>& steps);
+  PlanStatus replacePlan(int from_step, const std::vector<ril_common::Footstep>& steps);
   // Finish the current step, bring the other foot beside it, stand.
   void requestStop();
   // After the simulator put the robot somewhere anew: forget everything, start over.
@@ -106,7 +106,7 @@ class WalkingController {
   const std::string& fallReason() const { return fall_reason_; }
   SupportPhase supportPhase() const;
   const std::vector<ExecutedStep>& executedSteps() const { return executed_; }
-  const std::vector<Footstep>& plan() const { return steps_; }
+  const std::vector<ril_common::Footstep>& plan() const { return steps_; }
   int nextStepIndex() const;  // the first step not started
   int currentStep() const;    // the step under way, -1 if none
   // In odom (m): the ZMP reference now, the ZMP measured at the soles (NaN with no contact),
@@ -114,11 +114,11 @@ class WalkingController {
   Eigen::Vector2d plannedZmp() const { return zmp_planned_; }
   Eigen::Vector2d measuredZmp() const { return zmp_measured_; }
   Eigen::Vector2d plannedCom() const { return com_planned_; }
-  Pose2 footReference(Foot f) const { return foot_[static_cast<int>(f)]; }
+  ril_common::Pose2 footReference(ril_common::Foot f) const { return foot_[static_cast<int>(f)]; }
   double comHeight() const { return preview_.options().com_height; }
   int ikFailures() const { return ik_failures_; }  // IK solves that were not exact
   const WalkingOptions& options() const { return options_; }
-  const StepLimits& limits() const { return limits_; }
+  const ril_common::StepLimits& limits() const { return limits_; }
 
  private:
   enum class Phase { kStand, kPrep, kDouble, kSingle, kFinal };
@@ -127,23 +127,23 @@ class WalkingController {
     Eigen::Vector2d p;
   };
 
-  Eigen::Vector2d footCentre(const Pose2& sole, int side, double inset) const;
-  Eigen::Vector2d middle(const Pose2 feet[2]) const;
+  Eigen::Vector2d footCentre(const ril_common::Pose2& sole, int side, double inset) const;
+  Eigen::Vector2d middle(const ril_common::Pose2 feet[2]) const;
   void buildReference(double now);
   Eigen::Vector2d zmpAt(double t) const;
   double ssTime(int i) const;
   double dsTime(int i) const;
   Eigen::Vector3d comInBase(const std::vector<double>& q) const;
-  Pose2 measuredSole(const Simulator& sim, int side) const;
+  ril_common::Pose2 measuredSole(const Simulator& sim, int side) const;
   void advancePhase(const Simulator& sim, double t);
   void measureZmp(const Simulator& sim);
   bool checkFall(const Simulator& sim);
-  PlanStatus accept(int from_step, const std::vector<Footstep>& steps);
+  PlanStatus accept(int from_step, const std::vector<ril_common::Footstep>& steps);
   void appendClosingStep();
   void startPrep();
   void planSwing();
-  Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
-  Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]
+  ril_common::Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
+  ril_common::Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]
   // The pieces of update(), in its order.
   void initialize(const Simulator& sim, double t, const std::vector<double>& q);
   Eigen::Vector2d previewCom(double t);
@@ -155,7 +155,7 @@ class WalkingController {
   void footDamping(const Simulator& sim, double dt);
 
   RobotModel model_;
-  StepLimits limits_;
+  ril_common::StepLimits limits_;
   WalkingOptions options_;
   LegKinematics legs_[2];
   ZmpPreviewController preview_;
@@ -185,9 +185,9 @@ class WalkingController {
   Phase phase_ = Phase::kStand;
   double phase_start_ = 0.0;
   int step_ = 0;  // the step under way (kDouble, kSingle) or next (kStand, kPrep, kFinal)
-  std::vector<Footstep> steps_;
-  Pose2 foot_[2];
-  Pose2 swing_start_;
+  std::vector<ril_common::Footstep> steps_;
+  ril_common::Pose2 foot_[2];
+  ril_common::Pose2 swing_start_;
   double bulge_ = 0.0;  // m, the swing path's outward bulge at mid-swing
   Eigen::Vector2d zmp_from_ = Eigen::Vector2d::Zero();  // ZMP reference where the phase began
   std::vector<Knot> knots_;

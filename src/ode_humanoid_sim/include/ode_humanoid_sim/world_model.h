@@ -25,14 +25,14 @@
 #include <string>
 #include <vector>
 
-#include "ode_humanoid_sim/input_error.h"
+#include "ril_common/input_error.h"
 #include "ode_humanoid_sim/scene.h"
 
 namespace ode_humanoid_sim {
 
 class PhysicsWorld;
 
-using WorldError = InputError;  // a bad world file
+using WorldError = ril_common::InputError;  // a bad world file
 
 // The paper's feature classes of landmarks (lexicon, Fig. 4).
 enum class FeatureClass { kShape, kColor, kSymbol, kTexture };

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "footstep_planner/grid_map.h"
-#include "footstep_planner/route_follower.h"
+#include "ril_common/grid_map.h"
+#include "route_follower/route_follower.h"
 #include "landmark_anchoring/anchoring.h"
 #include "ril_interpreter/interpreter.h"
 #include "route_grounding/perception_stand_in.h"
@@ -40,7 +40,7 @@ struct HarnessOptions {
   Eigen::Vector3d eye = Eigen::Vector3d(0.055, 0.035, 0.534);
   double grid_resolution = 0.05;  // m: the obstacle grid the follower gets (every box of the world)
   double stance_clearance = 0.1;  // m: a goal this close to an obstacle has no free stance
-  footstep_planner::FollowerOptions follower;
+  route_follower::FollowerOptions follower;
   landmark_anchoring::AnchoringOptions anchoring;
   StandInOptions perception;
 };
@@ -64,9 +64,9 @@ struct RunOutcome {
   std::string state;        // the follower's task when it ended
   Pose2D end;               // world
   std::optional<Pose2D> last_goal;  // world
-  std::vector<footstep_planner::RouteAction> actions;  // the route as the follower got it
+  std::vector<route_follower::RouteAction> actions;  // the route as the follower got it
   std::vector<std::string> log;     // the follower's
-  std::vector<footstep_planner::ViewOutcome> views;  // the route's expectations (START, PASS, PAST)
+  std::vector<route_follower::ViewOutcome> views;  // the route's expectations (START, PASS, PAST)
   // Every anchor at the end: "anchor 3 CrossRoads LM5 at (2.01, 3.98) TRACKED", world frame.
   std::vector<std::string> anchors;
   int frames = 0;
@@ -87,11 +87,11 @@ class GroundingHarness {
   const PerceptionStandIn& perception() const { return perception_; }
 
  private:
-  footstep_planner::OccupancyGrid obstacleGrid(const Eigen::Isometry3d& odom_from_world) const;
-  bool stanceFree(const footstep_planner::OccupancyGrid& grid, const footstep_planner::Pose2& goal) const;
-  static bool stepTowards(const footstep_planner::Pose2& goal, double step, footstep_planner::Pose2* robot);
-  std::vector<Eigen::Isometry3d> wayViews(const footstep_planner::Pose2& from, const footstep_planner::Pose2& goal) const;
-  double motionTime(const footstep_planner::Pose2& from, const footstep_planner::Pose2& to) const;
+  ril_common::OccupancyGrid obstacleGrid(const Eigen::Isometry3d& odom_from_world) const;
+  bool stanceFree(const ril_common::OccupancyGrid& grid, const ril_common::Pose2& goal) const;
+  static bool stepTowards(const ril_common::Pose2& goal, double step, ril_common::Pose2* robot);
+  std::vector<Eigen::Isometry3d> wayViews(const ril_common::Pose2& from, const ril_common::Pose2& goal) const;
+  double motionTime(const ril_common::Pose2& from, const ril_common::Pose2& to) const;
 
   const ode_humanoid_sim::WorldModel& world_;
   const ril_interpreter::Interpreter& interpreter_;

@@ -3,8 +3,8 @@
 // for the grounding harness.
 //
 // The ROS nodes get the route as ril_msgs::SymbolicRoute (ril_interpreter::toMsg) and convert
-// it with footstep_planner::routeFromMsg and landmark_anchoring::routeFromMsgs, and the anchors
-// as ril_msgs::Anchors (landmark_anchoring::toMsg, footstep_planner::landmarksFromMsg). Those
+// it with route_follower::routeFromMsg and landmark_anchoring::routeFromMsgs, and the anchors
+// as ril_msgs::Anchors (landmark_anchoring::toMsg, route_follower::landmarksFromMsg). Those
 // work on the message types, which the ROS-free harness cannot hold, so this is one conversion
 // from the core types that gives the same result; grounding_harness_test checks that it does,
 // on generated routes, against the nodes' own conversions.
@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "footstep_planner/route_follower.h"
+#include "route_follower/route_follower.h"
 #include "landmark_anchoring/anchoring.h"
 #include "ril_interpreter/lexicon.h"
 #include "ril_interpreter/route.h"
@@ -20,7 +20,7 @@
 namespace route_grounding {
 
 // As routeFromMsg(toMsg(route, lexicon)): one RouteAction per symbolic action.
-std::vector<footstep_planner::RouteAction> followerRoute(const ril_interpreter::SymbolicRoute& route,
+std::vector<route_follower::RouteAction> followerRoute(const ril_interpreter::SymbolicRoute& route,
                                                          const ril_interpreter::Lexicon& lexicon);
 
 // As routeFromMsgs(toMsg(route), &toMsg(buildTopologicalMap(route))): the route's landmark
@@ -30,6 +30,6 @@ landmark_anchoring::RouteContext anchoringRoute(const ril_interpreter::SymbolicR
                                                 const ril_interpreter::Lexicon& lexicon);
 
 // As landmarksFromMsg(Anchors of every anchor): what the follower knows of each anchor.
-std::vector<footstep_planner::SeenLandmark> followerLandmarks(const landmark_anchoring::AnchorManager& anchors);
+std::vector<route_follower::SeenLandmark> followerLandmarks(const landmark_anchoring::AnchorManager& anchors);
 
 }  // namespace route_grounding

@@ -1,0 +1,58 @@
+#include "ode_humanoid_sim/msg_conversion.h"
+
+namespace ode_humanoid_sim {
+
+// (tf2_eigen's own conversion of an Isometry3d gives unnormalised quaternions here.)
+geometry_msgs::Pose poseMsg(const Eigen::Isometry3d& t) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond(t.linear()).normalized();
+  geometry_msgs::Pose msg;
+  msg.position.x = t.translation().x();
+  msg.position.y = t.translation().y();
+  msg.position.z = t.translation().z();
+  msg.orientation.x = q.x();
+  msg.orientation.y = q.y();
+  msg.orientation.z = q.z();
+  msg.orientation.w = q.w();
+  return msg;
+}
+
+geometry_msgs::TransformStamped transformMsg(const Eigen::Isometry3d& t, const std::string& parent,
+                                             const std::string& child, const ros::Time& stamp) {
+  const geometry_msgs::Pose pose = poseMsg(t);
+  geometry_msgs::TransformStamped msg;
+  msg.transform.translation.x = pose.position.x;
+  msg.transform.translation.y = pose.position.y;
+  msg.transform.translation.z = pose.position.z;
+  msg.transform.rotation = pose.orientation;
+  msg.header.frame_id = parent;
+  msg.header.stamp = stamp;
+  msg.child_frame_id = child;
+  return msg;
+}
+
+sensor_msgs::CameraInfo cameraInfoMsg(const PinholeCamera& camera, double baseline, const std::string& frame) {
+  sensor_msgs::CameraInfo info;
+  info.header.frame_id = frame;
+  info.width = camera.width;
+  info.height = camera.height;
+  info.distortion_model = "plumb_bob";
+  info.D.assign(5, 0.0);
+  info.K = {camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1};
+  info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info.P = {camera.fx, 0, camera.cx, 0, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0};
+  if (baseline != 0) info.P[3] = -camera.fx * baseline;  // (the left camera's stays +0)
+  return info;
+}
+
+sensor_msgs::Image imageMsg(const PinholeCamera& camera, const std::string& frame) {
+  sensor_msgs::Image image;
+  image.header.frame_id = frame;
+  image.width = camera.width;
+  image.height = camera.height;
+  image.encoding = "rgb8";
+  image.step = 3 * camera.width;
+  image.data.resize(3 * camera.width * camera.height);
+  return image;
+}
+
+}  // namespace ode_humanoid_sim

@@ -1,0 +1,31 @@
+// The camera consumer's side of sim_node's stereo topics (left/right image and camera_info):
+// their messages as the ROS-free cores take them. No state.
+#pragma once
+
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+
+#include <opencv2/core.hpp>
+
+#include "ril_common/stereo_camera.h"
+
+namespace ril_common {
+
+// The rectified pair's K/P (invalid, i.e. !valid(), if the two infos do not describe one).
+StereoCamera cameraFromInfo(const sensor_msgs::CameraInfo& left, const sensor_msgs::CameraInfo& right);
+// The image as a cv::Mat (rgb8 and mono8 share the message's data, bgr8 is copied to RGB);
+// std::invalid_argument naming the encoding, or the size and step at fault (a message whose
+// data is shorter than they say is never read beyond its end).
+cv::Mat imageOf(const sensor_msgs::Image& msg);
+
+// One frame of the pair: both images (imageOf) and the camera (cameraFromInfo);
+// std::invalid_argument as imageOf's, or if the infos do not describe a rectified pair of these
+// images.
+struct StereoPair {
+  cv::Mat left, right;
+  StereoCamera camera;
+};
+StereoPair stereoPairOf(const sensor_msgs::Image& left, const sensor_msgs::Image& right,
+                        const sensor_msgs::CameraInfo& left_info, const sensor_msgs::CameraInfo& right_info);
+
+}  // namespace ril_common

@@ -1,0 +1,110 @@
+// The shared message conversions: round trips and the grid message's faults.
+#include "ril_common/ros/msg_conversion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ril_common {
+namespace {
+
+TEST(MsgConversion, PoseRoundTripKeepsTheHeadingOnTheGround) {
+  for (double yaw : {0.0, 0.7, -2.5, M_PI}) {
+    const Pose2 p{1.25, -0.5, yaw};
+    const geometry_msgs::Pose m = poseToMsg(p);
+    EXPECT_DOUBLE_EQ(m.position.z, 0.0);
+    EXPECT_NEAR(m.orientation.x * m.orientation.x + m.orientation.y * m.orientation.y +
+                    m.orientation.z * m.orientation.z + m.orientation.w * m.orientation.w,
+                1.0, 1e-12);
+    const Pose2 back = poseFromMsg(m);
+    EXPECT_DOUBLE_EQ(back.x, p.x);
+    EXPECT_DOUBLE_EQ(back.y, p.y);
+    EXPECT_NEAR(std::remainder(back.yaw - yaw, 2 * M_PI), 0.0, 1e-12) << yaw;
+    const Pose2 flat = poseFromMsg(pose2DToMsg(p));
+    EXPECT_EQ(flat.x, p.x);
+    EXPECT_EQ(flat.yaw, p.yaw);
+  }
+}
+
+TEST(MsgConversion, TransformIsARotationEvenWhenItsQuaternionIsOffUnitLength) {
+  geometry_msgs::Transform t;
+  t.translation.x = 1.5, t.translation.y = -2.0, t.translation.z = 0.25;
+  // 0.5 rad about z, the quaternion scaled by 1.01
+  t.rotation.z = 1.01 * std::sin(0.25), t.rotation.w = 1.01 * std::cos(0.25);
+  const Eigen::Isometry3d pose = isometryFromMsg(t);
+  EXPECT_TRUE(pose.translation().isApprox(Eigen::Vector3d(1.5, -2.0, 0.25)));
+  EXPECT_NEAR((pose.linear() * pose.linear().transpose() - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(std::atan2(pose.linear()(1, 0), pose.linear()(0, 0)), 0.5, 1e-12);
+  const Eigen::Vector3d p = pose * Eigen::Vector3d(1, 0, 0);  // a point 1 m ahead
+  EXPECT_NEAR(p.x(), 1.5 + std::cos(0.5), 1e-12);
+  EXPECT_NEAR(p.y(), -2.0 + std::sin(0.5), 1e-12);
+}
+
+TEST(MsgConversion, FootstepsKeepFootTargetAndDuration) {
+  std::vector<Footstep> steps(2);
+  steps[0] = {Foot::kRight, {0.1, -0.05, 0.2}, 0.6};
+  steps[1] = {Foot::kLeft, {0.18, 0.05, 0.3}, 0.7};
+  const ril_msgs::FootstepPlan plan = planToMsg(steps, 3, ros::Time(12, 5), "odom");
+  EXPECT_EQ(plan.header.frame_id, "odom");
+  EXPECT_EQ(plan.header.stamp, ros::Time(12, 5));
+  EXPECT_EQ(plan.replace_from, 3);
+  ASSERT_EQ(plan.steps.size(), 2u);
+  EXPECT_EQ(plan.steps[0].foot, ril_msgs::Footstep::RIGHT);
+  EXPECT_EQ(plan.steps[1].foot, ril_msgs::Footstep::LEFT);
+  for (size_t i = 0; i < steps.size(); ++i) {
+    const Footstep back = footstepFromMsg(plan.steps[i]);
+    EXPECT_EQ(back.foot, steps[i].foot);
+    EXPECT_EQ(back.target.x, steps[i].target.x);
+    EXPECT_EQ(back.target.y, steps[i].target.y);
+    EXPECT_EQ(back.target.yaw, steps[i].target.yaw);
+    EXPECT_EQ(back.duration, steps[i].duration);
+  }
+  const nav_msgs::Path path = pathToMsg({{0, 0, 0}, {1, 2, 0.5}}, ros::Time(3), "map");
+  ASSERT_EQ(path.poses.size(), 2u);
+  EXPECT_EQ(path.poses[1].header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(path.poses[1].pose.position.y, 2.0);
+}
+
+TEST(MsgConversion, GridRoundTripCellForCellAndThresholds) {
+  OccupancyGrid g(3, 2, 0.05, -1.0, 2.0);
+  g.cells = {OccupancyGrid::kFree, OccupancyGrid::kOccupied, OccupancyGrid::kUnknown,
+             OccupancyGrid::kOccupied, OccupancyGrid::kFree, OccupancyGrid::kFree};
+  nav_msgs::OccupancyGrid m = gridToMsg(g, "odom", ros::Time(1));
+  EXPECT_EQ(m.info.width, 3u);
+  EXPECT_EQ(m.info.height, 2u);
+  EXPECT_DOUBLE_EQ(m.info.origin.position.x, -1.0);
+  const OccupancyGrid back = gridFromMsg(m);
+  EXPECT_EQ(back.cells, g.cells);
+  EXPECT_EQ(back.width, 3);
+  EXPECT_NEAR(back.resolution, 0.05, 1e-7);  // the message's resolution is a float
+  m.data = {10, 49, 50, 99, -1, 0};
+  EXPECT_EQ(gridFromMsg(m).cells, (std::vector<int8_t>{OccupancyGrid::kFree, OccupancyGrid::kFree,
+                                                       OccupancyGrid::kOccupied, OccupancyGrid::kOccupied,
+                                                       OccupancyGrid::kUnknown, OccupancyGrid::kFree}));
+}
+
+TEST(MsgConversion, GridFaultsNameTheField) {
+  nav_msgs::OccupancyGrid m = gridToMsg(OccupancyGrid(2, 2, 0.1, 0, 0), "odom", ros::Time(1));
+  const auto why = [](const nav_msgs::OccupancyGrid& msg) {
+    try {
+      gridFromMsg(msg);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  nav_msgs::OccupancyGrid bad = m;
+  bad.info.resolution = 0;
+  EXPECT_NE(why(bad).find("info.resolution"), std::string::npos);
+  bad = m;
+  bad.data.pop_back();
+  EXPECT_NE(why(bad).find("data has 3 cells"), std::string::npos);
+  bad = m;
+  bad.info.origin.orientation.z = std::sin(0.25);
+  bad.info.origin.orientation.w = std::cos(0.25);
+  EXPECT_NE(why(bad).find("rotated"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ril_common

@@ -1,0 +1,112 @@
+// The route follower node's ROS interface: the follow_route action, the route through the
+// interpreter's ril/parse_route and handed on (~route, ~topological_map), anchors per frame, odometry and the walking
+// controller's status in; goals to the footstep planner's service out; lock-step
+// acknowledgements; around the ROS-free RouteFollower (package README: names, units, defaults).
+#pragma once
+
+#include <actionlib/server/simple_action_server.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ril_msgs/Anchors.h>
+#include <ril_msgs/FollowRouteAction.h>
+#include <ril_msgs/FootstepPlannerStatus.h>
+#include <ril_msgs/ParseRoute.h>
+#include <ril_msgs/SymbolicRoute.h>
+#include <ril_msgs/TopologicalMap.h>
+#include <ril_msgs/WalkingStatus.h>
+#include <ros/ros.h>
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "route_follower/route_follower.h"
+#include "ril_common/ros/lock_step_consumer.h"
+
+namespace route_follower {
+
+// The last `capacity` messages of a topic by stamp: the follower takes each at its frame's
+// stamp, so that a frame is decided on the same inputs live and from a bag.
+template <typename T>
+class StampedHistory {
+ public:
+  explicit StampedHistory(size_t capacity) : capacity_(capacity) {}
+  void add(const ros::Time& stamp, T value) {
+    if (!items_.empty() && stamp < items_.back().first) items_.clear();  // time went back (reset)
+    items_.emplace_back(stamp, std::move(value));
+    if (items_.size() > capacity_) items_.pop_front();
+  }
+  // The newest at or before `stamp`, else nullptr.
+  const T* at(const ros::Time& stamp) const {
+    for (auto it = items_.rbegin(); it != items_.rend(); ++it)
+      if (it->first <= stamp) return &it->second;
+    return nullptr;
+  }
+  const T* latest() const { return items_.empty() ? nullptr : &items_.back().second; }
+  const ros::Time* latestStamp() const { return items_.empty() ? nullptr : &items_.back().first; }
+
+ private:
+  size_t capacity_;
+  std::deque<std::pair<ros::Time, T>> items_;
+};
+
+class RouteFollowerRos {
+ public:
+  // Reads every parameter once; throws std::runtime_error for a start-up misconfiguration.
+  RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  using Server = actionlib::SimpleActionServer<ril_msgs::FollowRouteAction>;
+
+  void onGoal();
+  void onPreempt();
+  // The interpreter's answer for `text`, waiting up to `wait` (0: only if it is there now).
+  bool interpret(const std::string& text, const ros::Duration& wait, ril_msgs::ParseRoute* call);
+  void publishRoute(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map);
+  void onAnchors(const ril_msgs::Anchors::ConstPtr& msg);
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
+  void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
+  void onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg);
+  // A grid into its history (obstacle_grid, ground_markings), then the frame if it is complete.
+  void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<ril_common::OccupancyGrid>* history, const char* topic);
+  void onFrameData();
+  void start(const ril_msgs::SymbolicRoute& route);
+  void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
+            const std::vector<ril_msgs::Anchor>& anchors);
+  bool sendGoal(const ril_common::Pose2& goal, const ros::Time& stamp);
+  void end(bool success, const std::string& reason);
+  void stopWalking();
+
+  FollowerOptions options_;
+  std::string frame_;
+  double route_timeout_;  // s, wall: waiting for the interpreter's answer
+  bool lock_step_;
+  bool wait_for_map_;  // a frame's anchors are acted on with the same frame's grid
+  bool replay_;        // a recorded run played back: no goals sent, nothing stopped
+
+  Server server_;
+  std::optional<RouteFollower> follower_;
+  ril_msgs::SymbolicRoute route_;
+  ros::Time started_;
+
+  // 10 s of each: a frame is acted on with the data of its own stamp, and in a replay the bag
+  // plays on while anchoring lags behind it (by seconds on a loaded machine).
+  StampedHistory<nav_msgs::Odometry> odom_{1000};           // at sim_node's 100 Hz
+  double walked_ = 0;  // m
+  StampedHistory<ril_msgs::WalkingStatus> walking_{1000};
+  StampedHistory<ril_common::OccupancyGrid> grids_{100};                // the obstacle grid (odom), 10 Hz
+  StampedHistory<ril_common::OccupancyGrid> markings_{100};             // the ground markings (odom)
+  ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
+  ros::Time goal_sent_;
+  bool planner_failed_ = false, planner_not_ready_ = false;
+  std::string planner_reason_;
+
+  ros::ServiceClient parse_client_;
+  ros::Publisher route_pub_, map_pub_;
+  ril_common::FrameAcknowledger ack_;  // lock-step only
+  ros::Subscriber anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_, markings_sub_;
+  ros::ServiceClient plan_client_, stop_client_;
+};
+
+}  // namespace route_follower

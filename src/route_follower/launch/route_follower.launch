@@ -1,0 +1,16 @@
+<launch>
+  <!-- route_follower_node: the follow_route action (parameters: the package README). It needs
+       the interpreter (ril/), anchoring and footstep_planner_node. Add
+       /route_follower/frame_ack to sim_node's ~lock_step_topics and set lock_step to run
+       lock-stepped. -->
+  <arg name="lock_step" default="false"/>
+  <arg name="wait_for_map" default="false" doc="lock-step: act on a frame with its obstacle grid"/>
+  <arg name="replay" default="false" doc="a recorded run played back: no goals sent"/>
+  <arg name="output" default="screen"/>
+  <node pkg="route_follower" type="route_follower_node" name="route_follower" output="$(arg output)" required="true">
+    <param name="lock_step" value="$(arg lock_step)"/>
+    <param name="wait_for_map" value="$(arg wait_for_map)"/>
+    <param name="replay" value="$(arg replay)"/>
+    <remap from="stop_walking" to="/sim/stop_walking"/>
+  </node>
+</launch>

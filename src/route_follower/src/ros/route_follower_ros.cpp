@@ -1,0 +1,283 @@
+#include "route_follower/route_follower_ros.h"
+
+#include <ril_msgs/PlanFootsteps.h>
+#include <std_srvs/Trigger.h>
+#include <tf2/utils.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "ril_common/ros/msg_conversion.h"
+#include "route_follower/msg_conversion.h"
+
+namespace route_follower {
+
+using ril_msgs::FootstepPlannerStatus;
+
+namespace {
+
+// Each option's private parameter, its default the option's own; checked by the core.
+FollowerOptions readOptions(ros::NodeHandle& pnh) {
+  FollowerOptions o;
+  for (auto [name, value] : {std::pair<const char*, double*>{"street_width", &o.street_width}, {"lookahead", &o.lookahead},
+                             {"renew_within", &o.renew_within}, {"arrive_xy", &o.arrive_xy},
+                             {"arrive_yaw", &o.arrive_yaw}, {"goal_shift", &o.goal_shift},
+                             {"block_length", &o.block_length}, {"at_crossroads", &o.at_crossroads},
+                             {"across_beyond", &o.across_beyond}, {"fallback_margin", &o.fallback_margin},
+                             {"segment_timeout", &o.segment_timeout}, {"walk_limit", &o.walk_limit},
+                             {"crossroads_range", &o.crossroads_range}, {"kerb_search", &o.kerb_search},
+                             {"kerb_min_length", &o.kerb_min_length}, {"kerb_max_shift", &o.kerb_max_shift},
+                             {"kerb_gap_min", &o.kerb_gap_min}, {"kerb_gap_max", &o.kerb_gap_max},
+                             {"goal_clearance", &o.goal_clearance}, {"goal_sidestep", &o.goal_sidestep}})
+    *value = pnh.param(name, *value);
+  o.max_planner_failures = pnh.param("max_planner_failures", o.max_planner_failures);
+  o.max_resends = pnh.param("max_resends", o.max_resends);
+  checkOptions(o);
+  return o;
+}
+
+}  // namespace
+
+RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : options_(readOptions(pnh)),
+      frame_(pnh.param<std::string>("frame_id", "odom")),
+      route_timeout_(pnh.param("route_timeout", 10.0)),
+      lock_step_(pnh.param("lock_step", false)),
+      wait_for_map_(pnh.param("wait_for_map", false)),
+      replay_(pnh.param("replay", false)),
+      server_(nh, "follow_route", false) {
+  parse_client_ = nh.serviceClient<ril_msgs::ParseRoute>("ril/parse_route");
+  // Latched: anchoring, the report and a bag get the route followed whenever they connect.
+  route_pub_ = pnh.advertise<ril_msgs::SymbolicRoute>("route", 1, true);
+  map_pub_ = pnh.advertise<ril_msgs::TopologicalMap>("topological_map", 1, true);
+  anchors_sub_ = nh.subscribe("anchoring/anchors", 10, &RouteFollowerRos::onAnchors, this);
+  odom_sub_ = nh.subscribe("odom", 10, &RouteFollowerRos::onOdometry, this);
+  walking_sub_ = nh.subscribe("walking_status", 10, &RouteFollowerRos::onWalkingStatus, this);
+  planner_sub_ = nh.subscribe("footstep_planner/status", 10, &RouteFollowerRos::onPlannerStatus, this);
+  grid_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>(
+      "obstacle_grid", 1, [this](const nav_msgs::OccupancyGrid::ConstPtr& m) { onGrid(m, &grids_, "obstacle_grid"); });
+  markings_sub_ = nh.subscribe<nav_msgs::OccupancyGrid>(
+      "ground_markings", 1, [this](const nav_msgs::OccupancyGrid::ConstPtr& m) { onGrid(m, &markings_, "ground_markings"); });
+  plan_client_ = nh.serviceClient<ril_msgs::PlanFootsteps>("footstep_planner/plan_footsteps");
+  stop_client_ = nh.serviceClient<std_srvs::Trigger>("stop_walking");
+  if (lock_step_) ack_ = ril_common::FrameAcknowledger(nh, pnh, "route_follower/frame_ack");
+  server_.registerGoalCallback([this] { onGoal(); });
+  server_.registerPreemptCallback([this] { onPreempt(); });
+  server_.start();
+}
+
+void RouteFollowerRos::onGoal() {
+  const auto goal = server_.acceptNewGoal();
+  if (follower_) stopWalking();
+  follower_.reset();
+  ril_msgs::ParseRoute parse;
+  if (!goal->route_text.empty()) {
+    if (!interpret(goal->route_text, ros::Duration(route_timeout_), &parse)) {
+      ril_msgs::FollowRouteResult result;
+      result.reason = "the interpreter did not answer on " + parse_client_.getService();
+      ROS_WARN("%s", result.reason.c_str());
+      server_.setAborted(result, result.reason);
+      return;
+    }
+    publishRoute(parse.response.route, &parse.response.map);
+    start(parse.response.route);
+    return;
+  }
+  // An interpreted route: its topological map too if an interpreter is there to draw it.
+  const bool mapped = !goal->route.text.empty() && interpret(goal->route.text, ros::Duration(0), &parse);
+  publishRoute(goal->route, mapped ? &parse.response.map : nullptr);
+  start(goal->route);
+}
+
+bool RouteFollowerRos::interpret(const std::string& text, const ros::Duration& wait, ril_msgs::ParseRoute* call) {
+  if (wait.isZero() ? !parse_client_.exists() : !parse_client_.waitForExistence(wait)) return false;
+  call->request.text = text;
+  return parse_client_.call(*call);
+}
+
+void RouteFollowerRos::publishRoute(const ril_msgs::SymbolicRoute& route, const ril_msgs::TopologicalMap* map) {
+  // Anchoring reads the route it anchors for from here (its ~route_topic and ~map_topic).
+  route_pub_.publish(route);
+  if (map) map_pub_.publish(*map);
+}
+
+void RouteFollowerRos::onPreempt() {
+  stopWalking();
+  follower_.reset();
+  server_.setPreempted(ril_msgs::FollowRouteResult(), "preempted");
+}
+
+void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route) {
+  route_ = route;
+  if (!route.executable || route.actions.empty()) {
+    ril_msgs::FollowRouteResult result;
+    result.success = false;
+    result.reason = "route refused: ";
+    for (const ril_msgs::Diagnostic& d : route.diagnostics)
+      if (d.severity == ril_msgs::Diagnostic::ERROR) result.reason += d.message + "; ";
+    result.diagnostics = route.diagnostics;
+    ROS_WARN("%s", result.reason.c_str());
+    server_.setAborted(result, result.reason);
+    return;
+  }
+  for (const ril_msgs::Diagnostic& d : route.diagnostics)
+    ROS_WARN("route line %u: %s", d.line, d.message.c_str());
+  follower_.emplace(routeFromMsg(route), options_);
+  started_ = ros::Time::now();
+  walked_ = 0;
+  planner_failed_ = false;
+  ROS_INFO("following a route of %d segments", follower_->segmentCount());
+  onFrameData();  // the frame lock-step held for the route
+}
+
+void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  const nav_msgs::Odometry* last = odom_.latest();
+  if (last && follower_)
+    walked_ += std::hypot(msg->pose.pose.position.x - last->pose.pose.position.x,
+                          msg->pose.pose.position.y - last->pose.pose.position.y);
+  odom_.add(msg->header.stamp, *msg);
+  onFrameData();
+}
+
+void RouteFollowerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
+  walking_.add(msg->header.stamp, *msg);
+  onFrameData();
+}
+
+void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg) {
+  // Re-plans the planner made by itself (the map changed) and could not solve.
+  if (msg->trigger == "map" && msg->status != FootstepPlannerStatus::SOLVED) {
+    planner_failed_ = true;
+    planner_reason_ = msg->reason;
+  }
+}
+
+void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<ril_common::OccupancyGrid>* history,
+                              const char* topic) {
+  try {
+    history->add(msg->header.stamp, ril_common::gridFromMsg(*msg));
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN_THROTTLE(5.0, "%s ignored: %s", topic, e.what());
+    return;
+  }
+  onFrameData();
+}
+
+void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
+  frame_anchors_ = msg;
+  onFrameData();
+}
+
+// A frame is acted on when its anchors are in (with ~wait_for_map, its obstacle grid and ground
+// markings too; in lock-step, the odometry and walking status of its stamp, which the simulator
+// sends just before the frame). In lock-step the simulation waits for that, and also while no
+// route is under way (none given yet, or its text still at the interpreter), so that a run
+// starts at the same sim time and sees the same frames however long start-up took.
+void RouteFollowerRos::onFrameData() {
+  if (!frame_anchors_) return;
+  const ros::Time stamp = frame_anchors_->header.stamp;
+  const bool following = follower_ && server_.isActive();
+  const auto has = [&](const auto& h) { return h.latestStamp() && *h.latestStamp() >= stamp; };
+  if (wait_for_map_ && !(has(grids_) && has(markings_))) return;
+  if (lock_step_ && !(has(odom_) && has(walking_))) return;
+  if (lock_step_ && !following) return;
+  const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
+  frame_anchors_.reset();
+  if (following) step(stamp, landmarksFromMsg(*anchors), anchors->anchors);
+  ack_.acknowledge(stamp);
+}
+
+void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
+                            const std::vector<ril_msgs::Anchor>& anchors) {
+  // The robot as it was at the frame (the simulator publishes its state at each frame's stamp).
+  const nav_msgs::Odometry* odom = odom_.at(stamp);
+  const ril_msgs::WalkingStatus* walking = walking_.at(stamp);
+  if (!odom) return;
+  FollowerInput in;
+  in.time = stamp.toSec();
+  const auto& p = odom->pose.pose;
+  in.robot = {p.position.x, p.position.y, tf2::getYaw(p.orientation)};
+  // A status older than the last goal may not know of its plan yet.
+  in.standing = walking && walking->state == ril_msgs::WalkingStatus::STANDING && walking->header.stamp >= goal_sent_;
+  in.fallen = walking && walking->state == ril_msgs::WalkingStatus::FALLEN;
+  in.landmarks = landmarks;
+  in.obstacles = grids_.at(stamp);
+  in.markings = markings_.at(stamp);
+  in.planner_failed = planner_failed_;
+  in.planner_not_ready = planner_not_ready_;
+  in.planner_reason = planner_reason_;
+  planner_failed_ = planner_not_ready_ = false;
+  const FollowerOutput out = follower_->update(in);
+  if (out.goal) sendGoal(*out.goal, stamp);
+
+  ril_msgs::FollowRouteFeedback feedback;
+  feedback.segment = follower_->segment();
+  feedback.segment_count = follower_->segmentCount();
+  feedback.action = follower_->actionScript();
+  feedback.state = follower_->state();
+  feedback.progress = follower_->progress();
+  feedback.distance_walked = walked_;
+  for (const ril_msgs::Anchor& a : anchors)
+    if (!a.symbol.empty()) feedback.anchors.push_back(a);
+  for (const ViewOutcome& v : follower_->views()) feedback.views.push_back(v.text());
+  server_.publishFeedback(feedback);
+  if (out.finished)
+    end(out.success, out.reason + (in.fallen && !walking->fall_reason.empty() ? " (" + walking->fall_reason + ")" : ""));
+}
+
+bool RouteFollowerRos::sendGoal(const ril_common::Pose2& goal, const ros::Time& stamp) {
+  ril_msgs::PlanFootsteps call;
+  call.request.goal.header.stamp = stamp;
+  call.request.goal.header.frame_id = frame_;
+  call.request.goal.pose = ril_common::poseToMsg(goal);
+  call.request.execute = true;
+  goal_sent_ = stamp;
+  if (replay_) return true;  // a recorded run: the bag's walk is what came of it
+  if (!plan_client_.call(call)) {
+    planner_failed_ = true;
+    planner_reason_ = "service " + plan_client_.getService() + " is not available";
+    return false;
+  }
+  if (call.response.status.status == FootstepPlannerStatus::NO_MAP) {
+    planner_not_ready_ = true;  // e.g. the soles not on tf yet, right after start-up
+    return false;
+  }
+  if (call.response.status.status != FootstepPlannerStatus::SOLVED) {
+    planner_failed_ = true;
+    planner_reason_ = call.response.status.reason;
+    ROS_WARN("goal (%.2f, %.2f, %.2f) not planned: %s", goal.x, goal.y, goal.yaw, planner_reason_.c_str());
+    return false;
+  }
+  return true;
+}
+
+void RouteFollowerRos::end(bool success, const std::string& reason) {
+  if (!success) stopWalking();
+  ril_msgs::FollowRouteResult result;
+  result.success = success;
+  result.reason = reason;
+  if (const nav_msgs::Odometry* odom = odom_.latest()) {
+    result.final_pose.header = odom->header;
+    result.final_pose.pose = odom->pose.pose;
+  }
+  result.segments_done = follower_->segmentsDone();
+  result.distance_walked = walked_;
+  result.sim_time = (ros::Time::now() - started_).toSec();
+  result.diagnostics = route_.diagnostics;
+  result.log = follower_->log();
+  for (const ViewOutcome& v : follower_->views()) result.log.push_back("view: " + v.text());
+  ROS_INFO("route %s: %s", success ? "done" : "failed", reason.c_str());
+  if (success)
+    server_.setSucceeded(result, reason);
+  else
+    server_.setAborted(result, reason);
+  follower_.reset();
+}
+
+void RouteFollowerRos::stopWalking() {
+  if (replay_) return;
+  std_srvs::Trigger stop;
+  if (!stop_client_.call(stop)) ROS_WARN("could not stop the walk: %s is not available", stop_client_.getService().c_str());
+}
+
+}  // namespace route_follower
