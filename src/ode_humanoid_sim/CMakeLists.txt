@@ -26,6 +26,7 @@ add_library(ode_humanoid_sim
   src/robot_model.cpp
   src/physics.cpp
   src/odometry.cpp
+  src/imu.cpp
   src/simulator.cpp
 )
 target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
@@ -102,6 +103,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_robot_model.cpp
     test/test_physics.cpp
     test/test_simulator.cpp
+    test/test_imu.cpp
   )
   target_link_libraries(ode_humanoid_sim_test ode_humanoid_sim gtest_main)
   target_compile_definitions(ode_humanoid_sim_test PRIVATE

@@ -10,7 +10,7 @@ from ril_msgs.msg import FrameAck
 from ril_msgs.srv import PlaceRobot
 from rosgraph_msgs.msg import Clock
 from geometry_msgs.msg import PoseStamped
-from sensor_msgs.msg import CameraInfo, Image, JointState
+from sensor_msgs.msg import CameraInfo, Image, Imu, JointState
 from std_srvs.srv import Empty
 
 WAIT = 30.0  # s, wall time allowed for one frame
@@ -24,12 +24,14 @@ class Frames:
         self.images = {}   # (side, stamp ns) -> sha1 of the pixels
         self.infos = {}    # side -> last CameraInfo
         self.joints = {}   # stamp ns -> positions
+        self.imu = []      # Imu messages
         self.clock = None
         self.truth = None
         for side in ("left", "right"):
             rospy.Subscriber("/stereo/%s/image_raw" % side, Image, self._image, side)
             rospy.Subscriber("/stereo/%s/camera_info" % side, CameraInfo, self._info, side)
         rospy.Subscriber("/joint_states", JointState, self._joints)
+        rospy.Subscriber("/imu", Imu, self._imu, queue_size=1000)
         rospy.Subscriber("/clock", Clock, self._clock)
         rospy.Subscriber("/ground_truth/pose", PoseStamped, self._truth)
 
@@ -47,6 +49,10 @@ class Frames:
     def _joints(self, msg):
         with self.cond:
             self.joints[msg.header.stamp.to_nsec()] = dict(zip(msg.name, msg.position))
+
+    def _imu(self, msg):
+        with self.cond:
+            self.imu.append(msg)
 
     def _clock(self, msg):
         with self.cond:
@@ -88,6 +94,7 @@ class SimNodeTest(unittest.TestCase):
         with self.frames.cond:
             self.frames.images = {k: v for k, v in self.frames.images.items() if k[1] == 0}
             self.frames.joints.clear()
+            self.frames.imu.clear()
 
     def run_frames(self, count, start=0):
         """Acknowledges `count` frames 0.1 s apart from `start` ns; returns their hashes."""
@@ -161,6 +168,23 @@ class SimNodeTest(unittest.TestCase):
         self.assertFalse(bad.success)
         self.assertIn("finite", bad.message)
         self.assertEqual(len(frames), 6)
+
+    def test_5_raw_imu_on_the_torso_at_200_hz_reads_gravity(self):
+        self.fresh()
+        frames = self.run_frames(11)  # 1 s of sim time
+        last = frames[-1][0]
+        rospy.sleep(0.5)
+        with self.frames.cond:
+            imu = [m for m in self.frames.imu if 0 < m.header.stamp.to_nsec() <= last]
+        stamps = [m.header.stamp.to_nsec() for m in imu]
+        self.assertEqual(stamps, list(range(5000000, last + 1, 5000000)))  # every 5 ms of sim time
+        self.assertEqual({m.header.frame_id for m in imu}, {"torso"})
+        self.assertEqual(imu[0].orientation_covariance[0], -1.0)  # no orientation: a raw IMU
+        self.assertGreater(imu[0].angular_velocity_covariance[0], 0.0)
+        standing = [m for m in imu if m.header.stamp.to_nsec() >= 300000000]
+        mean = lambda values: sum(values) / len(values)
+        self.assertAlmostEqual(mean([m.linear_acceleration.z for m in standing]), 9.81, delta=0.15)
+        self.assertAlmostEqual(mean([m.angular_velocity.z for m in standing]), 0.0, delta=0.02)
 
 
 if __name__ == "__main__":

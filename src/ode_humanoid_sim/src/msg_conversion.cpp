@@ -55,4 +55,23 @@ sensor_msgs::Image imageMsg(const PinholeCamera& camera, const std::string& fram
   return image;
 }
 
+sensor_msgs::Imu imuMsg(const ImuReading& reading, double gyro_sigma, double accel_sigma, const std::string& frame,
+                        const ros::Time& stamp) {
+  sensor_msgs::Imu msg;
+  msg.header.frame_id = frame;
+  msg.header.stamp = stamp;
+  msg.orientation_covariance[0] = -1;
+  msg.angular_velocity.x = reading.angular_velocity.x();
+  msg.angular_velocity.y = reading.angular_velocity.y();
+  msg.angular_velocity.z = reading.angular_velocity.z();
+  msg.linear_acceleration.x = reading.linear_acceleration.x();
+  msg.linear_acceleration.y = reading.linear_acceleration.y();
+  msg.linear_acceleration.z = reading.linear_acceleration.z();
+  for (int i = 0; i < 3; ++i) {
+    msg.angular_velocity_covariance[4 * i] = gyro_sigma * gyro_sigma;
+    msg.linear_acceleration_covariance[4 * i] = accel_sigma * accel_sigma;
+  }
+  return msg;
+}
+
 }  // namespace ode_humanoid_sim

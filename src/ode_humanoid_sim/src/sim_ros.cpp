@@ -24,6 +24,22 @@ namespace {
 
 constexpr const char* kSides[2] = {"left", "right"};
 
+// ~imu_link ("" for none), ~imu_rate and the noise figures (ImuOptions), each default its own;
+// the IMU's noise is drawn from ~seed, apart from the odometry's and the solver's.
+void readImuOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* options) {
+  options->imu_link = pnh.param("imu_link", options->imu_link);
+  ImuOptions& o = options->imu;
+  o.rate = pnh.param("imu_rate", o.rate);
+  o.gyro_noise_density = pnh.param("imu_gyro_noise_density", o.gyro_noise_density);
+  o.gyro_bias_random_walk = pnh.param("imu_gyro_bias_random_walk", o.gyro_bias_random_walk);
+  o.gyro_turn_on_bias = pnh.param("imu_gyro_turn_on_bias", o.gyro_turn_on_bias);
+  o.accel_noise_density = pnh.param("imu_accel_noise_density", o.accel_noise_density);
+  o.accel_bias_random_walk = pnh.param("imu_accel_bias_random_walk", o.accel_bias_random_walk);
+  o.accel_turn_on_bias = pnh.param("imu_accel_turn_on_bias", o.accel_turn_on_bias);
+  checkOptions(o);
+  options->imu_seed = static_cast<unsigned>(seed) * 2654435761u + 17u;  // a stream of its own
+}
+
 }  // namespace
 
 SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -41,6 +57,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   options.odometry.step_scale_sigma = pnh.param("odometry_step_scale_sigma", 0.01);
   options.odometry.step_yaw_sigma = pnh.param("odometry_step_yaw_sigma", 0.002);
   options.exact_odometry = pnh.param("exact_odometry", false);
+  readImuOptions(pnh, seed, &options);
   options.start_x = pnh.param("start_x", 0.0);
   options.start_y = pnh.param("start_y", 0.0);
   options.start_yaw = pnh.param("start_yaw", 0.0);
@@ -61,6 +78,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   const std::string world_file = pnh.param<std::string>("world_file", "");
   const WorldModel world = world_file.empty() ? WorldModel() : WorldModel::fromSdfFile(world_file);
   sim_ = std::make_unique<Simulator>(std::move(model), world.staticBoxes(), options);
+  imu_frame_ = options.imu_link;
   const RobotModel& robot = sim_->model();
   targets_.assign(robot.joints().size(), 0.0);
   targeted_.assign(robot.joints().size(), false);
@@ -124,6 +142,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   for (int side = 0; side < 2; ++side)
     contact_pub_[side] = nh.advertise<geometry_msgs::WrenchStamped>(
         std::string(side ? "r" : "l") + "_foot_contact", 10);
+  if (sim_->hasImu()) imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 50);
   targets_sub_ = nh.subscribe("joint_targets", 10, &SimRos::onJointTargets, this);
   if (walking_) {
     walking_pub_ = nh.advertise<ril_msgs::WalkingStatus>("walking_status", 10, true);
@@ -221,6 +240,7 @@ bool SimRos::advance() {
   sim_->step();
   publishClock();
   if (walking_) publishExecutedSteps();
+  if (sim_->imuSamples() != imu_published_) publishImu();
   if (sim_->timeNs() >= next_state_ns_) {
     if (walking_) publishWalking();
     publishState();
@@ -316,6 +336,14 @@ void SimRos::onJointTargets(const sensor_msgs::JointState::ConstPtr& msg) {
   }
 }
 
+void SimRos::publishImu() {
+  const ImuModel& imu = *sim_->imu();
+  ros::Time stamp;
+  stamp.fromNSec(static_cast<uint64_t>(sim_->imuStampNs()));
+  imu_pub_.publish(imuMsg(sim_->imuReading(), imu.gyroSampleSigma(), imu.accelSampleSigma(), imu_frame_, stamp));
+  imu_published_ = sim_->imuSamples();
+}
+
 void SimRos::publishExecutedSteps() {
   const std::vector<ExecutedStep>& executed = walking_->executedSteps();
   if (executed.size() < executed_published_) executed_published_ = 0;  // a new plan began
@@ -397,6 +425,7 @@ bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   sim_->reset();
   if (walking_) walking_->reset();
   executed_published_ = 0;
+  imu_published_ = 0;
   next_state_ns_ = 0;
   publishClock();
   return true;

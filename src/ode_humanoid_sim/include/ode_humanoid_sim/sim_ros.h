@@ -44,6 +44,7 @@ class SimRos {
   void publishFrame();
   void publishWalking();
   void publishExecutedSteps();
+  void publishImu();
   PlanStatus takePlan(const ril_msgs::FootstepPlan& msg);
   void onFootstepPlan(const ril_msgs::FootstepPlan::ConstPtr& msg);
   bool onExecutePlan(ril_msgs::ExecutePlan::Request& req, ril_msgs::ExecutePlan::Response& res);
@@ -80,7 +81,9 @@ class SimRos {
   ros::WallTime held_since_, last_held_warning_;  // lock-step holding since (zero: not held)
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
-  ros::Publisher walking_pub_, executed_pub_;
+  ros::Publisher walking_pub_, executed_pub_, imu_pub_;
+  std::string imu_frame_;       // the IMU's link
+  uint64_t imu_published_ = 0;  // IMU samples published
   image_transport::CameraPublisher camera_pub_[2];
   tf2_ros::TransformBroadcaster tf_;
   ros::Subscriber targets_sub_, plan_sub_;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ode_humanoid_sim/imu.h"
 #include "ode_humanoid_sim/odometry.h"
 #include "ode_humanoid_sim/physics.h"
 #include "ode_humanoid_sim/robot_model.h"
@@ -43,6 +44,10 @@ struct SimulatorOptions {
   // the kinematic odometry. The walking controller measures the feet that way too, so with it
   // what the robot perceives (in odom) and where it steps agree exactly.
   bool exact_odometry = false;
+  // The IMU on `imu_link` (empty: none), its noise drawn from imu_seed.
+  std::string imu_link = "torso";
+  ImuOptions imu;
+  unsigned imu_seed = 1;
 };
 
 class Simulator {
@@ -66,6 +71,13 @@ class Simulator {
   Eigen::Isometry3d linkInWorld(int link) const { return robot_->linkPose(link); }
   const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : odometry_->baseInOdom(); }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N
+  // The IMU's latest sample (none before the first sample period: imuSamples() == 0), taken at
+  // imuStampNs(); imuSamples() counts them since the start.
+  bool hasImu() const { return imu_ != nullptr; }
+  const ImuReading& imuReading() const { return imu_reading_; }
+  int64_t imuStampNs() const { return imu_stamp_ns_; }
+  uint64_t imuSamples() const { return imu_samples_; }
+  const ImuModel* imu() const { return imu_.get(); }
 
   void setTargets(const std::vector<double>& q) { robot_->setTargets(q); }
   // Puts the robot, standing at rest, at (x, y, yaw) on the ground; odometry restarts.
@@ -75,6 +87,7 @@ class Simulator {
 
  private:
   void build(double x, double y, double yaw);
+  void sampleImu();
 
   RobotModel model_;
   std::vector<WorldBox> statics_;
@@ -90,6 +103,13 @@ class Simulator {
   std::unique_ptr<KinematicOdometry> odometry_;
   Eigen::Isometry3d world_to_odom_ = Eigen::Isometry3d::Identity();  // at the start (exact_odometry)
   Eigen::Isometry3d exact_base_ = Eigen::Isometry3d::Identity();
+  int imu_link_ = -1;
+  std::unique_ptr<ImuModel> imu_;
+  int64_t imu_ns_ = 0;                                    // sample period
+  int64_t imu_stamp_ns_ = 0;                              // of the latest sample (or the start)
+  Eigen::Vector3d imu_velocity_ = Eigen::Vector3d::Zero();  // of the link then, world frame
+  ImuReading imu_reading_;
+  uint64_t imu_samples_ = 0;
 };
 
 }  // namespace ode_humanoid_sim
