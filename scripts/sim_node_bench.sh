@@ -60,10 +60,8 @@ cleanup() {
 trap cleanup EXIT
 
 # What sim_node runs on (the walking controller is not part of it).
-sim_sources="src/ode_humanoid_sim/src/robot_model.cpp src/ode_humanoid_sim/src/physics.cpp
-  src/ode_humanoid_sim/src/odometry.cpp src/ode_humanoid_sim/src/simulator.cpp
-  src/ode_humanoid_sim/src/world_model.cpp src/ode_humanoid_sim/src/renderer.cpp
-  src/ode_humanoid_sim/src/sim_ros.cpp src/ode_humanoid_sim/src/nodes/sim_node.cpp"
+sim_sources="src/ode_humanoid_sim/src/sim src/ode_humanoid_sim/src/world src/ode_humanoid_sim/src/render
+  src/ode_humanoid_sim/src/ros src/ode_humanoid_sim/src/nodes"
 
 echo "== machine"
 echo "date:      $(date -u '+%Y-%m-%d %H:%M:%S UTC')"

@@ -21,20 +21,20 @@ set(ANCHORING_MODELS ${CMAKE_CURRENT_SOURCE_DIR}/models)
 set(RIL_LEXICON ${ril_interpreter_SOURCE_PREFIX}/config/lexicon.yaml)
 
 # ROS-free core: appearance models, stereo localisation, recognition, conceptual space,
-# anchoring. recognition.cpp runs one recogniser per feature class (src/recognition/, whose
+# anchoring. recognition.cpp runs one recogniser per feature class (src/core/recognition/, whose
 # header is private to the library).
 add_library(landmark_anchoring
-  src/appearance.cpp
-  src/stereo.cpp
-  src/conceptual_space.cpp
-  src/recognition.cpp
-  src/recognition/context.cpp
-  src/recognition/symbol_recogniser.cpp
-  src/recognition/color_recogniser.cpp
-  src/recognition/shape_recogniser.cpp
-  src/recognition/texture_recogniser.cpp
-  src/lexicon_models.cpp
-  src/anchoring.cpp
+  src/core/appearance.cpp
+  src/core/stereo.cpp
+  src/core/conceptual_space.cpp
+  src/core/recognition.cpp
+  src/core/recognition/context.cpp
+  src/core/recognition/symbol_recogniser.cpp
+  src/core/recognition/color_recogniser.cpp
+  src/core/recognition/shape_recogniser.cpp
+  src/core/recognition/texture_recogniser.cpp
+  src/core/lexicon_models.cpp
+  src/core/anchoring.cpp
 )
 target_include_directories(landmark_anchoring PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 # The interpreter's ROS-free lexicon (its library target when built in this workspace).
@@ -48,7 +48,7 @@ target_link_libraries(landmark_anchoring PUBLIC ril_common opencv_core opencv_im
   opencv_calib3d opencv_flann PRIVATE ${RIL_INTERPRETER_CORE})
 
 # ROS interface (parameters, topics, tf, lock-step, the query service) and the node.
-add_library(landmark_anchoring_ros src/anchoring_ros.cpp src/msg_conversion.cpp)
+add_library(landmark_anchoring_ros src/ros/anchoring_ros.cpp src/ros/msg_conversion.cpp)
 target_include_directories(landmark_anchoring_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(landmark_anchoring_ros landmark_anchoring ril_common_ros ${catkin_LIBRARIES})
 add_dependencies(landmark_anchoring_ros ${catkin_EXPORTED_TARGETS})

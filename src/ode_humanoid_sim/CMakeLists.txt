@@ -23,11 +23,11 @@ catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_
 
 # ROS-free core: robot model, physics, odometry, the simulation loop.
 add_library(ode_humanoid_sim
-  src/robot_model.cpp
-  src/physics.cpp
-  src/odometry.cpp
-  src/imu.cpp
-  src/simulator.cpp
+  src/sim/robot_model.cpp
+  src/sim/physics.cpp
+  src/sim/odometry.cpp
+  src/sim/imu.cpp
+  src/sim/simulator.cpp
 )
 target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
   ${urdfdom_INCLUDE_DIRS})
@@ -41,7 +41,7 @@ install(TARGETS ode_humanoid_sim
 # ROS-free core: the SDF world (libsdformat 12): scene boxes, static boxes, city metadata.
 find_package(sdformat12 REQUIRED)
 add_library(ode_humanoid_sim_world
-  src/world_model.cpp
+  src/world/world_model.cpp
 )
 target_include_directories(ode_humanoid_sim_world PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(ode_humanoid_sim_world PUBLIC ode_humanoid_sim PRIVATE sdformat12::sdformat12)
@@ -53,9 +53,9 @@ find_package(yaml-cpp REQUIRED)
 
 # ROS-free core: the walking controller (leg IK, ZMP preview control, state machine).
 add_library(ode_humanoid_sim_walking
-  src/leg_ik.cpp
-  src/preview_control.cpp
-  src/walking_controller.cpp
+  src/walking/leg_ik.cpp
+  src/walking/preview_control.cpp
+  src/walking/walking_controller.cpp
 )
 target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
 install(TARGETS ode_humanoid_sim_walking
@@ -66,7 +66,7 @@ install(TARGETS ode_humanoid_sim_walking
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 pkg_check_modules(OSMESA REQUIRED osmesa)
 add_library(ode_humanoid_sim_render
-  src/renderer.cpp
+  src/render/renderer.cpp
 )
 target_include_directories(ode_humanoid_sim_render PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_include_directories(ode_humanoid_sim_render PRIVATE ${OpenCV_INCLUDE_DIRS}
@@ -80,7 +80,7 @@ install(DIRECTORY include/ode_humanoid_sim/ DESTINATION ${CATKIN_PACKAGE_INCLUDE
 install(DIRECTORY urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # ROS interface (parameters, topics, tf, services) and the node.
-add_library(ode_humanoid_sim_ros src/sim_ros.cpp src/msg_conversion.cpp)
+add_library(ode_humanoid_sim_ros src/ros/sim_ros.cpp src/ros/msg_conversion.cpp)
 target_include_directories(ode_humanoid_sim_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ode_humanoid_sim_ros ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_render
   ode_humanoid_sim_walking ril_common_ros ${catkin_LIBRARIES})

@@ -26,35 +26,35 @@ set(RIL_LEXICON ${CMAKE_CURRENT_SOURCE_DIR}/config/lexicon.yaml)
 
 # ROS-free core.
 add_library(ril_interpreter
-  src/types.cpp
-  src/text.cpp
-  src/lexicon.cpp
-  src/ril_reader.cpp
-  src/english_reader.cpp
-  src/interpreter.cpp
-  src/topological_map.cpp
-  src/format.cpp
-  src/sketch.cpp
-  src/sketch_parser.cpp
-  src/sketch_reasoner.cpp
-  src/sketch_writer.cpp
-  src/sketch_svg.cpp
+  src/core/types.cpp
+  src/core/text.cpp
+  src/core/lexicon.cpp
+  src/core/ril_reader.cpp
+  src/core/english_reader.cpp
+  src/core/interpreter.cpp
+  src/core/topological_map.cpp
+  src/core/format.cpp
+  src/core/sketch.cpp
+  src/core/sketch_parser.cpp
+  src/core/sketch_reasoner.cpp
+  src/core/sketch_writer.cpp
+  src/core/sketch_svg.cpp
 )
 target_include_directories(ril_interpreter PUBLIC include)
 target_link_libraries(ril_interpreter yaml-cpp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 
 # Graphviz rendering of the topological map (PNG/SVG), ROS-free.
-add_library(ril_interpreter_render src/graph_render.cpp)
+add_library(ril_interpreter_render src/render/graph_render.cpp)
 target_include_directories(ril_interpreter_render PUBLIC include PRIVATE ${GVC_INCLUDE_DIRS})
 target_link_libraries(ril_interpreter_render ${GVC_LIBRARIES})
 
 # Sketch pictures (SVG as text, PNG with cairo), ROS-free.
-add_library(ril_interpreter_sketch_render src/sketch_render.cpp)
+add_library(ril_interpreter_sketch_render src/render/sketch_render.cpp)
 target_include_directories(ril_interpreter_sketch_render PUBLIC include PRIVATE ${CAIRO_INCLUDE_DIRS})
 target_link_libraries(ril_interpreter_sketch_render ril_interpreter ${CAIRO_LIBRARIES})
 
 # ROS <-> core translation, shared by the nodes.
-add_library(ril_interpreter_ros src/ros_conversions.cpp)
+add_library(ril_interpreter_ros src/ros/msg_conversion.cpp)
 target_include_directories(ril_interpreter_ros PUBLIC include ${catkin_INCLUDE_DIRS})
 target_link_libraries(ril_interpreter_ros ril_interpreter ${catkin_LIBRARIES})
 add_dependencies(ril_interpreter_ros ${catkin_EXPORTED_TARGETS})

@@ -48,7 +48,7 @@ SIFT_CONTRAST = 0.03
 
 def hue_histogram(bgr, mask=None):
     """Saturated pixels' hue, HUE_BINS bins, circularly smoothed [1 2 1] / 4, sum 1.
-    (landmark_anchoring/src/appearance.cpp computes the same for image regions.)"""
+    (landmark_anchoring/src/core/appearance.cpp computes the same for image regions.)"""
     hsv = cv2.cvtColor(bgr, cv2.COLOR_BGR2HSV)
     m = (hsv[..., 1] >= HUE_SAT_MIN) & (hsv[..., 2] >= HUE_VAL_MIN)
     if mask is not None:

@@ -13,7 +13,7 @@
 #include "route_follower/route_follower.h"
 #include "route_follower/msg_conversion.h"
 #include "ril_interpreter/interpreter.h"
-#include "ril_interpreter/ros_conversions.h"
+#include "ril_interpreter/msg_conversion.h"
 
 namespace route_follower {
 namespace {

@@ -16,7 +16,7 @@
 #include "route_follower/msg_conversion.h"
 #include "landmark_anchoring/msg_conversion.h"
 #include "landmark_anchoring/lexicon_models.h"
-#include "ril_interpreter/ros_conversions.h"
+#include "ril_interpreter/msg_conversion.h"
 #include "ril_interpreter/topological_map.h"
 #include "route_grounding/grounding_harness.h"
 #include "route_grounding/lexicon_names.h"

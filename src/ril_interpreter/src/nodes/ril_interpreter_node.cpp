@@ -6,7 +6,7 @@
 #include <ril_msgs/ParseRoute.h>
 #include <std_msgs/String.h>
 
-#include "ril_interpreter/ros_conversions.h"
+#include "ril_interpreter/msg_conversion.h"
 
 using namespace ril_interpreter;
 

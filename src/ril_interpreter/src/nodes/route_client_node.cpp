@@ -14,7 +14,7 @@
 
 #include "ril_interpreter/format.h"
 #include "ril_interpreter/graph_render.h"
-#include "ril_interpreter/ros_conversions.h"
+#include "ril_interpreter/msg_conversion.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "route_client");

@@ -1,4 +1,4 @@
-#include "ril_interpreter/ros_conversions.h"
+#include "ril_interpreter/msg_conversion.h"
 
 #include <unordered_map>
 
