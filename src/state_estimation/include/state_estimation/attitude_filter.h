@@ -1,0 +1,60 @@
+// The torso's attitude from a raw IMU (ROS-free): a complementary filter after Mahony et al.
+// ("Nonlinear complementary filters on the special orthogonal group", 2008): the gyroscope's
+// rates integrated, pulled towards the gravity the accelerometer feels, with the gyroscope's
+// bias estimated by the integral of that pull. Roll and pitch are observed, yaw only
+// integrated: its drift is the gyroscope's bias left over, which the first seconds of
+// standing still measure (the robot stands when it starts).
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace state_estimation {
+
+struct AttitudeFilterOptions {
+  double kp = 0.3;                // 1/s: how fast the gravity direction corrects roll and pitch
+                                  // (slow: a walk's own accelerations tilt what it feels)
+  double ki = 0.005;              // 1/s^2: how fast that correction learns the gyroscope's bias
+  double gravity = 9.81;          // m/s^2
+  double accept = 0.15;           // the accelerometer is trusted while |f| is within (1 +- accept) g
+  double calibration_time = 1.0;  // s of standing still at the start: the gyroscope's bias is
+                                  // its mean rate, the attitude the mean specific force's tilt
+};
+
+// Throws std::invalid_argument naming the option unless kp, ki, calibration_time >= 0,
+// gravity > 0 and accept in (0, 1).
+void checkOptions(const AttitudeFilterOptions& options);
+
+class AttitudeFilter {
+ public:
+  explicit AttitudeFilter(const AttitudeFilterOptions& options = {});
+
+  // One IMU sample: angular velocity (rad/s) and specific force (m/s^2, gravity included) in
+  // the IMU's frame, `dt` s after the previous one.
+  void update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt);
+
+  bool calibrated() const { return calibrated_; }
+  // The IMU's frame in a frame with z up and x along the IMU's heading when it started.
+  const Eigen::Quaterniond& orientation() const { return orientation_; }
+  const Eigen::Vector3d& gyroBias() const { return bias_; }
+  // The latest rate with the bias taken off (rad/s, IMU frame).
+  const Eigen::Vector3d& angularVelocity() const { return rate_; }
+
+ private:
+  void calibrate(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt);
+  void correct(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt);
+
+  AttitudeFilterOptions options_;
+  bool calibrated_ = false;
+  double calibration_elapsed_ = 0;  // s
+  Eigen::Vector3d gyro_sum_ = Eigen::Vector3d::Zero(), accel_sum_ = Eigen::Vector3d::Zero();
+  int samples_ = 0;
+  Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();
+};
+
+// The rotation that tilts z onto `up` (a unit vector in the body frame seen from the world:
+// the body's roll and pitch), with no yaw.
+Eigen::Quaterniond tiltFromUp(const Eigen::Vector3d& up_in_body);
+
+}  // namespace state_estimation

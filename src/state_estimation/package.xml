@@ -1,0 +1,16 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>state_estimation</name>
+  <version>0.1.0</version>
+  <description>
+    The robot's state from its own sensors (issue 18): the torso's attitude from the raw IMU
+    (a complementary filter with the gyroscope's bias). ROS-free; the leg-kinematic odometry
+    and the node that publishes odom -> base_link come next.
+  </description>
+  <maintainer email="dev@example.org">route-instruction team</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>eigen</depend>
+  <test_depend>gtest</test_depend>
+</package>
