@@ -206,7 +206,7 @@ class ObstacleMapTest(unittest.TestCase):
                 cond.notify_all()
         sub = rospy.Subscriber("/prior_check/obstacle_grid", OccupancyGrid, on_grid)
         node = subprocess.Popen(
-            ["rosrun", "footstep_planner", "obstacle_map_node", "__name:=prior_check", "_prior_map:=" + self.bt,
+            ["rosrun", "obstacle_map", "obstacle_map_node", "__name:=prior_check", "_prior_map:=" + self.bt,
              "_ack_topic:=/prior_check/frame_ack", "__ns:=/prior_check"])
         try:
             with cond:
