@@ -62,6 +62,19 @@ def test_map_renders_as_dot_json_png_and_svg(tmp_path):
     assert [n["kind"] for n in graph["nodes"]].count("decision") == 2
 
 
+def test_map_png_of_relations_within_a_rank_does_not_crash(tmp_path):
+    """The route of gen_16_277 (relations between nodes of one rank, each with its words): drawn
+    with labels on those edges, graphviz's flat-edge code freed memory twice and ril_parse
+    aborted in about one run of four (it lost route_report's topological_map.png twice in a
+    suite). Twelve draws in a row."""
+    route = ROOT / "tests" / "data" / "routes" / "generated" / "gen_16_277.en"
+    for k in range(12):
+        png = tmp_path / ("map%d.png" % k)
+        done = ril_parse("--format", "map-json", "--map-png", png, route)
+        assert done.returncode == 0, "draw %d: exit %d %s" % (k, done.returncode, done.stderr[-200:])
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
 def test_refused_route_exits_1_and_names_the_lines(tmp_path):
     route = tmp_path / "bad.ril"
     route.write_text("$START(LEFT, TownHall)\n$TURN()\n$WALTZ()\n")

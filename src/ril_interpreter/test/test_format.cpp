@@ -55,6 +55,14 @@ TEST(Format, DotHasEveryNodeAndEdge) {
   for (size_t at = dot.find(" -> "); at != std::string::npos; at = dot.find(" -> ", at + 1)) ++arrows;
   EXPECT_EQ(arrows, map.edges.size());
   for (const TopoNode& n : map.nodes) EXPECT_NE(dot.find("\"" + n.id + "\" [label="), std::string::npos);
+  // Relations join nodes of one rank: their words are xlabels, never labels (graphviz's
+  // flat-edge labelling frees memory twice; tests/pytest/test_ril_parse_cli.py draws one).
+  for (size_t at = dot.find("rank=same"); at != std::string::npos; at = dot.find("rank=same", at + 1)) {
+    const size_t line = dot.rfind("\n", dot.rfind("\n", at) - 1) + 1;  // the edge's line, before it
+    const std::string edge = dot.substr(line, dot.find('\n', line) - line);
+    EXPECT_NE(edge.find("xlabel=\""), std::string::npos) << edge;
+    EXPECT_EQ(edge.find(" label=\""), std::string::npos) << edge;
+  }
 }
 
 TEST(Format, DiagnosticTextNamesSourceLineColumnAndExpectation) {

@@ -205,6 +205,7 @@ std::string mapToDot(const TopologicalMap& map) {
       "digraph route {\n"
       "  rankdir=TB;\n"
       "  node [fontname=\"Helvetica\", fontsize=11];\n"
+      "  forcelabels=true;\n"
       "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   for (const TopoNode& n : map.nodes) {
     out += "  \"" + n.id + "\" [label=\"" + dotEscape(n.label) + "\"";
@@ -227,7 +228,10 @@ std::string mapToDot(const TopologicalMap& map) {
       out += "  \"" + from + "\" -> \"" + to + "\" [label=\"" + dotEscape(e.direction) +
              "\", penwidth=2];\n";
     } else {
-      out += "  \"" + from + "\" -> \"" + to + "\" [label=\"" + dotEscape(e.relation + " " + e.direction) +
+      // An xlabel, placed after the layout: a label on an edge within one rank (rank=same) sends
+      // dot through its flat-edge labelling, which frees a block twice (graphviz 2.42:
+      // valgrind, invalid free under gvFreeLayout, after flat_edges' realloc).
+      out += "  \"" + from + "\" -> \"" + to + "\" [xlabel=\"" + dotEscape(e.relation + " " + e.direction) +
              "\", style=dashed, arrowhead=none];\n";
       out += "  { rank=same; \"" + from + "\"; \"" + to + "\"; }\n";
     }
