@@ -72,7 +72,9 @@ TEST(OdeRobot, ServosReachTargetsAndOdeAgreesWithForwardKinematics) {
   }
   const std::vector<double> q = robot.positions();
   for (size_t j = 0; j < q.size(); ++j)
-    if (m.joints()[j].actuated()) EXPECT_NEAR(q[j], target[j], 0.01) << m.joints()[j].name;
+    if (m.joints()[j].actuated()) {
+      EXPECT_NEAR(q[j], target[j], 0.01) << m.joints()[j].name;
+    }
   // Every link where forward kinematics of the measured angles puts it, seen from the root.
   const auto fk = m.forwardKinematics(q);
   const Eigen::Isometry3d root = robot.linkPose(m.root());

@@ -44,7 +44,9 @@ TEST(Humanoid, HasTheIssuesDegreesOfFreedomAndMass) {
   EXPECT_DOUBLE_EQ(knee.effort, 10);
   EXPECT_DOUBLE_EQ(knee.velocity, 6);
   for (const JointModel& j : m.joints())
-    if (j.actuated()) EXPECT_LT(j.lower, j.upper) << j.name;
+    if (j.actuated()) {
+      EXPECT_LT(j.lower, j.upper) << j.name;
+    }
 }
 
 TEST(Humanoid, StandsAboutSixtyCentimetresWithAStereoBaselineOfSeven) {
