@@ -66,11 +66,11 @@ struct Quality {
 
 // Depth along the optical axis of each matched pixel against the geometry, for pixels whose
 // true depth is within [min_depth, max_range].
-void judge(const cv::Mat& disparity, const om::StereoCamera& cam, const la::StereoCamera& lcam,
+void judge(const cv::Mat& disparity, const ril_common::StereoCamera& cam,
            const Eigen::Isometry3d& pose, const la::testing::Judge& j, double min_depth, double max_range, Quality* q) {
   for (int v = 0; v < cam.height; v += 2)
     for (int u = 0; u < cam.width; u += 2) {
-      const la::testing::Hit h = j.cast(pose, lcam, u, v);
+      const la::testing::Hit h = j.cast(pose, cam, u, v);
       const Eigen::Vector3d ray((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
       const double z_true = h.valid() ? h.range / ray.norm() : 1e9;
       const float d = disparity.at<float>(v, u);
@@ -130,15 +130,7 @@ int main(int argc, char** argv) {
   cv::setNumThreads(1);
   const std::vector<Eigen::Isometry3d> views = benchViews();
   la::testing::CityCamera camera(width, height);
-  const la::StereoCamera lcam = camera.stereo();
-  om::StereoCamera cam;
-  cam.width = lcam.width;
-  cam.height = lcam.height;
-  cam.fx = lcam.fx;
-  cam.fy = lcam.fy;
-  cam.cx = lcam.cx;
-  cam.cy = lcam.cy;
-  cam.baseline = lcam.baseline;
+  const ril_common::StereoCamera cam = camera.stereo();
   const la::testing::Judge judge_world;
   const om::StereoPoints sgbm(so);
   cv::Ptr<cv::StereoBM> bm = cv::StereoBM::create(64, 15);
@@ -198,8 +190,8 @@ int main(int argc, char** argv) {
         rate2.push_back(pc.size() / (ms(t4, t5) / 1000));
       }
     }
-    judge(d_sgbm, cam, lcam, pose, judge_world, sgbm.options().min_depth, map_options.max_range, &q_sgbm);
-    judge(d_bm, cam, lcam, pose, judge_world, sgbm.options().min_depth, map_options.max_range, &q_bm);
+    judge(d_sgbm, cam, pose, judge_world, sgbm.options().min_depth, map_options.max_range, &q_sgbm);
+    judge(d_bm, cam, pose, judge_world, sgbm.options().min_depth, map_options.max_range, &q_bm);
   }
   std::printf("\nDepth quality (every 2nd pixel of every 2nd row; bad: error > 0.1 m; spurious: a point nearer than"
               " %.1f m where the nearest surface is beyond %.1f m, per judged pixel)\n",

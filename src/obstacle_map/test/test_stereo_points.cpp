@@ -19,18 +19,6 @@ namespace om = obstacle_map;
 
 namespace {
 
-om::StereoCamera toCamera(const la::StereoCamera& c) {
-  om::StereoCamera out;
-  out.width = c.width;
-  out.height = c.height;
-  out.fx = c.fx;
-  out.fy = c.fy;
-  out.cx = c.cx;
-  out.cy = c.cy;
-  out.baseline = c.baseline;
-  return out;
-}
-
 // Eyes 1.5 m before the barrier's west face, on its centre line, looking east and a little down.
 Eigen::Isometry3d o1View(const ode_humanoid_sim::Obstacle& o1) {
   return la::testing::heading(o1.bounds.min().x() - 1.5, o1.bounds.center().y(), 0.0, 0.15);
@@ -44,7 +32,7 @@ TEST(StereoPointsOnTheCity, DepthOfMatchedPixelsIsTheGeometrysWithinHalfAPixelOf
   la::testing::CityCamera camera;
   const Eigen::Isometry3d pose = o1View(*o1);
   const la::StereoFrame f = camera.shoot(pose);
-  const om::StereoCamera cam = toCamera(f.camera);
+  const ril_common::StereoCamera& cam = f.camera;
   const om::StereoPoints stereo;
   const cv::Mat d = stereo.disparity(f.left, f.right);
   const la::testing::Judge judge;
@@ -76,7 +64,7 @@ TEST(StereoPointsOnTheCity, OneFrameOfTheBarrierGivesItsOccupiedVoxelsAndTheStre
   const om::StereoPoints stereo;
   om::ObstacleMap map;
   const Eigen::Vector3d eye = pose.translation();
-  map.insert(stereo.points(stereo.disparity(f.left, f.right), toCamera(f.camera), pose),
+  map.insert(stereo.points(stereo.disparity(f.left, f.right), f.camera, pose),
              octomap::point3d(eye.x(), eye.y(), eye.z()));
   const double r = map.tree().getResolution();
   // Occupied voxels within the street's width around the barrier (x up to its far side): 95 %
@@ -138,7 +126,7 @@ TEST(GroundMarkingsOnTheCity, KerbLinesAreMarkingsWhereTheWorldHasThem) {
   const la::StereoFrame f = camera.shoot(pose);
   const om::StereoPoints stereo;
   om::GroundMarkings markings;
-  const om::MarkingStats s = markings.insert(f.left, stereo.disparity(f.left, f.right), toCamera(f.camera), pose);
+  const om::MarkingStats s = markings.insert(f.left, stereo.disparity(f.left, f.right), f.camera, pose);
   EXPECT_GT(s.marking_pixels, 200u);
   const ril_common::OccupancyGrid g = markings.grid();
   const double r = g.resolution;

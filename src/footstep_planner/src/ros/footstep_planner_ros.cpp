@@ -21,6 +21,7 @@ using ril_common::gridFromMsg;
 using ril_common::pathToMsg;
 using ril_common::planToMsg;
 using ril_common::poseFromMsg;
+using ril_common::nonNegativeParam;
 using ril_common::positiveParam;
 
 uint8_t statusCode(PlanStatus status) {
@@ -53,27 +54,20 @@ FootstepPlannerOptions readOptions(ros::NodeHandle& pnh) {
   return options;
 }
 
-double nonNegative(ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  const double v = pnh.param(name, fallback);
-  if (!(v >= 0)) throw std::runtime_error("~" + name + " must be >= 0, got " + std::to_string(v));
-  return v;
-}
-
-
 }  // namespace
 
 FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : frame_(pnh.param<std::string>("frame_id", "odom")),
-      goal_tolerance_xy_(nonNegative(pnh, "goal_tolerance_xy", 0.05)),
-      goal_tolerance_yaw_(nonNegative(pnh, "goal_tolerance_yaw", 0.1)),
+      goal_tolerance_xy_(nonNegativeParam(pnh, "goal_tolerance_xy", 0.05)),
+      goal_tolerance_yaw_(nonNegativeParam(pnh, "goal_tolerance_yaw", 0.1)),
       failure_dir_(pnh.param<std::string>("failure_dir", "")),
       execute_approximate_(pnh.param("execute_approximate", false)),
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
       planner_(readOptions(pnh)),
       feet_(planner_.options()),
-      canvas_(nonNegative(pnh, "map_margin", 1.5), positiveParam(pnh, "map_resolution", 0.02),
-              nonNegative(pnh, "foot_clearance", 0.08)),
+      canvas_(nonNegativeParam(pnh, "map_margin", 1.5), positiveParam(pnh, "map_resolution", 0.02),
+              nonNegativeParam(pnh, "foot_clearance", 0.08)),
       tf_listener_(tf_buffer_) {
   // By default two steps (the walking controller's ZMP preview looks ahead over them: changing
   // them under way upsets its balance), more if a plan's time budget may take longer

@@ -18,6 +18,7 @@
 
 namespace ode_humanoid_sim {
 
+using ril_common::nonNegativeParam;
 using ril_common::positiveParam;
 
 namespace {
@@ -62,12 +63,10 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   options.start_y = pnh.param("start_y", 0.0);
   options.start_yaw = pnh.param("start_yaw", 0.0);
   pnh.param<std::vector<std::string>>("lock_step_topics", options.lock_step_consumers, {});
-  real_time_factor_ = pnh.param("real_time_factor", 0.0);
-  if (real_time_factor_ < 0) throw std::runtime_error("~real_time_factor must be >= 0 (0: as fast as possible)");
+  real_time_factor_ = nonNegativeParam(pnh, "real_time_factor", 0.0);  // 0: as fast as possible
   state_period_ns_ = std::llround(1e9 / positiveParam(pnh, "state_rate", 100.0));
   paused_ = pnh.param("paused", false);
-  startup_settle_ = pnh.param("startup_settle", startup_settle_);
-  if (!(startup_settle_ >= 0)) throw std::runtime_error("~startup_settle must be >= 0");
+  startup_settle_ = nonNegativeParam(pnh, "startup_settle", startup_settle_);
   consumers_ready_ = options.lock_step_consumers.empty() || startup_settle_ == 0;
 
   for (int side = 0; side < 2; ++side) {

@@ -1,5 +1,6 @@
-// Reading a node's private parameters that must be positive (rates, timeouts, counts): the one
-// check every node shares, for the parameters that belong to the node rather than to a core's
+// Reading a node's private parameters that must be positive or at least 0 (rates, timeouts,
+// counts, margins): the one
+// checks every node shares, for the parameters that belong to the node rather than to a core's
 // options (those the core checks itself).
 #pragma once
 
@@ -15,6 +16,14 @@ template <typename T>
 T positiveParam(const ros::NodeHandle& pnh, const std::string& name, T fallback) {
   const T value = pnh.param(name, fallback);
   if (!(value > 0)) throw std::runtime_error("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
+  return value;
+}
+
+// ~name, or `fallback` when unset; std::runtime_error "~name must be >= 0 (got v)" otherwise.
+template <typename T>
+T nonNegativeParam(const ros::NodeHandle& pnh, const std::string& name, T fallback) {
+  const T value = pnh.param(name, fallback);
+  if (!(value >= 0)) throw std::runtime_error("~" + name + " must be >= 0 (got " + std::to_string(value) + ")");
   return value;
 }
 
