@@ -1,4 +1,4 @@
-// The simulation loop: time, camera schedule, lock-step, determinism, sensors, odometry.
+// The simulation loop: time, camera schedule, lock-step, determinism, odometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,65 +101,6 @@ TEST(Simulator, PlacesTheRobotStandingWhereAsked) {
   EXPECT_GT(sim.soleForce(0), 15.0);
   EXPECT_GT(sim.soleForce(1), 15.0);
   EXPECT_LT(sim.baseInOdom().translation().head<2>().norm(), 0.005);
-}
-
-// The whole-body centre of mass of the robot as it is (ground truth), on the ground.
-Eigen::Vector2d trueCom(const Simulator& sim) {
-  const RobotModel& m = sim.model();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (size_t l = 0; l < m.links().size(); ++l)
-    sum += m.links()[l].mass * (sim.linkInWorld(static_cast<int>(l)) * m.links()[l].com);
-  return (sum / m.totalMass()).head<2>();
-}
-
-// Both feet's centre of pressure in the world, from their sensors.
-Eigen::Vector2d sensedCop(const Simulator& sim) {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double weight = 0;
-  for (int side = 0; side < 2; ++side) {
-    const FootWrench w = sim.footWrench(side);
-    const Eigen::Isometry3d sole = sim.linkInWorld(sim.model().linkIndex(side == 0 ? "l_sole" : "r_sole"));
-    sum += w.force.z() * (sole * Eigen::Vector3d(w.cop.x(), w.cop.y(), 0)).head<2>();
-    weight += w.force.z();
-  }
-  return sum / weight;
-}
-
-// The feet's force-torque sensors (from the ankle joints' constraint wrench) against the
-// ground's contact forces on the feet and the robot's weight; standing still, their centre of
-// pressure is under the centre of mass, upright and leaning.
-TEST(Simulator, FootSensorsWeighTheRobotAndFindItsCentreOfMass) {
-  Simulator sim(humanoid(), {}, {});
-  for (int i = 0; i < 500; ++i) sim.step();
-  const double weight = humanoid().totalMass() * 9.81;
-  double sum = 0;
-  for (int side = 0; side < 2; ++side) {
-    const FootWrench w = sim.footWrench(side);
-    EXPECT_NEAR(w.force.z(), sim.soleForce(side), 0.05 * sim.soleForce(side)) << "side " << side;
-    sum += w.force.z();
-    // Inside the foot outline of config/step_limits.yaml: 0.16 m x 0.09 m, centred 0.02 m ahead.
-    EXPECT_GT(w.cop.x(), 0.02 - 0.08);
-    EXPECT_LT(w.cop.x(), 0.02 + 0.08);
-    EXPECT_LT(std::abs(w.cop.y()), 0.045);
-  }
-  EXPECT_NEAR(sum, weight, 0.03 * weight);
-  // The constraint forces jitter from step to step by a few mm of CoP: their mean over 0.2 s.
-  const auto meanCop = [&] {
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    for (int i = 0; i < 200; ++i) {
-      sim.step();
-      mean += sensedCop(sim) / 200;
-    }
-    return mean;
-  };
-  const Eigen::Vector2d upright = trueCom(sim);
-  EXPECT_LT((meanCop() - trueCom(sim)).norm(), 0.003);
-  std::vector<double> q(humanoid().joints().size(), 0.0);
-  for (const char* j : {"l_ankle_pitch", "r_ankle_pitch"}) q[humanoid().jointIndex(j)] = 0.05;
-  sim.setTargets(q);
-  for (int i = 0; i < 1500; ++i) sim.step();
-  ASSERT_GT((trueCom(sim) - upright).norm(), 0.005);  // it leans (backwards)
-  EXPECT_LT((meanCop() - trueCom(sim)).norm(), 0.003);
 }
 
 TEST(Simulator, StaticBoxesStopTheRobot) {

@@ -12,7 +12,6 @@
 #include "ode_humanoid_sim/odometry.h"
 #include "ode_humanoid_sim/physics.h"
 #include "ode_humanoid_sim/robot_model.h"
-#include "ode_humanoid_sim/walking_sensors.h"
 #include "ode_humanoid_sim/world_model.h"
 
 namespace ode_humanoid_sim {
@@ -72,14 +71,6 @@ class Simulator {
   Eigen::Isometry3d linkInWorld(int link) const { return robot_->linkPose(link); }
   const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : odometry_->baseInOdom(); }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N
-  // The left (0) / right (1) foot's force-torque sensor, as a 6-axis sensor in the ankle sees
-  // the ground's wrench on the foot.
-  FootWrench footWrench(int side) const;
-  // The base's true pose in odom as it stood when odometry started: what exact_odometry
-  // publishes, and (until the state estimator takes its place) the walking controller's base.
-  Eigen::Isometry3d baseTruthInOdom() const { return world_to_odom_ * robot_->linkPose(model_.root()); }
-  // What the walking controller senses now.
-  WalkingSensors walkingSensors() const;
   // The IMU's latest sample (none before the first sample period: imuSamples() == 0), taken at
   // imuStampNs(); imuSamples() counts them since the start.
   bool hasImu() const { return imu_ != nullptr; }
@@ -105,8 +96,7 @@ class Simulator {
   int64_t frame_ns_;
   int64_t step_count_ = 0;
   int64_t next_frame_ns_ = 0;
-  int foot_link_[2];   // the soles
-  int ankle_joint_[2];  // the actuated joint above each sole (model index)
+  int foot_link_[2];
   LockStep lock_step_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<OdeRobot> robot_;

@@ -232,7 +232,7 @@ bool SimRos::advance() {
   }
   if (sim_->lockStep().holding()) return false;
   std::vector<double> targets = sim_->robot().targets();
-  if (walking_) walking_->update(sim_->walkingSensors(), &targets);
+  if (walking_) walking_->update(*sim_, &targets);
   for (size_t j = 0; j < targets.size(); ++j)
     if (targeted_[j] && !leg_joint_[j]) targets[j] = targets_[j];  // head and arms: joint_targets
   sim_->setTargets(targets);

@@ -5,22 +5,6 @@
 
 namespace ode_humanoid_sim {
 
-namespace {
-
-// The actuated joint nearest above `link` (through fixed joints), -1 if none.
-int actuatedJointAbove(const RobotModel& model, int link) {
-  for (int l = link; l >= 0;) {
-    const auto& joints = model.joints();
-    const auto j = std::find_if(joints.begin(), joints.end(), [&](const JointModel& m) { return m.child == l; });
-    if (j == joints.end()) return -1;
-    if (j->actuated()) return static_cast<int>(j - joints.begin());
-    l = j->parent;
-  }
-  return -1;
-}
-
-}  // namespace
-
 LockStep::LockStep(std::vector<std::string> consumers)
     : consumers_(std::move(consumers)), acknowledged_(consumers_.size(), -1) {}
 
@@ -59,11 +43,6 @@ Simulator::Simulator(RobotModel model, std::vector<WorldBox> statics, SimulatorO
   foot_link_[1] = model_.linkIndex("r_sole");
   if (foot_link_[0] < 0 || foot_link_[1] < 0)
     throw ModelError(model_.name(), "the robot needs the REP-120 frames l_sole and r_sole");
-  for (int side = 0; side < 2; ++side) {
-    ankle_joint_[side] = actuatedJointAbove(model_, foot_link_[side]);
-    if (ankle_joint_[side] < 0)
-      throw ModelError(model_.name(), "no actuated joint above " + model_.links()[foot_link_[side]].name);
-  }
   build(options_.start_x, options_.start_y, options_.start_yaw);
 }
 
@@ -106,7 +85,7 @@ bool Simulator::step() {
   world_->step();
   ++step_count_;
   odometry_->update(robot_->positions(), soleForce(0), soleForce(1));
-  if (options_.exact_odometry) exact_base_ = baseTruthInOdom();
+  if (options_.exact_odometry) exact_base_ = world_to_odom_ * robot_->linkPose(model_.root());
   if (imu_ && timeNs() - imu_stamp_ns_ >= imu_ns_) sampleImu();
   return true;
 }
@@ -118,38 +97,6 @@ void Simulator::frameTaken() {
 
 double Simulator::soleForce(int side) const {
   return world_->contactForce(robot_->bodyOf(foot_link_[side])).z();
-}
-
-FootWrench Simulator::footWrench(int side) const {
-  // The foot body in static balance between the ground, gravity and the ankle joint (whose
-  // constraint wrench ODE reports); the centre of pressure is where the ground's wrench has no
-  // moment about the horizontal axes on the sole's plane.
-  const int sole_link = foot_link_[side];
-  Eigen::Vector3d joint_force, joint_torque;
-  robot_->jointWrenchOnChild(ankle_joint_[side], &joint_force, &joint_torque);
-  dMass mass;
-  dBodyGetMass(robot_->bodyOf(sole_link), &mass);
-  const Eigen::Vector3d force = -joint_force - mass.mass * options_.physics.gravity;  // ground on foot
-  const Eigen::Vector3d torque = -joint_torque;                                      // about the foot's COM
-  const Eigen::Isometry3d sole = robot_->linkPose(sole_link);
-  FootWrench w;
-  w.force = sole.linear().transpose() * force;
-  if (std::abs(force.z()) < 1e-9) return w;
-  const Eigen::Vector3d c = robot_->bodyCom(sole_link);
-  const double h = c.z() - sole.translation().z();
-  const Eigen::Vector3d p(c.x() - (torque.y() + h * force.x()) / force.z(),
-                          c.y() - (h * force.y() - torque.x()) / force.z(), sole.translation().z());
-  w.cop = (sole.inverse() * p).head<2>();
-  return w;
-}
-
-WalkingSensors Simulator::walkingSensors() const {
-  WalkingSensors s;
-  s.t = timeNs() * 1e-9;
-  s.q = robot_->positions();
-  s.base_in_odom = baseTruthInOdom();
-  for (int side = 0; side < 2; ++side) s.foot[side] = footWrench(side);
-  return s;
 }
 
 void Simulator::place(double x, double y, double yaw) { build(x, y, yaw); }
