@@ -16,11 +16,12 @@ TRACE_LINES = 2  # of the end of its traceback
 TRACEBACK = re.compile(r'^(Traceback |\s+File ")')
 
 
-def failure_text(case):
-    """What a failed case said: its message (the attribute, or, as rosunit writes it, the
-    text before the traceback), shortened, and the traceback's last lines."""
+def failure_text(failures):
+    """What a failed case said (its failure and error elements): each one's message (the
+    attribute, or, as rosunit writes it, the text before the traceback), shortened, and the
+    traceback's last lines."""
     lines = []
-    for element in case.findall("failure") + case.findall("error"):
+    for element in failures:
         text = [line for line in (element.text or "").splitlines() if line.strip()]
         start = next((i for i, line in enumerate(text) if TRACEBACK.match(line)), len(text))
         message = [line for line in (element.get("message") or "").splitlines() if line.strip()]
@@ -40,9 +41,8 @@ def cases(path):
         return
     for case in root.iter("testcase"):
         if case.find("skipped") is None:
-            said = failure_text(case)
-            failed = case.find("failure") is not None or case.find("error") is not None
-            yield f"{case.get('classname', '')}.{case.get('name', '')}", not failed, said
+            failures = case.findall("failure") + case.findall("error")
+            yield f"{case.get('classname', '')}.{case.get('name', '')}", not failures, failure_text(failures)
 
 
 def main():

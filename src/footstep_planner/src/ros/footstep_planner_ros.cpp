@@ -42,11 +42,8 @@ FootstepPlannerOptions readOptions(ros::NodeHandle& pnh) {
   FootstepPlannerOptions options =
       loadFootstepPlannerOptions(pnh.param<std::string>("footsteps", share + "/config/footsteps_humanoid.yaml"));
   // A bound by expansions instead of time gives the same plan on any machine (lock-step).
-  options.max_expansions = pnh.param("max_expansions", static_cast<int>(options.max_expansions));
-  if (options.max_expansions < 0) throw std::runtime_error("~max_expansions must be >= 0");
-  const double budget = pnh.param("time_budget", options.allocated_time);
-  if (!(budget >= 0))
-    throw std::runtime_error("~time_budget must be >= 0 (0: no wall-clock limit), got " + std::to_string(budget));
+  options.max_expansions = nonNegativeParam(pnh, "max_expansions", static_cast<int>(options.max_expansions));
+  const double budget = nonNegativeParam(pnh, "time_budget", options.allocated_time);  // 0: no wall-clock limit
   if (budget == 0 && options.max_expansions == 0)
     throw std::runtime_error("~time_budget 0 (no wall-clock limit) needs ~max_expansions > 0 to bound the search");
   // No wall-clock limit: the stand-ins' nested plans and the expansion retry have none either.
@@ -80,8 +77,7 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   else if (!lock_step_ && !pnh.hasParam("replan_lead"))
     throw std::runtime_error("~time_budget 0 (no wall-clock limit) outside lock-step needs ~replan_lead: the steps "
                              "the robot may walk on while a plan is made");
-  replan_lead_ = pnh.param("replan_lead", lead);
-  if (replan_lead_ < 0) throw std::runtime_error("~replan_lead must be >= 0");
+  replan_lead_ = nonNegativeParam(pnh, "replan_lead", lead);
   plan_pub_ = pnh.advertise<ril_msgs::FootstepPlan>("plan", 1, true);
   path_pub_ = pnh.advertise<nav_msgs::Path>("body_path", 1, true);
   status_pub_ = pnh.advertise<Status>("status", 10, true);
