@@ -22,7 +22,8 @@ if(TARGET ode_humanoid_sim_render)
 endif()
 
 # ---- ROS-free core: stereo points, the OctoMap and its projection to a grid, ground markings ----
-add_library(obstacle_map src/core/stereo_points.cpp src/core/obstacle_map.cpp src/core/ground_markings.cpp)
+add_library(obstacle_map src/core/stereo_points.cpp src/core/obstacle_map.cpp src/core/ground_markings.cpp
+            src/core/viewpoint_gate.cpp)
 target_include_directories(obstacle_map PUBLIC include ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS}
   ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(obstacle_map PUBLIC ril_common ril_common_maps ${OCTOMAP_LIBRARIES} opencv_core
@@ -53,7 +54,7 @@ if(TARGET ode_humanoid_sim_render)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(obstacle_map_test test/test_obstacle_map.cpp)
+  catkin_add_gtest(obstacle_map_test test/test_obstacle_map.cpp test/test_viewpoint_gate.cpp)
   target_link_libraries(obstacle_map_test obstacle_map gtest_main)
   # Stereo points on the simulator's rendering of the city, against its geometry (the
   # renderer and the ray-casting judge of landmark_anchoring's test views).

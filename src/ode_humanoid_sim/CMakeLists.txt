@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 set(ROS_COMPONENTS roscpp roslib image_transport tf2_ros tf2_eigen sensor_msgs geometry_msgs
-  nav_msgs rosgraph_msgs std_srvs ril_msgs ril_common)
+  nav_msgs rosgraph_msgs std_srvs ril_msgs ril_common state_estimation)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
@@ -21,17 +21,16 @@ catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_
   ode_humanoid_sim_render
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
-# ROS-free core: robot model, physics, odometry, the simulation loop.
+# ROS-free core: robot model, physics, sensors, the simulation loop (its odometry: state_estimation).
 add_library(ode_humanoid_sim
   src/sim/robot_model.cpp
   src/sim/physics.cpp
-  src/sim/odometry.cpp
   src/sim/imu.cpp
   src/sim/simulator.cpp
 )
 target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
   ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ode_humanoid_sim PUBLIC ril_common ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} assimp::assimp)
+target_link_libraries(ode_humanoid_sim PUBLIC ril_common state_estimation ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} assimp::assimp)
 target_compile_options(ode_humanoid_sim PUBLIC ${ODE_CFLAGS_OTHER})
 
 install(TARGETS ode_humanoid_sim
@@ -166,6 +165,14 @@ add_executable(walk_robustness_bench bench/walk_robustness_bench.cpp)
 target_include_directories(walk_robustness_bench PRIVATE test)
 target_link_libraries(walk_robustness_bench ode_humanoid_sim ode_humanoid_sim_walking)
 target_compile_definitions(walk_robustness_bench PRIVATE
+  HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
+  STEP_LIMITS="${CMAKE_CURRENT_SOURCE_DIR}/config/step_limits.yaml")
+
+# Odometry drift (not a test; issue 18): devel/lib/ode_humanoid_sim/odometry_bench
+add_executable(odometry_bench bench/odometry_bench.cpp)
+target_include_directories(odometry_bench PRIVATE test)
+target_link_libraries(odometry_bench ode_humanoid_sim ode_humanoid_sim_walking)
+target_compile_definitions(odometry_bench PRIVATE
   HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
   STEP_LIMITS="${CMAKE_CURRENT_SOURCE_DIR}/config/step_limits.yaml")
 

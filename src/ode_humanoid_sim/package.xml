@@ -27,6 +27,7 @@
   <depend>std_srvs</depend>
   <depend>ril_msgs</depend>
   <depend>ril_common</depend>
+  <depend>state_estimation</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>gtest</test_depend>
 </package>

@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
     WalkingController walking(robot, limits);
     std::vector<double> q = sim.robot().targets();
     for (int i = 0; i < 1500; ++i) {  // stand up to walking height
-      walking.update(sim, &q);
+      walking.update(sim.walkingSensors(), &q);
       sim.setTargets(q);
       sim.step();
     }
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
         for (int side = 0; side < 2; ++side) renderer.render(sim.linkInWorld(eye[side]), camera, image.data());
         sim.frameTaken();
       }
-      walking.update(sim, &q);
+      walking.update(sim.walkingSensors(), &q);
       sim.setTargets(q);
       sim.step();
     } while (walking.state() == WalkingState::kWalking || walking.state() == WalkingState::kStopping);

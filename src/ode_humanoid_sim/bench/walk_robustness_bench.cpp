@@ -70,7 +70,7 @@ WalkResult walk(const RobotModel& robot, const ril_common::StepLimits& limits, c
   const auto run = [&](double seconds, bool until_standing) {
     const int64_t end = sim.timeNs() + static_cast<int64_t>(seconds * 1e9);
     while (sim.timeNs() < end && ctl.state() != WalkingState::kFallen) {
-      ctl.update(sim, &q);
+      ctl.update(sim.walkingSensors(), &q);
       sim.setTargets(q);
       sim.step();
       if (until_standing && ctl.state() == WalkingState::kStanding) return;

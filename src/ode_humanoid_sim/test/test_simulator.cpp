@@ -1,4 +1,4 @@
-// The simulation loop: time, camera schedule, lock-step, determinism, odometry.
+// The simulation loop: time, camera schedule, lock-step, determinism, sensors, odometry.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,7 +57,7 @@ TEST(Simulator, LockStepStopsTimeUntilTheFrameIsAcknowledged) {
 
 std::vector<double> runScripted(unsigned seed) {
   SimulatorOptions options;
-  options.odometry.seed = seed;
+  options.imu_seed = seed;
   Simulator sim(humanoid(), {}, options);
   std::vector<double> q(humanoid().joints().size(), 0.0);
   for (int i = 0; i < 1500; ++i) {
@@ -103,6 +103,65 @@ TEST(Simulator, PlacesTheRobotStandingWhereAsked) {
   EXPECT_LT(sim.baseInOdom().translation().head<2>().norm(), 0.005);
 }
 
+// The whole-body centre of mass of the robot as it is (ground truth), on the ground.
+Eigen::Vector2d trueCom(const Simulator& sim) {
+  const RobotModel& m = sim.model();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (size_t l = 0; l < m.links().size(); ++l)
+    sum += m.links()[l].mass * (sim.linkInWorld(static_cast<int>(l)) * m.links()[l].com);
+  return (sum / m.totalMass()).head<2>();
+}
+
+// Both feet's centre of pressure in the world, from their sensors.
+Eigen::Vector2d sensedCop(const Simulator& sim) {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0;
+  for (int side = 0; side < 2; ++side) {
+    const FootWrench w = sim.footWrench(side);
+    const Eigen::Isometry3d sole = sim.linkInWorld(sim.model().linkIndex(side == 0 ? "l_sole" : "r_sole"));
+    sum += w.force.z() * (sole * Eigen::Vector3d(w.cop.x(), w.cop.y(), 0)).head<2>();
+    weight += w.force.z();
+  }
+  return sum / weight;
+}
+
+// The feet's force-torque sensors (from the ankle joints' constraint wrench) against the
+// ground's contact forces on the feet and the robot's weight; standing still, their centre of
+// pressure is under the centre of mass, upright and leaning.
+TEST(Simulator, FootSensorsWeighTheRobotAndFindItsCentreOfMass) {
+  Simulator sim(humanoid(), {}, {});
+  for (int i = 0; i < 500; ++i) sim.step();
+  const double weight = humanoid().totalMass() * 9.81;
+  double sum = 0;
+  for (int side = 0; side < 2; ++side) {
+    const FootWrench w = sim.footWrench(side);
+    EXPECT_NEAR(w.force.z(), sim.soleForce(side), 0.05 * sim.soleForce(side)) << "side " << side;
+    sum += w.force.z();
+    // Inside the foot outline of config/step_limits.yaml: 0.16 m x 0.09 m, centred 0.02 m ahead.
+    EXPECT_GT(w.cop.x(), 0.02 - 0.08);
+    EXPECT_LT(w.cop.x(), 0.02 + 0.08);
+    EXPECT_LT(std::abs(w.cop.y()), 0.045);
+  }
+  EXPECT_NEAR(sum, weight, 0.03 * weight);
+  // The constraint forces jitter from step to step by a few mm of CoP: their mean over 0.2 s.
+  const auto meanCop = [&] {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (int i = 0; i < 200; ++i) {
+      sim.step();
+      mean += sensedCop(sim) / 200;
+    }
+    return mean;
+  };
+  const Eigen::Vector2d upright = trueCom(sim);
+  EXPECT_LT((meanCop() - trueCom(sim)).norm(), 0.003);
+  std::vector<double> q(humanoid().joints().size(), 0.0);
+  for (const char* j : {"l_ankle_pitch", "r_ankle_pitch"}) q[humanoid().jointIndex(j)] = 0.05;
+  sim.setTargets(q);
+  for (int i = 0; i < 1500; ++i) sim.step();
+  ASSERT_GT((trueCom(sim) - upright).norm(), 0.005);  // it leans (backwards)
+  EXPECT_LT((meanCop() - trueCom(sim)).norm(), 0.003);
+}
+
 TEST(Simulator, StaticBoxesStopTheRobot) {
   // A wall right in front of the robot's chest: leaning forward, it rests against it.
   WorldBox wall;
@@ -119,43 +178,38 @@ TEST(Simulator, StaticBoxesStopTheRobot) {
   EXPECT_LT(front, 0.12 - 0.025 + 0.005);  // nothing went through the wall's face
 }
 
-TEST(KinematicOdometry, FollowsTheStanceSoleAndDriftsBySeed) {
-  const RobotModel& m = humanoid();
-  std::vector<double> q(m.joints().size(), 0.0);
-  OdometryOptions exact;
-  exact.step_scale_sigma = exact.step_yaw_sigma = 0.0;
-  KinematicOdometry odom(m, q, exact);
-  const double base_height = odom.baseInOdom().translation().z();
-  EXPECT_NEAR(base_height, 0.249, 1e-9);
-  // Both feet flat, the robot leans forward stiffly by 0.2 rad at the ankles: the base,
-  // 0.203 m above the ankle axes, moves forward by 0.203 sin(0.2).
-  q[m.jointIndex("l_ankle_pitch")] = q[m.jointIndex("r_ankle_pitch")] = -0.2;
-  odom.update(q, 40.0, 0.0);
-  EXPECT_NEAR(odom.baseInOdom().translation().x(), 0.203 * std::sin(0.2), 1e-9);
-  EXPECT_NEAR(odom.baseInOdom().translation().z(), 0.046 + 0.203 * std::cos(0.2), 1e-9);
-  EXPECT_EQ(odom.stanceChanges(), 0);
-  // Both feet loaded: the stance stays. Then the left foot lifts: the stance changes to the
-  // right one, and the base stays where it is.
-  odom.update(q, 20.0, 25.0);
-  EXPECT_EQ(odom.stanceChanges(), 0);
-  const Eigen::Vector3d before = odom.baseInOdom().translation();
-  odom.update(q, 2.0, 40.0);
-  EXPECT_EQ(odom.stanceSide(), 1);
-  EXPECT_EQ(odom.stanceChanges(), 1);
-  EXPECT_LT((odom.baseInOdom().translation() - before).norm(), 1e-9);
-
-  const auto walk = [&](unsigned seed) {
-    OdometryOptions noisy;
-    noisy.seed = seed;
-    KinematicOdometry o(m, std::vector<double>(m.joints().size(), 0.0), noisy);
-    std::vector<double> p(m.joints().size(), 0.0);
-    for (int k = 0; k < 20; ++k) {  // alternate stance twenty times
-      o.update(p, k % 2 ? 40.0 : 0.0, k % 2 ? 0.0 : 40.0);
-    }
-    return o.baseInOdom();
+// The robot's odometry, from its encoders, foot force sensors and IMU only, against the ground
+// truth seen from where it started: standing (the IMU's attitude filter calibrating), then
+// squatting, swaying the arms and leaning forward at the ankles.
+TEST(Simulator, OdometryFromTheRobotsSensorsFollowsASquatAndALean) {
+  Simulator sim(humanoid(), {}, {});
+  const auto error = [&] {
+    const Eigen::Isometry3d truth = sim.baseTruthInOdom(), odom = sim.baseInOdom();
+    return std::make_pair((odom.translation() - truth.translation()).norm(),
+                          Eigen::AngleAxisd(odom.linear().transpose() * truth.linear()).angle());
   };
-  EXPECT_TRUE(walk(3).isApprox(walk(3), 0.0));
-  EXPECT_FALSE(walk(3).isApprox(walk(4), 1e-9));
+  for (int i = 0; i < 1500; ++i) sim.step();
+  EXPECT_LT(error().first, 0.002);
+  EXPECT_LT(error().second, 0.005);
+  const double standing_height = sim.baseInOdom().translation().z();
+  std::vector<double> q(humanoid().joints().size(), 0.0);
+  for (int i = 0; i < 1500; ++i) {
+    const double s = 0.5 * (1 - std::cos(i * M_PI / 1500));  // 0 -> 1
+    q[humanoid().jointIndex("l_shoulder_pitch")] = -s;
+    q[humanoid().jointIndex("r_shoulder_pitch")] = s;
+    for (const char* side : {"l_", "r_"}) {
+      q[humanoid().jointIndex(std::string(side) + "hip_pitch")] = -0.3 * s;
+      q[humanoid().jointIndex(std::string(side) + "knee")] = 0.6 * s;
+      q[humanoid().jointIndex(std::string(side) + "ankle_pitch")] = -0.25 * s;  // knees forward, torso leaning
+    }
+    sim.setTargets(q);
+    sim.step();
+  }
+  for (int i = 0; i < 500; ++i) sim.step();
+  ASSERT_LT(sim.baseInOdom().translation().z(), standing_height - 0.005);  // it did squat
+  EXPECT_LT(error().first, 0.003);
+  EXPECT_LT(error().second, 0.01);
+  EXPECT_EQ(sim.odometry().stanceChanges(), 0);  // both feet on the ground throughout
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "ril_common/footsteps.h"
+#include "ode_humanoid_sim/simulator.h"
 #include "ode_humanoid_sim/walking_controller.h"
 #include "step_paths.h"
 #include "test_util.h"
@@ -55,7 +56,7 @@ class Walking : public ::testing::Test {
     const int64_t end = sim.timeNs() + static_cast<int64_t>(seconds * 1e9);
     const int sole[2] = {humanoid().linkIndex("l_sole"), humanoid().linkIndex("r_sole")};
     while (sim.timeNs() < end) {
-      ctl.update(sim, &q);
+      ctl.update(sim.walkingSensors(), &q);
       sim.setTargets(q);
       sim.step();
       max_tilt = std::max(max_tilt, std::acos(std::clamp(sim.linkInWorld(humanoid().root()).linear()(2, 2), -1.0, 1.0)));
@@ -198,7 +199,7 @@ TEST_F(Walking, WalksTenMetresStraight) {
   expectAccurate("10 m straight");
   // The simulator's kinematic odometry (seeded drift: 1 % of each step's length, 0.002 rad of
   // its heading, 1 sigma) stays within 3 % of the distance walked.
-  std::printf("[ figures  ] 10 m: kinematic odometry %.3f m from ground truth\n", odom_error);
+  std::printf("[ figures  ] 10 m: the robot's odometry %.3f m from ground truth\n", odom_error);
   EXPECT_LT(odom_error, 0.3);
 }
 
@@ -470,6 +471,36 @@ TEST(WalkingOptionsCheck, RefusesBadOptionsNamingThem) {
   EXPECT_THROW(WalkingController(humanoid(), stepLimits(), o), std::invalid_argument);
 }
 
+// The controller knows only what it is given: the feet where the base estimate and the
+// encoders put them (not where the robot is), and a fall from the estimate's tilt.
+TEST(WalkingSensing, FeetComeFromTheBaseEstimateThroughTheLegs) {
+  WalkingController ctl(humanoid(), stepLimits());
+  WalkingSensors s;
+  s.q.assign(humanoid().joints().size(), 0.0);
+  const auto poses = humanoid().forwardKinematics(s.q);
+  const int sole[2] = {humanoid().linkIndex("l_sole"), humanoid().linkIndex("r_sole")};
+  s.base_in_odom = Eigen::Translation3d(1.0, 2.0, -poses[sole[0]].translation().z()) *
+                   Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  for (FootWrench& w : s.foot) w.force.z() = 0.5 * humanoid().totalMass() * 9.81;
+  std::vector<double> q;
+  ctl.update(s, &q);
+  ASSERT_EQ(q.size(), humanoid().joints().size());
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Isometry3d want = s.base_in_odom * poses[sole[side]];
+    const ril_common::Pose2 got = ctl.footReference(side == 0 ? ril_common::Foot::kLeft : ril_common::Foot::kRight);
+    EXPECT_NEAR(got.x, want.translation().x(), 1e-9);
+    EXPECT_NEAR(got.y, want.translation().y(), 1e-9);
+    EXPECT_NEAR(got.yaw, 0.3, 1e-9);
+  }
+  EXPECT_EQ(ctl.state(), WalkingState::kStanding);
+  // Tilted by more than max_tilt in the estimate: fallen, whatever the rest says.
+  s.t = 0.001;
+  s.base_in_odom.rotate(Eigen::AngleAxisd(ctl.options().max_tilt + 0.05, Eigen::Vector3d::UnitX()));
+  ctl.update(s, &q);
+  EXPECT_EQ(ctl.state(), WalkingState::kFallen);
+  EXPECT_NE(ctl.fallReason().find("tilt"), std::string::npos) << ctl.fallReason();
+}
+
 // The same inputs give the same walk, to the bit (the simulator is seeded, the controller has
 // no randomness).
 TEST(WalkingDeterminism, SameInputsGiveBitIdenticalWalks) {
@@ -482,7 +513,7 @@ TEST(WalkingDeterminism, SameInputsGiveBitIdenticalWalks) {
         const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
         ctl.setPlan({{{ril_common::Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5}, {ril_common::Foot::kRight, compose(r, {0.05, 0, 0}), 0.5}}});
       }
-      ctl.update(sim, &q);
+      ctl.update(sim.walkingSensors(), &q);
       sim.setTargets(q);
       sim.step();
     }

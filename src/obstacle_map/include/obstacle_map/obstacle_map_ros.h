@@ -22,6 +22,7 @@
 #include "obstacle_map/ground_markings.h"
 #include "obstacle_map/obstacle_map.h"
 #include "obstacle_map/stereo_points.h"
+#include "obstacle_map/viewpoint_gate.h"
 #include "ril_common/ros/lock_step_consumer.h"
 
 namespace obstacle_map {
@@ -57,6 +58,7 @@ class ObstacleMapRos {
   std::unique_ptr<StereoPoints> stereo_;
   std::unique_ptr<ObstacleMap> map_;
   std::unique_ptr<GroundMarkings> markings_;
+  std::unique_ptr<ViewpointGate> viewpoints_;  // which frames the OctoMap takes
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -57,6 +57,10 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   read("marking_min_hits", &go.min_hits);
   read("marking_min_share", &go.min_share);
   markings_ = std::make_unique<GroundMarkings>(go);  // validates
+  ViewpointOptions vo;
+  read("viewpoint_min_distance", &vo.min_distance);
+  read("viewpoint_min_angle", &vo.min_angle);
+  viewpoints_ = std::make_unique<ViewpointGate>(vo);  // validates
 
   const int queue = pnh.param("queue_size", 10);
   left_sub_.subscribe(nh, "stereo/left/image_raw", queue);
@@ -106,7 +110,10 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
     if (cameraPose(left->header.frame_id, stamp, &pose)) {
       const cv::Mat disparity = stereo_->disparity(l, r);
       const Eigen::Vector3d o = pose.translation();
-      const InsertStats s = map_->insert(stereo_->points(disparity, cam, pose), octomap::point3d(o.x(), o.y(), o.z()));
+      // The OctoMap takes new views only (viewpoint_gate.h); the markings every frame.
+      const InsertStats s = viewpoints_->accept(pose)
+                                ? map_->insert(stereo_->points(disparity, cam, pose), octomap::point3d(o.x(), o.y(), o.z()))
+                                : InsertStats{};
       // Markings need colour: a mono8 pair gives none.
       const MarkingStats m = l.channels() == 3 ? markings_->insert(l, disparity, cam, pose) : MarkingStats{};
       ROS_DEBUG("obstacle_map: %zu obstacle and %zu ground points, %zu of %zu ground pixels markings at %.3f s",

@@ -16,7 +16,10 @@ namespace ode_humanoid_sim {
 
 struct PhysicsOptions {
   double step = 0.001;          // s, fixed physics step
-  int solver_iterations = 50;   // ODE quick-step iterations
+  // ODE quick-step iterations: with 50 the legs' joints came apart by 5-11 mm under a walk's
+  // loads, so the soles through the joints' forward kinematics (what the walking controller
+  // and odometry measure) were that far from the bodies; with 100, about 3 mm.
+  int solver_iterations = 100;
   double erp = 0.2;             // joint error reduction
   double cfm = 1e-6;            // joint constraint force mixing
   double friction = 1.0;        // Coulomb coefficient, robot against anything
@@ -103,6 +106,9 @@ class OdeRobot {
   std::vector<double> positions() const;
   std::vector<double> velocities() const;  // by model joint index
   std::vector<double> efforts() const;     // last servo torque/force by model joint index
+  // The constraint force and torque (world axes; the torque about the body's COM) that the
+  // actuated joint `joint` (model index) put on its child link's body in the last step.
+  void jointWrenchOnChild(int joint, Eigen::Vector3d* force, Eigen::Vector3d* torque) const;
 
   Eigen::Isometry3d linkPose(int link) const;  // world pose of any link
   Eigen::Vector3d linkVelocity(int link) const;

@@ -1,5 +1,6 @@
 // The simulation loop without ROS: physics at a fixed step, camera frames on a sim-time
-// schedule, lock-step with the frames' consumers, kinematic odometry, ground truth.
+// schedule, lock-step with the frames' consumers, the robot's own odometry (leg kinematics
+// and the IMU, state_estimation), ground truth.
 #pragma once
 
 #include <cstdint>
@@ -9,10 +10,12 @@
 #include <vector>
 
 #include "ode_humanoid_sim/imu.h"
-#include "ode_humanoid_sim/odometry.h"
 #include "ode_humanoid_sim/physics.h"
 #include "ode_humanoid_sim/robot_model.h"
+#include "ode_humanoid_sim/walking_sensors.h"
 #include "ode_humanoid_sim/world_model.h"
+#include "state_estimation/attitude_filter.h"
+#include "state_estimation/leg_odometry.h"
 
 namespace ode_humanoid_sim {
 
@@ -35,14 +38,19 @@ class LockStep {
 struct SimulatorOptions {
   PhysicsOptions physics;
   ServoOptions servo;
-  OdometryOptions odometry;
+  // The robot's odometry from its own sensors: the legs' forward kinematics of the encoders
+  // from the stance sole (which the foot force sensors tell), tilted as the IMU's attitude
+  // filter says once calibrated (the first attitude.calibration_time s, standing).
+  state_estimation::LegOdometryOptions odometry;
+  state_estimation::AttitudeFilterOptions attitude;
   double camera_rate = 10.0;  // Hz, sim time
   // Where the robot starts, standing in its zero posture (world frame, on the ground).
   double start_x = 0.0, start_y = 0.0, start_yaw = 0.0;  // m, m, rad
   std::vector<std::string> lock_step_consumers;         // empty: no lock-step
   // true: odom is the ground truth seen from where odometry started (no drift), instead of
-  // the kinematic odometry. The walking controller measures the feet that way too, so with it
-  // what the robot perceives (in odom) and where it steps agree exactly.
+  // the robot's odometry. The walking controller's base is that pose for now (see
+  // walkingSensors()), so with it what the robot perceives (in odom) and where it steps agree
+  // exactly.
   bool exact_odometry = false;
   // The IMU on `imu_link` (empty: none), its noise drawn from imu_seed.
   std::string imu_link = "torso";
@@ -56,7 +64,7 @@ class Simulator {
   // is always there.
   Simulator(RobotModel model, std::vector<WorldBox> statics, SimulatorOptions options);
 
-  // One physics step (servos, collisions, solver, odometry). Returns false, and does
+  // One physics step (servos, collisions, solver, sensors, odometry). Returns false, and does
   // nothing, while lock-step holds.
   bool step();
   int64_t timeNs() const { return step_count_ * step_ns_; }
@@ -70,7 +78,16 @@ class Simulator {
   const OdeRobot& robot() const { return *robot_; }
   Eigen::Isometry3d linkInWorld(int link) const { return robot_->linkPose(link); }
   const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : odometry_->baseInOdom(); }
+  const state_estimation::LegOdometry& odometry() const { return *odometry_; }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N
+  // The left (0) / right (1) foot's force-torque sensor, as a 6-axis sensor in the ankle sees
+  // the ground's wrench on the foot.
+  FootWrench footWrench(int side) const;
+  // The base's true pose in odom as it stood when odometry started: what exact_odometry
+  // publishes, and (until the state estimator takes its place) the walking controller's base.
+  Eigen::Isometry3d baseTruthInOdom() const { return world_to_odom_ * robot_->linkPose(model_.root()); }
+  // What the walking controller senses now.
+  WalkingSensors walkingSensors() const;
   // The IMU's latest sample (none before the first sample period: imuSamples() == 0), taken at
   // imuStampNs(); imuSamples() counts them since the start.
   bool hasImu() const { return imu_ != nullptr; }
@@ -88,6 +105,7 @@ class Simulator {
  private:
   void build(double x, double y, double yaw);
   void sampleImu();
+  void updateOdometry();
 
   RobotModel model_;
   std::vector<WorldBox> statics_;
@@ -96,11 +114,13 @@ class Simulator {
   int64_t frame_ns_;
   int64_t step_count_ = 0;
   int64_t next_frame_ns_ = 0;
-  int foot_link_[2];
+  int foot_link_[2];   // the soles
+  int ankle_joint_[2];  // the actuated joint above each sole (model index)
   LockStep lock_step_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<OdeRobot> robot_;
-  std::unique_ptr<KinematicOdometry> odometry_;
+  std::unique_ptr<state_estimation::LegOdometry> odometry_;
+  std::unique_ptr<state_estimation::AttitudeFilter> attitude_;
   Eigen::Isometry3d world_to_odom_ = Eigen::Isometry3d::Identity();  // at the start (exact_odometry)
   Eigen::Isometry3d exact_base_ = Eigen::Isometry3d::Identity();
   int imu_link_ = -1;

@@ -1,25 +1,20 @@
 // The humanoid's walking controller (ROS-free): a footstep plan in, joint targets out, once per
-// physics step of the Simulator.
+// control step, from what the robot senses (WalkingSensors: encoders, foot force sensors, the
+// base's state estimate) and nothing else.
 //
 // Pattern: the ZMP reference runs from foot to foot along the plan (double support: from the
 // last stance foot to the next; single support: on the stance foot); ZMP preview control of
 // the cart-table model turns it into a CoM trajectory; the swing foot follows a lifted
 // minimum-jerk path to its target (bulging out around the stance foot where it would come too
 // near); the base follows the CoM (whole-body CoM of the URDF, the legs posed by analytic IK).
-// Feedback: the torso attitude (an IMU: the base's tilt) turns the stance ankles against it;
-// the stance sole's measured centre of pressure (from the ground's wrench on the foot, as a
-// 6-axis ankle sensor sees it) is pulled to the planned ZMP by foot damping control; an
+// Feedback: the torso attitude (the estimate's tilt) turns the stance ankles against it; the
+// stance sole's measured centre of pressure (its force sensor's) is pulled to the planned ZMP
+// by foot damping control; an
 // integral of the leg joints' tracking errors makes up for the joints ODE's iterative solver
 // leaves short under load. The measured ZMP (both soles) is an output.
 //
-// Frames: plans are in odom. The controller measures the soles (and the ZMP) with the
-// simulator's ground truth, taken into odom through the odom-world transform of its first
-// update: the two agree at the start, and odom's drift from then on is the localisation's
-// business. Why not through the simulator's KinematicOdometry: when this was written it
-// switched stance at almost every physics step in double support (both soles loaded alike),
-// re-anchoring the soles on the base each time, so that the base stood still in odom while
-// the robot shifted its weight. Once odometry keeps the stance sole in double support, the
-// soles can be taken as baseInOdom() * forward kinematics instead (measuredSole()).
+// Frames: plans, the base estimate and so the soles (the base through the legs' forward
+// kinematics) are in odom; the ZMP and CoM too.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,7 +26,7 @@
 #include "ode_humanoid_sim/leg_ik.h"
 #include "ode_humanoid_sim/preview_control.h"
 #include "ode_humanoid_sim/robot_model.h"
-#include "ode_humanoid_sim/simulator.h"
+#include "ode_humanoid_sim/walking_sensors.h"
 
 namespace ode_humanoid_sim {
 
@@ -83,9 +78,9 @@ class WalkingController {
   // Throws std::invalid_argument naming a bad option, ModelError if the model lacks the legs.
   WalkingController(const RobotModel& model, const ril_common::StepLimits& limits, const WalkingOptions& options = {});
 
-  // Once per physics step, before Simulator::step(): reads the robot's state from `sim` and
-  // writes the targets of all joints (by model joint index) to joint_targets.
-  void update(const Simulator& sim, std::vector<double>* joint_targets);
+  // Once per control step (the simulator's physics step): writes the targets of all joints
+  // (by model joint index) to joint_targets.
+  void update(const WalkingSensors& sensors, std::vector<double>* joint_targets);
 
   // A new plan. Standing: walks it from its step 0 (executedSteps() starts anew; the first
   // step waits for the walking posture, init_time after the first update). Walking: replaces
@@ -134,10 +129,12 @@ class WalkingController {
   double ssTime(int i) const;
   double dsTime(int i) const;
   Eigen::Vector3d comInBase(const std::vector<double>& q) const;
-  ril_common::Pose2 measuredSole(const Simulator& sim, int side) const;
-  void advancePhase(const Simulator& sim, double t);
-  void measureZmp(const Simulator& sim);
-  bool checkFall(const Simulator& sim);
+  void senseSoles(const WalkingSensors& s);  // sole_in_odom_ from the base estimate and the encoders
+  ril_common::Pose2 measuredSole(int side) const;
+  void measureFeet();  // foot_ from the sensed soles
+  void advancePhase(double t);
+  void measureZmp(const WalkingSensors& s);
+  bool checkFall(const WalkingSensors& s);
   PlanStatus accept(int from_step, const std::vector<ril_common::Footstep>& steps);
   void appendClosingStep();
   void startPrep();
@@ -145,14 +142,14 @@ class WalkingController {
   ril_common::Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
   ril_common::Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]
   // The pieces of update(), in its order.
-  void initialize(const Simulator& sim, double t, const std::vector<double>& q);
+  void initialize(const WalkingSensors& s);
   Eigen::Vector2d previewCom(double t);
   double soleTargets(double t, Eigen::Isometry3d sole[2]) const;  // returns the base's heading
   std::vector<double> legJoints(double t, double yaw, const Eigen::Isometry3d sole[2], const Eigen::Vector2d& com);
   void servoTargets(const std::vector<double>& qd, const std::vector<double>& q, double dt);
-  void attitudeFeedback(const Simulator& sim, double yaw);
-  void headingFeedback(const Simulator& sim, double yaw);
-  void footDamping(const Simulator& sim, double dt);
+  void attitudeFeedback(const Eigen::Isometry3d& base, double yaw);
+  void headingFeedback(const Eigen::Isometry3d& base, double yaw);
+  void footDamping(double dt);
 
   RobotModel model_;
   ril_common::StepLimits limits_;
@@ -161,7 +158,7 @@ class WalkingController {
   ZmpPreviewController preview_;
   double total_mass_ = 0.0;
   int sole_link_[2];
-  Eigen::Isometry3d world_to_odom_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d sole_in_odom_[2];  // as sensed at this update
 
   bool initialized_ = false;
   double init_start_ = 0.0, init_height_ = 0.0;

@@ -54,9 +54,6 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   options.camera_rate = positiveParam(pnh, "camera_rate", 10.0);
   const int seed = pnh.param("seed", 1);
   options.physics.solver_seed = static_cast<unsigned long>(seed);
-  options.odometry.seed = static_cast<unsigned>(seed);
-  options.odometry.step_scale_sigma = pnh.param("odometry_step_scale_sigma", 0.01);
-  options.odometry.step_yaw_sigma = pnh.param("odometry_step_yaw_sigma", 0.002);
   options.exact_odometry = pnh.param("exact_odometry", false);
   readImuOptions(pnh, seed, &options);
   options.start_x = pnh.param("start_x", 0.0);
@@ -232,7 +229,7 @@ bool SimRos::advance() {
   }
   if (sim_->lockStep().holding()) return false;
   std::vector<double> targets = sim_->robot().targets();
-  if (walking_) walking_->update(*sim_, &targets);
+  if (walking_) walking_->update(sim_->walkingSensors(), &targets);
   for (size_t j = 0; j < targets.size(); ++j)
     if (targeted_[j] && !leg_joint_[j]) targets[j] = targets_[j];  // head and arms: joint_targets
   sim_->setTargets(targets);

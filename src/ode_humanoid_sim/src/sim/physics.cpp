@@ -369,6 +369,13 @@ std::vector<double> OdeRobot::efforts() const {
   return e;
 }
 
+void OdeRobot::jointWrenchOnChild(int joint, Eigen::Vector3d* force, Eigen::Vector3d* torque) const {
+  // Attached (child, parent): ODE's body 1 is the child.
+  const dJointFeedback& fb = servo_feedback_[joint];
+  *force = Eigen::Vector3d(fb.f1[0], fb.f1[1], fb.f1[2]);
+  *torque = Eigen::Vector3d(fb.t1[0], fb.t1[1], fb.t1[2]);
+}
+
 Eigen::Isometry3d OdeRobot::linkPose(int link) const {
   return bodyPose(bodies_[body_of_link_[link]]) * link_in_body_[link];
 }

@@ -2,8 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ode_humanoid_sim {
+
+namespace {
+
+// The actuated joint nearest above `link` (through fixed joints), -1 if none.
+int actuatedJointAbove(const RobotModel& model, int link) {
+  for (int l = link; l >= 0;) {
+    const auto& joints = model.joints();
+    const auto j = std::find_if(joints.begin(), joints.end(), [&](const JointModel& m) { return m.child == l; });
+    if (j == joints.end()) return -1;
+    if (j->actuated()) return static_cast<int>(j - joints.begin());
+    l = j->parent;
+  }
+  return -1;
+}
+
+}  // namespace
 
 LockStep::LockStep(std::vector<std::string> consumers)
     : consumers_(std::move(consumers)), acknowledged_(consumers_.size(), -1) {}
@@ -43,6 +60,11 @@ Simulator::Simulator(RobotModel model, std::vector<WorldBox> statics, SimulatorO
   foot_link_[1] = model_.linkIndex("r_sole");
   if (foot_link_[0] < 0 || foot_link_[1] < 0)
     throw ModelError(model_.name(), "the robot needs the REP-120 frames l_sole and r_sole");
+  for (int side = 0; side < 2; ++side) {
+    ankle_joint_[side] = actuatedJointAbove(model_, foot_link_[side]);
+    if (ankle_joint_[side] < 0)
+      throw ModelError(model_.name(), "no actuated joint above " + model_.links()[foot_link_[side]].name);
+  }
   build(options_.start_x, options_.start_y, options_.start_yaw);
 }
 
@@ -56,7 +78,9 @@ void Simulator::build(double x, double y, double yaw) {
   root.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   root.translation() = Eigen::Vector3d(x, y, -poses[foot_link_[0]].translation().z());
   robot_ = std::make_unique<OdeRobot>(*world_, model_, root, q0, options_.servo);
-  odometry_ = std::make_unique<KinematicOdometry>(model_, q0, options_.odometry);
+  odometry_ = std::make_unique<state_estimation::LegOdometry>(options_.odometry);
+  attitude_ = std::make_unique<state_estimation::AttitudeFilter>(options_.attitude);
+  updateOdometry();  // odom starts here, on the left sole standing flat
   world_to_odom_ = odometry_->baseInOdom() * robot_->linkPose(model_.root()).inverse();
   exact_base_ = odometry_->baseInOdom();
   imu_stamp_ns_ = timeNs();  // at rest: the next sample's acceleration from zero velocity
@@ -84,10 +108,28 @@ bool Simulator::step() {
   robot_->driveServos();
   world_->step();
   ++step_count_;
-  odometry_->update(robot_->positions(), soleForce(0), soleForce(1));
-  if (options_.exact_odometry) exact_base_ = world_to_odom_ * robot_->linkPose(model_.root());
-  if (imu_ && timeNs() - imu_stamp_ns_ >= imu_ns_) sampleImu();
+  if (imu_ && timeNs() - imu_stamp_ns_ >= imu_ns_) {
+    const double dt = (timeNs() - imu_stamp_ns_) * 1e-9;
+    sampleImu();
+    attitude_->update(imu_reading_.angular_velocity, imu_reading_.linear_acceleration, dt);
+  }
+  updateOdometry();
+  if (options_.exact_odometry) exact_base_ = baseTruthInOdom();
   return true;
+}
+
+// What the robot itself knows: its encoders through the legs' forward kinematics, its foot
+// force sensors, and its IMU's attitude (the IMU's tilt taken to the base through the model).
+void Simulator::updateOdometry() {
+  const std::vector<Eigen::Isometry3d> poses = model_.forwardKinematics(robot_->positions());
+  const Eigen::Isometry3d base_from_root = poses[model_.root()].inverse();
+  const Eigen::Isometry3d sole_in_base[2] = {base_from_root * poses[foot_link_[0]], base_from_root * poses[foot_link_[1]]};
+  // Before any step the joints have reported no wrench: nothing carries, the left sole stands.
+  const double force[2] = {step_count_ > 0 ? footWrench(0).force.z() : 0.0, step_count_ > 0 ? footWrench(1).force.z() : 0.0};
+  std::optional<Eigen::Quaterniond> tilt;
+  if (imu_ && attitude_->calibrated())
+    tilt = attitude_->orientation() * Eigen::Quaterniond((base_from_root * poses[imu_link_]).linear()).inverse();
+  odometry_->update(sole_in_base, force, tilt);
 }
 
 void Simulator::frameTaken() {
@@ -97,6 +139,38 @@ void Simulator::frameTaken() {
 
 double Simulator::soleForce(int side) const {
   return world_->contactForce(robot_->bodyOf(foot_link_[side])).z();
+}
+
+FootWrench Simulator::footWrench(int side) const {
+  // The foot body in static balance between the ground, gravity and the ankle joint (whose
+  // constraint wrench ODE reports); the centre of pressure is where the ground's wrench has no
+  // moment about the horizontal axes on the sole's plane.
+  const int sole_link = foot_link_[side];
+  Eigen::Vector3d joint_force, joint_torque;
+  robot_->jointWrenchOnChild(ankle_joint_[side], &joint_force, &joint_torque);
+  dMass mass;
+  dBodyGetMass(robot_->bodyOf(sole_link), &mass);
+  const Eigen::Vector3d force = -joint_force - mass.mass * options_.physics.gravity;  // ground on foot
+  const Eigen::Vector3d torque = -joint_torque;                                      // about the foot's COM
+  const Eigen::Isometry3d sole = robot_->linkPose(sole_link);
+  FootWrench w;
+  w.force = sole.linear().transpose() * force;
+  if (std::abs(force.z()) < 1e-9) return w;
+  const Eigen::Vector3d c = robot_->bodyCom(sole_link);
+  const double h = c.z() - sole.translation().z();
+  const Eigen::Vector3d p(c.x() - (torque.y() + h * force.x()) / force.z(),
+                          c.y() - (h * force.y() - torque.x()) / force.z(), sole.translation().z());
+  w.cop = (sole.inverse() * p).head<2>();
+  return w;
+}
+
+WalkingSensors Simulator::walkingSensors() const {
+  WalkingSensors s;
+  s.t = timeNs() * 1e-9;
+  s.q = robot_->positions();
+  s.base_in_odom = baseTruthInOdom();
+  for (int side = 0; side < 2; ++side) s.foot[side] = footWrench(side);
+  return s;
 }
 
 void Simulator::place(double x, double y, double yaw) { build(x, y, yaw); }

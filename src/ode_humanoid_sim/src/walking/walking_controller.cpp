@@ -5,7 +5,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "ode_humanoid_sim/odometry.h"
 
 namespace ode_humanoid_sim {
 
@@ -58,10 +57,9 @@ Eigen::Isometry3d toPose3(const ril_common::Pose2& p, double z) {
   return t;
 }
 
-ril_common::Pose2 toPose2(const Eigen::Isometry3d& t) {
-  const Eigen::Isometry3d f = flattened(t);
+ril_common::Pose2 toPose2(const Eigen::Isometry3d& t) {  // on the ground, heading of the x axis
   const Eigen::Vector3d x = t.linear().col(0);
-  return {f.translation().x(), f.translation().y(), std::atan2(x.y(), x.x())};
+  return {t.translation().x(), t.translation().y(), std::atan2(x.y(), x.x())};
 }
 
 PreviewOptions previewOptions(const RobotModel& model, const WalkingOptions& o, const LegKinematics legs[2],
@@ -250,8 +248,23 @@ Eigen::Vector3d WalkingController::comInBase(const std::vector<double>& q) const
   return c / total_mass_;
 }
 
-ril_common::Pose2 WalkingController::measuredSole(const Simulator& sim, int side) const {
-  return toPose2(world_to_odom_ * sim.linkInWorld(sole_link_[side]));
+ril_common::Pose2 WalkingController::measuredSole(int side) const { return toPose2(sole_in_odom_[side]); }
+
+// Standing, the feet are where they stood when the robot came to stand (at the first update,
+// and settle_time after a plan's last step): a robot that slipped round on the ground (after a
+// turn) starts its next plan from there, not from where its last steps were set down, and
+// keeps its torso on them instead of turning the next swing foot by the whole slip. Not at
+// every update: the soles, measured through the legs' joints, give way as the servos do under
+// load, and references that followed them would feed that back into the servos' targets
+// (standing shook itself over); nor when a plan comes, which was planned from them.
+void WalkingController::measureFeet() {
+  for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(s);
+}
+
+void WalkingController::senseSoles(const WalkingSensors& s) {
+  const auto poses = model_.forwardKinematics(s.q);
+  const Eigen::Isometry3d odom_from_root = s.base_in_odom * poses[model_.root()].inverse();
+  for (int side = 0; side < 2; ++side) sole_in_odom_[side] = odom_from_root * poses[sole_link_[side]];
 }
 
 PlanStatus WalkingController::setPlan(const ril_common::FootstepPlan& plan) {
@@ -383,8 +396,8 @@ void WalkingController::requestStop() {
   buildReference(last_t_);
 }
 
-bool WalkingController::checkFall(const Simulator& sim) {
-  const Eigen::Isometry3d base = sim.linkInWorld(model_.root());
+bool WalkingController::checkFall(const WalkingSensors& s) {
+  const Eigen::Isometry3d& base = s.base_in_odom;
   const double tilt = std::acos(std::clamp(base.linear()(2, 2), -1.0, 1.0));
   char buf[160];
   if (tilt > options_.max_tilt) {
@@ -400,49 +413,20 @@ bool WalkingController::checkFall(const Simulator& sim) {
   return true;
 }
 
-void WalkingController::measureZmp(const Simulator& sim) {
-  // Each sole's centre of pressure from the wrench the ground puts on the foot, found as a
-  // 6-axis force-torque sensor in the ankle would: the foot body in static balance between the
-  // ground, gravity and the ankle roll joint (whose constraint wrench ODE reports). The CoP is
-  // where that wrench has no horizontal moment, on the sole's plane.
-  const double g = 9.81;
+void WalkingController::measureZmp(const WalkingSensors& sensors) {
+  // Each sole's centre of pressure from its force sensor (filtered over 10 steps for the
+  // damping control), and the ZMP of both in odom.
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   double weight = 0;
   for (int s = 0; s < 2; ++s) {
     const double fz_before = foot_fz_[s];
     foot_fz_[s] = 0;
-    const int foot_link = model_.joints()[legs_[s].jointIndices()[5]].child;
-    const dBodyID foot = sim.robot().bodyOf(foot_link);
-    const dBodyID ankle = sim.robot().bodyOf(model_.joints()[legs_[s].jointIndices()[5]].parent);
-    Eigen::Vector3d fj = Eigen::Vector3d::Zero(), tj = Eigen::Vector3d::Zero();
-    for (int i = 0; i < dBodyGetNumJoints(foot); ++i) {
-      const dJointID j = dBodyGetJoint(foot, i);
-      if (dJointGetType(j) != dJointTypeHinge) continue;
-      const bool first = dJointGetBody(j, 0) == foot;
-      if ((first ? dJointGetBody(j, 1) : dJointGetBody(j, 0)) != ankle) continue;
-      const dJointFeedback* fb = dJointGetFeedback(j);
-      if (!fb) continue;
-      const dReal* f = first ? fb->f1 : fb->f2;
-      const dReal* t = first ? fb->t1 : fb->t2;
-      fj = Eigen::Vector3d(f[0], f[1], f[2]);
-      tj = Eigen::Vector3d(t[0], t[1], t[2]);
-    }
-    dMass mass;
-    dBodyGetMass(foot, &mass);
-    const Eigen::Vector3d force = -fj + Eigen::Vector3d(0, 0, mass.mass * g);  // ground on foot
-    const Eigen::Vector3d torque = -tj;                                          // about the foot's COM
-    if (force.z() < options_.contact_force) continue;
-    foot_fz_[s] = fz_before;
-    const Eigen::Vector3d c = sim.robot().bodyCom(foot_link);
-    const double h = c.z() - sim.linkInWorld(sole_link_[s]).translation().z();
-    const Eigen::Vector2d p(c.x() - (torque.y() + h * force.x()) / force.z(),
-                            c.y() - (h * force.y() - torque.x()) / force.z());
-    const Eigen::Isometry3d sole = sim.linkInWorld(sole_link_[s]);
-    const Eigen::Vector2d in_sole = (sole.inverse() * Eigen::Vector3d(p.x(), p.y(), sole.translation().z())).head<2>();
-    foot_cop_[s] = foot_fz_[s] > 0 ? Eigen::Vector2d(foot_cop_[s] + 0.1 * (in_sole - foot_cop_[s])) : in_sole;
-    foot_fz_[s] = force.z();
-    sum += force.z() * (world_to_odom_ * Eigen::Vector3d(p.x(), p.y(), 0)).head<2>();
-    weight += force.z();
+    const FootWrench& w = sensors.foot[s];
+    if (w.force.z() < options_.contact_force) continue;
+    foot_cop_[s] = fz_before > 0 ? Eigen::Vector2d(foot_cop_[s] + 0.1 * (w.cop - foot_cop_[s])) : w.cop;
+    foot_fz_[s] = w.force.z();
+    sum += w.force.z() * (sole_in_odom_[s] * Eigen::Vector3d(w.cop.x(), w.cop.y(), 0)).head<2>();
+    weight += w.force.z();
   }
   if (weight <= 0) {
     zmp_measured_ = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -453,7 +437,7 @@ void WalkingController::measureZmp(const Simulator& sim) {
   zmp_measured_ = std::isfinite(zmp_measured_.x()) ? Eigen::Vector2d(zmp_measured_ + 0.1 * (now - zmp_measured_)) : now;
 }
 
-void WalkingController::advancePhase(const Simulator& sim, double t) {
+void WalkingController::advancePhase(double t) {
   const auto measurePending = [&]() {
     if (pending_measure_ < 0) return;
     const ril_common::Footstep& s = steps_[pending_measure_];
@@ -461,7 +445,7 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
     ExecutedStep e;
     e.index = pending_measure_;
     e.commanded = s;
-    e.measured = measuredSole(sim, side);
+    e.measured = measuredSole(side);
     e.touchdown_time = pending_touchdown_;
     executed_.push_back(e);
     foot_[side] = e.measured;  // from now on the foot is where odometry sees it
@@ -471,11 +455,6 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
     changed = false;
     switch (phase_) {
       case Phase::kStand:
-        // Standing, the feet are where they stand now: a robot that slipped round on the
-        // ground (after a turn) starts its next plan from there, not from where its last steps
-        // were set down, and keeps its torso on them instead of turning the next swing foot
-        // by the whole slip.
-        for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
         break;
       case Phase::kPrep:
         if (t >= phase_start_ + options_.start_time) {
@@ -517,6 +496,7 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
           buildReference(t);
         }
         if (t >= phase_start_ + options_.final_time + options_.settle_time) {
+          measureFeet();
           phase_ = Phase::kStand;
           stopping_ = false;
           steps_.resize(step_);
@@ -527,17 +507,18 @@ void WalkingController::advancePhase(const Simulator& sim, double t) {
   }
 }
 
-void WalkingController::update(const Simulator& sim, std::vector<double>* joint_targets) {
-  const double t = sim.timeNs() * 1e-9;
-  const std::vector<double> q = sim.robot().positions();
-  if (!initialized_) initialize(sim, t, q);
-  if (fallen_ || checkFall(sim)) {
+void WalkingController::update(const WalkingSensors& sensors, std::vector<double>* joint_targets) {
+  const double t = sensors.t;
+  const std::vector<double>& q = sensors.q;
+  senseSoles(sensors);
+  if (!initialized_) initialize(sensors);
+  if (fallen_ || checkFall(sensors)) {
     *joint_targets = q_des_;
     return;
   }
   last_t_ = t;
-  advancePhase(sim, t);
-  measureZmp(sim);
+  advancePhase(t);
+  measureZmp(sensors);
   const Eigen::Vector2d com = previewCom(t);
   Eigen::Isometry3d sole[2];
   const double yaw = soleTargets(t, sole);
@@ -546,21 +527,20 @@ void WalkingController::update(const Simulator& sim, std::vector<double>* joint_
   servoTargets(qd, q, dt);
   q_des_ = qd;
   prev_update_t_ = t;
-  attitudeFeedback(sim, yaw);
-  headingFeedback(sim, yaw);
-  footDamping(sim, dt);
+  attitudeFeedback(sensors.base_in_odom, yaw);
+  headingFeedback(sensors.base_in_odom, yaw);
+  footDamping(dt);
   *joint_targets = out_;
 }
 
-// The robot as it stands at the first update: odom and the world, the feet, the CoM.
-void WalkingController::initialize(const Simulator& sim, double t, const std::vector<double>& q) {
-  q_des_ = init_q_ = q;
-  // odom and the world, as they stand now (see the header).
-  world_to_odom_ = flattened(sim.baseInOdom()) * flattened(sim.linkInWorld(model_.root())).inverse();
-  for (int s = 0; s < 2; ++s) foot_[s] = measuredSole(sim, s);
+// The robot as it stands at the first update: the feet, the CoM.
+void WalkingController::initialize(const WalkingSensors& sensors) {
+  const double t = sensors.t;
+  q_des_ = init_q_ = sensors.q;
+  measureFeet();
   init_start_ = t;
-  init_height_ = sim.baseInOdom().translation().z();
-  const Eigen::Vector3d com = world_to_odom_ * sim.linkInWorld(model_.root()) * comInBase(q);
+  init_height_ = sensors.base_in_odom.translation().z();
+  const Eigen::Vector3d com = sensors.base_in_odom * comInBase(sensors.q);
   for (int a = 0; a < 2; ++a) {
     cart_[a] = CartState();
     cart_[a].x(0) = com(a);
@@ -665,9 +645,9 @@ void WalkingController::servoTargets(const std::vector<double>& qd, const std::v
 // Torso attitude into the stance ankles: a forward (backward) lean pitches the feet down
 // (up) against it, a sideways one rolls them. In odom, where `yaw` is: in the world frame a
 // robot placed heading west read a forward lean as a backward one and fell at its first steps.
-void WalkingController::attitudeFeedback(const Simulator& sim, double yaw) {
+void WalkingController::attitudeFeedback(const Eigen::Isometry3d& base, double yaw) {
   if (!(options_.attitude_gain > 0)) return;
-  const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
+  const Eigen::Matrix3d r = base.linear();
   const Eigen::Matrix3d rel = Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
   const double pitch = std::atan2(rel(0, 2), rel(2, 2));  // > 0 leaning forward
   const double roll = std::atan2(-rel(1, 2), rel(2, 2));  // > 0 leaning to the right
@@ -681,9 +661,9 @@ void WalkingController::attitudeFeedback(const Simulator& sim, double yaw) {
 // Torso heading: the swing foot is placed from the torso, so a torso turned away from its
 // reference (the stance foot twisting on the ground, the swing leg's reaction) would set the
 // foot down turned as much; its hip yaw turns the other way.
-void WalkingController::headingFeedback(const Simulator& sim, double yaw) {
+void WalkingController::headingFeedback(const Eigen::Isometry3d& base, double yaw) {
   if (!(options_.heading_gain > 0 && phase_ == Phase::kSingle)) return;
-  const Eigen::Matrix3d r = (world_to_odom_ * sim.linkInWorld(model_.root())).linear();
+  const Eigen::Matrix3d r = base.linear();
   const double error = wrapAngle(std::atan2(r(1, 0), r(0, 0)) - yaw);
   out_[legs_[static_cast<int>(steps_[step_].foot)].jointIndices()[0]] += std::clamp(options_.heading_gain * error, -0.3, 0.3);
 }
@@ -692,7 +672,7 @@ void WalkingController::headingFeedback(const Simulator& sim, double yaw) {
 // pressure is pulled towards the planned ZMP by turning the ankle against the excess
 // (toes up when the pressure is too far forward, the loaded edge up when it is too far out);
 // the offsets leak away, and do so on the swing foot and in double support.
-void WalkingController::footDamping(const Simulator& sim, double dt) {
+void WalkingController::footDamping(double dt) {
   if (!(options_.cop_gain > 0 && dt > 0)) return;
   for (int s = 0; s < 2; ++s) {
     double* off = ankle_offset_[s];
@@ -700,7 +680,7 @@ void WalkingController::footDamping(const Simulator& sim, double dt) {
     off[1] -= off[1] * dt / 0.3;
     const bool stance = phase_ == Phase::kSingle && static_cast<int>(steps_[step_].foot) != s;
     if (stance && foot_fz_[s] > options_.contact_force) {
-      const Eigen::Isometry3d sole = world_to_odom_ * sim.linkInWorld(sole_link_[s]);
+      const Eigen::Isometry3d& sole = sole_in_odom_[s];
       const Eigen::Vector2d want =
           (sole.inverse() * Eigen::Vector3d(zmp_planned_.x(), zmp_planned_.y(), sole.translation().z())).head<2>();
       const Eigen::Vector2d e = foot_cop_[s] - want;

@@ -1,0 +1,168 @@
+// LegOdometry on synthetic walks whose truth is known: the soles set down on the ground and
+// the base moving (and tilting) between them, the soles seen from the base as forward
+// kinematics would give them, the forces as the support phases load the feet.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "state_estimation/leg_odometry.h"
+
+namespace state_estimation {
+namespace {
+
+Eigen::Isometry3d pose(double x, double y, double z, double yaw, double roll = 0, double pitch = 0) {
+  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+  p.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  p.translation() = Eigen::Vector3d(x, y, z);
+  return p;
+}
+
+Eigen::Quaterniond attitudeOf(const Eigen::Isometry3d& base) { return Eigen::Quaterniond(base.linear()); }
+
+// A walk in the world: each step lifts one sole and sets it down 0.06 m further along an arc
+// turning `turn` rad per step; the base sways, tilts and stays between the soles.
+struct Walk {
+  double turn = 0.0;
+  double tilt = 0.0;  // rad, amplitude of the base's roll and pitch
+  bool with_imu = true;
+
+  struct Sample {
+    Eigen::Isometry3d base, sole[2];
+    double force[2];
+  };
+
+  std::vector<Sample> samples(int steps) const {
+    std::vector<Sample> out;
+    Eigen::Isometry3d sole[2] = {pose(0, 0.05, 0, 0), pose(0, -0.05, 0, 0)};
+    double heading = 0;
+    for (int i = 0; i < steps; ++i) {
+      const int swing = i % 2 == 0 ? 1 : 0;  // the right foot first
+      heading += turn;
+      const Eigen::Isometry3d& stance = sole[1 - swing];
+      const Eigen::Isometry3d target = stance * pose(0.06, swing == 0 ? 0.1 : -0.1, 0, turn);
+      const Eigen::Isometry3d from = sole[swing];
+      for (int k = 0; k <= 40; ++k) {  // double support (k < 10), swing, double support (k > 30)
+        const double s = std::clamp((k - 10) / 20.0, 0.0, 1.0);
+        Sample sm;
+        sm.sole[1 - swing] = stance;
+        const Eigen::Vector3d p = (1 - s) * from.translation() + s * target.translation();
+        const double yaw = std::atan2(from.linear()(1, 0), from.linear()(0, 0)) +
+                           s * std::remainder(std::atan2(target.linear()(1, 0), target.linear()(0, 0)) -
+                                                  std::atan2(from.linear()(1, 0), from.linear()(0, 0)), 2 * M_PI);
+        sm.sole[swing] = pose(p.x(), p.y(), 0.03 * std::sin(M_PI * s), yaw);
+        const Eigen::Vector3d mid = 0.5 * (sm.sole[0].translation() + sm.sole[1].translation());
+        const double phase = i + k / 40.0;
+        sm.base = pose(mid.x(), mid.y(), 0.22, heading - turn / 2, tilt * std::sin(phase * M_PI), tilt * std::cos(phase));
+        sm.force[swing] = (k < 10 || k > 30) ? 100.0 : 0.0;
+        sm.force[1 - swing] = 200.0 - sm.force[swing];
+        out.push_back(sm);
+      }
+      sole[swing] = target;
+    }
+    return out;
+  }
+
+  // Runs the odometry over the walk; returns the largest error of its base against the truth
+  // seen from where it started (m, rad of rotation).
+  std::pair<double, double> error(int steps, LegOdometry* odom) const {
+    const std::vector<Sample> walk = samples(steps);
+    Eigen::Isometry3d odom_from_world = Eigen::Isometry3d::Identity();
+    double pos = 0, rot = 0;
+    for (size_t n = 0; n < walk.size(); ++n) {
+      const Sample& sm = walk[n];
+      const Eigen::Isometry3d in_base[2] = {sm.base.inverse() * sm.sole[0], sm.base.inverse() * sm.sole[1]};
+      odom->update(in_base, sm.force, with_imu ? std::optional<Eigen::Quaterniond>(attitudeOf(sm.base)) : std::nullopt);
+      if (n == 0) odom_from_world = odom->baseInOdom() * sm.base.inverse();
+      const Eigen::Isometry3d truth = odom_from_world * sm.base;
+      pos = std::max(pos, (odom->baseInOdom().translation() - truth.translation()).norm());
+      rot = std::max(rot, Eigen::AngleAxisd(odom->baseInOdom().linear().transpose() * truth.linear()).angle());
+    }
+    return {pos, rot};
+  }
+};
+
+TEST(LegOdometry, StartsOnTheGroundUnderTheBaseHeadingAlongIt) {
+  LegOdometry odom;
+  const Eigen::Isometry3d base = pose(3, -2, 0.22, 1.0, 0.02, -0.03);
+  const Eigen::Isometry3d sole[2] = {pose(3, -1.95, 0, 1.0), pose(3, -2.05, 0, 1.0)};
+  const Eigen::Isometry3d in_base[2] = {base.inverse() * sole[0], base.inverse() * sole[1]};
+  const double force[2] = {100, 100};
+  odom.update(in_base, force, attitudeOf(base));
+  const Eigen::Isometry3d& b = odom.baseInOdom();
+  EXPECT_NEAR(b.translation().x(), 0, 1e-12);
+  EXPECT_NEAR(b.translation().y(), 0, 1e-12);
+  EXPECT_NEAR(b.translation().z(), 0.22, 1e-9);
+  EXPECT_NEAR(headingOf(b.linear()), 0, 1e-9);
+  // The tilt is the base's: its up axis as the world sees it.
+  EXPECT_NEAR((b.linear().row(2) - base.linear().row(2)).norm(), 0, 1e-9);
+  EXPECT_EQ(odom.stanceSide(), 0);
+}
+
+TEST(LegOdometry, FollowsAStraightWalkExactlyWithoutSlip) {
+  Walk walk;
+  walk.tilt = 0.05;
+  LegOdometry odom;
+  const auto [pos, rot] = walk.error(20, &odom);
+  EXPECT_LT(pos, 1e-9);
+  EXPECT_LT(rot, 1e-9);
+  EXPECT_EQ(odom.stanceChanges(), 19);  // at each lift after the first (the left stood): not in double support
+}
+
+TEST(LegOdometry, FollowsATurningWalkWithTheTiltFromTheImu) {
+  Walk walk;
+  walk.turn = 0.2;
+  walk.tilt = 0.08;
+  LegOdometry odom;
+  const auto [pos, rot] = walk.error(40, &odom);  // eight turns through pi
+  EXPECT_LT(pos, 1e-9);
+  EXPECT_LT(rot, 1e-9);
+}
+
+TEST(LegOdometry, WithoutAnImuASoleOnItsEdgeTiltsTheEstimate) {
+  // Flat soles give the tilt without an IMU; a stance sole rolled on its edge (as foot damping
+  // rolls it) would be read as the base's roll.
+  Walk walk;
+  walk.with_imu = false;
+  LegOdometry odom;
+  EXPECT_LT(walk.error(10, &odom).second, 1e-9);
+  LegOdometry with, without;
+  const Eigen::Isometry3d base = pose(0, 0, 0.22, 0);
+  const Eigen::Isometry3d edge = pose(0, 0.05, 0, 0, 0.05);  // rolled 0.05 rad
+  const Eigen::Isometry3d in_base[2] = {base.inverse() * edge, base.inverse() * pose(0, -0.05, 0, 0)};
+  const double force[2] = {150, 0};
+  with.update(in_base, force, attitudeOf(base));
+  without.update(in_base, force);
+  EXPECT_LT(Eigen::AngleAxisd(with.baseInOdom().linear()).angle(), 1e-9);
+  EXPECT_NEAR(Eigen::AngleAxisd(without.baseInOdom().linear()).angle(), 0.05, 1e-9);
+}
+
+TEST(LegOdometry, KeepsTheStanceUntilItLiftsAndTheOtherCarries) {
+  LegOdometry odom;
+  const Eigen::Isometry3d in_base[2] = {pose(0, 0.05, -0.22, 0), pose(0, -0.05, -0.22, 0)};
+  const double both[2] = {100, 100}, right[2] = {2, 198}, none[2] = {0, 0};
+  odom.update(in_base, both);
+  odom.update(in_base, both);
+  EXPECT_EQ(odom.stanceSide(), 0);
+  odom.update(in_base, none);  // in the air (a fall, a bounce): nothing carries, nothing changes
+  EXPECT_EQ(odom.stanceSide(), 0);
+  odom.update(in_base, right);
+  EXPECT_EQ(odom.stanceSide(), 1);
+  EXPECT_EQ(odom.stanceChanges(), 1);
+}
+
+TEST(LegOdometry, RefusesANegativeContactForce) {
+  LegOdometryOptions o;
+  o.contact_force = -1;
+  try {
+    LegOdometry odom(o);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("contact_force"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace state_estimation
