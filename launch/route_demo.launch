@@ -87,8 +87,8 @@
     <param name="world_file" value="$(arg world)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
   </node>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(arg output_dir)/run.bag /clock /tf /tf_static /odom /ground_truth/pose /joint_states
+  <node if="$(arg record)" pkg="route_evaluation" type="record_run" name="record"
+        args="$(arg output_dir)/run.bag /clock /tf /tf_static /odom /ground_truth/pose /joint_states
               /walking_status /executed_steps /stereo/left/image_raw /stereo/left/camera_info
               /stereo/right/image_raw /stereo/right/camera_info /route_follower/route
               /route_follower/topological_map /anchoring/anchors /obstacle_grid /ground_markings /footstep_planner/status

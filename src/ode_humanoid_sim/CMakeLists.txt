@@ -26,6 +26,7 @@ add_library(ode_humanoid_sim
   src/sim/robot_model.cpp
   src/sim/physics.cpp
   src/sim/imu.cpp
+  src/sim/joint_sensors.cpp
   src/sim/simulator.cpp
 )
 target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
@@ -103,6 +104,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_physics.cpp
     test/test_simulator.cpp
     test/test_imu.cpp
+    test/test_joint_sensors.cpp
   )
   target_link_libraries(ode_humanoid_sim_test ode_humanoid_sim gtest_main)
   target_compile_definitions(ode_humanoid_sim_test PRIVATE

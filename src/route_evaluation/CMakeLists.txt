@@ -8,3 +8,4 @@ catkin_python_setup()
 catkin_package()
 
 catkin_install_python(PROGRAMS scripts/route_report DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/record_run DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

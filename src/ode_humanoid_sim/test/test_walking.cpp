@@ -455,6 +455,17 @@ TEST_F(Walking, ReportsAFallWithItsReason) {
   const PlanStatus s = ctl.setPlan({{{ril_common::Foot::kLeft, ctl.footReference(ril_common::Foot::kLeft), 0.5}}});
   EXPECT_FALSE(s.accepted);
   EXPECT_NE(s.message.find("fallen"), std::string::npos);
+  EXPECT_TRUE(s.ready) << "fallen is an answer, not a reason to try again";
+}
+
+// Before its first control step the controller knows no feet: it takes no plan and says it is
+// not ready (a planner tries again), not that the plan is wrong.
+TEST(WalkingStart, TakesNoPlanBeforeItsFirstUpdateAndSaysItIsNotReady) {
+  WalkingController c(humanoid(), stepLimits(), WalkingOptions());
+  const PlanStatus s = c.setPlan({{{ril_common::Foot::kLeft, {0.05, 0.05, 0}, 0.5}}});
+  EXPECT_FALSE(s.accepted);
+  EXPECT_FALSE(s.ready);
+  EXPECT_FALSE(c.replacePlan(0, {}).ready);
 }
 
 TEST(WalkingOptionsCheck, RefusesBadOptionsNamingThem) {

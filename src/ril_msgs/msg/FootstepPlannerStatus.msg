@@ -4,7 +4,7 @@ uint8 APPROXIMATE=1       # the goal cannot be reached: the plan ends at the clo
 uint8 INFEASIBLE_START=2  # a foot of the start stance overlaps an obstacle
 uint8 INFEASIBLE_GOAL=3   # no free stance at the goal
 uint8 TIMEOUT=4           # no solution within the budget
-uint8 NO_MAP=5            # no obstacle map yet, or no stance of the robot (tf, walking status)
+uint8 NO_MAP=5            # no obstacle map yet, no stance of the robot (tf, walking status), or a walking controller not started
 uint8 REFUSED=6           # the walking controller refused the plan
 
 Header header                    # stamp: the sim time the plan was made for; frame odom

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "state_estimation/leg_odometry.h"
@@ -28,6 +29,10 @@ struct Walk {
   double turn = 0.0;
   double tilt = 0.0;  // rad, amplitude of the base's roll and pitch
   bool with_imu = true;
+  // Forward kinematics' noise per sample and leg (the encoders'): the sole's heading (rad) and
+  // position (m) seen from the base, 1 sigma; drawn from `seed`.
+  double fk_heading_noise = 0.0, fk_position_noise = 0.0;
+  unsigned seed = 1;
 
   struct Sample {
     Eigen::Isometry3d base, sole[2];
@@ -67,18 +72,24 @@ struct Walk {
 
   // Runs the odometry over the walk; returns the largest error of its base against the truth
   // seen from where it started (m, rad of rotation).
-  std::pair<double, double> error(int steps, LegOdometry* odom) const {
+  std::pair<double, double> error(int steps, LegOdometry* odom, double* final_heading_error = nullptr) const {
     const std::vector<Sample> walk = samples(steps);
     Eigen::Isometry3d odom_from_world = Eigen::Isometry3d::Identity();
     double pos = 0, rot = 0;
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> normal(0.0, 1.0);
     for (size_t n = 0; n < walk.size(); ++n) {
       const Sample& sm = walk[n];
-      const Eigen::Isometry3d in_base[2] = {sm.base.inverse() * sm.sole[0], sm.base.inverse() * sm.sole[1]};
+      Eigen::Isometry3d in_base[2] = {sm.base.inverse() * sm.sole[0], sm.base.inverse() * sm.sole[1]};
+      for (Eigen::Isometry3d& leg : in_base)
+        leg = pose(fk_position_noise * normal(rng), fk_position_noise * normal(rng), 0, fk_heading_noise * normal(rng)) * leg;
       odom->update(in_base, sm.force, with_imu ? std::optional<Eigen::Quaterniond>(attitudeOf(sm.base)) : std::nullopt);
       if (n == 0) odom_from_world = odom->baseInOdom() * sm.base.inverse();
       const Eigen::Isometry3d truth = odom_from_world * sm.base;
       pos = std::max(pos, (odom->baseInOdom().translation() - truth.translation()).norm());
       rot = std::max(rot, Eigen::AngleAxisd(odom->baseInOdom().linear().transpose() * truth.linear()).angle());
+      if (final_heading_error)
+        *final_heading_error = std::remainder(headingOf(odom->baseInOdom().linear()) - headingOf(truth.linear()), 2 * M_PI);
     }
     return {pos, rot};
   }
@@ -151,6 +162,28 @@ TEST(LegOdometry, KeepsTheStanceUntilItLiftsAndTheOtherCarries) {
   odom.update(in_base, right);
   EXPECT_EQ(odom.stanceSide(), 1);
   EXPECT_EQ(odom.stanceChanges(), 1);
+}
+
+// Each leg's forward kinematics 3 mrad off in heading, at random, at every sample. Were the
+// landing sole put where the legs say at the instant of the switch, each switch would add both
+// legs' noise to the heading, sqrt(2) x 3 mrad, a random walk of 0.042 rad over 100 switches;
+// the mean over the double support's 19 samples takes sqrt(19) of that: 0.0097 rad. Over ten
+// seeds the final heading's RMS error stays within twice that.
+TEST(LegOdometry, TheLandingSoleStandsWhereTheLegsPutItOverTheDoubleSupport) {
+  double sum_sq = 0;
+  const int seeds = 10;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Walk walk;
+    walk.fk_heading_noise = 0.003;
+    walk.fk_position_noise = 0.001;
+    walk.seed = seed;
+    LegOdometry odom;
+    double heading_error = 0;
+    walk.error(101, &odom, &heading_error);
+    EXPECT_EQ(odom.stanceChanges(), 100);
+    sum_sq += heading_error * heading_error;
+  }
+  EXPECT_LT(std::sqrt(sum_sq / seeds), 2 * std::sqrt(2.0) * 0.003 * std::sqrt(100.0 / 19));
 }
 
 TEST(LegOdometry, RefusesANegativeContactForce) {

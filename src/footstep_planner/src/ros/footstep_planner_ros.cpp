@@ -230,6 +230,11 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
       plan_pub_.publish(planToMsg(execution_.steps(), -1, ros::Time::now(), frame_));
       break;
     }
+    if (!call.response.ready) {  // before its first control step: as if no stance yet
+      out.code = Status::NO_MAP;
+      out.reason = "the walking controller has not started: " + call.response.message;
+      break;
+    }
     out.code = Status::REFUSED;
     out.reason = "the walking controller refused the plan: " + call.response.message;
     if (!execution_.retryRefused(call.response.step)) break;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ode_humanoid_sim/imu.h"
+#include "ode_humanoid_sim/joint_sensors.h"
 #include "ode_humanoid_sim/physics.h"
 #include "ode_humanoid_sim/robot_model.h"
 #include "ode_humanoid_sim/walking_sensors.h"
@@ -56,6 +57,9 @@ struct SimulatorOptions {
   std::string imu_link = "torso";
   ImuOptions imu;
   unsigned imu_seed = 1;
+  // The joint encoders and foot force-torque sensors, their noise drawn from joint_sensor_seed.
+  JointSensorOptions joint_sensors;
+  unsigned joint_sensor_seed = 1;
 };
 
 class Simulator {
@@ -80,13 +84,14 @@ class Simulator {
   const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : odometry_->baseInOdom(); }
   const state_estimation::LegOdometry& odometry() const { return *odometry_; }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N
-  // The left (0) / right (1) foot's force-torque sensor, as a 6-axis sensor in the ankle sees
-  // the ground's wrench on the foot.
+  // The ground's true wrench on the left (0) / right (1) foot, as a 6-axis sensor in the ankle
+  // would see it without noise (the sensor's reading: walkingSensors()).
   FootWrench footWrench(int side) const;
   // The base's true pose in odom as it stood when odometry started: what exact_odometry
   // publishes, and (until the state estimator takes its place) the walking controller's base.
   Eigen::Isometry3d baseTruthInOdom() const { return world_to_odom_ * robot_->linkPose(model_.root()); }
-  // What the walking controller senses now.
+  // What the walking controller senses now: the encoders' and force sensors' readings of the
+  // last physics step (JointSensorModel), the base as baseTruthInOdom() for now.
   WalkingSensors walkingSensors() const;
   // The IMU's latest sample (none before the first sample period: imuSamples() == 0), taken at
   // imuStampNs(); imuSamples() counts them since the start.
@@ -105,6 +110,7 @@ class Simulator {
  private:
   void build(double x, double y, double yaw);
   void sampleImu();
+  void sense();  // the encoders and the foot sensors read the physics
   void updateOdometry();
 
   RobotModel model_;
@@ -130,6 +136,9 @@ class Simulator {
   Eigen::Vector3d imu_velocity_ = Eigen::Vector3d::Zero();  // of the link then, world frame
   ImuReading imu_reading_;
   uint64_t imu_samples_ = 0;
+  std::vector<bool> prismatic_;  // per model joint: the encoder counts metres
+  std::unique_ptr<JointSensorModel> joint_sensors_;
+  WalkingSensors sensed_;  // the readings of the last physics step (base_in_odom unused)
 };
 
 }  // namespace ode_humanoid_sim

@@ -71,6 +71,7 @@ struct PlanStatus {
   int step = -1;        // refused for a step: its plan index; else -1
   std::string limit;    // the step limit broken (a key of step_limits.yaml), or "" for other reasons
   std::string message;  // why, in words (ril_common::StepViolation::message for a broken limit)
+  bool ready = true;    // false: not started yet (no update): nothing was checked, try again
 };
 
 class WalkingController {
@@ -138,6 +139,7 @@ class WalkingController {
   PlanStatus accept(int from_step, const std::vector<ril_common::Footstep>& steps);
   void appendClosingStep();
   void startPrep();
+  PlanStatus notTaking() const;  // why no plan is taken: not initialized (not ready) or fallen
   void planSwing();
   ril_common::Pose2 swingPose(double h) const;   // the straight path, h in [0, 1]
   ril_common::Pose2 swingBulge(double s) const;  // sideways offset at swing phase s in [0, 1]

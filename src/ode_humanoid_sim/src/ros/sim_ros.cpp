@@ -41,6 +41,18 @@ void readImuOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* options) {
   options->imu_seed = static_cast<unsigned>(seed) * 2654435761u + 17u;  // a stream of its own
 }
 
+// ~encoder_counts, ~encoder_noise, ~foot_force_noise, ~foot_torque_noise (JointSensorOptions),
+// each default its own; the noise drawn from ~seed in a stream of its own.
+void readJointSensorOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* options) {
+  JointSensorOptions& o = options->joint_sensors;
+  o.encoder_counts = pnh.param("encoder_counts", o.encoder_counts);
+  o.encoder_noise = pnh.param("encoder_noise", o.encoder_noise);
+  o.force_noise = pnh.param("foot_force_noise", o.force_noise);
+  o.torque_noise = pnh.param("foot_torque_noise", o.torque_noise);
+  checkOptions(o);
+  options->joint_sensor_seed = static_cast<unsigned>(seed) * 2246822519u + 29u;
+}
+
 }  // namespace
 
 SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -56,6 +68,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   options.physics.solver_seed = static_cast<unsigned long>(seed);
   options.exact_odometry = pnh.param("exact_odometry", false);
   readImuOptions(pnh, seed, &options);
+  readJointSensorOptions(pnh, seed, &options);
   options.start_x = pnh.param("start_x", 0.0);
   options.start_y = pnh.param("start_y", 0.0);
   options.start_yaw = pnh.param("start_yaw", 0.0);
@@ -256,15 +269,19 @@ void SimRos::publishState() {
   const RobotModel& model = sim_->model();
   sensor_msgs::JointState joints;
   joints.header.stamp = stamp;
-  const std::vector<double> q = sim_->robot().positions(), qd = sim_->robot().velocities(),
-                            effort = sim_->robot().efforts();
+  // The encoders' readings; velocities by differencing them, as a servo driver does.
+  const std::vector<double> q = sim_->walkingSensors().q, effort = sim_->robot().efforts();
+  const int64_t t_ns = sim_->timeNs();
+  const double dt = published_q_ns_ >= 0 && t_ns > published_q_ns_ ? (t_ns - published_q_ns_) * 1e-9 : 0.0;
   for (size_t j = 0; j < model.joints().size(); ++j) {
     if (!model.joints()[j].actuated()) continue;
     joints.name.push_back(model.joints()[j].name);
     joints.position.push_back(q[j]);
-    joints.velocity.push_back(qd[j]);
+    joints.velocity.push_back(dt > 0 ? (q[j] - published_q_[j]) / dt : 0.0);
     joints.effort.push_back(effort[j]);
   }
+  published_q_ = q;
+  published_q_ns_ = t_ns;
   joints_pub_.publish(joints);
 
   const std::string base = model.links()[model.root()].name;
@@ -403,6 +420,7 @@ bool SimRos::onExecutePlan(ril_msgs::ExecutePlan::Request& req, ril_msgs::Execut
   res.step = status.step;
   res.limit = status.limit;
   res.message = status.message;
+  res.ready = status.ready;
   return true;
 }
 

@@ -65,6 +65,8 @@ Simulator::Simulator(RobotModel model, std::vector<WorldBox> statics, SimulatorO
     if (ankle_joint_[side] < 0)
       throw ModelError(model_.name(), "no actuated joint above " + model_.links()[foot_link_[side]].name);
   }
+  for (const JointModel& j : model_.joints()) prismatic_.push_back(j.kind == JointKind::kPrismatic);
+  joint_sensors_ = std::make_unique<JointSensorModel>(options_.joint_sensors, options_.joint_sensor_seed);
   build(options_.start_x, options_.start_y, options_.start_yaw);
 }
 
@@ -78,6 +80,7 @@ void Simulator::build(double x, double y, double yaw) {
   root.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   root.translation() = Eigen::Vector3d(x, y, -poses[foot_link_[0]].translation().z());
   robot_ = std::make_unique<OdeRobot>(*world_, model_, root, q0, options_.servo);
+  sense();
   odometry_ = std::make_unique<state_estimation::LegOdometry>(options_.odometry);
   attitude_ = std::make_unique<state_estimation::AttitudeFilter>(options_.attitude);
   updateOdometry();  // odom starts here, on the left sole standing flat
@@ -108,6 +111,7 @@ bool Simulator::step() {
   robot_->driveServos();
   world_->step();
   ++step_count_;
+  sense();
   if (imu_ && timeNs() - imu_stamp_ns_ >= imu_ns_) {
     const double dt = (timeNs() - imu_stamp_ns_) * 1e-9;
     sampleImu();
@@ -118,14 +122,20 @@ bool Simulator::step() {
   return true;
 }
 
+void Simulator::sense() {
+  sensed_.t = timeNs() * 1e-9;
+  sensed_.q = joint_sensors_->encoders(robot_->positions(), prismatic_);
+  for (int side = 0; side < 2; ++side) sensed_.foot[side] = joint_sensors_->footSensor(footWrench(side));
+}
+
 // What the robot itself knows: its encoders through the legs' forward kinematics, its foot
 // force sensors, and its IMU's attitude (the IMU's tilt taken to the base through the model).
 void Simulator::updateOdometry() {
-  const std::vector<Eigen::Isometry3d> poses = model_.forwardKinematics(robot_->positions());
+  const std::vector<Eigen::Isometry3d> poses = model_.forwardKinematics(sensed_.q);
   const Eigen::Isometry3d base_from_root = poses[model_.root()].inverse();
   const Eigen::Isometry3d sole_in_base[2] = {base_from_root * poses[foot_link_[0]], base_from_root * poses[foot_link_[1]]};
   // Before any step the joints have reported no wrench: nothing carries, the left sole stands.
-  const double force[2] = {step_count_ > 0 ? footWrench(0).force.z() : 0.0, step_count_ > 0 ? footWrench(1).force.z() : 0.0};
+  const double force[2] = {step_count_ > 0 ? sensed_.foot[0].force.z() : 0.0, step_count_ > 0 ? sensed_.foot[1].force.z() : 0.0};
   std::optional<Eigen::Quaterniond> tilt;
   if (imu_ && attitude_->calibrated())
     tilt = attitude_->orientation() * Eigen::Quaterniond((base_from_root * poses[imu_link_]).linear()).inverse();
@@ -165,11 +175,8 @@ FootWrench Simulator::footWrench(int side) const {
 }
 
 WalkingSensors Simulator::walkingSensors() const {
-  WalkingSensors s;
-  s.t = timeNs() * 1e-9;
-  s.q = robot_->positions();
+  WalkingSensors s = sensed_;
   s.base_in_odom = baseTruthInOdom();
-  for (int side = 0; side < 2; ++side) s.foot[side] = footWrench(side);
   return s;
 }
 
@@ -180,6 +187,7 @@ void Simulator::reset() {
   next_frame_ns_ = 0;
   lock_step_ = LockStep(options_.lock_step_consumers);
   if (imu_) imu_ = std::make_unique<ImuModel>(options_.imu, options_.imu_seed);  // the same run again
+  joint_sensors_ = std::make_unique<JointSensorModel>(options_.joint_sensors, options_.joint_sensor_seed);
   imu_samples_ = 0;
   build(options_.start_x, options_.start_y, options_.start_yaw);
 }

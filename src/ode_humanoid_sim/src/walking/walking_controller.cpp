@@ -271,8 +271,7 @@ PlanStatus WalkingController::setPlan(const ril_common::FootstepPlan& plan) {
   // Standing, or about to start a plan from standing: the numbering starts anew.
   const bool fresh = phase_ == Phase::kStand || (phase_ == Phase::kPrep && step_ == 0 && pending_measure_ < 0);
   if (!fresh) return replacePlan(nextStepIndex(), plan.steps);
-  if (!initialized_ || fallen_)
-    return {false, -1, "", fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first"};
+  if (!initialized_ || fallen_) return notTaking();
   const ril_common::StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
   if (!v.ok()) return {false, v.step, v.limit, v.message};
   steps_ = plan.steps;
@@ -285,6 +284,11 @@ PlanStatus WalkingController::setPlan(const ril_common::FootstepPlan& plan) {
   return {true, -1, "", "accepted"};
 }
 
+PlanStatus WalkingController::notTaking() const {
+  if (fallen_) return {false, -1, "", "fallen: " + fall_reason_};
+  return {false, -1, "", "not initialized: call update() first", false};
+}
+
 void WalkingController::startPrep() {
   zmp_from_ = zmp_planned_;
   phase_ = Phase::kPrep;
@@ -293,8 +297,7 @@ void WalkingController::startPrep() {
 }
 
 PlanStatus WalkingController::replacePlan(int from_step, const std::vector<ril_common::Footstep>& steps) {
-  if (!initialized_ || fallen_)
-    return {false, -1, "", fallen_ ? "fallen: " + fall_reason_ : "not initialized: call update() first"};
+  if (!initialized_ || fallen_) return notTaking();
   if (from_step < nextStepIndex())
     return {false, -1, "",
             "step " + std::to_string(from_step) + " has started already: replace from step " +

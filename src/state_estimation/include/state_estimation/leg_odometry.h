@@ -4,8 +4,11 @@
 // tilt (roll, pitch) comes from the IMU's attitude filter, its heading from the stance sole's
 // heading through the legs (a gyroscope's bias would turn it; a sole on the ground does not
 // turn unless it slips). The stance passes to the other sole when the stance sole lifts off
-// and the other carries the robot (in double support it is kept). Where no tilt is given, the
-// stance sole is taken to stand flat and gives the tilt too.
+// and the other carries the robot (in double support it is kept); that sole then stands where
+// the legs put it on average over the double support (both soles still on the ground: the
+// encoders' noise and counts, a few milliradians a leg, would otherwise pass into the heading at
+// every step). Where no tilt is given, the stance sole is taken to stand flat and gives the tilt
+// too.
 //
 // Inputs are what any robot has: the soles in the base frame (forward kinematics of its
 // encoders) and their vertical forces (its foot force sensors); the caller computes them, so
@@ -47,6 +50,10 @@ class LegOdometry {
   Eigen::Matrix3d orientation(const Eigen::Isometry3d& stance_sole, const Eigen::Isometry3d& stance_in_base,
                               const std::optional<Eigen::Quaterniond>& base_attitude) const;
   void start(const Eigen::Isometry3d sole_in_base[2], const std::optional<Eigen::Quaterniond>& base_attitude);
+  // The other sole's flattened pose in odom added to / taken as the mean of the double support's.
+  void addLanding(const Eigen::Isometry3d& sole);
+  Eigen::Isometry3d landing() const;
+  void clearLanding();
 
   LegOdometryOptions options_;
   bool started_ = false;
@@ -54,6 +61,10 @@ class LegOdometry {
   int changes_ = 0;
   Eigen::Isometry3d sole_in_odom_[2] = {Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity()};
   Eigen::Isometry3d base_in_odom_ = Eigen::Isometry3d::Identity();
+  // Where the legs put the other sole during this double support: sums of x, y, cos, sin of
+  // its heading, and their count.
+  double landing_sum_[4] = {0, 0, 0, 0};
+  int landing_count_ = 0;
 };
 
 // Keeps only the heading of a pose (its x axis projected) and puts it on the ground (z = 0).

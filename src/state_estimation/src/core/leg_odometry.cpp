@@ -40,7 +40,28 @@ void LegOdometry::start(const Eigen::Isometry3d sole_in_base[2], const std::opti
   base_in_odom_ = base;
   stance_ = 0;
   changes_ = 0;
+  clearLanding();
   started_ = true;
+}
+
+void LegOdometry::clearLanding() {
+  for (double& v : landing_sum_) v = 0;
+  landing_count_ = 0;
+}
+
+void LegOdometry::addLanding(const Eigen::Isometry3d& sole) {
+  const Eigen::Isometry3d flat = flattened(sole);
+  const double heading = headingOf(flat.linear());
+  const double values[4] = {flat.translation().x(), flat.translation().y(), std::cos(heading), std::sin(heading)};
+  for (int i = 0; i < 4; ++i) landing_sum_[i] += values[i];
+  ++landing_count_;
+}
+
+Eigen::Isometry3d LegOdometry::landing() const {
+  Eigen::Isometry3d mean = Eigen::Isometry3d::Identity();
+  mean.linear() = Eigen::AngleAxisd(std::atan2(landing_sum_[3], landing_sum_[2]), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  mean.translation() = Eigen::Vector3d(landing_sum_[0] / landing_count_, landing_sum_[1] / landing_count_, 0.0);
+  return mean;
 }
 
 void LegOdometry::update(const Eigen::Isometry3d sole_in_base[2], const double force[2],
@@ -54,10 +75,18 @@ void LegOdometry::update(const Eigen::Isometry3d sole_in_base[2], const double f
   };
   placeBase();
   const int other = 1 - stance_;
-  if (force[stance_] < options_.contact_force && force[other] > options_.contact_force) {
+  const bool stance_carries = force[stance_] >= options_.contact_force, other_carries = force[other] > options_.contact_force;
+  if (!other_carries) {
+    clearLanding();  // in the air: a new landing to come
+  } else if (stance_carries) {
+    addLanding(base_in_odom_ * sole_in_base[other]);
+  }
+  if (!stance_carries && other_carries) {
     // The stance sole has lifted and the other one carries the robot: it stands where the
-    // legs put it now, flat on the ground.
-    sole_in_odom_[other] = flattened(base_in_odom_ * sole_in_base[other]);
+    // legs put it during the double support (or now, if there was none), flat on the ground.
+    if (landing_count_ == 0) addLanding(base_in_odom_ * sole_in_base[other]);
+    sole_in_odom_[other] = landing();
+    clearLanding();
     stance_ = other;
     ++changes_;
     placeBase();
