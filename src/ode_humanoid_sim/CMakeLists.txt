@@ -67,6 +67,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 pkg_check_modules(OSMESA REQUIRED osmesa)
 add_library(ode_humanoid_sim_render
   src/render/renderer.cpp
+  src/render/camera_effects.cpp
 )
 target_include_directories(ode_humanoid_sim_render PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_include_directories(ode_humanoid_sim_render PRIVATE ${OpenCV_INCLUDE_DIRS}
@@ -141,6 +142,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
   catkin_add_gtest(render_test
     test/test_renderer.cpp
+    test/test_camera_effects.cpp
   )
   target_include_directories(render_test PRIVATE ${OpenCV_INCLUDE_DIRS})
   target_link_libraries(render_test ode_humanoid_sim_render opencv_core opencv_imgproc

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "ode_humanoid_sim/camera_effects.h"
 #include "ode_humanoid_sim/renderer.h"
 #include "ode_humanoid_sim/simulator.h"
 #include "ode_humanoid_sim/walking_controller.h"
@@ -60,6 +61,7 @@ class SimRos {
   ros::NodeHandle nh_;
   std::unique_ptr<Simulator> sim_;
   std::unique_ptr<Renderer> renderer_;
+  std::unique_ptr<ImageEffects> image_effects_;  // the cameras' exposure and noise, both cameras
   std::unique_ptr<WalkingController> walking_;  // null with ~walking false
   std::vector<bool> leg_joint_;                 // joints the walking controller drives
   std::vector<double> targets_;                 // joint_targets received, by joint index

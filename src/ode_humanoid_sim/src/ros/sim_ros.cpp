@@ -53,6 +53,33 @@ void readJointSensorOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* op
   options->joint_sensor_seed = static_cast<unsigned>(seed) * 2246822519u + 29u;
 }
 
+// ~vary_light and the light's ranges (LightOptions), ~pixel_noise, ~exposure_min/max
+// (ImageEffectOptions): the cameras' run light and image effects, drawn from ~seed.
+Scene runScene(ros::NodeHandle& pnh, int seed, const Scene& world) {
+  LightOptions o;
+  o.enabled = pnh.param("vary_light", o.enabled);
+  o.sun_elevation_min = pnh.param("sun_elevation_min", o.sun_elevation_min);
+  o.sun_elevation_max = pnh.param("sun_elevation_max", o.sun_elevation_max);
+  o.sun_scale_min = pnh.param("sun_scale_min", o.sun_scale_min);
+  o.sun_scale_max = pnh.param("sun_scale_max", o.sun_scale_max);
+  o.ambient_scale_min = pnh.param("ambient_scale_min", o.ambient_scale_min);
+  o.ambient_scale_max = pnh.param("ambient_scale_max", o.ambient_scale_max);
+  const Scene s = withRunLight(world, o, static_cast<unsigned>(seed) * 3266489917u + 41u);
+  if (o.enabled)
+    ROS_INFO("sim: the run's light: sun towards (%.2f, %.2f, %.2f), sun %.2f, ambient %.2f (linear, green)",
+             s.sun_direction.x(), s.sun_direction.y(), s.sun_direction.z(), s.sun_color.y(), s.ambient.y());
+  return s;
+}
+
+ImageEffectOptions imageEffectOptions(ros::NodeHandle& pnh) {
+  ImageEffectOptions o;
+  o.pixel_noise = pnh.param("pixel_noise", o.pixel_noise);
+  o.exposure_min = pnh.param("exposure_min", o.exposure_min);
+  o.exposure_max = pnh.param("exposure_max", o.exposure_max);
+  checkOptions(o);
+  return o;
+}
+
 }  // namespace
 
 SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
@@ -114,7 +141,8 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     const int height = static_cast<int>(positiveParam(pnh, "image_height", 240.0));
     camera_ = PinholeCamera::fromHorizontalFov(width, height, positiveParam(pnh, "horizontal_fov", 1.0472));
     renderer_ = std::make_unique<Renderer>(width, height);
-    renderer_->setScene(world.scene());
+    renderer_->setScene(runScene(pnh, seed, world.scene()));
+    image_effects_ = std::make_unique<ImageEffects>(imageEffectOptions(pnh), static_cast<unsigned>(seed) * 668265263u + 53u);
     const auto q0 = std::vector<double>(sim_->model().joints().size(), 0.0);
     const auto poses = sim_->model().forwardKinematics(q0);
     const double baseline = (poses[optical_link_[1]].translation() - poses[optical_link_[0]].translation()).norm();
@@ -314,6 +342,7 @@ void SimRos::publishFrame() {
   const ros::Time stamp = now();
   for (int side = 0; side < 2; ++side) {
     renderer_->render(sim_->linkInWorld(optical_link_[side]), camera_, image_[side].data.data());
+    image_effects_->apply(image_[side].data.data(), image_[side].data.size());
     image_[side].header.stamp = info_[side].header.stamp = stamp;
     camera_pub_[side].publish(image_[side], info_[side]);
   }
@@ -408,7 +437,8 @@ PlanStatus SimRos::takePlan(const ril_msgs::FootstepPlan& msg) {
     status = walking_->replacePlan(msg.replace_from, steps);
   }
   last_plan_result_ = status.accepted ? "accepted " + std::to_string(steps.size()) + " steps" : status.message;
-  if (!status.accepted) ROS_WARN("footstep plan refused: %s", status.message.c_str());
+  if (!status.accepted && !status.ready) ROS_INFO("footstep plan not taken yet: %s", status.message.c_str());
+  else if (!status.accepted) ROS_WARN("footstep plan refused: %s", status.message.c_str());
   return status;
 }
 

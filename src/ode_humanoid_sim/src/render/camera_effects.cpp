@@ -1,0 +1,73 @@
+#include "ode_humanoid_sim/camera_effects.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace ode_humanoid_sim {
+namespace {
+
+void requireRange(const char* name, double lo, double hi) {
+  if (!(lo >= 0 && hi >= lo && std::isfinite(hi)))
+    throw std::invalid_argument(std::string(name) + ": the range must satisfy 0 <= min <= max (got " + std::to_string(lo) +
+                                ", " + std::to_string(hi) + ")");
+}
+
+double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double linearToSrgb(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
+}  // namespace
+
+void checkOptions(const LightOptions& o) {
+  requireRange("sun_elevation", o.sun_elevation_min, o.sun_elevation_max);
+  if (!(o.sun_elevation_min > 0 && o.sun_elevation_max <= 90))
+    throw std::invalid_argument("sun_elevation: min and max must be within (0, 90] degrees");
+  requireRange("sun_scale", o.sun_scale_min, o.sun_scale_max);
+  requireRange("ambient_scale", o.ambient_scale_min, o.ambient_scale_max);
+}
+
+void checkOptions(const ImageEffectOptions& o) {
+  if (!(o.pixel_noise >= 0 && std::isfinite(o.pixel_noise)))
+    throw std::invalid_argument("pixel_noise must be >= 0 (got " + std::to_string(o.pixel_noise) + ")");
+  requireRange("exposure", o.exposure_min, o.exposure_max);
+  if (!(o.exposure_min > 0)) throw std::invalid_argument("exposure: min must be > 0");
+}
+
+Scene withRunLight(const Scene& world, const LightOptions& o, unsigned seed) {
+  checkOptions(o);
+  if (!o.enabled) return world;
+  std::mt19937 rng(seed);
+  const auto uniform = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  Scene s = world;
+  const double azimuth = uniform(-M_PI, M_PI), elevation = uniform(o.sun_elevation_min, o.sun_elevation_max) * M_PI / 180;
+  // Towards the ground, from the sun.
+  s.sun_direction = -Eigen::Vector3d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                                     std::sin(elevation));
+  s.sun_color = world.sun_color * static_cast<float>(uniform(o.sun_scale_min, o.sun_scale_max));
+  s.ambient = world.ambient * static_cast<float>(uniform(o.ambient_scale_min, o.ambient_scale_max));
+  return s;
+}
+
+ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : options_(options), rng_(seed) {
+  checkOptions(options_);
+  exposure_ = options_.exposure_min == options_.exposure_max
+                  ? options_.exposure_min
+                  : std::uniform_real_distribution<double>(options_.exposure_min, options_.exposure_max)(rng_);
+  for (int v = 0; v < 256; ++v)
+    exposed_[v] = static_cast<uint8_t>(std::lround(255 * linearToSrgb(exposure_ * srgbToLinear(v / 255.0))));
+}
+
+void ImageEffects::apply(uint8_t* pixels, size_t size) {
+  if (identity()) return;
+  const float sigma = static_cast<float>(options_.pixel_noise);
+  for (size_t i = 0; i < size; ++i) {
+    const float v = exposed_[pixels[i]] + (sigma > 0 ? sigma * normal_(rng_) : 0.0f);
+    pixels[i] = static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  }
+}
+
+}  // namespace ode_humanoid_sim
