@@ -9,18 +9,13 @@
 
 #include "ode_humanoid_sim/camera_effects.h"
 #include "ode_humanoid_sim/renderer.h"
+#include "srgb_expected.h"
 
 namespace ode_humanoid_sim {
 namespace {
 
-double srgb8(double linear) {
-  linear = std::clamp(linear, 0.0, 1.0);
-  return 255.0 * (linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055);
-}
-double linearOf(double srgb8) {
-  const double c = srgb8 / 255.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
+using testing::linearOf;
+using testing::srgb;
 
 double elevationDeg(const Scene& s) { return std::asin(-s.sun_direction.normalized().z()) * 180 / M_PI; }
 
@@ -67,7 +62,7 @@ TEST(RunLight, TheRendererShowsEachRunsLight) {
     r.render(down, cam, rgb.data());
     const double g = rgb[(cam.height / 2 * cam.width + cam.width / 2) * 3 + 1];
     const double sin_elevation = -s.sun_direction.normalized().z();
-    EXPECT_NEAR(g, srgb8(0.5 * (s.ambient.y() + s.sun_color.y() * sin_elevation)), 1.5) << "seed " << seed;
+    EXPECT_NEAR(g, srgb(0.5 * (s.ambient.y() + s.sun_color.y() * sin_elevation)), 1.5) << "seed " << seed;
     seen.push_back(g);
   }
   EXPECT_GT(*std::max_element(seen.begin(), seen.end()) - *std::min_element(seen.begin(), seen.end()), 10.0)
@@ -89,7 +84,7 @@ TEST(ImageEffects, ExposureScalesTheLinearImageAndNoiseHasItsSigma) {
   EXPECT_LE(exposed.exposure(), 1.25);
   std::vector<uint8_t> e = flat;
   exposed.apply(e.data(), e.size());
-  EXPECT_NEAR(e[0], srgb8(exposed.exposure() * linearOf(128)), 0.51);
+  EXPECT_NEAR(e[0], srgb(exposed.exposure() * linearOf(128)), 0.51);
 
   o = ImageEffectOptions{};
   o.pixel_noise = 2.0;

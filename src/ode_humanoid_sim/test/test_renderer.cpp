@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ode_humanoid_sim/renderer.h"
+#include "srgb_expected.h"
 
 namespace ode_humanoid_sim {
 namespace {
@@ -91,14 +92,8 @@ Eigen::Isometry3d opticalPose(const Eigen::Vector3d& eye, const Eigen::Vector3d&
   return t;
 }
 
-double srgb(double linear) {
-  linear = std::clamp(linear, 0.0, 1.0);
-  return 255.0 * (linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055);
-}
-double linearOf(int srgb8) {
-  const double c = srgb8 / 255.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
+using testing::linearOf;
+using testing::srgb;
 
 // A scene lit by a uniform ambient light of 1 only, so that a box shows its colour as is.
 Scene flatLitScene(const Eigen::Vector3f& sky = Eigen::Vector3f::Zero()) {

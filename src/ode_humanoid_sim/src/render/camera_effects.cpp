@@ -1,5 +1,7 @@
 #include "ode_humanoid_sim/camera_effects.h"
 
+#include "ode_humanoid_sim/srgb.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,12 +14,6 @@ void requireRange(const char* name, double lo, double hi) {
   if (!(lo >= 0 && hi >= lo && std::isfinite(hi)))
     throw std::invalid_argument(std::string(name) + ": the range must satisfy 0 <= min <= max (got " + std::to_string(lo) +
                                 ", " + std::to_string(hi) + ")");
-}
-
-double srgbToLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-double linearToSrgb(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 
 }  // namespace
@@ -58,7 +54,7 @@ ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : o
                   ? options_.exposure_min
                   : std::uniform_real_distribution<double>(options_.exposure_min, options_.exposure_max)(rng_);
   for (int v = 0; v < 256; ++v)
-    exposed_[v] = static_cast<uint8_t>(std::lround(255 * linearToSrgb(exposure_ * srgbToLinear(v / 255.0))));
+    exposed_[v] = static_cast<uint8_t>(std::lround(255 * srgbEncode(exposure_ * srgbDecode(v / 255.0))));
 }
 
 void ImageEffects::apply(uint8_t* pixels, size_t size) {

@@ -2,6 +2,7 @@
 // per-face) Lambert lighting, one texture object per PNG, one shader.
 #define GL_GLEXT_PROTOTYPES 1
 #include "ode_humanoid_sim/renderer.h"
+#include "ode_humanoid_sim/srgb.h"
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -131,11 +132,6 @@ struct Vertex {
   float color[3];
   float light[3];
 };
-
-double srgbEncode(double c) {
-  c = std::clamp(c, 0.0, 1.0);
-  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-}
 
 // A texture as RGBA8 rows, top row first.
 cv::Mat loadRgba(const std::string& path) {
