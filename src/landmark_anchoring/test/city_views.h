@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "landmark_anchoring/stereo.h"
+#include "ode_humanoid_sim/camera_effects.h"
 #include "ode_humanoid_sim/renderer.h"
 #include "ode_humanoid_sim/world_model.h"
 
@@ -61,6 +62,10 @@ class CityCamera {
     renderer_.setScene(scene);
   }
   void setScene(const sim::Scene& scene) { renderer_.setScene(scene); }
+  // What the camera adds to each image pair from now on (exposure, noise; sim::ImageEffects).
+  void setEffects(const sim::ImageEffectOptions& options, unsigned seed) {
+    effects_ = std::make_unique<sim::ImageEffects>(options, seed);
+  }
 
   StereoCamera stereo() const {
     StereoCamera s;
@@ -85,6 +90,10 @@ class CityCamera {
     Eigen::Isometry3d right = left_in_world;
     right.translation() += left_in_world.linear().col(0) * kBaseline;
     renderer_.render(right, camera_, frame.right.data);
+    if (effects_) {
+      effects_->apply(frame.left.data, frame.left.total() * frame.left.elemSize());
+      effects_->apply(frame.right.data, frame.right.total() * frame.right.elemSize());
+    }
     frame.left_in_odom = left_in_world;
     frame.time = time;
     return frame;
@@ -93,6 +102,7 @@ class CityCamera {
  private:
   sim::PinholeCamera camera_;
   sim::Renderer renderer_;
+  std::unique_ptr<sim::ImageEffects> effects_;  // none: the images as rendered
 };
 
 // What the world shows under a pixel: the first scene box the left camera's ray meets.

@@ -9,7 +9,10 @@
 // percept on the target itself). Weak candidates are not recognitions and count for neither.
 // The figures are printed (and written to $ANCHORING_REPORT if set): docs/benchmarks.md
 // quotes them. Built with GALLIUM_DRIVER defined, the test renders with that Mesa driver
-// (anchoring_recognition_softpipe_test).
+// (anchoring_recognition_softpipe_test). The light and the camera are the world file's and
+// exact unless $ANCHORING_LIGHT_SEED (a run's light drawn from it, ode_humanoid_sim's
+// LightOptions), $ANCHORING_PIXEL_NOISE (grey levels) or $ANCHORING_EXPOSURE (a gain) say
+// otherwise: bench/recognition_lights.sh measures with them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -59,6 +62,25 @@ class RecognitionTest : public ::testing::Test {
 };
 ModelLibrary* RecognitionTest::library_ = nullptr;
 
+// The camera's light, exposure and noise from the environment (see the top); what they are.
+std::string setConditionsFromEnvironment(CityCamera* camera) {
+  std::ostringstream what;
+  if (const char* seed = std::getenv("ANCHORING_LIGHT_SEED")) {
+    ode_humanoid_sim::LightOptions light;
+    light.enabled = true;
+    const ode_humanoid_sim::Scene s = ode_humanoid_sim::withRunLight(city().scene(), light, unsigned(std::atoi(seed)));
+    camera->setScene(s);
+    what << "light of seed " << seed << " (sun towards " << s.sun_direction.normalized().transpose() << ", sun "
+         << s.sun_color.y() << ", ambient " << s.ambient.y() << "); ";
+  }
+  ode_humanoid_sim::ImageEffectOptions effects;
+  if (const char* noise = std::getenv("ANCHORING_PIXEL_NOISE")) effects.pixel_noise = std::atof(noise);
+  if (const char* gain = std::getenv("ANCHORING_EXPOSURE")) effects.exposure_min = effects.exposure_max = std::atof(gain);
+  camera->setEffects(effects, 1);
+  what << "pixel noise " << effects.pixel_noise << ", exposure " << effects.exposure_min;
+  return what.str();
+}
+
 const char* classOf(const ModelLibrary& lib, const std::string& name) {
   const AppearanceModel* m = lib.find(name);
   return m ? toString(m->feature_class) : "?";
@@ -68,6 +90,7 @@ TEST_F(RecognitionTest, EveryLandmarkFromItsStreetPerClassPrecisionRecallAndPosi
   const std::vector<View> views = cityViews();
   ASSERT_GT(views.size(), 200u);
   CityCamera camera(320, 240);
+  const std::string conditions = setConditionsFromEnvironment(&camera);
   Recognizer rec(*library_);
   const Judge judge;
   std::map<std::string, ClassStats> stats;  // by feature class
@@ -132,7 +155,7 @@ TEST_F(RecognitionTest, EveryLandmarkFromItsStreetPerClassPrecisionRecallAndPosi
   // Report.
   std::ostringstream r;
   const char* driver = std::getenv("GALLIUM_DRIVER");
-  r << "Renderer: Mesa " << (driver ? driver : "default (llvmpipe)") << "\n\n";
+  r << "Renderer: Mesa " << (driver ? driver : "default (llvmpipe)") << "; " << conditions << "\n\n";
   r << "| class | viewpoints | recognised | recall | percepts | correct | precision | distance m (min-max) | "
        "position error % median | p95 | max |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[400];
