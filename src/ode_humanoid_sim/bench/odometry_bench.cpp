@@ -36,7 +36,7 @@ double yawOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
 Drift walk(const RobotModel& robot, const ril_common::StepLimits& limits, const Scenario& scenario, unsigned seed) {
   SimulatorOptions options;
   options.physics.solver_seed = seed;
-  options.imu_seed = seed * 2654435761u + 17u;
+  options.imu_seed = streamSeed(seed, NoiseStream::kImu);
   Simulator sim(robot, {}, options);
   WalkingController ctl(robot, limits);
   std::vector<double> q;

@@ -92,7 +92,7 @@ SimulatorOptions simulatorOptions(const Options& o) {
   s.physics.step = 0.001;
   s.camera_rate = 10.0;
   s.physics.solver_seed = static_cast<unsigned long>(o.seed);
-  s.imu_seed = static_cast<unsigned>(o.seed) * 2654435761u + 17u;  // as sim_node draws it
+  s.imu_seed = streamSeed(static_cast<unsigned>(o.seed), NoiseStream::kImu);  // as sim_node draws it
   s.start_x = 0.0;
   s.start_y = 0.5;
   s.start_yaw = M_PI / 2;

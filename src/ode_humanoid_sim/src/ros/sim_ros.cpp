@@ -38,7 +38,7 @@ void readImuOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* options) {
   o.accel_bias_random_walk = pnh.param("imu_accel_bias_random_walk", o.accel_bias_random_walk);
   o.accel_turn_on_bias = pnh.param("imu_accel_turn_on_bias", o.accel_turn_on_bias);
   checkOptions(o);
-  options->imu_seed = static_cast<unsigned>(seed) * 2654435761u + 17u;  // a stream of its own
+  options->imu_seed = streamSeed(static_cast<unsigned>(seed), NoiseStream::kImu);
 }
 
 // ~encoder_counts, ~encoder_noise, ~foot_force_noise, ~foot_torque_noise (JointSensorOptions),
@@ -50,7 +50,7 @@ void readJointSensorOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* op
   o.force_noise = pnh.param("foot_force_noise", o.force_noise);
   o.torque_noise = pnh.param("foot_torque_noise", o.torque_noise);
   checkOptions(o);
-  options->joint_sensor_seed = static_cast<unsigned>(seed) * 2246822519u + 29u;
+  options->joint_sensor_seed = streamSeed(static_cast<unsigned>(seed), NoiseStream::kJointSensors);
 }
 
 // ~vary_light and the light's ranges (LightOptions), ~pixel_noise, ~exposure_min/max
@@ -64,7 +64,7 @@ Scene runScene(ros::NodeHandle& pnh, int seed, const Scene& world) {
   o.sun_scale_max = pnh.param("sun_scale_max", o.sun_scale_max);
   o.ambient_scale_min = pnh.param("ambient_scale_min", o.ambient_scale_min);
   o.ambient_scale_max = pnh.param("ambient_scale_max", o.ambient_scale_max);
-  const Scene s = withRunLight(world, o, static_cast<unsigned>(seed) * 3266489917u + 41u);
+  const Scene s = withRunLight(world, o, streamSeed(static_cast<unsigned>(seed), NoiseStream::kLight));
   if (o.enabled)
     ROS_INFO("sim: the run's light: sun towards (%.2f, %.2f, %.2f), sun %.2f, ambient %.2f (linear, green)",
              s.sun_direction.x(), s.sun_direction.y(), s.sun_direction.z(), s.sun_color.y(), s.ambient.y());
@@ -142,7 +142,8 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     camera_ = PinholeCamera::fromHorizontalFov(width, height, positiveParam(pnh, "horizontal_fov", 1.0472));
     renderer_ = std::make_unique<Renderer>(width, height);
     renderer_->setScene(runScene(pnh, seed, world.scene()));
-    image_effects_ = std::make_unique<ImageEffects>(imageEffectOptions(pnh), static_cast<unsigned>(seed) * 668265263u + 53u);
+    image_effects_ = std::make_unique<ImageEffects>(imageEffectOptions(pnh),
+                                                    streamSeed(static_cast<unsigned>(seed), NoiseStream::kImageEffects));
     const auto q0 = std::vector<double>(sim_->model().joints().size(), 0.0);
     const auto poses = sim_->model().forwardKinematics(q0);
     const double baseline = (poses[optical_link_[1]].translation() - poses[optical_link_[0]].translation()).norm();
