@@ -30,9 +30,6 @@
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
-    <!-- The walking controller measures the feet from where odometry started; odom must not
-         drift from that, or perception and stepping disagree (ode_humanoid_sim README). -->
-    <arg name="exact_odometry" value="true"/>
     <!-- every consumer up before the first frame; feet set down at their planned heading -->
     <arg name="startup_settle" value="1.0"/>
     <arg name="heading_gain" value="1.0"/>

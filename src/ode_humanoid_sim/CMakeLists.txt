@@ -17,24 +17,30 @@ find_package(Eigen3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 
-catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking
+catkin_package(INCLUDE_DIRS include LIBRARIES ode_humanoid_sim_model ode_humanoid_sim ode_humanoid_sim_world ode_humanoid_sim_walking
   ode_humanoid_sim_render
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
-# ROS-free core: robot model, physics, sensors, the simulation loop (its odometry: state_estimation).
-add_library(ode_humanoid_sim
+# ROS-free core: the robot model (URDF, forward kinematics), which the robot's own software uses
+# too; no physics.
+add_library(ode_humanoid_sim_model
   src/sim/robot_model.cpp
+)
+target_include_directories(ode_humanoid_sim_model PUBLIC include ${EIGEN3_INCLUDE_DIR} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim_model PUBLIC ril_common ${urdfdom_LIBRARIES})
+
+# ROS-free core: physics, sensors, the simulation loop (its odometry: state_estimation).
+add_library(ode_humanoid_sim
   src/sim/physics.cpp
   src/sim/imu.cpp
   src/sim/joint_sensors.cpp
   src/sim/simulator.cpp
 )
-target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
-  ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ode_humanoid_sim PUBLIC ril_common state_estimation ${urdfdom_LIBRARIES} ${ODE_LIBRARIES} assimp::assimp)
+target_include_directories(ode_humanoid_sim PUBLIC include ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS})
+target_link_libraries(ode_humanoid_sim PUBLIC ode_humanoid_sim_model state_estimation ${ODE_LIBRARIES} assimp::assimp)
 target_compile_options(ode_humanoid_sim PUBLIC ${ODE_CFLAGS_OTHER})
 
-install(TARGETS ode_humanoid_sim
+install(TARGETS ode_humanoid_sim_model ode_humanoid_sim
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
@@ -51,13 +57,14 @@ install(TARGETS ode_humanoid_sim_world
 
 find_package(yaml-cpp REQUIRED)
 
-# ROS-free core: the walking controller (leg IK, ZMP preview control, state machine).
+# ROS-free core: the walking controller (leg IK, ZMP preview control, state machine): the
+# robot's model and its senses (walking_sensors.h), not the simulator.
 add_library(ode_humanoid_sim_walking
   src/walking/leg_ik.cpp
   src/walking/preview_control.cpp
   src/walking/walking_controller.cpp
 )
-target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim yaml-cpp)
+target_link_libraries(ode_humanoid_sim_walking ode_humanoid_sim_model yaml-cpp)
 install(TARGETS ode_humanoid_sim_walking
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -133,7 +140,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_walking.cpp
     TIMEOUT 300
   )
-  target_link_libraries(walking_test ode_humanoid_sim_walking gtest_main)
+  target_link_libraries(walking_test ode_humanoid_sim_walking ode_humanoid_sim gtest_main)
   target_compile_definitions(walking_test PRIVATE
     HUMANOID_URDF="${CMAKE_CURRENT_SOURCE_DIR}/urdf/humanoid.urdf"
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

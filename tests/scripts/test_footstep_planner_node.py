@@ -91,6 +91,17 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         grid.data = data
         return grid
 
+    def plan_when_ready(self, goal):
+        """Plans and executes, again while the walking controller is not ready (the state
+        estimator calibrates its first 6.5 s of sim time, the robot standing), as the route
+        follower does."""
+        deadline = time.time() + WAIT
+        answer = self.plan(goal=goal, execute=True)
+        while answer.status.status == FootstepPlannerStatus.NO_MAP and time.time() < deadline:
+            time.sleep(0.5)
+            answer = self.plan(goal=goal, execute=True)
+        return answer
+
     def test_replans_around_an_obstacle_that_appears(self):
         to_odom, to_world, odom_yaw = self.world_to_odom()
         self.tf.lookup_transform("odom", "l_sole", rospy.Time(0), rospy.Duration(30))
@@ -100,7 +111,7 @@ class FootstepPlannerNodeTest(unittest.TestCase):
         goal.header.frame_id = "odom"
         goal.pose.position.x, goal.pose.position.y = gx, gy
         goal.pose.orientation.z, goal.pose.orientation.w = math.sin(odom_yaw / 2), math.cos(odom_yaw / 2)
-        answer = self.plan(goal=goal, execute=True)
+        answer = self.plan_when_ready(goal)
         self.assertEqual(answer.status.status, FootstepPlannerStatus.SOLVED, answer.status.reason)
         first = [(s.x, s.y) for s in answer.plan.steps]
         through = [p for p in first if abs(to_world(*p)[1] - 4.0) < 0.1 and abs(to_world(*p)[0] - 5.0) < 0.2]

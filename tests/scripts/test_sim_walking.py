@@ -64,10 +64,21 @@ class SimWalkingTest(unittest.TestCase):
             cls.executed = []
             cls.status = None
 
+    def execute_when_ready(self, plan):
+        """The plan to the controller, again while it answers not ready (its first 6.5 s of sim
+        time the state estimator calibrates, the robot standing), as the footstep planner does."""
+        deadline = time.time() + WAIT
+        reply = self.execute(plan=plan)
+        while not reply.ready and time.time() < deadline:
+            time.sleep(0.2)
+            reply = self.execute(plan=plan)
+        self.assertTrue(reply.ready, "the controller never got ready: " + reply.message)
+        return reply
+
     def test_walks_a_straight_plan_and_reports_every_step(self):
         self.fresh()
         plan = straight_plan(4)
-        reply = self.execute(plan=plan)
+        reply = self.execute_when_ready(plan)
         self.assertTrue(reply.accepted, reply.message)
         started = rospy.Time.now()
         self.wait_state(WalkingStatus.WALKING, started)
@@ -87,7 +98,7 @@ class SimWalkingTest(unittest.TestCase):
         self.fresh()
         plan = straight_plan(2)
         plan.steps[2].x += 0.3  # step 2 is far too long
-        reply = self.execute(plan=plan)
+        reply = self.execute_when_ready(plan)
         self.assertFalse(reply.accepted)
         self.assertEqual(reply.step, 2)
         self.assertEqual(reply.limit, "max_forward")
@@ -103,7 +114,7 @@ class SimWalkingTest(unittest.TestCase):
 
     def test_stop_request_ends_the_walk_standing(self):
         self.fresh()
-        self.assertTrue(self.execute(plan=straight_plan(10)).accepted)
+        self.assertTrue(self.execute_when_ready(straight_plan(10)).accepted)
         started = rospy.Time.now()
         self.wait_state(WalkingStatus.WALKING, started)
         self.assertTrue(self.stop().success)

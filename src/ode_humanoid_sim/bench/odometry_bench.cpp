@@ -1,12 +1,13 @@
-// The robot's odometry (state_estimation's LegOdometry on the simulator's encoders, foot force
-// sensors and IMU) against the ground truth (not a test; issue 18's drift target: under 3 % of
-// the distance walked and under 3 degrees per 10 m). Walking scenarios at the route demo's
-// pace, the walking controller on the simulator's base (as the route runs are until it walks on
-// the estimate); per scenario the distance walked (the base's true path) and the odometry's
-// position and heading error at the end, seen from where it started, and both per 10 m (the
-// distance: the base's true path from step to step, without its sway).
+// The robot's state estimate (state_estimation's StateEstimator on the simulator's encoders,
+// foot force sensors and IMU) against the ground truth (not a test; issue 18's drift target:
+// under 3 % of the distance walked and under 3 degrees per 10 m). Walking scenarios at the
+// route demo's pace, the walking controller on that estimate; per scenario the distance walked
+// (the base's true path) and the estimate's position and heading error at the end, seen from
+// where it started, and both per 10 m (the distance: the base's true path from step to step,
+// without its sway); and the heading error of the legs' odometry alone, for comparison.
 // Deterministic: the same arguments give the same figures on one machine.
 //   devel/lib/ode_humanoid_sim/odometry_bench [--seed K]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -28,6 +29,7 @@ struct Scenario {
 
 struct Drift {
   double distance = 0, position = 0, heading = 0;  // m, m, rad
+  double legs_heading = 0;                          // rad, the legs' odometry alone
   bool fallen = false;
 };
 
@@ -58,7 +60,7 @@ Drift walk(const RobotModel& robot, const ril_common::StepLimits& limits, const 
       if (until_standing && ctl.state() == WalkingState::kStanding) return;
     }
   };
-  run(1.5, false);  // the IMU's attitude filter calibrates standing
+  run(std::max(1.5, options.estimator.attitude.standingTime() + 0.01), false);  // the estimator calibrates standing
   const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
   const ril_common::Pose2 body{0.5 * (l.x + r.x), 0.5 * (l.y + r.y), l.yaw + 0.5 * ril_common::wrapAngle(r.yaw - l.yaw)};
   std::vector<ril_common::Pose2> waypoints;
@@ -74,6 +76,7 @@ Drift walk(const RobotModel& robot, const ril_common::StepLimits& limits, const 
   const Eigen::Isometry3d truth = sim.baseTruthInOdom(), odom = sim.baseInOdom();
   d.position = (odom.translation() - truth.translation()).head<2>().norm();
   d.heading = std::abs(ril_common::wrapAngle(yawOf(odom.linear()) - yawOf(truth.linear())));
+  d.legs_heading = std::abs(ril_common::wrapAngle(yawOf(sim.estimator().legs().baseInOdom().linear()) - yawOf(truth.linear())));
   return d;
 }
 
@@ -92,8 +95,8 @@ int main(int argc, char** argv) {
       {"sideways 1 m", {{0, 1, 0}}},
       {"turn in place 4 x 90 deg", {{0, 0, M_PI / 2}, {0, 0, M_PI}, {0, 0, -M_PI / 2}, {0, 0, 0}}},
   };
-  std::printf("| scenario | walked (m) | position error (m) | per 10 m (%%) | heading error (deg) | per 10 m (deg) |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf("| scenario | walked (m) | position error (m) | per 10 m (%%) | heading error (deg) | per 10 m (deg) | legs alone: heading error (deg) |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   const auto perTenMetres = [](double value, double distance, const char* format) {
     if (distance < 1.0) return std::string("-");  // turning in place: no distance to speak of
     char buf[32];
@@ -102,9 +105,9 @@ int main(int argc, char** argv) {
   };
   for (const Scenario& s : scenarios) {
     const Drift d = walk(robot, limits, s, seed);
-    std::printf("| %s%s | %.2f | %.3f | %s | %.2f | %s |\n", s.name, d.fallen ? " (fell)" : "", d.distance, d.position,
+    std::printf("| %s%s | %.2f | %.3f | %s | %.2f | %s | %.2f |\n", s.name, d.fallen ? " (fell)" : "", d.distance, d.position,
                 perTenMetres(10 * d.position, d.distance, "%.2f").c_str(), d.heading * 180 / M_PI,
-                perTenMetres(d.heading * 180 / M_PI, d.distance, "%.2f").c_str());
+                perTenMetres(d.heading * 180 / M_PI, d.distance, "%.2f").c_str(), d.legs_heading * 180 / M_PI);
   }
   return 0;
 }

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
     Simulator sim(robot, world.staticBoxes(), options);
     WalkingController walking(robot, limits);
     std::vector<double> q = sim.robot().targets();
-    for (int i = 0; i < 1500; ++i) {  // stand up to walking height
+    // Stand up to walking height while the state estimator calibrates.
+    while (sim.timeNs() < 1500000000 || !walking.ready()) {
       walking.update(sim.walkingSensors(), &q);
       sim.setTargets(q);
       sim.step();

@@ -76,7 +76,7 @@ WalkResult walk(const RobotModel& robot, const ril_common::StepLimits& limits, c
       if (until_standing && ctl.state() == WalkingState::kStanding) return;
     }
   };
-  run(1.5, false);
+  run(std::max(1.5, SimulatorOptions().estimator.attitude.standingTime() + 0.01), false);  // the estimator calibrates
   const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
   const ril_common::Pose2 body{0.5 * (l.x + r.x), 0.5 * (l.y + r.y), l.yaw + 0.5 * ril_common::wrapAngle(r.yaw - l.yaw)};
   const std::vector<ril_common::Footstep> plan = randomWalk(rng, limits, body, steps);

@@ -179,7 +179,7 @@ TEST(Simulator, StaticBoxesStopTheRobot) {
 }
 
 // The robot's odometry, from its encoders, foot force sensors and IMU only, against the ground
-// truth seen from where it started: standing (the IMU's attitude filter calibrating), then
+// truth seen from where it started: standing (the state estimator calibrating), then
 // squatting, swaying the arms and leaning forward at the ankles.
 TEST(Simulator, OdometryFromTheRobotsSensorsFollowsASquatAndALean) {
   Simulator sim(humanoid(), {}, {});
@@ -188,7 +188,10 @@ TEST(Simulator, OdometryFromTheRobotsSensorsFollowsASquatAndALean) {
     return std::make_pair((odom.translation() - truth.translation()).norm(),
                           Eigen::AngleAxisd(odom.linear().transpose() * truth.linear()).angle());
   };
-  for (int i = 0; i < 1500; ++i) sim.step();
+  // Calibrated, the estimate starts from the legs' tilt (the soles taken as flat) and the
+  // accelerometer pulls it to gravity's (kp 0.3/s): three seconds on.
+  while (!sim.estimator().ready()) sim.step();
+  for (int i = 0; i < 3000; ++i) sim.step();
   EXPECT_LT(error().first, 0.002);
   EXPECT_LT(error().second, 0.005);
   const double standing_height = sim.baseInOdom().translation().z();
@@ -209,7 +212,7 @@ TEST(Simulator, OdometryFromTheRobotsSensorsFollowsASquatAndALean) {
   ASSERT_LT(sim.baseInOdom().translation().z(), standing_height - 0.005);  // it did squat
   EXPECT_LT(error().first, 0.003);
   EXPECT_LT(error().second, 0.01);
-  EXPECT_EQ(sim.odometry().stanceChanges(), 0);  // both feet on the ground throughout
+  EXPECT_EQ(sim.estimator().legs().stanceChanges(), 0);  // both feet on the ground throughout
 }
 
 }  // namespace

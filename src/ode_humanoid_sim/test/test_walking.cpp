@@ -48,8 +48,8 @@ struct TouchdownErrors {
 
 class Walking : public ::testing::Test {
  protected:
-  explicit Walking(std::vector<WorldBox> statics = {})
-      : sim(humanoid(), std::move(statics), SimulatorOptions()), ctl(humanoid(), stepLimits()) {}
+  explicit Walking(std::vector<WorldBox> statics = {}, SimulatorOptions options = {})
+      : sim(humanoid(), std::move(statics), std::move(options)), ctl(humanoid(), stepLimits()) {}
 
   // Runs the controller for at most `seconds` of sim time or until done() holds.
   void run(double seconds, const std::function<bool()>& done = nullptr) {
@@ -105,8 +105,9 @@ class Walking : public ::testing::Test {
     }
   }
 
+  // Stands up to walking height while the state estimator calibrates (the robot must stand).
   void stand() {
-    run(1.5);
+    run(60, [&] { return sim.timeNs() >= 1500000000 && ctl.ready(); });
     ASSERT_EQ(ctl.state(), WalkingState::kStanding);
     stance_cmd[0] = ctl.footReference(ril_common::Foot::kLeft);
     stance_cmd[1] = ctl.footReference(ril_common::Foot::kRight);
@@ -190,17 +191,21 @@ TEST_F(Walking, WalksTenMetresStraight) {
   stand();
   const std::vector<ril_common::Footstep> steps = planPath(body(), {{10.0, 0, 0}});
   const double t = walk(steps, 120);
-  const Eigen::Vector3d base = basePosition(sim);
-  std::printf("[ figures  ] 10 m: base at x %.3f y %.3f m after %.1f s sim, %zu steps of %.2f s: %.3f m/s\n",
-              base.x(), base.y(), t, steps.size(), steps[0].duration, base.x() / t);
-  EXPECT_NEAR(base.x(), 10.0, 0.05);
-  EXPECT_NEAR(base.y(), 0.0, 0.05);
+  const Eigen::Vector3d base = basePosition(sim), estimate = sim.baseInOdom().translation();
+  std::printf("[ figures  ] 10 m: base at x %.3f y %.3f m (its estimate: %.3f %.3f) after %.1f s sim, %zu steps of %.2f s: %.3f m/s\n",
+              base.x(), base.y(), estimate.x(), estimate.y(), t, steps.size(), steps[0].duration, base.x() / t);
+  // The controller walks on the state estimate: there the walk ends where planned, within
+  // 5 cm (the bar the ground truth met while the controller walked on it, before issue 18).
+  // The truth is off from it by the estimate's drift: within issue 18's target, 3 % of the
+  // distance walked (a tenth of a degree of heading is 2 cm at the end of 10 m).
+  EXPECT_NEAR(estimate.x(), 10.0, 0.05);
+  EXPECT_NEAR(estimate.y(), 0.0, 0.05);
   EXPECT_EQ(ctl.executedSteps().size(), steps.size());
   expectAccurate("10 m straight");
-  // The simulator's kinematic odometry (seeded drift: 1 % of each step's length, 0.002 rad of
-  // its heading, 1 sigma) stays within 3 % of the distance walked.
-  std::printf("[ figures  ] 10 m: the robot's odometry %.3f m from ground truth\n", odom_error);
+  std::printf("[ figures  ] 10 m: the robot's estimate %.3f m from ground truth\n", odom_error);
   EXPECT_LT(odom_error, 0.3);
+  EXPECT_NEAR(base.x(), 10.0, 0.3);
+  EXPECT_NEAR(base.y(), 0.0, 0.3);
 }
 
 // The fastest straight walk the limits allow: the longest stride at the shortest duration
@@ -519,8 +524,9 @@ TEST(WalkingDeterminism, SameInputsGiveBitIdenticalWalks) {
     Simulator sim(humanoid(), {}, SimulatorOptions());
     WalkingController ctl(humanoid(), stepLimits());
     std::vector<double> q;
-    for (int i = 0; i < 4500; ++i) {
-      if (i == 1) {
+    for (int i = 0, planned = 0; i < 8000; ++i) {
+      if (!planned && ctl.ready()) {
+        planned = 1;
         const ril_common::Pose2 l = ctl.footReference(ril_common::Foot::kLeft), r = ctl.footReference(ril_common::Foot::kRight);
         ctl.setPlan({{{ril_common::Foot::kLeft, compose(l, {0.05, 0, 0}), 0.5}, {ril_common::Foot::kRight, compose(r, {0.05, 0, 0}), 0.5}}});
       }
@@ -571,8 +577,36 @@ TEST_P(PlacedHeading, WalksAMetreAhead) {
 }
 INSTANTIATE_TEST_SUITE_P(Walking, PlacedHeading, ::testing::Values(0.0, M_PI / 2, 3.141593, -M_PI, -3.141593));
 
+// The state estimator calibrates its gyroscope with the robot standing: until it is ready a
+// plan is refused as not ready (try again), then taken.
+TEST_F(Walking, TakesNoPlanWhileTheStateEstimatorCalibrates) {
+  run(0.001);
+  const ril_common::Pose2 b = body();
+  const PlanStatus early = ctl.setPlan({planPath(b, {compose(b, {0.3, 0, 0})})});
+  EXPECT_FALSE(early.accepted);
+  EXPECT_FALSE(early.ready);
+  EXPECT_NE(early.message.find("state estimator"), std::string::npos) << early.message;
+  EXPECT_FALSE(sim.estimator().ready());
+  run(60, [&] { return ctl.ready(); });
+  EXPECT_GE(sim.timeNs() * 1e-9, SimulatorOptions().estimator.attitude.standingTime());
+  ASSERT_TRUE(ctl.setPlan({planPath(b, {compose(b, {0.3, 0, 0})})}).accepted);
+  run(20, [&] { return ctl.state() == WalkingState::kStanding; });
+  EXPECT_NEAR(basePosition(sim).x(), 0.3 + 0.016, 0.03);
+}
+
+// A robot without an IMU walks on its legs' odometry, ready at once.
+class WalkingWithoutImu : public Walking {
+ protected:
+  static SimulatorOptions noImu() {
+    SimulatorOptions o;
+    o.imu_link = "";
+    return o;
+  }
+  WalkingWithoutImu() : Walking({}, noImu()) {}
+};
+
 // A plan given at the first update: the first step waits for the walking posture.
-TEST_F(Walking, TakesAPlanRightAtTheStart) {
+TEST_F(WalkingWithoutImu, TakesAPlanRightAtTheStart) {
   run(0.001);
   const ril_common::Pose2 b = body();
   ASSERT_TRUE(ctl.setPlan({planPath(b, {compose(b, {0.3, 0, 0})})}).accepted);

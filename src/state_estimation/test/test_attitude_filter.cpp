@@ -15,7 +15,8 @@ namespace {
 
 constexpr double kG = 9.81, kDt = 0.005;  // 200 Hz
 constexpr double kDeg = M_PI / 180;
-constexpr double kStart = 1.5;  // s: motions start after the filter's 1 s of calibration
+const double kCalibration = AttitudeFilterOptions().standingTime();  // s: settling and calibration
+const double kStart = kCalibration + 0.5;  // s: motions start after the filter's calibration
 
 struct Motion {
   std::function<Eigen::Matrix3d(double)> orientation;   // body to world at t
@@ -85,16 +86,18 @@ TEST(AttitudeFilter, StandingTiltedItFindsRollPitchAndTheBiasAndHoldsYaw) {
   EXPECT_NEAR(rpy[1], -5 * kDeg, 0.2 * kDeg);
   // Yaw is the filter's own from where it started (the tilt's smallest rotation differs from
   // roll-pitch-yaw angles by a little yaw). It drifts by what the calibration's white noise
-  // leaves of the bias: sigma / sqrt(samples) rad/s, 1.4e-2 rad in the 59 s left (1 sigma);
-  // the bias not taken off would have turned it by 0.18 rad.
-  const double left = 2.356e-4 * std::sqrt(200.0) / std::sqrt(200.0) * 59.0;
+  // leaves of the bias: sigma / sqrt(samples) rad/s, 5.6e-3 rad in the 53.5 s left after the
+  // settling and 5 s of calibration (1 sigma); the bias not taken off would have turned it by
+  // 0.16 rad.
+  const double samples = 200.0 * AttitudeFilterOptions().calibration_time;
+  const double left = 2.356e-4 * std::sqrt(200.0) / std::sqrt(samples) * (60.0 - kCalibration);
   EXPECT_LT(std::abs(rpy[2] - start_yaw), 3 * left);
   // Learned to about the calibration's noise (2.4e-4 rad/s per axis, 1 sigma) of a 3.7e-3 bias.
   EXPECT_NEAR((filter.gyroBias() - kBias).norm(), 0.0, 1e-3);
 }
 
 TEST(AttitudeFilter, TurningItIntegratesYawAndKeepsLevel) {
-  // Standing 1.5 s (the calibration takes the first), then turning about the vertical at
+  // Standing kStart s (the calibration takes the first), then turning about the vertical at
   // 0.5 rad/s for 20 s.
   const auto yaw = [](double t) { return t < kStart ? 0.0 : 0.5 * (t - kStart); };
   const Motion turn{[&](double t) { return fromRollPitchYaw(0, 0, yaw(t)); },
@@ -145,6 +148,22 @@ TEST(AttitudeFilter, SwayingAndAcceleratingItStaysWithinADegree) {
   EXPECT_LT(worst, 1.0 * kDeg);
 }
 
+// The robot stands up in its first second (the walking controller's start): a turn of 0.05 rad
+// then, averaged into a 5 s calibration, would make a bias 1e-2 rad/s off; the calibration
+// starts after settle_time and the bias is learnt as if it had stood still throughout.
+TEST(AttitudeFilter, AMotionWhileSettlingDoesNotPassIntoTheBias) {
+  const auto turning = [](double t) { return t < 1.0; };
+  const Motion settle{[&](double t) { return fromRollPitchYaw(0, 0, 0.05 * std::min(t, 1.0)); },
+                      [&](double t) { return Eigen::Vector3d(0, 0, turning(t) ? 0.05 : 0.0); },
+                      [](double) { return Eigen::Vector3d::Zero(); }};
+  AttitudeFilter filter;
+  Imu imu(kBias, 2.356e-4 * std::sqrt(200.0), 2.256e-3 * std::sqrt(200.0));
+  run(&filter, &imu, settle, kCalibration + 0.01, [](double, const AttitudeFilter&) {});
+  ASSERT_TRUE(filter.calibrated());
+  const double sigma = 2.356e-4 * std::sqrt(200.0) / std::sqrt(200.0 * AttitudeFilterOptions().calibration_time);
+  EXPECT_NEAR(filter.gyroBias().z(), kBias.z(), 4 * sigma);
+}
+
 TEST(AttitudeFilter, BeforeCalibrationTheTiltComesFromTheAccelerometer) {
   AttitudeFilter filter;
   const Eigen::Matrix3d tilt = fromRollPitchYaw(0, 20 * kDeg, 0);
@@ -153,6 +172,42 @@ TEST(AttitudeFilter, BeforeCalibrationTheTiltComesFromTheAccelerometer) {
   EXPECT_NEAR(rollPitchYaw(filter.orientation().toRotationMatrix())[1], 20 * kDeg, 1e-9);
   filter.update(Eigen::Vector3d::Ones(), Eigen::Vector3d(0, 0, kG), 0.0);  // no time: ignored
   EXPECT_NEAR(rollPitchYaw(filter.orientation().toRotationMatrix())[1], 20 * kDeg, 1e-9);
+}
+
+// A heading measured otherwise (the legs', StateEstimator) pulls the integrated heading: a
+// gyroscope whose yaw bias is 1e-3 rad/s more than the calibration measured, standing 2000 s
+// with the reference at 0, ends within a degree (integrated alone: 2 rad; with the default
+// gains the error b t exp(-t sqrt(ki)) is 0.6 degrees then) and has learnt that bias (but
+// (1 + 5) exp(-5) = 4 % of it).
+TEST(AttitudeFilter, AHeadingReferencePullsTheHeadingAndTeachesTheYawBias) {
+  const Motion still{[](double) { return Eigen::Matrix3d::Identity().eval(); },
+                     [](double) { return Eigen::Vector3d::Zero(); }, [](double) { return Eigen::Vector3d::Zero(); }};
+  const Eigen::Vector3d extra(0, 0, 1e-3);
+  AttitudeFilter filter;
+  Imu imu(kBias, 2.356e-4 * std::sqrt(200.0), 2.256e-3 * std::sqrt(200.0));
+  run(&filter, &imu, still, kCalibration + 0.01, [](double, const AttitudeFilter&) {});
+  ASSERT_TRUE(filter.calibrated());
+  Imu drifted(kBias + extra, 2.356e-4 * std::sqrt(200.0), 2.256e-3 * std::sqrt(200.0));
+  filter.setHeadingReference(0.0);
+  run(&filter, &drifted, still, 2000.0, [](double, const AttitudeFilter&) {});
+  EXPECT_LT(std::abs(rollPitchYaw(filter.orientation().toRotationMatrix())[2]), 1 * kDeg);
+  EXPECT_NEAR(filter.gyroBias().z(), kBias.z() + extra.z(), 0.2 * extra.z());
+}
+
+// Set to an orientation off the gravity's tilt (another sensor's), the filter goes on from it
+// and the accelerometer pulls the tilt back at kp: after 1/kp s a third of the offset is left.
+TEST(AttitudeFilter, SetToAnotherOrientationItGoesOnFromThere) {
+  const Motion still{[](double) { return Eigen::Matrix3d::Identity().eval(); },
+                     [](double) { return Eigen::Vector3d::Zero(); }, [](double) { return Eigen::Vector3d::Zero(); }};
+  AttitudeFilter filter;
+  Imu imu(Eigen::Vector3d::Zero(), 0.0, 0.0);
+  run(&filter, &imu, still, kCalibration + 0.01, [](double, const AttitudeFilter&) {});
+  filter.setOrientation(Eigen::Quaterniond(fromRollPitchYaw(0.02, 0, 1.0)));
+  EXPECT_NEAR(rollPitchYaw(filter.orientation().toRotationMatrix())[0], 0.02, 1e-9);
+  run(&filter, &imu, still, 1 / AttitudeFilterOptions().kp, [](double, const AttitudeFilter&) {});
+  const Eigen::Vector3d rpy = rollPitchYaw(filter.orientation().toRotationMatrix());
+  EXPECT_NEAR(rpy[0], 0.02 * std::exp(-1.0), 0.002);
+  EXPECT_NEAR(rpy[2], 1.0, 1e-3);  // the heading is kept
 }
 
 TEST(AttitudeFilter, RefusesOptionsOutOfRange) {
@@ -164,6 +219,9 @@ TEST(AttitudeFilter, RefusesOptionsOutOfRange) {
   EXPECT_THROW(AttitudeFilter{o}, std::invalid_argument);
   o = AttitudeFilterOptions();
   o.kp = -1;
+  EXPECT_THROW(AttitudeFilter{o}, std::invalid_argument);
+  o = AttitudeFilterOptions();
+  o.heading_ki = -1;
   EXPECT_THROW(AttitudeFilter{o}, std::invalid_argument);
 }
 

@@ -230,9 +230,9 @@ FootstepPlannerRos::Outcome FootstepPlannerRos::plan(const std::string& trigger,
       plan_pub_.publish(planToMsg(execution_.steps(), -1, ros::Time::now(), frame_));
       break;
     }
-    if (!call.response.ready) {  // before its first control step: as if no stance yet
+    if (!call.response.ready) {  // not started, or its state estimator calibrating: as if no stance yet
       out.code = Status::NO_MAP;
-      out.reason = "the walking controller has not started: " + call.response.message;
+      out.reason = "the walking controller is not ready: " + call.response.message;
       break;
     }
     out.code = Status::REFUSED;

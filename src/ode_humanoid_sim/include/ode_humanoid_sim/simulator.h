@@ -15,8 +15,7 @@
 #include "ode_humanoid_sim/robot_model.h"
 #include "ode_humanoid_sim/walking_sensors.h"
 #include "ode_humanoid_sim/world_model.h"
-#include "state_estimation/attitude_filter.h"
-#include "state_estimation/leg_odometry.h"
+#include "state_estimation/state_estimator.h"
 
 namespace ode_humanoid_sim {
 
@@ -52,19 +51,17 @@ inline unsigned streamSeed(unsigned run_seed, NoiseStream stream) {
 struct SimulatorOptions {
   PhysicsOptions physics;
   ServoOptions servo;
-  // The robot's odometry from its own sensors: the legs' forward kinematics of the encoders
-  // from the stance sole (which the foot force sensors tell), tilted as the IMU's attitude
-  // filter says once calibrated (the first attitude.calibration_time s, standing).
-  state_estimation::LegOdometryOptions odometry;
-  state_estimation::AttitudeFilterOptions attitude;
+  // The robot's state estimate from its own sensors (state_estimation::StateEstimator): the
+  // legs' forward kinematics of the encoders from the stance sole (which the foot force
+  // sensors tell), the IMU's attitude filter for tilt and heading once calibrated (the first
+  // estimator.attitude.standingTime() s, standing).
+  state_estimation::StateEstimatorOptions estimator;
   double camera_rate = 10.0;  // Hz, sim time
   // Where the robot starts, standing in its zero posture (world frame, on the ground).
   double start_x = 0.0, start_y = 0.0, start_yaw = 0.0;  // m, m, rad
   std::vector<std::string> lock_step_consumers;         // empty: no lock-step
-  // true: odom is the ground truth seen from where odometry started (no drift), instead of
-  // the robot's odometry. The walking controller's base is that pose for now (see
-  // walkingSensors()), so with it what the robot perceives (in odom) and where it steps agree
-  // exactly.
+  // true (a debugging switch): odom, and the walking controller's base, are the ground truth
+  // seen from where odometry started (no drift) instead of the robot's estimate.
   bool exact_odometry = false;
   // The IMU on `imu_link` (empty: none), its noise drawn from imu_seed.
   std::string imu_link = "torso";
@@ -94,17 +91,17 @@ class Simulator {
   OdeRobot& robot() { return *robot_; }
   const OdeRobot& robot() const { return *robot_; }
   Eigen::Isometry3d linkInWorld(int link) const { return robot_->linkPose(link); }
-  const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : odometry_->baseInOdom(); }
-  const state_estimation::LegOdometry& odometry() const { return *odometry_; }
+  const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : estimator_->baseInOdom(); }
+  const state_estimation::StateEstimator& estimator() const { return *estimator_; }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N
   // The ground's true wrench on the left (0) / right (1) foot, as a 6-axis sensor in the ankle
   // would see it without noise (the sensor's reading: walkingSensors()).
   FootWrench footWrench(int side) const;
   // The base's true pose in odom as it stood when odometry started: what exact_odometry
-  // publishes, and (until the state estimator takes its place) the walking controller's base.
+  // publishes; for judging the estimate.
   Eigen::Isometry3d baseTruthInOdom() const { return world_to_odom_ * robot_->linkPose(model_.root()); }
   // What the walking controller senses now: the encoders' and force sensors' readings of the
-  // last physics step (JointSensorModel), the base as baseTruthInOdom() for now.
+  // last physics step (JointSensorModel) and the state estimate (baseInOdom()).
   WalkingSensors walkingSensors() const;
   // The IMU's latest sample (none before the first sample period: imuSamples() == 0), taken at
   // imuStampNs(); imuSamples() counts them since the start.
@@ -138,8 +135,7 @@ class Simulator {
   LockStep lock_step_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<OdeRobot> robot_;
-  std::unique_ptr<state_estimation::LegOdometry> odometry_;
-  std::unique_ptr<state_estimation::AttitudeFilter> attitude_;
+  std::unique_ptr<state_estimation::StateEstimator> estimator_;
   Eigen::Isometry3d world_to_odom_ = Eigen::Isometry3d::Identity();  // at the start (exact_odometry)
   Eigen::Isometry3d exact_base_ = Eigen::Isometry3d::Identity();
   int imu_link_ = -1;
@@ -147,6 +143,7 @@ class Simulator {
   int64_t imu_ns_ = 0;                                    // sample period
   int64_t imu_stamp_ns_ = 0;                              // of the latest sample (or the start)
   Eigen::Vector3d imu_velocity_ = Eigen::Vector3d::Zero();  // of the link then, world frame
+  Eigen::Matrix3d imu_orientation_ = Eigen::Matrix3d::Identity();  // of the link then
   ImuReading imu_reading_;
   uint64_t imu_samples_ = 0;
   std::vector<bool> prismatic_;  // per model joint: the encoder counts metres

@@ -46,7 +46,8 @@ struct WalkingOptions {
   double jerk_weight = 1e-6;           // R of the preview controller
   double servo_gain = 60.0;            // 1/s: the simulator's ServoOptions::gain (velocity feed-forward)
   double joint_integral_gain = 20.0;  // 1/s: integral of the leg joints' tracking errors (0: off)
-  double attitude_gain = 0.6;          // rad/rad: torso tilt into the stance ankles (0: off)
+  double attitude_gain = 0.3;          // rad/rad: torso tilt into the stance ankles (0: off; 0.6
+                                       // rocked the robot standing on the IMU's tilt)
   double heading_gain = 0.0;           // rad/rad: torso heading error into the swing hip yaw (0: off)
   double cop_gain = 8.0;               // rad/s per m of CoP error: stance-foot damping control (0: off)
   double max_tilt = 0.6;               // rad, torso tilt from upright beyond which it has fallen
@@ -87,7 +88,8 @@ class WalkingController {
   // step waits for the walking posture, init_time after the first update). Walking: replaces
   // the steps not started yet, as replacePlan(nextStepIndex(), plan.steps). Refused (nothing
   // changes) if a step breaks the limits, or before the first update() (the feet are not
-  // known yet), or fallen.
+  // known yet) or while the sensors say the base estimate is not ready (both: ready false,
+  // try again), or fallen.
   PlanStatus setPlan(const ril_common::FootstepPlan& plan);
   // Replaces the steps from plan index from_step on (and drops the ones after) by `steps`;
   // from_step must not be below nextStepIndex() (a started step runs to its end) nor above the
@@ -99,6 +101,8 @@ class WalkingController {
   void reset();
 
   WalkingState state() const;
+  // A plan would be taken now (not refused as not ready): updated, the base estimate ready, not fallen.
+  bool ready() const { return initialized_ && base_ready_ && !fallen_; }
   const std::string& fallReason() const { return fall_reason_; }
   SupportPhase supportPhase() const;
   const std::vector<ExecutedStep>& executedSteps() const { return executed_; }
@@ -163,6 +167,7 @@ class WalkingController {
   Eigen::Isometry3d sole_in_odom_[2];  // as sensed at this update
 
   bool initialized_ = false;
+  bool base_ready_ = false;  // the last update's WalkingSensors::base_ready
   double init_start_ = 0.0, init_height_ = 0.0;
   double last_t_ = 0.0;
   double prev_update_t_ = 0.0;

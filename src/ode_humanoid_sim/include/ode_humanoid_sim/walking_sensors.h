@@ -18,6 +18,7 @@ struct WalkingSensors {
   double t = 0.0;          // s
   std::vector<double> q;   // joint positions by model joint index (rad, m): the encoders
   Eigen::Isometry3d base_in_odom = Eigen::Isometry3d::Identity();  // the torso's pose estimate (REP-105 odom)
+  bool base_ready = true;  // false: the estimator is still calibrating (the robot must stand)
   FootWrench foot[2];      // left, right
 };
 

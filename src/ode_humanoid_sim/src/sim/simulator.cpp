@@ -81,26 +81,28 @@ void Simulator::build(double x, double y, double yaw) {
   root.translation() = Eigen::Vector3d(x, y, -poses[foot_link_[0]].translation().z());
   robot_ = std::make_unique<OdeRobot>(*world_, model_, root, q0, options_.servo);
   sense();
-  odometry_ = std::make_unique<state_estimation::LegOdometry>(options_.odometry);
-  attitude_ = std::make_unique<state_estimation::AttitudeFilter>(options_.attitude);
+  estimator_ = std::make_unique<state_estimation::StateEstimator>(options_.estimator);
   updateOdometry();  // odom starts here, on the left sole standing flat
-  world_to_odom_ = odometry_->baseInOdom() * robot_->linkPose(model_.root()).inverse();
-  exact_base_ = odometry_->baseInOdom();
+  world_to_odom_ = estimator_->baseInOdom() * robot_->linkPose(model_.root()).inverse();
+  exact_base_ = estimator_->baseInOdom();
   imu_stamp_ns_ = timeNs();  // at rest: the next sample's acceleration from zero velocity
   imu_velocity_ = Eigen::Vector3d::Zero();
+  if (imu_link_ >= 0) imu_orientation_ = robot_->linkPose(imu_link_).linear();
 }
 
-// The link's angular velocity now and its mean acceleration over the sample period (what an
-// IMU's own low-pass filter and decimation give), both in the link's frame, with gravity.
+// The link's mean angular velocity and mean acceleration over the sample period (what an
+// IMU's own low-pass filter and decimation give: the instantaneous rate of a walking torso,
+// which the contacts shake at the physics rate, would alias), both in the link's frame, with
+// gravity.
 void Simulator::sampleImu() {
   const Eigen::Isometry3d pose = robot_->linkPose(imu_link_);
   const Eigen::Vector3d velocity = robot_->linkVelocity(imu_link_);
   const double dt = (timeNs() - imu_stamp_ns_) * 1e-9;
   const Eigen::Vector3d acceleration = (velocity - imu_velocity_) / dt;
-  const dReal* w = dBodyGetAngularVel(robot_->bodyOf(imu_link_));
+  const Eigen::AngleAxisd turned(imu_orientation_.transpose() * pose.linear());  // in the link's frame
   const Eigen::Matrix3d to_link = pose.linear().transpose();
-  imu_reading_ = imu_->measure(to_link * Eigen::Vector3d(w[0], w[1], w[2]),
-                               to_link * (acceleration - options_.physics.gravity));
+  imu_reading_ = imu_->measure(turned.axis() * (turned.angle() / dt), to_link * (acceleration - options_.physics.gravity));
+  imu_orientation_ = pose.linear();
   imu_velocity_ = velocity;
   imu_stamp_ns_ = timeNs();
   ++imu_samples_;
@@ -115,7 +117,7 @@ bool Simulator::step() {
   if (imu_ && timeNs() - imu_stamp_ns_ >= imu_ns_) {
     const double dt = (timeNs() - imu_stamp_ns_) * 1e-9;
     sampleImu();
-    attitude_->update(imu_reading_.angular_velocity, imu_reading_.linear_acceleration, dt);
+    estimator_->addImu(imu_reading_.angular_velocity, imu_reading_.linear_acceleration, dt);
   }
   updateOdometry();
   if (options_.exact_odometry) exact_base_ = baseTruthInOdom();
@@ -129,17 +131,16 @@ void Simulator::sense() {
 }
 
 // What the robot itself knows: its encoders through the legs' forward kinematics, its foot
-// force sensors, and its IMU's attitude (the IMU's tilt taken to the base through the model).
+// force sensors, and its IMU (taken to the base through the model).
 void Simulator::updateOdometry() {
   const std::vector<Eigen::Isometry3d> poses = model_.forwardKinematics(sensed_.q);
   const Eigen::Isometry3d base_from_root = poses[model_.root()].inverse();
   const Eigen::Isometry3d sole_in_base[2] = {base_from_root * poses[foot_link_[0]], base_from_root * poses[foot_link_[1]]};
   // Before any step the joints have reported no wrench: nothing carries, the left sole stands.
   const double force[2] = {step_count_ > 0 ? sensed_.foot[0].force.z() : 0.0, step_count_ > 0 ? sensed_.foot[1].force.z() : 0.0};
-  std::optional<Eigen::Quaterniond> tilt;
-  if (imu_ && attitude_->calibrated())
-    tilt = attitude_->orientation() * Eigen::Quaterniond((base_from_root * poses[imu_link_]).linear()).inverse();
-  odometry_->update(sole_in_base, force, tilt);
+  std::optional<Eigen::Isometry3d> imu_in_base;
+  if (imu_) imu_in_base = base_from_root * poses[imu_link_];
+  estimator_->addLegs(sole_in_base, force, imu_in_base);
 }
 
 void Simulator::frameTaken() {
@@ -176,7 +177,8 @@ FootWrench Simulator::footWrench(int side) const {
 
 WalkingSensors Simulator::walkingSensors() const {
   WalkingSensors s = sensed_;
-  s.base_in_odom = baseTruthInOdom();
+  s.base_in_odom = baseInOdom();
+  s.base_ready = options_.exact_odometry || estimator_->ready();
   return s;
 }
 

@@ -133,6 +133,7 @@ WalkingController::WalkingController(const RobotModel& model, const ril_common::
 
 void WalkingController::reset() {
   initialized_ = false;
+  base_ready_ = false;
   phase_ = Phase::kStand;
   steps_.clear();
   knots_.clear();
@@ -271,7 +272,7 @@ PlanStatus WalkingController::setPlan(const ril_common::FootstepPlan& plan) {
   // Standing, or about to start a plan from standing: the numbering starts anew.
   const bool fresh = phase_ == Phase::kStand || (phase_ == Phase::kPrep && step_ == 0 && pending_measure_ < 0);
   if (!fresh) return replacePlan(nextStepIndex(), plan.steps);
-  if (!initialized_ || fallen_) return notTaking();
+  if (!initialized_ || !base_ready_ || fallen_) return notTaking();
   const ril_common::StepViolation v = checkSteps(limits_, foot_[0], foot_[1], plan.steps, 0);
   if (!v.ok()) return {false, v.step, v.limit, v.message};
   steps_ = plan.steps;
@@ -286,7 +287,8 @@ PlanStatus WalkingController::setPlan(const ril_common::FootstepPlan& plan) {
 
 PlanStatus WalkingController::notTaking() const {
   if (fallen_) return {false, -1, "", "fallen: " + fall_reason_};
-  return {false, -1, "", "not initialized: call update() first", false};
+  if (!initialized_) return {false, -1, "", "not initialized: call update() first", false};
+  return {false, -1, "", "the base estimate is not ready yet (the state estimator calibrates standing)", false};
 }
 
 void WalkingController::startPrep() {
@@ -513,6 +515,7 @@ void WalkingController::advancePhase(double t) {
 void WalkingController::update(const WalkingSensors& sensors, std::vector<double>* joint_targets) {
   const double t = sensors.t;
   const std::vector<double>& q = sensors.q;
+  base_ready_ = sensors.base_ready;
   senseSoles(sensors);
   if (!initialized_) initialize(sensors);
   if (fallen_ || checkFall(sensors)) {

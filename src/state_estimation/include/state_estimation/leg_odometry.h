@@ -18,6 +18,8 @@
 #include <Eigen/Geometry>
 #include <optional>
 
+#include "state_estimation/rotation.h"
+
 namespace state_estimation {
 
 struct LegOdometryOptions {
@@ -69,7 +71,5 @@ class LegOdometry {
 
 // Keeps only the heading of a pose (its x axis projected) and puts it on the ground (z = 0).
 Eigen::Isometry3d flattened(const Eigen::Isometry3d& pose);
-// The heading (rad) of a rotation's x axis projected on the ground plane.
-double headingOf(const Eigen::Matrix3d& r);
 
 }  // namespace state_estimation

@@ -4,13 +4,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "state_estimation/rotation.h"
+
 namespace state_estimation {
 
 void checkOptions(const AttitudeFilterOptions& o) {
   const auto fail = [](const char* what) { throw std::invalid_argument(std::string("attitude filter: ") + what); };
   if (!(o.kp >= 0)) fail("kp must be >= 0");
   if (!(o.ki >= 0)) fail("ki must be >= 0");
+  if (!(o.settle_time >= 0)) fail("settle_time must be >= 0");
   if (!(o.calibration_time >= 0)) fail("calibration_time must be >= 0");
+  if (!(o.heading_kp >= 0)) fail("heading_kp must be >= 0");
+  if (!(o.heading_ki >= 0)) fail("heading_ki must be >= 0");
   if (!(o.gravity > 0)) fail("gravity must be > 0");
   if (!(o.accept > 0 && o.accept < 1)) fail("accept must be in (0, 1)");
 }
@@ -32,7 +37,18 @@ void AttitudeFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& 
   correct(gyro, accel, dt);
 }
 
+void AttitudeFilter::setHeadingReference(double heading) {
+  heading_reference_ = heading;
+  has_heading_reference_ = true;
+}
+
 void AttitudeFilter::calibrate(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt) {
+  if (settle_elapsed_ + 1e-9 < options_.settle_time) {
+    settle_elapsed_ += dt;
+    orientation_ = tiltFromUp(accel);
+    rate_ = gyro;
+    return;
+  }
   gyro_sum_ += gyro;
   accel_sum_ += accel;
   ++samples_;
@@ -53,9 +69,15 @@ void AttitudeFilter::correct(const Eigen::Vector3d& gyro, const Eigen::Vector3d&
     const Eigen::Vector3d estimated_up = orientation_.conjugate() * Eigen::Vector3d::UnitZ();
     pull = (accel / f).cross(estimated_up);
   }
-  bias_ -= options_.ki * pull * dt;
+  // The heading error as a turn about the world's vertical, in the body frame.
+  Eigen::Vector3d heading_pull = Eigen::Vector3d::Zero();
+  if (has_heading_reference_) {
+    const double error = wrapAngle(heading_reference_ - headingOf(orientation_.toRotationMatrix()));
+    heading_pull = error * (orientation_.conjugate() * Eigen::Vector3d::UnitZ());
+  }
+  bias_ -= (options_.ki * pull + options_.heading_ki * heading_pull) * dt;
   rate_ = gyro - bias_;
-  const Eigen::Vector3d omega = rate_ + options_.kp * pull;
+  const Eigen::Vector3d omega = rate_ + options_.kp * pull + options_.heading_kp * heading_pull;
   const double angle = omega.norm() * dt;
   if (angle > 0) orientation_ = orientation_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega.normalized()));
   orientation_.normalize();

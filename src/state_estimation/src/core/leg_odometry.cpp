@@ -10,8 +10,6 @@ void checkOptions(const LegOdometryOptions& o) {
     throw std::invalid_argument("leg odometry options: contact_force must be >= 0 (N)");
 }
 
-double headingOf(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
-
 Eigen::Isometry3d flattened(const Eigen::Isometry3d& pose) {
   Eigen::Isometry3d flat = Eigen::Isometry3d::Identity();
   flat.linear() = Eigen::AngleAxisd(headingOf(pose.linear()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
