@@ -9,7 +9,8 @@
   <arg name="route" default="$(dirname)/../worlds/routes/fig2_townhall_to_railway.ril"
        doc="route file, RIL or controlled English"/>
   <arg name="world" default="$(dirname)/../worlds/miniature_city.world"/>
-  <arg name="seed" default="1"/>
+  <arg name="seed" default="1" doc="the simulation's seed: its solver and every sensor's noise"/>
+  <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
   <arg name="rtf" default="0" doc="real-time factor of the simulation; 0: as fast as it goes"/>
   <arg name="record" default="false" doc="record the run to output_dir/run.bag"/>
   <arg name="output_dir" default="$(dirname)/../output/demo" doc="where the report goes"/>
@@ -26,6 +27,7 @@
   <include file="$(find ode_humanoid_sim)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="sensors" value="$(arg sensors)"/>
     <arg name="real_time_factor" value="$(arg rtf)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>

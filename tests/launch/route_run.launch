@@ -13,6 +13,8 @@
   <arg name="unrecognisable" default="false" doc="judge by the metadata's 'unrecognisable' run"/>
   <arg name="output_dir" default="/tmp/route_run_$(arg name)" doc="the run's report"/>
   <arg name="time_limit" default="1200"/>
+  <arg name="seed" default="1"/>
+  <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
   <include file="$(dirname)/../../launch/route_demo.launch">
     <arg name="route" value="$(arg route)"/>
     <arg name="world" value="$(arg world)"/>
@@ -20,6 +22,8 @@
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>
     <arg name="output_dir" value="$(arg output_dir)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="sensors" value="$(arg sensors)"/>
     <!-- the test sends the route and ends the run, not ril_follow and the report -->
     <arg name="end_with_report" value="false"/>
     <arg name="send_route" value="false"/>

@@ -178,6 +178,27 @@ def test_the_summary_has_the_run_s_figures(tmp_path):
         assert (tmp_path / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_the_odometry_drift_is_the_final_estimate_through_the_start_s_odom_frame_against_the_truth(tmp_path):
+    rec = report.RunRecord()
+    rec.add_world_from_odom(0.0, 1.0, 2.0, math.pi / 2)  # odom's x along world's y
+    path = [(1.0, 2.0), (1.0, 2.0 + 5 * P)]
+    walk(rec, path, t0=1.0)
+    length = report.distance_walked(rec.trajectory)
+    # Later the simulator's world -> odom follows the drift; the start's placement counts.
+    rec.add_world_from_odom(50.0, 1.3, 2.0, math.pi / 2 + 0.1)
+    truth = rec.trajectory[-1]
+    # The estimate: 0.3 m short along the street and 0.05 rad turned left.
+    along = (truth[2] - 2.0) - 0.3
+    rec.result = {"final_pose_odom": {"frame": "odom", "x": along, "y": -(truth[1] - 1.0), "yaw": truth[3] - math.pi / 2 + 0.05}}
+    drift = report.write_report(rec, tmp_path, CITY, RIL_PARSE)["odometry_drift"]
+    assert drift["position"] == pytest.approx(0.3, abs=1e-9)
+    assert drift["heading"] == pytest.approx(0.05, abs=1e-9)
+    assert drift["percent_of_distance"] == pytest.approx(100 * 0.3 / length)
+    assert drift["heading_deg_per_10m"] == pytest.approx(math.degrees(0.05) * 10 / length)
+    rec.world_from_odom.clear()
+    assert report.write_report(rec, tmp_path, CITY, RIL_PARSE)["odometry_drift"] is None
+
+
 def test_standing_sway_adds_no_distance_and_the_last_pose_is_the_final_one():
     rec = report.RunRecord()
     for k in range(500):                            # 5 s standing, swaying 3 mm at 100 Hz

@@ -99,7 +99,13 @@ def live(out):
         foot = Footstep.LEFT if k % 2 == 0 else Footstep.RIGHT
         steps.append(Footstep(foot=foot, x=x, y=HALF_GAP if foot == Footstep.LEFT else -HALF_GAP, yaw=0.0, duration=0.6))
     say("sim time %.2f s: sending the plan" % clock.msg.clock.to_sec())
-    reply = rospy.ServiceProxy("/sim/execute_plan", ExecutePlan)(plan=FootstepPlan(steps=steps, replace_from=-1))
+    execute = rospy.ServiceProxy("/sim/execute_plan", ExecutePlan)
+    reply = execute(plan=FootstepPlan(steps=steps, replace_from=-1))
+    deadline = time.time() + WAIT
+    while not reply.ready and time.time() < deadline:  # the state estimator calibrates, the robot standing
+        time.sleep(0.2)
+        reply = execute(plan=FootstepPlan(steps=steps, replace_from=-1))
+    say("sim time %.2f s: the plan %s" % (clock.msg.clock.to_sec(), "taken" if reply.accepted else "refused"))
     if not reply.accepted:
         raise RuntimeError("plan refused: " + reply.message)
     if not status.wait(lambda m: m.state == WalkingStatus.WALKING):

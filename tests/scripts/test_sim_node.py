@@ -24,6 +24,7 @@ class Frames:
         self.images = {}   # (side, stamp ns) -> sha1 of the pixels
         self.infos = {}    # side -> last CameraInfo
         self.joints = {}   # stamp ns -> positions
+        self.velocities = {}  # stamp ns -> velocities
         self.imu = []      # Imu messages
         self.clock = None
         self.truth = None
@@ -49,6 +50,7 @@ class Frames:
     def _joints(self, msg):
         with self.cond:
             self.joints[msg.header.stamp.to_nsec()] = dict(zip(msg.name, msg.position))
+            self.velocities[msg.header.stamp.to_nsec()] = dict(zip(msg.name, msg.velocity))
 
     def _imu(self, msg):
         with self.cond:
@@ -94,6 +96,7 @@ class SimNodeTest(unittest.TestCase):
         with self.frames.cond:
             self.frames.images = {k: v for k, v in self.frames.images.items() if k[1] == 0}
             self.frames.joints.clear()
+            self.frames.velocities.clear()
             self.frames.imu.clear()
 
     def run_frames(self, count, start=0):
@@ -168,6 +171,23 @@ class SimNodeTest(unittest.TestCase):
         self.assertFalse(bad.success)
         self.assertIn("finite", bad.message)
         self.assertEqual(len(frames), 6)
+
+    def test_6_joint_velocities_are_the_encoders_readings_differenced(self):
+        self.fresh()
+        self.targets.publish(JointState(name=["head_yaw"], position=[0.4]))
+        self.run_frames(6)
+        with self.frames.cond:
+            stamps = sorted(s for s in self.frames.joints if s > 0)
+            q = [self.frames.joints[s]["head_yaw"] for s in stamps]
+            v = [self.frames.velocities[s]["head_yaw"] for s in stamps]
+        self.assertGreater(len(stamps), 20)
+        # Each message's velocity: the reading's change since the previous message over the time
+        # between them (what a servo driver without a velocity register gives).
+        for k in range(1, len(stamps)):
+            dt = (stamps[k] - stamps[k - 1]) * 1e-9
+            self.assertAlmostEqual(v[k] * dt, q[k] - q[k - 1], delta=1e-9, msg="at %d ns" % stamps[k])
+        self.assertGreater(max(v), 0.2)  # the head turned, at rad/s
+        self.assertAlmostEqual(q[-1], 0.4, delta=0.02)
 
     def test_5_raw_imu_on_the_torso_at_200_hz_reads_gravity(self):
         self.fresh()

@@ -14,6 +14,7 @@
   <arg name="exact_odometry" default="false" doc="odom without drift (the package README)"/>
   <arg name="startup_settle" default="0.0" doc="lock-step: s of wall time the first frame waits once the consumers are up"/>
   <arg name="heading_gain" default="0.0" doc="torso heading error into the swing hip yaw"/>
+  <arg name="sensors" default="" doc="a YAML file of sim_node's sensor parameters (the package README) over their defaults, e.g. config/sensors_twice_the_noise.yaml; empty: the defaults"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find ode_humanoid_sim)/urdf/humanoid.urdf"/>
@@ -31,6 +32,7 @@
     <param name="startup_settle" value="$(arg startup_settle)"/>
     <param name="heading_gain" value="$(arg heading_gain)"/>
     <rosparam param="lock_step_topics" subst_value="true">$(arg lock_step_topics)</rosparam>
+    <rosparam if="$(eval arg('sensors') != '')" command="load" file="$(arg sensors)"/>
   </node>
   <!-- Every joint state on tf (its default 50 Hz would drop some of sim_node's 100 Hz, among
        them the one at a frame's stamp, which the frame consumers look the cameras up at). -->

@@ -9,6 +9,7 @@ uint8 RIGHT_SUPPORT=2
 
 Header header              # frame odom
 uint8 state
+bool ready                 # it takes a plan now (false: not started yet, or its state estimator calibrating, the robot standing)
 string fall_reason         # why it has fallen ("" otherwise)
 uint8 support
 int32 current_step         # plan index of the step under way, -1 if none

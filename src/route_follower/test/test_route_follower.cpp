@@ -454,6 +454,41 @@ TEST(RouteFollower, KeepsBetweenTheKerbLines) {
   EXPECT_NEAR(goal(markings(0.2, 0, false, 0.6), {crossroads}).y, 0.2, 0.03);  // to a cell
 }
 
+// The robot's heading estimate drifted by 3 degrees: the street's kerbs lie turned by that from
+// the street line it started on. Frame after frame the line turns onto them (a quarter of the
+// angle measured each time), and stays between them.
+TEST(RouteFollower, TurnsTheStreetLineOntoTheKerbs) {
+  const double tilt = 3 * M_PI / 180;
+  ril_common::OccupancyGrid kerbs(600, 200, 0.02, -1.0, -1.8, ril_common::OccupancyGrid::kFree);
+  for (int iy = 0; iy < kerbs.height; ++iy)
+    for (int ix = 0; ix < kerbs.width; ++ix) {
+      const double x = kerbs.cellCentreX(ix), y = kerbs.cellCentreY(iy) - x * std::tan(tilt);
+      if (std::abs(std::abs(y) - 0.38) <= 0.02) kerbs.at(ix, iy) = ril_common::OccupancyGrid::kOccupied;
+    }
+  const auto heading_after = [&](int frames, FollowerOptions options) {
+    RouteFollower follower(interpret("$GO(FORWARD, CrossRoads)\n"), options);
+    FollowerInput in;
+    in.markings = &kerbs;
+    for (int k = 0; k < frames; ++k) {
+      in.time = 0.1 * k;
+      follower.update(in);
+    }
+    return follower.streetHeading();
+  };
+  // The first frame: towards the kerbs by part of the angle (a quarter of it, less what the
+  // kerbs' bins, a few cells either side, cut off a line this far off).
+  EXPECT_GT(heading_after(1, {}), 0.1 * tilt);
+  EXPECT_LT(heading_after(1, {}), 0.26 * tilt);
+  EXPECT_NEAR(heading_after(30, {}), tilt, 0.3 * M_PI / 180);
+  FollowerOptions off;
+  off.kerb_align_gain = 0;
+  EXPECT_EQ(heading_after(30, off), 0.0);
+  // Too little of them in sight (kerb_fit_span): not turned.
+  FollowerOptions short_sight;
+  short_sight.kerb_fit_span = 1.5;
+  EXPECT_EQ(heading_after(30, short_sight), 0.0);
+}
+
 TEST(RouteFollower, WalkingGoalsStepAsideFromWhatTheGridShows) {
   // A box on the middle of the street 1 m ahead (y -0.15..0.1): the walking goal there moves
   // to the nearest side with 0.2 m free around it, the left (the box reaches less far left).

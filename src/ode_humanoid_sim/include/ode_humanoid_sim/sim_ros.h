@@ -72,7 +72,7 @@ class SimRos {
   double real_time_factor_ = 0.0;  // 0: as fast as possible
   int64_t state_period_ns_ = 0;
   // The encoders' readings last published and when (ns): joint_states' velocities difference them.
-  std::vector<double> published_q_;
+  std::vector<double> published_q_, published_v_;  // the last joint_states' positions and velocities
   int64_t published_q_ns_ = -1;
   int64_t next_state_ns_ = 0;
   bool paused_ = false;

@@ -298,15 +298,19 @@ void SimRos::publishState() {
   const RobotModel& model = sim_->model();
   sensor_msgs::JointState joints;
   joints.header.stamp = stamp;
-  // The encoders' readings; velocities by differencing them, as a servo driver does.
+  // The encoders' readings; velocities by differencing them, as a servo driver does (a second
+  // message at the same stamp, a frame's, repeats the velocities; the first after a start or
+  // reset has none).
   const std::vector<double> q = sim_->walkingSensors().q, effort = sim_->robot().efforts();
   const int64_t t_ns = sim_->timeNs();
-  const double dt = published_q_ns_ >= 0 && t_ns > published_q_ns_ ? (t_ns - published_q_ns_) * 1e-9 : 0.0;
+  if (published_q_ns_ < 0 || t_ns < published_q_ns_) published_v_.assign(q.size(), 0.0);
+  if (published_q_ns_ >= 0 && t_ns > published_q_ns_)
+    for (size_t j = 0; j < q.size(); ++j) published_v_[j] = (q[j] - published_q_[j]) / ((t_ns - published_q_ns_) * 1e-9);
   for (size_t j = 0; j < model.joints().size(); ++j) {
     if (!model.joints()[j].actuated()) continue;
     joints.name.push_back(model.joints()[j].name);
     joints.position.push_back(q[j]);
-    joints.velocity.push_back(dt > 0 ? (q[j] - published_q_[j]) / dt : 0.0);
+    joints.velocity.push_back(published_v_[j]);
     joints.effort.push_back(effort[j]);
   }
   published_q_ = q;
@@ -408,6 +412,7 @@ void SimRos::publishWalking() {
   msg.header.stamp = now();
   msg.header.frame_id = "odom";
   msg.state = static_cast<uint8_t>(walking_->state());
+  msg.ready = walking_->ready();
   msg.fall_reason = walking_->fallReason();
   msg.support = static_cast<uint8_t>(walking_->supportPhase());
   msg.current_step = walking_->currentStep();

@@ -61,6 +61,24 @@ def compose(a, b):
     return (a[0] + c * b[0] - s * b[1], a[1] + s * b[0] + c * b[1], a[2] + b[2])
 
 
+def odometry_drift(record, final, final_odom):
+    """How far the robot's own estimate at the end is from the truth: the final pose in odom
+    taken to world by the odom frame's placement at the start (the simulator's world -> odom
+    tf moves with the drift, so that world -> base_link is the truth), against the true final
+    pose; position (m), heading (rad) and both per 10 m of the true path (distance_walked).
+    None without the poses or the tf."""
+    if final is None or not final_odom or not record.world_from_odom:
+        return None
+    start = record.world_from_odom[0][1:]
+    estimate = compose(start, (final_odom["x"], final_odom["y"], final_odom["yaw"]))
+    position = math.hypot(estimate[0] - final[1], estimate[1] - final[2])
+    heading = abs(math.remainder(estimate[2] - final[3], 2 * math.pi))
+    distance = distance_walked(record.trajectory)
+    per_10m = (lambda v: None) if distance < 1.0 else (lambda v: v * 10.0 / distance)
+    return {"position": position, "heading": heading, "percent_of_distance": per_10m(10.0 * position),
+            "heading_deg_per_10m": per_10m(math.degrees(heading))}
+
+
 class RunRecord:
     """What a run left behind, in plain Python. Times are sim time in seconds.
 
@@ -196,6 +214,7 @@ def summary(record, wall_time=None, missing=()):
         "start_pose": pose(start),
         "final_pose": pose(final),
         "final_pose_odom": res.get("final_pose_odom"),
+        "odometry_drift": odometry_drift(record, final, res.get("final_pose_odom")),
         "anchors": anchors,
         "log": list(res.get("log", [])),
         "views": list(fb.get("views", [])),

@@ -77,6 +77,11 @@ struct FollowerOptions {
   // along the street (a parking lot's border, beyond the pavement) do not lead it astray.
   double kerb_search = 0.8, kerb_min_length = 0.4, kerb_max_shift = 0.25;
   double kerb_gap_min = 0.7, kerb_gap_max = 0.82;
+  // The kerbs also give the street's direction: the street line turns by this share of the
+  // angle the two lines make with it (fitted over the stretch ahead, at least kerb_fit_span
+  // m of it seen) at every frame, so that a drifting heading estimate (odom) does not turn the
+  // robot off the street where it sees no kerbs (across a crossroads, after a turn). 0: off.
+  double kerb_align_gain = 0.25, kerb_fit_span = 0.8;
   double crossroads_range = 3.0;  // m: with no kerbs in sight, centred on a crossroads this near ahead (else on the fronts)
   double goal_clearance = 0.2;    // m: a goal is moved sideways until the grid is free this far around it
   double goal_sidestep = 0.3;     // m: by this much at most
@@ -85,7 +90,8 @@ struct FollowerOptions {
 };
 
 // Throws std::invalid_argument naming the first option out of range (every length, angle and
-// time > 0, kerb_gap_max >= kerb_gap_min, max_planner_failures >= 1, max_resends >= 0).
+// time > 0, kerb_gap_max >= kerb_gap_min, kerb_align_gain in [0, 1], max_planner_failures >= 1,
+// max_resends >= 0).
 void checkOptions(const FollowerOptions& options);
 
 struct FollowerInput {
@@ -133,6 +139,7 @@ class RouteFollower {
   const std::vector<std::string>& log() const { return log_; }
   const std::vector<ViewOutcome>& views() const { return views_; }
   bool finished() const { return finished_; }
+  double streetHeading() const { return line_.heading(); }  // rad in odom: the street line's direction
   // The procedures the route was grounded into, one line each (for the log and tests).
   std::vector<std::string> plan() const;
 
@@ -169,6 +176,9 @@ class RouteFollower {
   // Move the street line sideways onto the middle between the kerb lines / the building fronts
   // ahead; false if the grids do not show them.
   bool centreOnKerbs(const FollowerInput& in);
+  // Turns the street line by kerb_align_gain of `angle` (rad, left positive) about the point
+  // `at` m along it.
+  void turnLine(double angle, double at);
   bool centreOnFronts(const FollowerInput& in);
   bool centreOnCrossroads(const FollowerInput& in);
   void shiftLine(double left);  // m, left positive

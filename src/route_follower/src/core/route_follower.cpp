@@ -65,6 +65,8 @@ void checkOptions(const FollowerOptions& o) {
   positive(o.kerb_gap_min, "kerb_gap_min");
   positive(o.kerb_gap_max, "kerb_gap_max");
   if (o.kerb_gap_max < o.kerb_gap_min) throw std::invalid_argument("kerb_gap_max must be >= kerb_gap_min");
+  if (!(o.kerb_align_gain >= 0 && o.kerb_align_gain <= 1)) throw std::invalid_argument("kerb_align_gain must be in [0, 1]");
+  positive(o.kerb_fit_span, "kerb_fit_span");
   positive(o.goal_clearance, "goal_clearance");
   positive(o.goal_sidestep, "goal_sidestep");
   if (o.max_planner_failures < 1) throw std::invalid_argument("max_planner_failures must be >= 1");
@@ -386,12 +388,15 @@ bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
   const double r = g->resolution, here = line_.along(in.robot.x, in.robot.y);
   const int half = static_cast<int>(std::ceil(options_.kerb_search / r)), slots = static_cast<int>(std::ceil((options_.centre_to - options_.centre_from) / 0.1)) + 1;
   std::vector<std::vector<bool>> seen(2 * half + 1, std::vector<bool>(slots, false));
+  std::vector<std::vector<double>> marked_at(2 * half + 1);  // per bin: how far ahead its marked samples lie
   for (double a = options_.centre_from; a <= options_.centre_to + 1e-9; a += r)
     for (int b = -half; b <= half; ++b) {
       const double px = line_.x + (here + a) * line_.ux - b * r * line_.uy, py = line_.y + (here + a) * line_.uy + b * r * line_.ux;
       int ix, iy;
-      if (g->cellOf(px, py, &ix, &iy) && g->at(ix, iy) == ril_common::OccupancyGrid::kOccupied)
+      if (g->cellOf(px, py, &ix, &iy) && g->at(ix, iy) == ril_common::OccupancyGrid::kOccupied) {
         seen[b + half][static_cast<int>((a - options_.centre_from) / 0.1)] = true;
+        marked_at[b + half].push_back(a);
+      }
     }
   // A line: three neighbouring bins (a line a degree or two off the street line's direction
   // drifts across them) together long enough, the best of those overlapping.
@@ -418,15 +423,42 @@ bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
   }
   // The pair the right width apart nearest the line.
   std::optional<double> middle;
+  std::pair<double, double> pair;  // the two kerbs' offsets (m, left positive)
   for (size_t i = 0; i < kerbs.size(); ++i)
     for (size_t j = i + 1; j < kerbs.size(); ++j) {
       const double gap = kerbs[j].left - kerbs[i].left, m = (kerbs[i].left + kerbs[j].left) / 2;
       if (gap < options_.kerb_gap_min || gap > options_.kerb_gap_max || std::abs(m) > options_.kerb_max_shift) continue;
-      if (!middle || std::abs(m) < std::abs(*middle)) middle = m;
+      if (!middle || std::abs(m) < std::abs(*middle)) middle = m, pair = {kerbs[i].left, kerbs[j].left};
     }
   if (!middle) return false;
+  // The pair's direction against the line: a common slope of the offset along the stretch,
+  // each kerb its own intercept (least squares over the marked samples within 1.5 cells of it).
+  double sxy = 0, sxx = 0, lo = 1e9, hi = -1e9;
+  for (const double kerb : {pair.first, pair.second}) {
+    double n = 0, sa = 0, sl = 0, saa = 0, sal = 0;
+    for (int b = -half; b <= half; ++b) {
+      if (std::abs(b * r - kerb) > 1.5 * r) continue;
+      for (const double a : marked_at[b + half]) n += 1, sa += a, sl += b * r, saa += a * a, sal += a * b * r;
+    }
+    if (n < 2) continue;
+    sxx += saa - sa * sa / n;
+    sxy += sal - sa * sl / n;
+    for (int b = -half; b <= half; ++b)
+      if (std::abs(b * r - kerb) <= 1.5 * r && !marked_at[b + half].empty())
+        lo = std::min(lo, marked_at[b + half].front()), hi = std::max(hi, marked_at[b + half].back());
+  }
+  const double centre = here + 0.5 * (options_.centre_from + options_.centre_to);
+  if (sxx > 0 && hi - lo >= options_.kerb_fit_span) turnLine(std::atan(sxy / sxx), centre);
   shiftLine(*middle);
   return true;
+}
+
+void RouteFollower::turnLine(double angle, double at) {
+  const double turn = options_.kerb_align_gain * angle;
+  if (turn == 0) return;
+  const double px = line_.x + at * line_.ux, py = line_.y + at * line_.uy;
+  const double c = std::cos(turn), s = std::sin(turn), ux = c * line_.ux - s * line_.uy, uy = s * line_.ux + c * line_.uy;
+  line_ = {px - at * ux, py - at * uy, ux, uy};
 }
 
 void RouteFollower::shiftLine(double left) {

@@ -204,7 +204,9 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   in.obstacles = grids_.at(stamp);
   in.markings = markings_.at(stamp);
   in.planner_failed = planner_failed_;
-  in.planner_not_ready = planner_not_ready_;
+  // A controller not ready yet (its state estimator calibrating) is as a planner that cannot
+  // plan yet: the goal again, not a walk that fell short (also in a replay, from the bag).
+  in.planner_not_ready = planner_not_ready_ || (walking && !walking->ready);
   in.planner_reason = planner_reason_;
   planner_failed_ = planner_not_ready_ = false;
   const FollowerOutput out = follower_->update(in);
