@@ -123,5 +123,30 @@ TEST(CameraEffectOptions, RefusesBadRangesNamingThem) {
   EXPECT_THROW(checkOptions(e), std::invalid_argument);
 }
 
+// The rig's error: none by default; else drawn once per seed (the same seed, the same error),
+// each rotation axis and the baseline with their sigma (over 2000 seeds within 10 %).
+TEST(StereoRigError, NoneByDefaultElseDrawnFromTheSeedWithItsSigmas) {
+  EXPECT_TRUE(stereoRigError({}, 7).isApprox(Eigen::Isometry3d::Identity()));
+  StereoRigErrorOptions o;
+  o.rotation_sigma = 1e-3;
+  o.baseline_sigma = 2e-3;
+  EXPECT_TRUE(stereoRigError(o, 7).isApprox(stereoRigError(o, 7)));
+  EXPECT_FALSE(stereoRigError(o, 7).isApprox(stereoRigError(o, 8)));
+  double rot_sq = 0, base_sq = 0;
+  const int n = 2000;
+  for (int seed = 1; seed <= n; ++seed) {
+    const Eigen::Isometry3d e = stereoRigError(o, seed);
+    const Eigen::AngleAxisd r(e.linear());
+    rot_sq += (r.angle() * r.axis()).squaredNorm() / 3;
+    base_sq += e.translation().x() * e.translation().x();
+    EXPECT_EQ(e.translation().y(), 0.0);
+    EXPECT_EQ(e.translation().z(), 0.0);
+  }
+  EXPECT_NEAR(std::sqrt(rot_sq / n), 1e-3, 1e-4);
+  EXPECT_NEAR(std::sqrt(base_sq / n), 2e-3, 2e-4);
+  o.rotation_sigma = -1;
+  EXPECT_THROW(stereoRigError(o, 1), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ode_humanoid_sim

@@ -1,9 +1,11 @@
 // What a real camera adds to the renderer's clean picture (ROS-free): a light that differs from
 // run to run (the sun's direction and strength, the ambient level: the world file's light is one
-// afternoon), the exposure the camera settled on, and per-pixel noise. Each run draws its light
-// and exposure once from its seed; the noise is drawn anew for every pixel of every frame.
+// afternoon), the exposure the camera settled on, per-pixel noise, and a stereo rig a little off
+// its calibration. Each run draws its light, exposure and rig error once from its seed; the
+// noise is drawn anew for every pixel of every frame.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <random>
@@ -30,10 +32,23 @@ struct ImageEffectOptions {
   double exposure_min = 1.0, exposure_max = 1.0;   // gain on the linear image, drawn per run
 };
 
+// The right camera's true pose off the calibrated one (what its camera_info says): a small
+// rotation and a change of the baseline, drawn once per run. Defaults: none. A rig whose
+// calibration has aged a little: 1e-3 rad, 1e-3 m.
+struct StereoRigErrorOptions {
+  double rotation_sigma = 0.0;  // rad, 1 sigma about each axis of the right camera's frame
+  double baseline_sigma = 0.0;  // m, 1 sigma along the baseline
+};
+
 // Throws std::invalid_argument naming the option unless each range is ordered, the elevations
-// within (0, 90], the scales and the noise >= 0.
+// within (0, 90], the scales, the noise and the sigmas >= 0.
 void checkOptions(const LightOptions& options);
 void checkOptions(const ImageEffectOptions& options);
+void checkOptions(const StereoRigErrorOptions& options);
+
+// The right camera's error drawn from `seed`: its true pose is the calibrated one times this
+// (in its own optical frame, x along the baseline).
+Eigen::Isometry3d stereoRigError(const StereoRigErrorOptions& options, unsigned seed);
 
 // The world's scene with a run's light drawn from `seed` (the same seed, the same light).
 Scene withRunLight(const Scene& world, const LightOptions& options, unsigned seed);

@@ -62,6 +62,7 @@ class SimRos {
   std::unique_ptr<Simulator> sim_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<ImageEffects> image_effects_;  // the cameras' exposure and noise, both cameras
+  Eigen::Isometry3d right_error_ = Eigen::Isometry3d::Identity();  // the right camera off its calibration
   std::unique_ptr<WalkingController> walking_;  // null with ~walking false
   std::vector<bool> leg_joint_;                 // joints the walking controller drives
   std::vector<double> targets_;                 // joint_targets received, by joint index

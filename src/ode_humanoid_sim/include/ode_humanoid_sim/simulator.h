@@ -37,12 +37,13 @@ class LockStep {
 
 // The simulation's noise streams: each drawn from its own seed, made from the run's seed, so
 // that one stream's draws do not shift another's (sim_node's ~seed; the benches as it does).
-enum class NoiseStream { kImu, kJointSensors, kLight, kImageEffects };
+enum class NoiseStream { kImu, kJointSensors, kLight, kImageEffects, kStereoRig };
 inline unsigned streamSeed(unsigned run_seed, NoiseStream stream) {
   switch (stream) {
     case NoiseStream::kImu: return run_seed * 2654435761u + 17u;
     case NoiseStream::kJointSensors: return run_seed * 2246822519u + 29u;
     case NoiseStream::kLight: return run_seed * 3266489917u + 41u;
+    case NoiseStream::kStereoRig: return run_seed * 374761393u + 61u;
     case NoiseStream::kImageEffects: break;
   }
   return run_seed * 668265263u + 53u;

@@ -33,6 +33,24 @@ void checkOptions(const ImageEffectOptions& o) {
   if (!(o.exposure_min > 0)) throw std::invalid_argument("exposure: min must be > 0");
 }
 
+void checkOptions(const StereoRigErrorOptions& o) {
+  if (!(o.rotation_sigma >= 0 && std::isfinite(o.rotation_sigma)))
+    throw std::invalid_argument("stereo rotation error must be >= 0 rad (got " + std::to_string(o.rotation_sigma) + ")");
+  if (!(o.baseline_sigma >= 0 && std::isfinite(o.baseline_sigma)))
+    throw std::invalid_argument("stereo baseline error must be >= 0 m (got " + std::to_string(o.baseline_sigma) + ")");
+}
+
+Eigen::Isometry3d stereoRigError(const StereoRigErrorOptions& o, unsigned seed) {
+  checkOptions(o);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const Eigen::Vector3d rotation(o.rotation_sigma * normal(rng), o.rotation_sigma * normal(rng), o.rotation_sigma * normal(rng));
+  Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+  if (rotation.norm() > 0) error.linear() = Eigen::AngleAxisd(rotation.norm(), rotation.normalized()).toRotationMatrix();
+  error.translation().x() = o.baseline_sigma * normal(rng);
+  return error;
+}
+
 Scene withRunLight(const Scene& world, const LightOptions& o, unsigned seed) {
   checkOptions(o);
   if (!o.enabled) return world;

@@ -71,6 +71,19 @@ Scene runScene(ros::NodeHandle& pnh, int seed, const Scene& world) {
   return s;
 }
 
+// ~stereo_rotation_error, ~stereo_baseline_error (StereoRigErrorOptions): the right camera's
+// pose off its calibration, drawn from ~seed.
+Eigen::Isometry3d rigError(ros::NodeHandle& pnh, int seed) {
+  StereoRigErrorOptions o;
+  o.rotation_sigma = pnh.param("stereo_rotation_error", o.rotation_sigma);
+  o.baseline_sigma = pnh.param("stereo_baseline_error", o.baseline_sigma);
+  const Eigen::Isometry3d e = stereoRigError(o, streamSeed(static_cast<unsigned>(seed), NoiseStream::kStereoRig));
+  if (o.rotation_sigma > 0 || o.baseline_sigma > 0)
+    ROS_INFO("sim: the right camera is off its calibration by %.2e rad and %.2e m along the baseline",
+             Eigen::AngleAxisd(e.linear()).angle(), e.translation().x());
+  return e;
+}
+
 ImageEffectOptions imageEffectOptions(ros::NodeHandle& pnh) {
   ImageEffectOptions o;
   o.pixel_noise = pnh.param("pixel_noise", o.pixel_noise);
@@ -144,6 +157,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     renderer_->setScene(runScene(pnh, seed, world.scene()));
     image_effects_ = std::make_unique<ImageEffects>(imageEffectOptions(pnh),
                                                     streamSeed(static_cast<unsigned>(seed), NoiseStream::kImageEffects));
+    right_error_ = rigError(pnh, seed);
     const auto q0 = std::vector<double>(sim_->model().joints().size(), 0.0);
     const auto poses = sim_->model().forwardKinematics(q0);
     const double baseline = (poses[optical_link_[1]].translation() - poses[optical_link_[0]].translation()).norm();
@@ -346,7 +360,8 @@ void SimRos::publishFrame() {
   if (!renderer_) return;
   const ros::Time stamp = now();
   for (int side = 0; side < 2; ++side) {
-    renderer_->render(sim_->linkInWorld(optical_link_[side]), camera_, image_[side].data.data());
+    const Eigen::Isometry3d optical = sim_->linkInWorld(optical_link_[side]) * (side == 1 ? right_error_ : Eigen::Isometry3d::Identity());
+    renderer_->render(optical, camera_, image_[side].data.data());
     image_effects_->apply(image_[side].data.data(), image_[side].data.size());
     image_[side].header.stamp = info_[side].header.stamp = stamp;
     camera_pub_[side].publish(image_[side], info_[side]);
