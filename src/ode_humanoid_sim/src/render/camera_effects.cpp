@@ -16,6 +16,11 @@ void requireRange(const char* name, double lo, double hi) {
                                 ", " + std::to_string(hi) + ")");
 }
 
+void requireNonNegative(const char* what, double value) {
+  if (!(value >= 0 && std::isfinite(value)))
+    throw std::invalid_argument(std::string(what) + " must be >= 0 (got " + std::to_string(value) + ")");
+}
+
 }  // namespace
 
 void checkOptions(const LightOptions& o) {
@@ -27,17 +32,14 @@ void checkOptions(const LightOptions& o) {
 }
 
 void checkOptions(const ImageEffectOptions& o) {
-  if (!(o.pixel_noise >= 0 && std::isfinite(o.pixel_noise)))
-    throw std::invalid_argument("pixel_noise must be >= 0 (got " + std::to_string(o.pixel_noise) + ")");
+  requireNonNegative("pixel_noise", o.pixel_noise);
   requireRange("exposure", o.exposure_min, o.exposure_max);
   if (!(o.exposure_min > 0)) throw std::invalid_argument("exposure: min must be > 0");
 }
 
 void checkOptions(const StereoRigErrorOptions& o) {
-  if (!(o.rotation_sigma >= 0 && std::isfinite(o.rotation_sigma)))
-    throw std::invalid_argument("stereo rotation error must be >= 0 rad (got " + std::to_string(o.rotation_sigma) + ")");
-  if (!(o.baseline_sigma >= 0 && std::isfinite(o.baseline_sigma)))
-    throw std::invalid_argument("stereo baseline error must be >= 0 m (got " + std::to_string(o.baseline_sigma) + ")");
+  requireNonNegative("stereo rotation error (rad)", o.rotation_sigma);
+  requireNonNegative("stereo baseline error (m)", o.baseline_sigma);
 }
 
 Eigen::Isometry3d stereoRigError(const StereoRigErrorOptions& o, unsigned seed) {

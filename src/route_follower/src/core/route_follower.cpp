@@ -435,17 +435,17 @@ bool RouteFollower::centreOnKerbs(const FollowerInput& in) {
   // each kerb its own intercept (least squares over the marked samples within 1.5 cells of it).
   double sxy = 0, sxx = 0, lo = 1e9, hi = -1e9;
   for (const double kerb : {pair.first, pair.second}) {
-    double n = 0, sa = 0, sl = 0, saa = 0, sal = 0;
+    double n = 0, sa = 0, sl = 0, saa = 0, sal = 0, first = 1e9, last = -1e9;
     for (int b = -half; b <= half; ++b) {
-      if (std::abs(b * r - kerb) > 1.5 * r) continue;
-      for (const double a : marked_at[b + half]) n += 1, sa += a, sl += b * r, saa += a * a, sal += a * b * r;
+      const std::vector<double>& at = marked_at[b + half];
+      if (std::abs(b * r - kerb) > 1.5 * r || at.empty()) continue;
+      for (const double a : at) n += 1, sa += a, sl += b * r, saa += a * a, sal += a * b * r;
+      first = std::min(first, at.front()), last = std::max(last, at.back());
     }
     if (n < 2) continue;
     sxx += saa - sa * sa / n;
     sxy += sal - sa * sl / n;
-    for (int b = -half; b <= half; ++b)
-      if (std::abs(b * r - kerb) <= 1.5 * r && !marked_at[b + half].empty())
-        lo = std::min(lo, marked_at[b + half].front()), hi = std::max(hi, marked_at[b + half].back());
+    lo = std::min(lo, first), hi = std::max(hi, last);
   }
   const double centre = here + 0.5 * (options_.centre_from + options_.centre_to);
   if (sxx > 0 && hi - lo >= options_.kerb_fit_span) turnLine(std::atan(sxy / sxx), centre);

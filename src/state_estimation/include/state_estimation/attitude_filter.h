@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <optional>
 
 namespace state_estimation {
 
@@ -49,7 +50,7 @@ class AttitudeFilter {
   void setOrientation(const Eigen::Quaterniond& orientation) { orientation_ = orientation.normalized(); }
   // The IMU's heading as measured otherwise (rad, in the filter's yaw frame), from now until
   // the next one: it pulls the heading in every update.
-  void setHeadingReference(double heading);
+  void setHeadingReference(double heading) { heading_reference_ = heading; }
 
   bool calibrated() const { return calibrated_; }
   // The IMU's frame in a frame with z up and x along the IMU's heading when it started.
@@ -70,8 +71,7 @@ class AttitudeFilter {
   Eigen::Quaterniond orientation_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d rate_ = Eigen::Vector3d::Zero();
-  bool has_heading_reference_ = false;
-  double heading_reference_ = 0.0;  // rad
+  std::optional<double> heading_reference_;  // rad
 };
 
 // The rotation that tilts z onto `up` (a unit vector in the body frame seen from the world:

@@ -37,11 +37,6 @@ void AttitudeFilter::update(const Eigen::Vector3d& gyro, const Eigen::Vector3d& 
   correct(gyro, accel, dt);
 }
 
-void AttitudeFilter::setHeadingReference(double heading) {
-  heading_reference_ = heading;
-  has_heading_reference_ = true;
-}
-
 void AttitudeFilter::calibrate(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel, double dt) {
   if (settle_elapsed_ + 1e-9 < options_.settle_time) {
     settle_elapsed_ += dt;
@@ -71,8 +66,8 @@ void AttitudeFilter::correct(const Eigen::Vector3d& gyro, const Eigen::Vector3d&
   }
   // The heading error as a turn about the world's vertical, in the body frame.
   Eigen::Vector3d heading_pull = Eigen::Vector3d::Zero();
-  if (has_heading_reference_) {
-    const double error = wrapAngle(heading_reference_ - headingOf(orientation_.toRotationMatrix()));
+  if (heading_reference_) {
+    const double error = wrapAngle(*heading_reference_ - headingOf(orientation_.toRotationMatrix()));
     heading_pull = error * (orientation_.conjugate() * Eigen::Vector3d::UnitZ());
   }
   bias_ -= (options_.ki * pull + options_.heading_ki * heading_pull) * dt;
