@@ -77,6 +77,39 @@ TEST(Stereo, PointMatchesFindTheDisparityToATenthOfAPixel) {
   EXPECT_FALSE(m.match(2, 100, &d));  // too close to the border
 }
 
+// Near the left border the right image holds only the smaller disparities: asked for a complete
+// range, the matcher declines there instead of returning the best of the part it can see.
+TEST(Stereo, ACompleteRangeIsSearchedOnlyWhereTheRightImageHoldsIt) {
+  const StereoCamera cam = camera320();
+  const cv::Mat tex = texture(1600, 1200, 2);
+  cv::Mat l, r;
+  const double depth = 1.5;
+  planePair(cam, Eigen::Vector3d(0, 0, 1), depth, tex, &l, &r);
+  StereoMatcher m;
+  m.setImages(l, r, cam);
+  const int pr = m.options().patch_radius;
+  const double d_true = cam.disparityAt(depth), d_lo = d_true - 3, d_hi = d_true + 3;
+  const int first_complete = static_cast<int>(std::ceil(d_hi)) + 1 + pr;  // u - r reaches the range's top
+  double d;
+  for (int v = 40; v < 200; v += 20) {
+    for (int u = pr + 1; u < first_complete; ++u) EXPECT_FALSE(m.match(u, v, &d, nullptr, d_lo, d_hi, true)) << u;
+    for (int u = first_complete; u < first_complete + 40; u += 5) {
+      ASSERT_TRUE(m.match(u, v, &d, nullptr, d_lo, d_hi, true)) << u << "," << v;
+      EXPECT_NEAR(d, d_true, 0.2);  // one window: a tenth of a pixel and its spread
+    }
+  }
+  // A region entirely in that band gets no plane; one beside it gets the wall's.
+  const PlaneSearch complete{false, true};
+  cv::Mat band(240, 320, CV_8UC1, cv::Scalar(0));
+  band.colRange(0, 20).setTo(255);
+  EXPECT_FALSE(m.fitPlane(band, {}, complete).valid);
+  cv::Mat beside(240, 320, CV_8UC1, cv::Scalar(0));
+  beside.colRange(120, 180).setTo(255);
+  const DisparityPlane p = m.fitPlane(beside, {}, complete);
+  ASSERT_TRUE(p.valid);
+  EXPECT_NEAR(p.at(150, 120), d_true, 0.15);
+}
+
 TEST(Stereo, PlaneOfASlantedWallAndThePointOfAPixel) {
   const StereoCamera cam = camera320();
   const cv::Mat tex = texture(2400, 1600, 2);

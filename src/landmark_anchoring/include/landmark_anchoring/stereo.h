@@ -71,6 +71,18 @@ struct StereoOptions {
   double disparity_floor = 0.08;  // px: lower bound of a plane's disparity error
 };
 
+// How fitPlane searches a region's points.
+struct PlaneSearch {
+  // Only near the region's own disparity (regionDisparity), so that repeated texture cannot
+  // match a neighbour.
+  bool near_region_disparity = false;
+  // Leave out points whose disparity range the image's left border cuts (within the range's
+  // largest disparity of it): their true match may lie outside the right image, and the best
+  // one inside is then a wrong one. A region seen only there gets no plane.
+  bool complete_range_only = false;
+};
+constexpr PlaneSearch kNearRegionDisparity{true, false};
+
 // Matches points of the left image in the right one. Holds the frame's grey images.
 class StereoMatcher {
  public:
@@ -79,8 +91,10 @@ class StereoMatcher {
   void setImages(const cv::Mat& left_gray, const cv::Mat& right_gray, const StereoCamera& cam);
 
   // The disparity of left pixel (u, v) (subpixel) searched in [d_lo, d_hi] (default: the
-  // range of min_depth .. max_depth), false if no unique match.
-  bool match(int u, int v, double* disparity, double* score = nullptr, double d_lo = -1, double d_hi = -1) const;
+  // range of min_depth .. max_depth; cut at the image's left border unless complete_range),
+  // false if no unique match.
+  bool match(int u, int v, double* disparity, double* score = nullptr, double d_lo = -1, double d_hi = -1,
+             bool complete_range = false) const;
 
   // The disparity of a whole region (its bounding box matched as one template along the
   // rows): unique even where the region's texture repeats (rows of windows), but only an
@@ -88,12 +102,11 @@ class StereoMatcher {
   bool regionDisparity(const cv::Rect& roi, double* disparity) const;
 
   // The robust disparity plane of the pixels of `mask` (CV_8UC1 of the image's size, or of
-  // `roi`'s size when roi is not empty: then mask(0,0) is roi's top-left pixel). With
-  // use_prior, points are searched only near the region's own disparity (regionDisparity),
-  // so that repeated texture cannot match a neighbour. The inliers of a first fit are matched
+  // `roi`'s size when roi is not empty: then mask(0,0) is roi's top-left pixel), its points
+  // searched as `search` says. The inliers of a first fit are matched
   // again on it (matchOnPlane), those that match it closely fitted again, and that plane
   // aligned with the images on their windows' pixels (alignPlane).
-  DisparityPlane fitPlane(const cv::Mat& mask, const cv::Rect& roi = {}, bool use_prior = false) const;
+  DisparityPlane fitPlane(const cv::Mat& mask, const cv::Rect& roi = {}, PlaneSearch search = {}) const;
 
   // The point of pixel (u, v) on a fitted plane, with its covariance.
   StereoPoint locate(const DisparityPlane& plane, double u, double v) const;

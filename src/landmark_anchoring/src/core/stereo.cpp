@@ -90,7 +90,8 @@ bool StereoMatcher::leftWindow(int u, int v, float* window, double* variance) co
   return var >= n * 4.0;  // else a flat patch
 }
 
-bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, double d_lo, double d_hi) const {
+bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, double d_lo, double d_hi,
+                          bool complete_range) const {
   const int r = options_.patch_radius;
   float lp[kWindowMax];
   double lvar;
@@ -98,6 +99,7 @@ bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, do
   if (d_hi < 0) d_hi = cam_.disparityAt(options_.min_depth);
   if (d_lo < 0) d_lo = cam_.disparityAt(options_.max_depth);
   const int d_max = std::min(static_cast<int>(std::ceil(d_hi)) + 1, u - r);
+  if (complete_range && d_max < static_cast<int>(std::ceil(d_hi)) + 1) return false;
   const int d_min = std::max(0, static_cast<int>(std::floor(d_lo)) - 1);
   if (d_max <= d_min + 2) return false;
   const int n = (2 * r + 1) * (2 * r + 1);
@@ -269,10 +271,10 @@ DisparityPlane StereoMatcher::robustPlane(const std::vector<Eigen::Vector3d>& pt
   return plane;
 }
 
-DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_in, bool use_prior) const {
+DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_in, PlaneSearch search) const {
   const cv::Rect roi = roi_in.empty() ? cv::Rect(0, 0, left_.cols, left_.rows) : roi_in;
   double d_lo = -1, d_hi = -1, d0;
-  if (use_prior && regionDisparity(roi, &d0)) {
+  if (search.near_region_disparity && regionDisparity(roi, &d0)) {
     const double margin = std::max(3.0 * cam_.width / 320.0, 0.35 * d0);
     d_lo = std::max(0.0, d0 - margin);
     d_hi = d0 + margin;
@@ -311,7 +313,7 @@ DisparityPlane StereoMatcher::fitPlane(const cv::Mat& mask, const cv::Rect& roi_
   std::vector<Eigen::Vector3d> pts;
   for (const cv::Point& p : candidates) {
     double d;
-    if (match(p.x, p.y, &d, nullptr, d_lo, d_hi)) pts.emplace_back(p.x, p.y, d);
+    if (match(p.x, p.y, &d, nullptr, d_lo, d_hi, search.complete_range_only)) pts.emplace_back(p.x, p.y, d);
   }
   std::vector<int> inliers;
   DisparityPlane plane = robustPlane(pts, options_.ransac_threshold, &inliers);

@@ -105,8 +105,8 @@ void Context::prepare(const StereoFrame& f) {
                       : Eigen::Vector3d(0, -1, 0);
 }
 
-Surface Context::localise(Percept* p, const cv::Mat& mask, const cv::Rect& roi, bool use_prior) const {
-  const DisparityPlane plane = stereo.fitPlane(mask, roi, use_prior);
+Surface Context::localise(Percept* p, const cv::Mat& mask, const cv::Rect& roi, PlaneSearch search) const {
+  const DisparityPlane plane = stereo.fitPlane(mask, roi, search);
   Surface s = makeSurface(plane, frame->camera, up_cam);
   if (!s.valid) return s;
   p->stereo_points = plane.points;

@@ -101,7 +101,7 @@ struct Context {
   }
 
   // Fills the percept's stereo position from a region mask (roi coordinates).
-  Surface localise(Percept* p, const cv::Mat& mask, const cv::Rect& roi, bool use_prior = false) const;
+  Surface localise(Percept* p, const cv::Mat& mask, const cv::Rect& roi, PlaneSearch search = {}) const;
   // Moves the percept's point to pixel (u, v) of surface s.
   void relocate(Percept* p, const Surface& s, double u, double v) const;
   // Names the percept after the best of the measured models; false if none reaches the

@@ -12,6 +12,10 @@ namespace landmark_anchoring::recognition {
 namespace {
 
 constexpr double kSilhouettePerMetre = 100.0;  // px/m of the silhouette comparison
+// Stereo inliers a wall's plane needs: a few points of a wide, plain wall can agree on a wrong
+// plane (a slice of it matched a window over), and its openings and silhouette are then measured
+// on that plane.
+constexpr int kMinWallPoints = 10;
 
 // An opening of a wall: a hole of its component.
 struct Hole {
@@ -70,7 +74,8 @@ class ShapeRecogniser : public Recogniser {
                    Percept* p) const {
     const cv::Rect box = p->roi;
     const Surface s = wallPlane(m, comp, p);
-    if (!s.valid || std::abs(s.n_away.dot(c_.up_cam)) > 0.35) return false;  // a wall stands upright
+    if (!s.valid || s.disparity.points < kMinWallPoints) return false;
+    if (std::abs(s.n_away.dot(c_.up_cam)) > 0.35) return false;  // a wall stands upright
     Measurement me;
     me.model = &m;
     me.hue_correlation = correlation(p->hue, m.hue_histogram);
@@ -107,7 +112,9 @@ class ShapeRecogniser : public Recogniser {
     cv::findContours(comp.clone(), outer, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
     cv::drawContours(filled, outer, -1, 255, cv::FILLED);
     p->outline = outlineOf(outer, box);
-    const Surface s = c_.localise(p, filled, box, true);
+    // A wall's evidence is metric (its openings' sizes, its silhouette on the plane): a plane
+    // from clipped searches would make it up.
+    const Surface s = c_.localise(p, filled, box, PlaneSearch{/*near_region_disparity=*/true, /*complete_range_only=*/true});
     if (opt_.debug)
       std::fprintf(stderr, "shape %s: component %dx%d at (%d,%d) plane %s tilt %.2f\n", m.name.c_str(), box.width, box.height,
                    box.x, box.y, s.valid ? "ok" : "none", s.valid ? s.n_away.dot(c_.up_cam) : 0.0);

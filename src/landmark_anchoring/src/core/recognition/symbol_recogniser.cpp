@@ -150,7 +150,7 @@ class SymbolRecogniser : public Recogniser {
   // outline on the plane, not its image rectangle: seen obliquely, the rectangle's far corners
   // reach well beyond the logo on the plane and would leave it less than half the patch's side.
   bool rectify(const cv::Mat& comp, const cv::Rect& box, double min_side, cv::Mat* patch, cv::Matx33d* to_image) const {
-    const DisparityPlane plane = c_.stereo.fitPlane(comp, box, true);
+    const DisparityPlane plane = c_.stereo.fitPlane(comp, box, kNearRegionDisparity);
     const Surface s = makeSurface(plane, c_.frame->camera, c_.up_cam);
     if (!s.valid) return false;
     const StereoCamera& cam = c_.frame->camera;
@@ -250,7 +250,7 @@ class SymbolRecogniser : public Recogniser {
     // The hue correlation of the whole logo, not just its saturated part.
     for (Measurement& me : *ms) me.hue_correlation = correlation(p->hue, me.model->hue_histogram);
     // Only the model the homography belongs to has a size; others are measured as found.
-    const Surface surf = c_.localise(p, mask, region, true);
+    const Surface surf = c_.localise(p, mask, region, kNearRegionDisparity);
     if (!surf.valid) return true;
     std::vector<Eigen::Vector3d> c3(4);
     for (int i = 0; i < 4; ++i)

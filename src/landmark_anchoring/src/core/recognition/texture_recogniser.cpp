@@ -191,7 +191,7 @@ class TextureRecogniser : public Recogniser {
                      const cv::Mat& wallish, std::vector<std::vector<int>>* queue, Percept* p) const {
     cv::Mat wmask;
     if (!facadeRegion(wins, g, wallish, &wmask, p)) return false;
-    const Surface s = c_.localise(p, wmask, p->roi, true);
+    const Surface s = c_.localise(p, wmask, p->roi, kNearRegionDisparity);
     if (!s.valid || std::abs(s.n_away.dot(c_.up_cam)) > 0.35) return false;  // windows are in a wall
     // Windows of another face (a corner in view) do not sit on this plane: they make a group
     // of their own.
