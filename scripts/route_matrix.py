@@ -51,10 +51,13 @@ def run(args, seed, sensors, out_dir, port):
     if sensors:
         cmd.append(f"sensors:={sensors}")
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
-    with open(out_dir / "rostest.log", "w") as log:
-        code = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=ROOT, check=False).returncode
+    log = out_dir / "rostest.log"
+    with open(log, "w") as out:
+        code = subprocess.run(cmd, stdout=out, stderr=subprocess.STDOUT, env=env, cwd=ROOT, check=False).returncode
+    # rostest --text exits 0 whatever its tests say: its summary tells.
+    passed = code == 0 and "* RESULT: SUCCESS" in log.read_text(errors="replace")
     summary = out_dir / "summary.json"
-    return code == 0, json.loads(summary.read_text()) if summary.exists() else None
+    return passed, json.loads(summary.read_text()) if summary.exists() else None
 
 
 def cell(value, fmt):

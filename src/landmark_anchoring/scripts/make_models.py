@@ -143,6 +143,47 @@ def write_image(out_dir, name, img):
     return name
 
 
+def write_symbol(w, out_dir, app, img, size_m, dominant_hue):
+    """A Symbol's fields: its front view `img` (BGR) of size_m (w, h) metres, the hue it is
+    painted in (OpenCV units), its hue histogram and SIFT points."""
+    w["image"] = write_image(out_dir, app + ".png", img)
+    w["size_m"] = list(size_m)
+    w["dominant_hue"] = int(dominant_hue)
+    w["hue_histogram"] = hue_histogram(img)
+    pts, desc = sift_model(img)
+    w["sift_keypoints"] = pts
+    w["sift_descriptors"] = desc
+    return len(pts)
+
+
+def write_shape(w, out_dir, app, tex, size_m):
+    """A Shape's fields: its facade's front view `tex` (BGR) of size_m (w, h) metres, the
+    HSV box of its wall colour (the most frequent hue of the saturated pixels), the wall's
+    openings and the wall's hue histogram."""
+    w["image"] = write_image(out_dir, app + ".png", tex)
+    w["size_m"] = list(size_m)
+    lo, hi, inside = wall_colour(tex)
+    w["wall_lo"] = lo
+    w["wall_hi"] = hi
+    holes = openings(inside, size_m, min_area=40)
+    w["window_count"] = len(holes)
+    for k, c in enumerate(holes):
+        w["window_%d" % k] = c
+    w["hue_histogram"] = hue_histogram(tex, inside)
+
+
+def wall_colour(tex):
+    """A facade's wall colour: the HSV box (lo, hi) around the most frequent hue of its
+    saturated pixels and the mask of the pixels inside it; None if no pixel is saturated."""
+    hsv = cv2.cvtColor(tex, cv2.COLOR_BGR2HSV)
+    sat = hsv[..., 1] >= 40
+    if not sat.any():
+        return None
+    hue_centre = int(np.bincount(hsv[..., 0][sat].ravel(), minlength=180).argmax())
+    lo, hi = hsv_box(tex, hue_centre, 5, 40)
+    return lo, hi, np.all((hsv >= lo.reshape(3)) & (hsv <= hi.reshape(3)), axis=2)
+
+
 def make(out_dir, lexicon_path, seed, pitch, street_width):
     out_dir.mkdir(parents=True, exist_ok=True)
     lexicon = yaml.safe_load(lexicon_path.read_text())
@@ -154,16 +195,9 @@ def make(out_dir, lexicon_path, seed, pitch, street_width):
         path = out_dir / (app + ".yml")
         w = Writer(path)
         if cls == "Symbol":
-            img = textures["logo_" + name.lower()]
             common(w, entry)
-            w["image"] = write_image(out_dir, app + ".png", img)
             size = boxes[name.lower()]
-            w["size_m"] = [size[0], size[2]]
-            w["dominant_hue"] = city.LOGO_HUE[name]
-            w["hue_histogram"] = hue_histogram(img)
-            pts, desc = sift_model(img)
-            w["sift_keypoints"] = pts
-            w["sift_descriptors"] = desc
+            write_symbol(w, out_dir, app, textures["logo_" + name.lower()], [size[0], size[2]], city.LOGO_HUE[name])
         elif cls == "Color" and name in ("CrossRoads", "Parking"):
             tex = textures["crossroads" if name == "CrossRoads" else "parking"]
             hue = city.CROSSROADS_HUE if name == "CrossRoads" else city.PARKING_HUE
@@ -182,25 +216,9 @@ def make(out_dir, lexicon_path, seed, pitch, street_width):
             w["hue_histogram"] = hue_histogram(tex)
         elif cls == "Shape":
             key = {"TownHall": "townhall_facade", "RailwayStation": "station_facade"}[name]
-            tex = textures[key]
             common(w, entry)
-            w["image"] = write_image(out_dir, app + ".png", tex)
             box = boxes[name.lower()]
-            size = [box[0], box[2]]
-            w["size_m"] = size
-            # The wall colour: the most frequent hue of its saturated pixels.
-            hsv = cv2.cvtColor(tex, cv2.COLOR_BGR2HSV)
-            sat = hsv[..., 1] >= 40
-            hue_centre = int(np.bincount(hsv[..., 0][sat].ravel(), minlength=180).argmax())
-            lo, hi = hsv_box(tex, hue_centre, 5, 40)
-            w["wall_lo"] = lo
-            w["wall_hi"] = hi
-            inside = np.all((hsv >= lo.reshape(3)) & (hsv <= hi.reshape(3)), axis=2)
-            holes = openings(inside, size, min_area=40)
-            w["window_count"] = len(holes)
-            for k, c in enumerate(holes):
-                w["window_%d" % k] = c
-            w["hue_histogram"] = hue_histogram(tex, inside)
+            write_shape(w, out_dir, app, textures[key], [box[0], box[2]])
         elif cls == "Texture":
             common(w, entry)
             fam = [textures["facade_%d" % k] for k in range(4)]

@@ -12,7 +12,8 @@
 // (anchoring_recognition_softpipe_test). The light and the camera are the world file's and
 // exact unless $ANCHORING_LIGHT_SEED (a run's light drawn from it, ode_humanoid_sim's
 // LightOptions), $ANCHORING_PIXEL_NOISE (grey levels) or $ANCHORING_EXPOSURE (a gain) say
-// otherwise: bench/recognition_lights.sh measures with them.
+// otherwise: bench/recognition_lights.py measures with them. $ANCHORING_MODELS_DIR replaces the
+// package's models (tests/pytest/test_add_landmark.py: models made from photos).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -52,7 +53,8 @@ class RecognitionTest : public ::testing::Test {
 #ifdef GALLIUM_DRIVER
     setenv("GALLIUM_DRIVER", GALLIUM_DRIVER, 1);  // before the first rendering in the process
 #endif
-    library_ = new ModelLibrary(loadLexiconModels(RIL_LEXICON, ANCHORING_MODELS));
+    const char* models = std::getenv("ANCHORING_MODELS_DIR");
+    library_ = new ModelLibrary(loadLexiconModels(RIL_LEXICON, models ? models : ANCHORING_MODELS));
   }
   static void TearDownTestSuite() {
     delete library_;
