@@ -1,8 +1,8 @@
-"""anchoring_node from a bag: a simulated walk's stereo topics, /clock and tf recorded with
-`rosbag record` while sim_node walks the robot along street y=1 towards KarStadt (lock-stepped
-with the node; footsteps from the walking controller), then
-played back with `rosbag play --clock` into anchoring_node alone: the same anchors (the same
-set, positions within 1 cm) as the live run.
+"""anchoring_node and obstacle_map_node from a bag: a simulated walk's stereo topics, /clock and
+tf recorded with `rosbag record` while sim_node walks the robot along street y=1 towards
+KarStadt (lock-stepped with both nodes; footsteps from the walking controller), then played
+back with `rosbag play --clock` into the two nodes alone: the same anchors (the same set,
+positions within 1 cm) and the same obstacle grid (cell for cell) as the live run.
 
 Needs the workspace built and sourced (ROS_PACKAGE_PATH with landmark_anchoring, sim_node).
 Each phase has its own ROS master on a free port.
@@ -31,8 +31,12 @@ def anchors(path):
     return {a["id"]: a for a in json.loads(path.read_text())["anchors"]}
 
 
+def grid(path):
+    return json.loads(path.read_text())["grid"]
+
+
 @pytest.mark.skipif(not ros_available(), reason="the catkin workspace is not sourced")
-def test_played_back_bag_gives_the_live_anchors(tmp_path):
+def test_played_back_bag_gives_the_live_anchors_and_obstacle_grid(tmp_path):
     bag = tmp_path / "walk.bag"
     live_json, replay_json = tmp_path / "live.json", tmp_path / "replay.json"
     live = Ros(tmp_path)
@@ -65,3 +69,15 @@ def test_played_back_bag_gives_the_live_anchors(tmp_path):
         worst = max(worst, d)
         assert d < 0.01, "anchor %d (%s) %.4f m from the live run's" % (i, x["name"], d)
     print("%d anchors, the same live and from the bag; largest position difference %.6f m" % (len(a), worst))
+
+    g, h = grid(live_json), grid(replay_json)
+    assert g["stamp"] == h["stamp"], "the last frame inserted"
+    assert (g["width"], g["height"], g["resolution"], g["origin"]) == (h["width"], h["height"], h["resolution"],
+                                                                       h["origin"])
+    occupied = sum(v == 100 for v in g["data"])
+    assert occupied > 50, "the walk saw obstacles (the kerb stones, facades): %d cells" % occupied
+    differ = sum(u != v for u, v in zip(g["data"], h["data"]))
+    assert differ == 0, "%d of %d grid cells differ from the live run's (%d occupied)" % (differ, len(g["data"]),
+                                                                                          occupied)
+    print("obstacle grid %d x %d, %d occupied cells, the same live and from the bag" % (g["width"], g["height"],
+                                                                                        occupied))

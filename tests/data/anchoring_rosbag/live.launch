@@ -1,7 +1,8 @@
 <launch>
   <!-- The live run of tests/pytest/test_anchoring_rosbag.py: sim_node (paused until the test
-       starts it, lock-stepped with anchoring_node), robot_state_publisher, anchoring_node. The
-       test records the bag itself. -->
+       starts it, lock-stepped with anchoring_node and obstacle_map_node), robot_state_publisher,
+       anchoring_node, obstacle_map_node (its grid after every frame). The test records the bag
+       itself. -->
   <arg name="world"/>
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find ode_humanoid_sim)/urdf/humanoid.urdf"/>
@@ -12,7 +13,7 @@
     <param name="start_y" value="2.0"/>
     <param name="start_yaw" value="-0.35"/>
     <param name="paused" value="true"/>
-    <rosparam param="lock_step_topics">[/anchoring/frame_ack]</rosparam>
+    <rosparam param="lock_step_topics">[/anchoring/frame_ack, /obstacle_map/frame_ack]</rosparam>
   </node>
   <!-- Every joint state's frames (not throttled to 50 Hz): the node takes the camera's pose at
        exactly the robot's pose time, live and from the bag. -->
@@ -22,5 +23,9 @@
   <include file="$(find landmark_anchoring)/launch/anchoring.launch">
     <arg name="output" value="log"/>
     <arg name="reproducible" value="true"/>
+  </include>
+  <include file="$(find obstacle_map)/launch/obstacle_map.launch">
+    <arg name="output" value="log"/>
+    <arg name="grid_every_frame" value="true"/>
   </include>
 </launch>

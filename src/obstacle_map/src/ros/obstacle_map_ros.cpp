@@ -83,6 +83,10 @@ bool ObstacleMapRos::cameraPose(const std::string& frame, const ros::Time& stamp
   // The camera at the frame's very stamp: the simulator publishes the robot's state at it
   // before the frame (robot_state_publisher passes it on, sim.launch), so every run inserts
   // the frame from the same pose. Waits in wall time: in lock-step sim time stands still.
+  if (stamp.isZero()) {  // tf would answer with its latest transform, whichever that is
+    ROS_INFO_ONCE("obstacle_map: a frame stamped 0 (a simulation's first, before its clock) has no pose; skipped");
+    return false;
+  }
   std::string error;
   if (!ril_common::waitForTransform(tf_buffer_, odom_frame_, frame, stamp, tf_timeout_, &error)) {
     ROS_WARN_THROTTLE(5.0, "obstacle_map: no transform %s -> %s at %.3f s (%s); frame skipped", odom_frame_.c_str(),
