@@ -9,3 +9,4 @@ imu_accel_turn_on_bias: 4.0e-2        # m/s^2
 encoder_noise: 1.0                    # counts
 foot_force_noise: 1.0                 # N
 foot_torque_noise: 0.02               # N m
+pixel_noise: 4.0                      # grey levels

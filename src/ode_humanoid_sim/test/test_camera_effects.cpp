@@ -102,6 +102,26 @@ TEST(ImageEffects, ExposureScalesTheLinearImageAndNoiseHasItsSigma) {
   EXPECT_NE(next, n) << "every frame its own noise";
 }
 
+TEST(ImageEffects, RestartGivesTheSameExposureAndFramesAgain) {
+  ImageEffectOptions o;
+  o.pixel_noise = 2.0;
+  o.exposure_min = 0.8;
+  o.exposure_max = 1.25;
+  ImageEffects fx(o, 3);
+  const double exposure = fx.exposure();
+  const std::vector<uint8_t> flat(5000, 100);
+  std::vector<uint8_t> first = flat, second = flat;
+  fx.apply(first.data(), first.size());
+  fx.apply(second.data(), second.size());
+  fx.restart();
+  EXPECT_EQ(fx.exposure(), exposure);
+  std::vector<uint8_t> again = flat, again2 = flat;
+  fx.apply(again.data(), again.size());
+  fx.apply(again2.data(), again2.size());
+  EXPECT_EQ(again, first);
+  EXPECT_EQ(again2, second);
+}
+
 TEST(CameraEffectOptions, RefusesBadRangesNamingThem) {
   LightOptions l;
   l.sun_elevation_min = 80;

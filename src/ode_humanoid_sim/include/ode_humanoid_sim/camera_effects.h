@@ -60,6 +60,9 @@ class ImageEffects {
 
   // An sRGB8 image (rows of width * channels bytes, `size` bytes), in place: exposure, then noise.
   void apply(uint8_t* pixels, size_t size);
+  // From the seed again: the same exposure, the noise's stream from its start (a simulation
+  // reset: the same frames again).
+  void restart();
   double exposure() const { return exposure_; }
   bool identity() const { return exposure_ == 1.0 && options_.pixel_noise == 0.0; }
 
@@ -67,6 +70,7 @@ class ImageEffects {
   ImageEffectOptions options_;
   double exposure_ = 1.0;
   std::array<uint8_t, 256> exposed_;  // sRGB level -> the level at the exposure
+  unsigned seed_;
   std::mt19937 rng_;
   std::normal_distribution<float> normal_{0.0f, 1.0f};
 };

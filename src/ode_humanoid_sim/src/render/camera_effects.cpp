@@ -68,8 +68,14 @@ Scene withRunLight(const Scene& world, const LightOptions& o, unsigned seed) {
   return s;
 }
 
-ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : options_(options), rng_(seed) {
+ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : options_(options), seed_(seed) {
   checkOptions(options_);
+  restart();
+}
+
+void ImageEffects::restart() {
+  rng_.seed(seed_);
+  normal_.reset();
   exposure_ = options_.exposure_min == options_.exposure_max
                   ? options_.exposure_min
                   : std::uniform_real_distribution<double>(options_.exposure_min, options_.exposure_max)(rng_);

@@ -53,11 +53,16 @@ void readJointSensorOptions(ros::NodeHandle& pnh, int seed, SimulatorOptions* op
   options->joint_sensor_seed = streamSeed(static_cast<unsigned>(seed), NoiseStream::kJointSensors);
 }
 
+// sim_node's cameras see as a small real camera would: a run's own light, an exposure and
+// noise (the library's options default to none, the node's to these).
+constexpr bool kVaryLight = true;
+constexpr double kPixelNoise = 2.0, kExposureMin = 0.8, kExposureMax = 1.25;  // grey levels, gains
+
 // ~vary_light and the light's ranges (LightOptions), ~pixel_noise, ~exposure_min/max
 // (ImageEffectOptions): the cameras' run light and image effects, drawn from ~seed.
 Scene runScene(ros::NodeHandle& pnh, int seed, const Scene& world) {
   LightOptions o;
-  o.enabled = pnh.param("vary_light", o.enabled);
+  o.enabled = pnh.param("vary_light", kVaryLight);
   o.sun_elevation_min = pnh.param("sun_elevation_min", o.sun_elevation_min);
   o.sun_elevation_max = pnh.param("sun_elevation_max", o.sun_elevation_max);
   o.sun_scale_min = pnh.param("sun_scale_min", o.sun_scale_min);
@@ -86,9 +91,9 @@ Eigen::Isometry3d rigError(ros::NodeHandle& pnh, int seed) {
 
 ImageEffectOptions imageEffectOptions(ros::NodeHandle& pnh) {
   ImageEffectOptions o;
-  o.pixel_noise = pnh.param("pixel_noise", o.pixel_noise);
-  o.exposure_min = pnh.param("exposure_min", o.exposure_min);
-  o.exposure_max = pnh.param("exposure_max", o.exposure_max);
+  o.pixel_noise = pnh.param("pixel_noise", kPixelNoise);
+  o.exposure_min = pnh.param("exposure_min", kExposureMin);
+  o.exposure_max = pnh.param("exposure_max", kExposureMax);
   checkOptions(o);
   return o;
 }
@@ -488,6 +493,7 @@ void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstP
 
 bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   sim_->reset();
+  if (image_effects_) image_effects_->restart();
   if (walking_) walking_->reset();
   executed_published_ = 0;
   imu_published_ = 0;
