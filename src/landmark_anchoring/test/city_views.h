@@ -62,6 +62,9 @@ class CityCamera {
     renderer_.setScene(scene);
   }
   void setScene(const sim::Scene& scene) { renderer_.setScene(scene); }
+  // The right camera's true pose off its calibrated one (in its optical frame), as sim_node's
+  // ~stereo_rotation_error draws it; the frames' camera stays the calibrated one.
+  void setRightError(const Eigen::Isometry3d& error) { right_error_ = error; }
   // What the camera adds to each image pair from now on (exposure, noise; sim::ImageEffects).
   void setEffects(const sim::ImageEffectOptions& options, unsigned seed) {
     effects_ = std::make_unique<sim::ImageEffects>(options, seed);
@@ -89,6 +92,7 @@ class CityCamera {
     renderer_.render(left_in_world, camera_, frame.left.data);
     Eigen::Isometry3d right = left_in_world;
     right.translation() += left_in_world.linear().col(0) * kBaseline;
+    right = right * right_error_;
     renderer_.render(right, camera_, frame.right.data);
     if (effects_) {
       effects_->apply(frame.left.data, frame.left.total() * frame.left.elemSize());
@@ -103,6 +107,7 @@ class CityCamera {
   sim::PinholeCamera camera_;
   sim::Renderer renderer_;
   std::unique_ptr<sim::ImageEffects> effects_;  // none: the images as rendered
+  Eigen::Isometry3d right_error_ = Eigen::Isometry3d::Identity();
 };
 
 // What the world shows under a pixel: the first scene box the left camera's ray meets.

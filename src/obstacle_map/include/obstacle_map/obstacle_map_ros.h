@@ -21,6 +21,7 @@
 
 #include "obstacle_map/ground_markings.h"
 #include "obstacle_map/obstacle_map.h"
+#include "obstacle_map/row_alignment.h"
 #include "obstacle_map/stereo_points.h"
 #include "obstacle_map/viewpoint_gate.h"
 #include "ril_common/ros/lock_step_consumer.h"
@@ -44,6 +45,8 @@ class ObstacleMapRos {
   bool cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose);
   void publish(const ros::TimerEvent&);
   bool onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res);
+  // The pair's right image aligned onto the left's rows (RowAlignment), the estimate updated.
+  cv::Mat alignedRight(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& cam);
   void publishFrameGrid(const ros::Time& stamp);
 
   std::string odom_frame_;
@@ -56,6 +59,7 @@ class ObstacleMapRos {
   nav_msgs::OccupancyGrid frame_grid_, frame_markings_;
   ros::Time last_stamp_;
   std::unique_ptr<StereoPoints> stereo_;
+  std::unique_ptr<RowAlignment> rows_;  // the right image onto the left's rows
   std::unique_ptr<ObstacleMap> map_;
   std::unique_ptr<GroundMarkings> markings_;
   std::unique_ptr<ViewpointGate> viewpoints_;  // which frames the OctoMap takes

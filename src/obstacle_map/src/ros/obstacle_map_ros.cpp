@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "obstacle_map/msg_conversion.h"
 #include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/msg_conversion.h"
@@ -29,6 +31,12 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   read("max_depth", &so.max_depth);
   read("stride", &so.stride);
   stereo_ = std::make_unique<StereoPoints>(so);  // validates
+
+  RowAlignmentOptions ro;
+  read("row_alignment", &ro.enabled);
+  read("row_alignment_smoothing", &ro.smoothing);
+  read("row_alignment_min_shift", &ro.min_shift);
+  rows_ = std::make_unique<RowAlignment>(ro);  // validates
 
   ObstacleMapOptions mo;
   read("resolution", &mo.resolution);
@@ -112,7 +120,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
     const ril_common::StereoCamera& cam = pair.camera;
     Eigen::Isometry3d pose;
     if (cameraPose(left->header.frame_id, stamp, &pose)) {
-      const cv::Mat disparity = stereo_->disparity(l, r);
+      const cv::Mat disparity = stereo_->disparity(l, alignedRight(l, r, cam));
       const Eigen::Vector3d o = pose.translation();
       // The OctoMap takes new views only (viewpoint_gate.h); the markings every frame.
       const InsertStats s = viewpoints_->accept(pose)
@@ -130,6 +138,22 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
   }
   publishFrameGrid(stamp);
   ack_.acknowledge(stamp);
+}
+
+cv::Mat ObstacleMapRos::alignedRight(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& cam) {
+  if (!rows_->options().enabled) return right;
+  const auto grey = [](const cv::Mat& m) {
+    if (m.channels() == 1) return m;
+    cv::Mat g;
+    cv::cvtColor(m, g, cv::COLOR_RGB2GRAY);
+    return g;
+  };
+  const bool had_estimate = rows_->hasEstimate();
+  const RowMisalignment& e = rows_->observe(grey(left), grey(right), cam);
+  if (!had_estimate && rows_->hasEstimate())
+    ROS_INFO("obstacle_map: the right camera's rows are off the left's by a pitch of %.2e rad and a roll of %.2e rad "
+             "(%d corners); aligning them", e.pitch, e.roll, e.tracks);
+  return rows_->align(right, cam);
 }
 
 void ObstacleMapRos::publishFrameGrid(const ros::Time& stamp) {
