@@ -99,13 +99,18 @@ TEST(RowAlignment, ASyntheticPairsTurnIsMeasuredAndUndone) {
     const om::RowMisalignment after = om::RowAlignment().measure(left, rows.align(right, cam), cam);
     EXPECT_NEAR(after.pitch, 0.0, 1e-4);
     EXPECT_NEAR(after.roll, 0.0, 1e-4);
-    if (pitch == 0 && roll == 0) EXPECT_EQ(cv::norm(rows.align(right, cam), right, cv::NORM_INF), 0.0) << "aligned: as it came";
+    if (pitch == 0 && roll == 0) {
+      EXPECT_FALSE(rows.aligns(cam));
+      EXPECT_EQ(cv::norm(rows.align(right, cam), right, cv::NORM_INF), 0.0) << "aligned: as it came";
+    } else {
+      EXPECT_TRUE(rows.aligns(cam));
+    }
   }
   const cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(90));
   EXPECT_EQ(om::RowAlignment().measure(flat, flat, cam).tracks, 0) << "nothing to track, nothing fitted";
   EXPECT_THROW(om::RowAlignment().measure(flat, cv::Mat(240, 320, CV_8UC3), cam), std::invalid_argument);
   om::RowAlignmentOptions bad;
-  bad.smoothing = 0;
+  bad.window = 0;
   EXPECT_THROW(om::RowAlignment{bad}, std::invalid_argument);
 }
 
@@ -139,7 +144,7 @@ TEST(RowAlignment, AlignedAPitchedRigsStreetIsFlatAgain) {
   camera.setRightError(turned(Eigen::Vector3d::UnitX(), 1e-3));
   const size_t pitched = pointsAboveTheRoad(&camera, false), aligned = pointsAboveTheRoad(&camera, true);
   std::printf("points above the road: calibrated %zu, pitched 1e-3 rad %zu, aligned %zu\n", calibrated, pitched, aligned);
-  // Measured: 1705, 7741, 3004 (the rest: the right image resampled, its noise smoothed).
+  // Measured: 1705, 7741, 2891 (the rest: the right image resampled, its noise smoothed).
   EXPECT_GT(pitched, 3 * calibrated) << "the pitch's phantom points (the reason for aligning)";
   EXPECT_LT(aligned, pitched / 2);
   EXPECT_LT(aligned, 5 * calibrated / 2);

@@ -60,6 +60,7 @@ class ObstacleMapRos {
   ros::Time last_stamp_;
   std::unique_ptr<StereoPoints> stereo_;
   std::unique_ptr<RowAlignment> rows_;  // the right image onto the left's rows
+  bool aligning_ = false;               // rows_ resampling the right image (logged when it changes)
   std::unique_ptr<ObstacleMap> map_;
   std::unique_ptr<GroundMarkings> markings_;
   std::unique_ptr<ViewpointGate> viewpoints_;  // which frames the OctoMap takes

@@ -6,10 +6,13 @@
 // (pyramidal Lucas-Kanade) move by their disparity along the row and by the misalignment
 // across it. A small turn of the right camera by a pitch and a roll moves the ray (x, y) of a
 // pixel (normalised coordinates) across the rows by pitch (1 + y^2) - roll x; fitted per frame
-// by least squares and smoothed over frames (the rig's error is constant over a run), the
+// by least squares, the median of the last frames' fits (the rig's error is constant over a
+// run; a frame of few corners on a repeated pattern can fit anything), the
 // right image is turned back by the rotation's homography before matching. (A yaw moves
 // pixels along the rows only: a disparity bias the rows cannot show.)
 #pragma once
+
+#include <deque>
 
 #include <opencv2/core.hpp>
 
@@ -24,7 +27,7 @@ struct RowAlignmentOptions {
   double max_offset = 3.0;         // px: a track moving farther across the rows is a mismatch
   double max_round_trip = 0.3;     // px: tracked back into the left image it must land this close
   int min_tracks = 30;             // a frame with fewer good tracks leaves the estimate as it is
-  double smoothing = 0.2;          // weight of each frame's fit in the running estimate (1: no memory)
+  int window = 15;                 // frames whose fits' median is the estimate
   // px: an estimate moving no pixel across the rows by more than this leaves the right image as
   // it is (resampling it smooths its noise, which costs the matcher more than a row offset of
   // a twentieth of a pixel does).
@@ -48,20 +51,23 @@ class RowAlignment {
   // The misalignment the grey pair (CV_8UC1, the camera's size) shows; tracks 0 (nothing
   // fitted) if too few corners track. std::invalid_argument for other images.
   RowMisalignment measure(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& camera) const;
-  // Measures the pair and folds it into the run's estimate; returns the estimate.
+  // Measures the pair and, if it fits, takes it into the estimate (the median of the last
+  // `window` frames' fits); returns the estimate.
   const RowMisalignment& observe(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& camera);
   // `right` as the calibrated right camera would see it by the estimate (a copy if none or if
   // it moves no pixel by min_shift).
   cv::Mat align(const cv::Mat& right, const ril_common::StereoCamera& camera) const;
+  // Whether align resamples (an estimate moving some pixel by min_shift or more).
+  bool aligns(const ril_common::StereoCamera& camera) const;
 
   const RowMisalignment& estimate() const { return estimate_; }
-  bool hasEstimate() const { return frames_ > 0; }
+  bool hasEstimate() const { return !fits_.empty(); }
   const RowAlignmentOptions& options() const { return options_; }
 
  private:
   RowAlignmentOptions options_;
   RowMisalignment estimate_;
-  int frames_ = 0;  // frames folded in
+  std::deque<RowMisalignment> fits_;  // the last frames' fits
 };
 
 }  // namespace obstacle_map

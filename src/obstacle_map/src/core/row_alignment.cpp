@@ -64,7 +64,7 @@ void validate(const RowAlignmentOptions& o) {
   require(o.max_offset > 0, "max_offset must be > 0 px");
   require(o.max_round_trip > 0, "max_round_trip must be > 0 px");
   require(o.min_tracks >= 3, "min_tracks must be at least 3");
-  require(o.smoothing > 0 && o.smoothing <= 1, "smoothing must be in (0, 1]");
+  require(o.window >= 1, "window must be at least 1 frame");
   require(o.min_shift >= 0, "min_shift must be >= 0 px");
 }
 
@@ -115,16 +115,26 @@ const RowMisalignment& RowAlignment::observe(const cv::Mat& left, const cv::Mat&
                                              const ril_common::StereoCamera& cam) {
   const RowMisalignment m = measure(left, right, cam);
   if (m.tracks < options_.min_tracks) return estimate_;
-  const double w = frames_ == 0 ? 1.0 : options_.smoothing;
-  estimate_.pitch += w * (m.pitch - estimate_.pitch);
-  estimate_.roll += w * (m.roll - estimate_.roll);
+  fits_.push_back(m);
+  if (static_cast<int>(fits_.size()) > options_.window) fits_.pop_front();
+  const auto median = [this](double RowMisalignment::*field) {
+    std::vector<double> v;
+    for (const RowMisalignment& f : fits_) v.push_back(f.*field);
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  estimate_.pitch = median(&RowMisalignment::pitch);
+  estimate_.roll = median(&RowMisalignment::roll);
   estimate_.tracks = m.tracks;
-  ++frames_;
   return estimate_;
 }
 
+bool RowAlignment::aligns(const ril_common::StereoCamera& cam) const {
+  return hasEstimate() && largestShift(estimate_, cam) >= options_.min_shift;
+}
+
 cv::Mat RowAlignment::align(const cv::Mat& right, const ril_common::StereoCamera& cam) const {
-  if (!hasEstimate() || largestShift(estimate_, cam) < options_.min_shift) return right.clone();
+  if (!aligns(cam)) return right.clone();
   // The calibrated camera's ray r is the turned one's R^T r: its pixel K R^T K^-1 u.
   const cv::Matx33d k(cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
   const double p = estimate_.pitch, r = estimate_.roll;

@@ -34,7 +34,7 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
 
   RowAlignmentOptions ro;
   read("row_alignment", &ro.enabled);
-  read("row_alignment_smoothing", &ro.smoothing);
+  read("row_alignment_window", &ro.window);
   read("row_alignment_min_shift", &ro.min_shift);
   rows_ = std::make_unique<RowAlignment>(ro);  // validates
 
@@ -148,11 +148,12 @@ cv::Mat ObstacleMapRos::alignedRight(const cv::Mat& left, const cv::Mat& right, 
     cv::cvtColor(m, g, cv::COLOR_RGB2GRAY);
     return g;
   };
-  const bool had_estimate = rows_->hasEstimate();
   const RowMisalignment& e = rows_->observe(grey(left), grey(right), cam);
-  if (!had_estimate && rows_->hasEstimate())
+  const bool aligning = rows_->aligns(cam);
+  if (aligning != aligning_)
     ROS_INFO("obstacle_map: the right camera's rows are off the left's by a pitch of %.2e rad and a roll of %.2e rad "
-             "(%d corners); aligning them", e.pitch, e.roll, e.tracks);
+             "(%d corners): %s", e.pitch, e.roll, e.tracks, aligning ? "aligning them" : "matched as they come");
+  aligning_ = aligning;
   return rows_->align(right, cam);
 }
 
