@@ -45,7 +45,7 @@ class ObstacleMapRos {
   bool cameraPose(const std::string& frame, const ros::Time& stamp, Eigen::Isometry3d* pose);
   void publish(const ros::TimerEvent&);
   bool onSave(ril_msgs::SaveOctomap::Request& req, ril_msgs::SaveOctomap::Response& res);
-  // The pair's right image aligned onto the left's rows (RowAlignment), the estimate updated.
+  // The grey pair's right image aligned onto the left's rows (RowAlignment), the estimate updated.
   cv::Mat alignedRight(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& cam);
   void publishFrameGrid(const ros::Time& stamp);
 

@@ -54,8 +54,8 @@ class RowAlignment {
   // Measures the pair and, if it fits, takes it into the estimate (the median of the last
   // `window` frames' fits); returns the estimate.
   const RowMisalignment& observe(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& camera);
-  // `right` as the calibrated right camera would see it by the estimate (a copy if none or if
-  // it moves no pixel by min_shift).
+  // `right` as the calibrated right camera would see it by the estimate (`right` itself if
+  // none or if it moves no pixel by min_shift).
   cv::Mat align(const cv::Mat& right, const ril_common::StereoCamera& camera) const;
   // Whether align resamples (an estimate moving some pixel by min_shift or more).
   bool aligns(const ril_common::StereoCamera& camera) const;

@@ -40,6 +40,10 @@ struct StereoOptions {
 // Throws std::invalid_argument naming the option at fault.
 void validate(const StereoOptions& options);
 
+// A CV_8UC1 image as it is, a CV_8UC3 (RGB) one in grey; std::invalid_argument naming `which`
+// image otherwise.
+cv::Mat greyImage(const cv::Mat& image, const char* which);
+
 class StereoPoints {
  public:
   explicit StereoPoints(const StereoOptions& options = {});

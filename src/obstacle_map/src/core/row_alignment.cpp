@@ -134,7 +134,7 @@ bool RowAlignment::aligns(const ril_common::StereoCamera& cam) const {
 }
 
 cv::Mat RowAlignment::align(const cv::Mat& right, const ril_common::StereoCamera& cam) const {
-  if (!aligns(cam)) return right.clone();
+  if (!aligns(cam)) return right;
   // The calibrated camera's ray r is the turned one's R^T r: its pixel K R^T K^-1 u.
   const cv::Matx33d k(cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
   const double p = estimate_.pitch, r = estimate_.roll;

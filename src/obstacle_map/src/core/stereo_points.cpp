@@ -5,9 +5,8 @@
 #include <string>
 
 namespace obstacle_map {
-namespace {
 
-cv::Mat grey(const cv::Mat& image, const char* which) {
+cv::Mat greyImage(const cv::Mat& image, const char* which) {
   if (image.type() == CV_8UC1) return image;
   if (image.type() == CV_8UC3) {
     cv::Mat out;
@@ -17,8 +16,6 @@ cv::Mat grey(const cv::Mat& image, const char* which) {
   throw std::invalid_argument(std::string(which) + " image: type " + std::to_string(image.type()) +
                               " (expected CV_8UC1 or CV_8UC3)");
 }
-
-}  // namespace
 
 void validate(const StereoOptions& o) {
   if (o.num_disparities < 16 || o.num_disparities % 16 != 0)
@@ -46,9 +43,9 @@ StereoPoints::StereoPoints(const StereoOptions& options) : options_(options) {
 cv::Mat StereoPoints::disparity(const cv::Mat& left, const cv::Mat& right) const {
   if (left.empty() || left.size() != right.size())
     throw std::invalid_argument("stereo images must be non-empty and of the same size");
-  const cv::Mat l = grey(left, "left");
+  const cv::Mat l = greyImage(left, "left");
   cv::Mat fixed, out;
-  matcher_->compute(l, grey(right, "right"), fixed);
+  matcher_->compute(l, greyImage(right, "right"), fixed);
   fixed.convertTo(out, CV_32F, 1.0 / cv::StereoMatcher::DISP_SCALE);  // SGBM: 1/16 px fixed point
   if (options_.min_texture > 0) {
     cv::Mat gx, texture;

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <opencv2/imgproc.hpp>
-
 #include "obstacle_map/msg_conversion.h"
 #include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/msg_conversion.h"
@@ -120,7 +118,8 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
     const ril_common::StereoCamera& cam = pair.camera;
     Eigen::Isometry3d pose;
     if (cameraPose(left->header.frame_id, stamp, &pose)) {
-      const cv::Mat disparity = stereo_->disparity(l, alignedRight(l, r, cam));
+      const cv::Mat l_grey = greyImage(l, "left");
+      const cv::Mat disparity = stereo_->disparity(l_grey, alignedRight(l_grey, greyImage(r, "right"), cam));
       const Eigen::Vector3d o = pose.translation();
       // The OctoMap takes new views only (viewpoint_gate.h); the markings every frame.
       const InsertStats s = viewpoints_->accept(pose)
@@ -142,13 +141,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
 
 cv::Mat ObstacleMapRos::alignedRight(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& cam) {
   if (!rows_->options().enabled) return right;
-  const auto grey = [](const cv::Mat& m) {
-    if (m.channels() == 1) return m;
-    cv::Mat g;
-    cv::cvtColor(m, g, cv::COLOR_RGB2GRAY);
-    return g;
-  };
-  const RowMisalignment& e = rows_->observe(grey(left), grey(right), cam);
+  const RowMisalignment& e = rows_->observe(left, right, cam);
   const bool aligning = rows_->aligns(cam);
   if (aligning != aligning_)
     ROS_INFO("obstacle_map: the right camera's rows are off the left's by a pitch of %.2e rad and a roll of %.2e rad "
