@@ -21,6 +21,8 @@
   <arg name="output" default="log" doc="screen: every node's log on the console"/>
   <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
   <arg name="send_route" default="true" doc="ril_follow sends the route; false: another client does"/>
+  <arg name="respawn" default="true"
+       doc="the obstacle map, anchoring and the footstep planner respawned when they die (false: required)"/>
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"
        doc="the footstep planner's footstep set and options"/>
 
@@ -42,6 +44,7 @@
     <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)" required="true"/>
   </group>
   <include file="$(find landmark_anchoring)/launch/anchoring.launch">
+    <arg name="respawn" value="$(arg respawn)"/>
     <!-- the camera at each frame's exact pose: the same anchors in every run (waiting for its
          transforms however loaded the machine is) -->
     <arg name="reproducible" value="true"/>
@@ -52,6 +55,7 @@
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find obstacle_map)/launch/obstacle_map.launch">
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="grid_every_frame" value="true"/>
     <arg name="occupancy_threshold" value="0.8"/>
     <arg name="tf_timeout" value="5.0"/>
@@ -61,6 +65,7 @@
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find footstep_planner)/launch/footstep_planner.launch">
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="footsteps" value="$(arg footsteps)"/>
     <arg name="failure_dir" value="$(arg output_dir)"/>
     <!-- bounded by expansions alone, no wall-clock limit (time_budget 0, for the stand-ins'

@@ -22,6 +22,8 @@ import xml.etree.ElementTree as ET
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 TESTS = ROOT / "tests"
+# What tests/CMakeLists.txt gives a route test's own args (add_rostest ARGS).
+TEST_ARGS = {"world": str(ROOT / "build" / "ril_system_tests" / "unrecognisable" / "miniature_city.world")}
 
 
 def routes():
@@ -33,6 +35,7 @@ def routes():
             continue
         args = {a.get("name"): a.get("value").replace("$(dirname)", str(test.parent)) for a in include.findall("arg")
                 if a.get("name") != "output_dir"}
+        args = {k: TEST_ARGS[k] if v == "$(arg %s)" % k else v for k, v in args.items()}
         out[args["name"]] = args
     return out
 

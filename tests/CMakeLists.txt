@@ -20,10 +20,14 @@ if(CATKIN_ENABLE_TESTING)
   # Issue 7's acceptance runs: routes walked by the whole stack (launch/route_demo.launch), each
   # run's report kept with the test results.
   set(route_runs ${CATKIN_TEST_RESULTS_DIR}/ril_system_tests/route_runs)
+  # lidl_around_to_saturn runs as faults_mid_route.test (issue 19: the same route and judge,
+  # with the obstacle map, anchoring and the footstep planner killed on the way; one run of it
+  # keeps CI within its hour); scripts/route_matrix.py walks it without faults.
   foreach(run fig2 experiment1 townhall_to_saturn saturn_to_mcdonalds mcdonalds_to_station
-          lidl_around_to_saturn station_to_lidl one_wrong_instruction two_wrong_instructions)
+          station_to_lidl one_wrong_instruction two_wrong_instructions)
     add_rostest(route_${run}.test ARGS output_dir:=${route_runs}/${run})
   endforeach()
+  add_rostest(faults_mid_route.test ARGS output_dir:=${route_runs}/faults_mid_route)
   # The city with Burger King's logo swapped for a facade (station_to_lidl.yaml, unrecognisable).
   set(unrecognisable_world ${CMAKE_CURRENT_BINARY_DIR}/unrecognisable/miniature_city.world)
   get_filename_component(tests_dir ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)  # src/ links to tests/

@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+  <test_depend>rosgraph</test_depend>
   <test_depend>std_msgs</test_depend>
   <test_depend>ril_msgs</test_depend>
   <test_depend>ril_interpreter</test_depend>

@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs std_msgs std_srvs tf2 actionlib actionlib_msgs ril_msgs ril_common)
+set(ROS_COMPONENTS roscpp geometry_msgs nav_msgs sensor_msgs std_msgs std_srvs tf2 actionlib actionlib_msgs ril_msgs ril_common)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 # The Python module (src/route_follower: ros_graph) for ril_follow and the tests.
 catkin_python_setup()

@@ -15,6 +15,7 @@
   <arg name="time_limit" default="1200"/>
   <arg name="seed" default="1"/>
   <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
+  <arg name="kill" default="[]" doc="faults: nodes killed mid-route, [NODE@STEPS, ...] (test_route_run.py)"/>
   <include file="$(dirname)/../../launch/route_demo.launch">
     <arg name="route" value="$(arg route)"/>
     <arg name="world" value="$(arg world)"/>
@@ -33,5 +34,6 @@
     <param name="route_file" value="$(arg route)"/>
     <param name="unrecognisable" value="$(arg unrecognisable)"/>
     <param name="output_dir" value="$(arg output_dir)"/>
+    <rosparam param="kill" subst_value="true">$(arg kill)</rosparam>
   </test>
 </launch>

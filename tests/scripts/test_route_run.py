@@ -15,16 +15,22 @@ Private parameters: ~route_meta (tests/data/routes/NAME.yaml, from the repositor
 absolute), ~route_file (the route sent), ~unrecognisable (the metadata's `unrecognisable` run:
 its expectations), ~timeout (s of wall time for the result), ~output_dir (route_demo's) and
 ~report_timeout (s of wall time for its report after the result), ~report_node (route_report's
-name: the route is sent once it listens to the result, which a refused route gets at once)."""
+name: the route is sent once it listens to the result, which a refused route gets at once),
+~kill (faults: a list of "NODE@STEPS", e.g. ["/obstacle_map@30"]: that node's process is killed
+with SIGKILL once the robot has executed that many steps; the test then checks that it came
+back, respawned, and that the route still ends as its metadata says)."""
 import math
 import os
+import signal
 import sys
 import json
 import threading
 import time
 import unittest
+import xmlrpc.client
 
 import actionlib
+import rosgraph
 import rospy
 import rostest
 from route_follower.ros_graph import wait_for_subscriber
@@ -50,6 +56,55 @@ def reported(report, result, expect):
     raise ValueError("unknown report %r in the route's metadata" % report)
 
 
+def node_pid(node):
+    """The process id of a running node, or None."""
+    try:
+        api = rosgraph.Master(rospy.get_name()).lookupNode(node)
+        code, _, pid = xmlrpc.client.ServerProxy(api).getPid(rospy.get_name())
+        return pid if code == 1 else None
+    except (OSError, xmlrpc.client.Error, rosgraph.MasterError):
+        return None  # not registered, or registered by a process that has gone
+
+
+class Faults:
+    """The ~kill list: each node killed with SIGKILL after its number of executed steps, and
+    whether it came back (another process under its name)."""
+
+    def __init__(self, spec):
+        self.pending = []
+        for item in spec:
+            node, _, steps = str(item).partition("@")
+            if not node.startswith("/") or not steps.isdigit():
+                raise ValueError("~kill: %r is not NODE@STEPS (e.g. /obstacle_map@30)" % item)
+            self.pending.append((int(steps), node))
+        self.pending.sort()
+        self.done = []  # (node, steps, killed pid, respawned pid or None)
+        self.threads = []
+
+    def on_steps(self, steps):
+        while self.pending and self.pending[0][0] <= steps:
+            at, node = self.pending.pop(0)
+            t = threading.Thread(target=self.kill, args=(node, at), daemon=True)
+            t.start()
+            self.threads.append(t)
+
+    def kill(self, node, steps):
+        pid = node_pid(node)
+        if pid is None:
+            self.done.append((node, steps, None, None))
+            return
+        os.kill(pid, signal.SIGKILL)
+        rospy.logwarn("route_run_test: killed %s (pid %d) after %d steps", node, pid, steps)
+        until, back = time.monotonic() + 60.0, None
+        while time.monotonic() < until and not rospy.is_shutdown():
+            back = node_pid(node)
+            if back is not None and back != pid:
+                break
+            back = None
+            time.sleep(0.5)
+        self.done.append((node, steps, pid, back))
+
+
 def yaw_of(q):
     return math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
 
@@ -69,6 +124,7 @@ class RouteRunTest(unittest.TestCase):
         cls.timeout = rospy.get_param("~timeout", 900.0)
         cls.cond = threading.Condition()
         cls.truth, cls.soles, cls.result, cls.fell = [], [], None, None
+        cls.faults = Faults(rospy.get_param("~kill", []))
         cls.subs = [
             rospy.Subscriber("/ground_truth/pose", PoseStamped, keep(cls, "truth", append=True, convert=lambda m: (
                 m.pose.position.x, m.pose.position.y, yaw_of(m.pose.orientation))), queue_size=200),
@@ -106,6 +162,7 @@ class RouteRunTest(unittest.TestCase):
         with cls.cond:
             cls.soles.append({"x": s["x"] + c * msg.x - n * msg.y, "y": s["y"] + n * msg.x + c * msg.y,
                               "yaw": s["yaw"] + msg.yaw})
+            cls.faults.on_steps(len(cls.soles))
 
     @classmethod
     def on_walking(cls, msg):
@@ -145,6 +202,14 @@ class RouteRunTest(unittest.TestCase):
                 x, y, math.degrees(yaw), "; ".join(why), self.text()))
         touched = city_judge.collisions([(x, y) for x, y, _ in truth]) + city_judge.collisions(soles)
         self.assertEqual(touched, [], "touched: %s" % touched)
+
+    def test_faults(self):
+        for t in self.faults.threads:
+            t.join(70.0)
+        self.assertEqual(self.faults.pending, [], "the robot stopped before these kills: %s" % self.faults.pending)
+        for node, steps, pid, back in self.faults.done:
+            self.assertIsNotNone(pid, "%s was not running after %d steps" % (node, steps))
+            self.assertIsNotNone(back, "%s (pid %d, killed after %d steps) did not come back" % (node, pid, steps))
 
     def test_report(self):
         self.assertIsNotNone(self.result)

@@ -10,7 +10,8 @@
   <arg name="wait_for_map" default="false" doc="lock-step: acknowledge a frame only once its obstacle grid came"/>
   <arg name="failure_dir" default="" doc="save the map of every failed plan there"/>
   <arg name="output" default="screen"/>
-  <node pkg="footstep_planner" type="footstep_planner_node" name="footstep_planner" output="$(arg output)" required="true">
+  <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
+  <node pkg="footstep_planner" type="footstep_planner_node" name="footstep_planner" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
     <param name="footsteps" value="$(arg footsteps)"/>
     <param name="time_budget" value="$(arg time_budget)"/>
     <param name="max_expansions" value="$(arg max_expansions)"/>

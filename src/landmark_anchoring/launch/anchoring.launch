@@ -9,7 +9,8 @@
   <arg name="route_topic" default="ril/symbolic_route" doc="the route to anchor for (route_demo: the follower's)"/>
   <arg name="map_topic" default="ril/topological_map" doc="its topological map"/>
   <arg name="output" default="screen"/>
-  <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="true">
+  <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
+  <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
     <param name="lexicon" value="$(arg lexicon)"/>
     <param name="models_dir" value="$(arg models_dir)"/>
     <param name="lost_after" value="$(arg lost_after)"/>

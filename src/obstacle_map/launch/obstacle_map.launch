@@ -9,7 +9,8 @@
   <arg name="stride" default="1" doc="px: every n-th pixel of every n-th row"/>
   <arg name="tf_timeout" default="0.5" doc="s of wall time to wait for a frame's camera pose"/>
   <arg name="output" default="screen"/>
-  <node pkg="obstacle_map" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="true">
+  <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
+  <node pkg="obstacle_map" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
     <param name="prior_map" value="$(arg prior_map)"/>
     <param name="resolution" value="$(arg resolution)"/>
     <param name="insert_every" value="$(arg insert_every)"/>

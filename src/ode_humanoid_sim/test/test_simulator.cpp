@@ -25,6 +25,27 @@ TEST(LockStep, HoldsUntilEveryConsumerAcknowledges) {
   EXPECT_FALSE(LockStep().holding());
 }
 
+TEST(LockStep, AGoneConsumerIsNotWaitedForUntilItAcknowledgesAgain) {
+  LockStep lock({"anchoring", "octomap"});
+  lock.frameSent(100);
+  lock.acknowledge("anchoring", 100);
+  lock.gone("octomap");  // its node died holding frame 100
+  EXPECT_FALSE(lock.present("octomap"));
+  EXPECT_FALSE(lock.holding());
+  lock.frameSent(200);
+  EXPECT_EQ(lock.waitingFor(), std::vector<std::string>{"anchoring"});
+  lock.acknowledge("anchoring", 200);
+  lock.frameSent(300);
+  lock.acknowledge("octomap", 300);  // respawned, it took frame 300
+  EXPECT_TRUE(lock.present("octomap"));
+  EXPECT_EQ(lock.waitingFor(), std::vector<std::string>{"anchoring"});
+  lock.acknowledge("anchoring", 300);
+  lock.frameSent(400);
+  EXPECT_EQ(lock.waitingFor(), (std::vector<std::string>{"anchoring", "octomap"}));
+  lock.gone("stranger");
+  EXPECT_FALSE(lock.present("stranger"));
+}
+
 TEST(Simulator, CameraFramesComeAtTheirSimTimeRate) {
   SimulatorOptions options;
   options.camera_rate = 10.0;

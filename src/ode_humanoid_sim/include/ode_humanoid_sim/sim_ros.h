@@ -40,6 +40,7 @@ class SimRos {
   bool consumersReady();
   bool advance();  // one physics step if not held; publishes what is due
   void warnIfHeld();
+  void releaseGoneConsumers();
   void publishClock();
   void publishState();
   void publishFrame();
@@ -93,7 +94,9 @@ class SimRos {
   image_transport::CameraPublisher camera_pub_[2];
   tf2_ros::TransformBroadcaster tf_;
   ros::Subscriber targets_sub_, plan_sub_;
-  std::vector<ros::Subscriber> ack_subs_;
+  std::vector<ros::Subscriber> ack_subs_;  // one per lock-step consumer, in ~lock_step_topics' order
+  std::vector<std::string> ack_topics_;
+  std::vector<bool> ack_connected_;  // its acknowledgements had a publisher when last looked at
   std::vector<ros::ServiceServer> services_;
 };
 

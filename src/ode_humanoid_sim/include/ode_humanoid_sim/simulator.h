@@ -20,18 +20,25 @@
 namespace ode_humanoid_sim {
 
 // Lock-step: after a frame goes out, time stands still until every listed consumer has
-// acknowledged that frame (or a later one).
+// acknowledged that frame (or a later one). A consumer that has gone (its process died) is not
+// waited for until it acknowledges a frame again: a respawned node rejoins with the first
+// frame it has taken.
 class LockStep {
  public:
   explicit LockStep(std::vector<std::string> consumers = {});
   void frameSent(int64_t stamp_ns);
   void acknowledge(const std::string& consumer, int64_t stamp_ns);
+  void gone(const std::string& consumer);
+  bool present(const std::string& consumer) const;
   bool holding() const;
   std::vector<std::string> waitingFor() const;
 
  private:
+  int indexOf(const std::string& consumer) const;  // -1: not a consumer
+
   std::vector<std::string> consumers_;
   std::vector<int64_t> acknowledged_;
+  std::vector<bool> present_;
   int64_t frame_ = -1;
 };
 

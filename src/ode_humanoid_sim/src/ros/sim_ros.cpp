@@ -208,6 +208,8 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
     services_.push_back(pnh.advertiseService("execute_plan", &SimRos::onExecutePlan, this));
     services_.push_back(pnh.advertiseService("stop_walking", &SimRos::onStopWalking, this));
   }
+  ack_topics_ = options.lock_step_consumers;
+  ack_connected_.assign(ack_topics_.size(), false);
   for (const std::string& topic : options.lock_step_consumers)
     ack_subs_.push_back(nh.subscribe<ril_msgs::FrameAck>(
         topic, 10, [this, topic](const ril_msgs::FrameAck::ConstPtr& m) { onAck(topic, m); }));
@@ -230,8 +232,12 @@ void SimRos::run() {
   while (ros::ok()) {
     ros::spinOnce();
     if (paused_ || !advance()) {
-      if (paused_) held_since_ = ros::WallTime();  // a pause is not a hold
-      else warnIfHeld();
+      if (paused_) {
+        held_since_ = ros::WallTime();  // a pause is not a hold
+      } else {
+        releaseGoneConsumers();
+        warnIfHeld();
+      }
       ros::WallDuration(0.0005).sleep();  // held by pause or lock-step: let callbacks come
       continue;
     }
@@ -258,6 +264,23 @@ void SimRos::warnIfHeld() {
   if (waiting.empty()) waiting = "the lock-step consumers and robot_state_publisher to come up";
   ROS_WARN("lock-step: sim time %.3f s held for %.0f s of wall time, waiting for %s", sim_->timeNs() * 1e-9,
            (now - held_since_).toSec(), waiting.c_str());
+}
+
+// A consumer whose acknowledgements had a publisher and have lost it has died: time goes on
+// without it (a held simulation would stop every other node too) until it acknowledges a frame
+// again, respawned. One that has not come up yet is waited for (it gets the held frame).
+void SimRos::releaseGoneConsumers() {
+  for (size_t i = 0; i < ack_subs_.size(); ++i) {
+    if (ack_subs_[i].getNumPublishers() > 0) {
+      ack_connected_[i] = true;
+      continue;
+    }
+    if (!ack_connected_[i]) continue;
+    ack_connected_[i] = false;
+    sim_->lockStep().gone(ack_topics_[i]);
+    ROS_WARN("lock-step: %s has no publisher any more (its node has gone): not waiting for it until it "
+             "acknowledges a frame again", ack_topics_[i].c_str());
+  }
 }
 
 // In lock-step the first frame waits until every consumer is up (its acknowledgements have a
@@ -488,6 +511,9 @@ bool SimRos::onStopWalking(std_srvs::Trigger::Request&, std_srvs::Trigger::Respo
 }
 
 void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstPtr& msg) {
+  if (!sim_->lockStep().present(consumer))
+    ROS_INFO("lock-step: %s acknowledges frames again (sim time %.3f s): waiting for it again", consumer.c_str(),
+             msg->stamp.toSec());
   sim_->lockStep().acknowledge(consumer, static_cast<int64_t>(msg->stamp.toNSec()));
 }
 

@@ -23,13 +23,30 @@ int actuatedJointAbove(const RobotModel& model, int link) {
 }  // namespace
 
 LockStep::LockStep(std::vector<std::string> consumers)
-    : consumers_(std::move(consumers)), acknowledged_(consumers_.size(), -1) {}
+    : consumers_(std::move(consumers)), acknowledged_(consumers_.size(), -1), present_(consumers_.size(), true) {}
 
 void LockStep::frameSent(int64_t stamp_ns) { frame_ = stamp_ns; }
 
+int LockStep::indexOf(const std::string& consumer) const {
+  const auto it = std::find(consumers_.begin(), consumers_.end(), consumer);
+  return it == consumers_.end() ? -1 : static_cast<int>(it - consumers_.begin());
+}
+
 void LockStep::acknowledge(const std::string& consumer, int64_t stamp_ns) {
-  for (size_t i = 0; i < consumers_.size(); ++i)
-    if (consumers_[i] == consumer) acknowledged_[i] = std::max(acknowledged_[i], stamp_ns);
+  const int i = indexOf(consumer);
+  if (i < 0) return;
+  acknowledged_[i] = std::max(acknowledged_[i], stamp_ns);
+  present_[i] = true;
+}
+
+void LockStep::gone(const std::string& consumer) {
+  const int i = indexOf(consumer);
+  if (i >= 0) present_[i] = false;
+}
+
+bool LockStep::present(const std::string& consumer) const {
+  const int i = indexOf(consumer);
+  return i >= 0 && present_[i];
 }
 
 bool LockStep::holding() const { return !waitingFor().empty(); }
@@ -37,7 +54,7 @@ bool LockStep::holding() const { return !waitingFor().empty(); }
 std::vector<std::string> LockStep::waitingFor() const {
   std::vector<std::string> out;
   for (size_t i = 0; i < consumers_.size(); ++i)
-    if (frame_ >= 0 && acknowledged_[i] < frame_) out.push_back(consumers_[i]);
+    if (present_[i] && frame_ >= 0 && acknowledged_[i] < frame_) out.push_back(consumers_[i]);
   return out;
 }
 

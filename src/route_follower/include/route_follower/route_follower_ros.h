@@ -15,6 +15,7 @@
 #include <ril_msgs/TopologicalMap.h>
 #include <ril_msgs/WalkingStatus.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 
 #include <deque>
 #include <memory>
@@ -71,6 +72,11 @@ class RouteFollowerRos {
   // A grid into its history (obstacle_grid, ground_markings), then the frame if it is complete.
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<ril_common::OccupancyGrid>* history, const char* topic);
   void onFrameData();
+  // Lock-step: the frames' stamps, and a frame whose anchors or grids do not come (their node
+  // died, or its respawn missed the frame) acted on without them.
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
+  void onIdle();
+  bool overdue(const ros::Time& stamp) const;
   void start(const ril_msgs::SymbolicRoute& route);
   void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
             const std::vector<ril_msgs::Anchor>& anchors);
@@ -84,6 +90,7 @@ class RouteFollowerRos {
   bool lock_step_;
   bool wait_for_map_;  // a frame's anchors are acted on with the same frame's grid
   bool replay_;        // a recorded run played back: no goals sent, nothing stopped
+  double frame_data_timeout_;  // s, wall (lock-step): a frame's data not in after this long is not waited for
 
   Server server_;
   std::optional<RouteFollower> follower_;
@@ -98,6 +105,8 @@ class RouteFollowerRos {
   StampedHistory<ril_common::OccupancyGrid> grids_{100};                // the obstacle grid (odom), 10 Hz
   StampedHistory<ril_common::OccupancyGrid> markings_{100};             // the ground markings (odom)
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
+  ros::Time last_frame_, acknowledged_;        // lock-step: the last frame sent, the last acknowledged
+  ros::WallTime last_frame_came_;
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
@@ -105,7 +114,8 @@ class RouteFollowerRos {
   ros::ServiceClient parse_client_;
   ros::Publisher route_pub_, map_pub_;
   ril_common::FrameAcknowledger ack_;  // lock-step only
-  ros::Subscriber anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_, markings_sub_;
+  ros::Subscriber anchors_sub_, odom_sub_, walking_sub_, planner_sub_, grid_sub_, markings_sub_, frame_sub_;
+  ros::WallTimer idle_timer_;
   ros::ServiceClient plan_client_, stop_client_;
 };
 

@@ -1,9 +1,11 @@
 #include "route_follower/route_follower_ros.h"
 
+#include <boost/make_shared.hpp>
 #include <ril_msgs/PlanFootsteps.h>
 #include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,6 +47,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       lock_step_(pnh.param("lock_step", false)),
       wait_for_map_(pnh.param("wait_for_map", false)),
       replay_(pnh.param("replay", false)),
+      frame_data_timeout_(pnh.param("frame_data_timeout", 10.0)),
       server_(nh, "follow_route", false) {
   parse_client_ = nh.serviceClient<ril_msgs::ParseRoute>("ril/parse_route");
   // Latched: anchoring, the report and a bag get the route followed whenever they connect.
@@ -60,7 +63,11 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       "ground_markings", 1, [this](const nav_msgs::OccupancyGrid::ConstPtr& m) { onGrid(m, &markings_, "ground_markings"); });
   plan_client_ = nh.serviceClient<ril_msgs::PlanFootsteps>("footstep_planner/plan_footsteps");
   stop_client_ = nh.serviceClient<std_srvs::Trigger>("stop_walking");
-  if (lock_step_) ack_ = ril_common::FrameAcknowledger(nh, pnh, "route_follower/frame_ack");
+  if (lock_step_) {
+    ack_ = ril_common::FrameAcknowledger(nh, pnh, "route_follower/frame_ack");
+    frame_sub_ = nh.subscribe("stereo/left/camera_info", 10, &RouteFollowerRos::onCameraInfo, this);
+    idle_timer_ = nh.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { onIdle(); });
+  }
   server_.registerGoalCallback([this] { onGoal(); });
   server_.registerPreemptCallback([this] { onPreempt(); });
   server_.start();
@@ -178,13 +185,41 @@ void RouteFollowerRos::onFrameData() {
   const ros::Time stamp = frame_anchors_->header.stamp;
   const bool following = follower_ && server_.isActive();
   const auto has = [&](const auto& h) { return h.latestStamp() && *h.latestStamp() >= stamp; };
-  if (wait_for_map_ && !(has(grids_) && has(markings_))) return;
+  const bool map_gone = grid_sub_.getNumPublishers() == 0 || markings_sub_.getNumPublishers() == 0;
+  if (wait_for_map_ && !(has(grids_) && has(markings_)) && !(lock_step_ && (map_gone || overdue(stamp)))) return;
   if (lock_step_ && !(has(odom_) && has(walking_))) return;
   if (lock_step_ && !following) return;
   const ril_msgs::Anchors::ConstPtr anchors = frame_anchors_;
   frame_anchors_.reset();
   if (following) step(stamp, landmarksFromMsg(*anchors), anchors->anchors);
   ack_.acknowledge(stamp);
+  acknowledged_ = std::max(acknowledged_, stamp);
+}
+
+void RouteFollowerRos::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+  if (msg->header.stamp <= last_frame_) return;
+  last_frame_ = msg->header.stamp;
+  last_frame_came_ = ros::WallTime::now();
+}
+
+bool RouteFollowerRos::overdue(const ros::Time& stamp) const {
+  return stamp == last_frame_ && (ros::WallTime::now() - last_frame_came_).toSec() > frame_data_timeout_;
+}
+
+// The simulation holds until this node acknowledges the frame: without anchoring's anchors
+// (anchoring has gone, or came back after the frame) the frame is acted on without landmarks.
+void RouteFollowerRos::onIdle() {
+  if (last_frame_ <= acknowledged_) return;
+  if (!frame_anchors_ || frame_anchors_->header.stamp < last_frame_) {
+    const bool gone = anchors_sub_.getNumPublishers() == 0;
+    if (!gone && !overdue(last_frame_)) return;
+    ROS_WARN_THROTTLE(10.0, "no anchors for the frame at %.3f s (%s): acted on without landmarks", last_frame_.toSec(),
+                      gone ? "anchoring has gone" : "none came within ~frame_data_timeout");
+    auto none = boost::make_shared<ril_msgs::Anchors>();
+    none->header.stamp = last_frame_;
+    frame_anchors_ = none;
+  }
+  onFrameData();
 }
 
 void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
