@@ -30,6 +30,8 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="sensors" value="$(arg sensors)"/>
+    <!-- a dead simulator ends the route with "simulator lost" and its report, not the launch -->
+    <arg name="required" value="false"/>
     <arg name="real_time_factor" value="$(arg rtf)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>

@@ -18,7 +18,9 @@ its expectations), ~timeout (s of wall time for the result), ~output_dir (route_
 name: the route is sent once it listens to the result, which a refused route gets at once),
 ~kill (faults: a list of "NODE@STEPS", e.g. ["/obstacle_map@30"]: that node's process is killed
 with SIGKILL once the robot has executed that many steps; the test then checks that it came
-back, respawned, and that the route still ends as its metadata says)."""
+back, respawned, and that the route still ends as its metadata says; "/sim@STEPS" kills the
+simulator for good: the route must then end with "simulator lost", every other node still up,
+and the report be written)."""
 import math
 import os
 import signal
@@ -66,6 +68,9 @@ def node_pid(node):
         return None  # not registered, or registered by a process that has gone
 
 
+SIMULATOR = "/sim"
+
+
 class Faults:
     """The ~kill list: each node killed with SIGKILL after its number of executed steps, and
     whether it came back (another process under its name)."""
@@ -80,6 +85,8 @@ class Faults:
         self.pending.sort()
         self.done = []  # (node, steps, killed pid, respawned pid or None)
         self.threads = []
+        self.kills_simulator = any(node == SIMULATOR for _, node in self.pending)
+        self.others = {}  # the simulator's kill: every other node, its pid then
 
     def on_steps(self, steps):
         while self.pending and self.pending[0][0] <= steps:
@@ -93,8 +100,17 @@ class Faults:
         if pid is None:
             self.done.append((node, steps, None, None))
             return
+        if node == SIMULATOR:
+            names = rosgraph.Master(rospy.get_name()).getSystemState()
+            # route_report ends by itself once it has written the report (test_report checks it)
+            nodes = {n for kind in names for _, ns in kind for n in ns} - {
+                SIMULATOR, rospy.get_name(), rospy.get_param("~report_node", "/route_report")}
+            self.others = {n: node_pid(n) for n in sorted(nodes)}
         os.kill(pid, signal.SIGKILL)
         rospy.logwarn("route_run_test: killed %s (pid %d) after %d steps", node, pid, steps)
+        if node == SIMULATOR:
+            self.done.append((node, steps, pid, None))
+            return
         until, back = time.monotonic() + 60.0, None
         while time.monotonic() < until and not rospy.is_shutdown():
             back = node_pid(node)
@@ -190,7 +206,10 @@ class RouteRunTest(unittest.TestCase):
         self.assertLess(math.hypot(truth[0][0] - s["x"], truth[0][1] - s["y"]), 0.05,
                         "the run did not start at the metadata's start %s: %s" % (s, truth[0]))
         self.assertIsNone(self.fell, "the robot fell: %s" % self.fell)
-        if self.expect["expect"] == "refuse":
+        if self.faults.kills_simulator:
+            self.assertFalse(self.result.success, self.text())
+            self.assertTrue(self.result.reason.startswith("simulator lost"), self.text())
+        elif self.expect["expect"] == "refuse":
             self.assertFalse(self.result.success, self.text())
             moved = math.hypot(truth[-1][0] - truth[0][0], truth[-1][1] - truth[0][1])
             self.assertLess(moved, 0.02, "the robot moved %.3f m before the route was refused" % moved)
@@ -209,7 +228,12 @@ class RouteRunTest(unittest.TestCase):
         self.assertEqual(self.faults.pending, [], "the robot stopped before these kills: %s" % self.faults.pending)
         for node, steps, pid, back in self.faults.done:
             self.assertIsNotNone(pid, "%s was not running after %d steps" % (node, steps))
-            self.assertIsNotNone(back, "%s (pid %d, killed after %d steps) did not come back" % (node, pid, steps))
+            if node != SIMULATOR:
+                self.assertIsNotNone(back, "%s (pid %d, killed after %d steps) did not come back" % (node, pid, steps))
+        if self.faults.kills_simulator:
+            self.assertTrue(self.faults.others, "no other node was running")
+            now = {n: node_pid(n) for n in self.faults.others}
+            self.assertEqual(now, self.faults.others, "nodes died or restarted with the simulator")
 
     def test_report(self):
         self.assertIsNotNone(self.result)
@@ -219,7 +243,7 @@ class RouteRunTest(unittest.TestCase):
             summary = json.load(f)
         self.assertEqual(summary["success"], self.result.success, summary.get("reason"))
         self.assertEqual(summary["reason"], self.result.reason)
-        for report in self.expect.get("reports", []):
+        for report in [] if self.faults.kills_simulator else self.expect.get("reports", []):
             ok, why = reported(report, self.result, self.expect)
             self.assertTrue(ok, "%s: %s\n%s" % (report, why, self.text()))
 

@@ -14,11 +14,12 @@
   <arg name="exact_odometry" default="false" doc="odom without drift (the package README)"/>
   <arg name="startup_settle" default="0.0" doc="lock-step: s of wall time the first frame waits once the consumers are up"/>
   <arg name="heading_gain" default="0.0" doc="torso heading error into the swing hip yaw"/>
+  <arg name="required" default="true" doc="false: the launch goes on when sim_node dies (the route demo: the follower says the simulator is lost and the report is written)"/>
   <arg name="sensors" default="" doc="a YAML file of sim_node's sensor parameters (the package README) over their defaults, e.g. config/sensors_twice_the_noise.yaml; empty: the defaults"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find ode_humanoid_sim)/urdf/humanoid.urdf"/>
-  <node pkg="ode_humanoid_sim" type="sim_node" name="sim" output="screen" required="true">
+  <node pkg="ode_humanoid_sim" type="sim_node" name="sim" output="screen" required="$(arg required)">
     <param name="world_file" value="$(arg world)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>

@@ -76,6 +76,7 @@ class RouteFollowerRos {
   // died, or its respawn missed the frame) acted on without them.
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   void onIdle();
+  bool simulatorLost();  // ends the route if so
   bool overdue(const ros::Time& stamp) const;
   void start(const ril_msgs::SymbolicRoute& route);
   void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
@@ -107,6 +108,8 @@ class RouteFollowerRos {
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time last_frame_, acknowledged_;        // lock-step: the last frame sent, the last acknowledged
   ros::WallTime last_frame_came_;
+  ros::WallTime last_odom_came_, last_liveness_check_;
+  int unanswered_ = 0;  // liveness checks of odom's publishers in a row that none answered
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;

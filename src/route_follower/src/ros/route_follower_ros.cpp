@@ -66,8 +66,9 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (lock_step_) {
     ack_ = ril_common::FrameAcknowledger(nh, pnh, "route_follower/frame_ack");
     frame_sub_ = nh.subscribe("stereo/left/camera_info", 10, &RouteFollowerRos::onCameraInfo, this);
-    idle_timer_ = nh.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { onIdle(); });
   }
+  // Wall time: sim time stands still while the simulation waits for this node, or has died.
+  idle_timer_ = nh.createWallTimer(ros::WallDuration(0.1), [this](const ros::WallTimerEvent&) { onIdle(); });
   server_.registerGoalCallback([this] { onGoal(); });
   server_.registerPreemptCallback([this] { onPreempt(); });
   server_.start();
@@ -138,6 +139,7 @@ void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route) {
 }
 
 void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  last_odom_came_ = ros::WallTime::now();
   const nav_msgs::Odometry* last = odom_.latest();
   if (last && follower_)
     walked_ += std::hypot(msg->pose.pose.position.x - last->pose.pose.position.x,
@@ -202,6 +204,22 @@ void RouteFollowerRos::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg
   last_frame_came_ = ros::WallTime::now();
 }
 
+// The simulator gone while a route is followed (no odometry for a second of wall time, and
+// nothing that publishes it answers, kLivenessChecks times): the route ends there, with the
+// robot's last known pose. A recorded run's bag that ends is no loss.
+bool RouteFollowerRos::simulatorLost() {
+  if (replay_ || !follower_ || !server_.isActive()) return false;
+  const ros::WallTime now = ros::WallTime::now();
+  if ((now - last_odom_came_).toSec() < 1.0) unanswered_ = 0;
+  if ((now - last_odom_came_).toSec() < 1.0 || (now - last_liveness_check_).toSec() < 1.0) return false;
+  last_liveness_check_ = now;
+  unanswered_ = ril_common::livePublishers(odom_sub_.getTopic()) == 0 ? unanswered_ + 1 : 0;
+  if (unanswered_ < ril_common::kLivenessChecks) return false;
+  ROS_ERROR("the simulator is lost: nothing that publishes %s answers", odom_sub_.getTopic().c_str());
+  end(false, "simulator lost: nothing that publishes " + odom_sub_.getTopic() + " answers");
+  return true;
+}
+
 bool RouteFollowerRos::overdue(const ros::Time& stamp) const {
   return stamp == last_frame_ && (ros::WallTime::now() - last_frame_came_).toSec() > frame_data_timeout_;
 }
@@ -209,7 +227,8 @@ bool RouteFollowerRos::overdue(const ros::Time& stamp) const {
 // The simulation holds until this node acknowledges the frame: without anchoring's anchors
 // (anchoring has gone, or came back after the frame) the frame is acted on without landmarks.
 void RouteFollowerRos::onIdle() {
-  if (last_frame_ <= acknowledged_) return;
+  if (simulatorLost()) return;
+  if (!lock_step_ || last_frame_ <= acknowledged_) return;
   if (!frame_anchors_ || frame_anchors_->header.stamp < last_frame_) {
     const bool gone = anchors_sub_.getNumPublishers() == 0;
     if (!gone && !overdue(last_frame_)) return;

@@ -29,4 +29,12 @@ class FrameAcknowledger {
 bool waitForTransform(const tf2_ros::Buffer& buffer, const std::string& parent, const std::string& child,
                       const ros::Time& stamp, double wall_timeout, std::string* error = nullptr);
 
+// How many of the nodes the master lists as publishing `topic` (resolved) answer a call
+// (XML-RPC getPid): a node killed without unregistering stays listed, and roscpp keeps
+// retrying its link, so neither the master nor Subscriber::getNumPublishers tell it has gone.
+// -1 if the master does not answer. A loaded node may miss a call: ask again before
+// concluding it has gone (kLivenessChecks).
+int livePublishers(const std::string& topic);
+constexpr int kLivenessChecks = 3;  // calls in a row, a second apart, unanswered: gone
+
 }  // namespace ril_common
