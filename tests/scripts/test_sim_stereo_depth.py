@@ -60,8 +60,18 @@ class StereoDepthTest(unittest.TestCase):
         self.place(x=WALL_FACE_X - distance - 0.055, y=0.0, yaw=0.0)  # cameras 5.5 cm ahead
         placed = rospy.Time.now()
         left, right, left_info, right_info = self.frame_after(placed + rospy.Duration(0.5))
-        camera = self.tf.lookup_transform("world", "stereo_left_optical_frame", left.header.stamp,
-                                          rospy.Duration(WAIT))
+        # Placing the robot restarts sim time: the listener empties its buffer when it sees the
+        # clock go back, which may come after the frame's own transforms. The next frame's are
+        # then in.
+        for _ in range(3):
+            try:
+                camera = self.tf.lookup_transform("world", "stereo_left_optical_frame", left.header.stamp,
+                                                  rospy.Duration(WAIT))
+                break
+            except tf2_ros.ExtrapolationException:
+                left, right, left_info, right_info = self.frame_after(left.header.stamp)
+        else:
+            self.fail("no transform of the camera at the frames after placing the robot")
         true_distance = WALL_FACE_X - camera.transform.translation.x
         fx = right_info.P[0]
         baseline = -right_info.P[3] / fx
