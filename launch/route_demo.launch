@@ -21,8 +21,8 @@
   <arg name="output" default="log" doc="screen: every node's log on the console"/>
   <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
   <arg name="send_route" default="true" doc="ril_follow sends the route; false: another client does"/>
-  <arg name="respawn" default="true"
-       doc="the obstacle map, anchoring and the footstep planner respawned when they die (false: required)"/>
+  <arg name="respawn" default="false"
+       doc="true: the obstacle map, anchoring and the footstep planner respawned when they die (tests/faults_*.test); false: required, a death ends the run (a misconfigured node would respawn for ever)"/>
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"
        doc="the footstep planner's footstep set and options"/>
 

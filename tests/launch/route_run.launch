@@ -16,6 +16,7 @@
   <arg name="seed" default="1"/>
   <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
   <arg name="kill" default="[]" doc="faults: nodes killed mid-route, [NODE@STEPS, ...] (test_route_run.py)"/>
+  <arg name="respawn" default="false" doc="route_demo's: respawn the obstacle map, anchoring and the planner"/>
   <include file="$(dirname)/../../launch/route_demo.launch">
     <arg name="route" value="$(arg route)"/>
     <arg name="world" value="$(arg world)"/>
@@ -25,6 +26,7 @@
     <arg name="output_dir" value="$(arg output_dir)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="sensors" value="$(arg sensors)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
     <!-- the test sends the route and ends the run, not ril_follow and the report -->
     <arg name="end_with_report" value="false"/>
     <arg name="send_route" value="false"/>
