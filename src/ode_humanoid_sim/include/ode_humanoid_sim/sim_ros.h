@@ -24,6 +24,7 @@
 #include "ode_humanoid_sim/renderer.h"
 #include "ode_humanoid_sim/simulator.h"
 #include "ode_humanoid_sim/walking_controller.h"
+#include "ril_common/ros/lock_step_consumer.h"
 
 namespace ode_humanoid_sim {
 
@@ -86,7 +87,6 @@ class SimRos {
   bool consumers_ready_ = false;
   ros::WallTime consumers_up_since_;
   ros::WallTime held_since_, last_held_warning_;  // lock-step holding since (zero: not held)
-  ros::WallTime last_liveness_check_;             // of the consumers held for
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];
   ros::Publisher walking_pub_, executed_pub_, imu_pub_;
@@ -98,7 +98,7 @@ class SimRos {
   std::vector<ros::Subscriber> ack_subs_;  // one per lock-step consumer, in ~lock_step_topics' order
   std::vector<std::string> ack_topics_;
   std::vector<bool> ack_connected_;  // its acknowledgements had a publisher when last looked at
-  std::vector<int> ack_unanswered_;  // liveness checks in a row that none of their publishers answered
+  std::vector<ril_common::PublisherWatch> ack_watch_;
   std::vector<ros::ServiceServer> services_;
 };
 

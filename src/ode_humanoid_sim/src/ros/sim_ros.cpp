@@ -211,7 +211,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   }
   ack_topics_ = options.lock_step_consumers;
   ack_connected_.assign(ack_topics_.size(), false);
-  ack_unanswered_.assign(ack_topics_.size(), 0);
+  ack_watch_.resize(ack_topics_.size());
   for (const std::string& topic : options.lock_step_consumers)
     ack_subs_.push_back(nh.subscribe<ril_msgs::FrameAck>(
         topic, 10, [this, topic](const ril_msgs::FrameAck::ConstPtr& m) { onAck(topic, m); }));
@@ -271,13 +271,11 @@ void SimRos::warnIfHeld() {
 // A consumer that has died: time goes on without it (a held simulation would stop every other
 // node too) until it acknowledges a frame again, respawned. It has died when its
 // acknowledgements had a publisher and lost it (the master replaced it with its respawn), or,
-// held for it, when nothing that publishes them answers kLivenessChecks times a second apart
-// (roscpp keeps the link of a killed node). One that has not come up yet is waited for: it
-// gets the held frame.
+// held for it a second, when nothing that publishes them answers (PublisherWatch: roscpp keeps
+// the link of a killed node). One that has not come up yet is waited for: it gets the held
+// frame.
 void SimRos::releaseGoneConsumers() {
-  const ros::WallTime now = ros::WallTime::now();
-  const bool ask = !held_since_.isZero() && (now - held_since_).toSec() >= 1.0 && (now - last_liveness_check_).toSec() >= 1.0;
-  if (ask) last_liveness_check_ = now;
+  const bool held_long = !held_since_.isZero() && (ros::WallTime::now() - held_since_).toSec() >= 1.0;
   const std::vector<std::string> waiting = sim_->lockStep().waitingFor();
   for (size_t i = 0; i < ack_subs_.size(); ++i) {
     const bool connected = ack_subs_[i].getNumPublishers() > 0;
@@ -285,12 +283,8 @@ void SimRos::releaseGoneConsumers() {
     ack_connected_[i] = connected;
     if (!was_connected || !sim_->lockStep().present(ack_topics_[i])) continue;
     const bool held_by_it = std::find(waiting.begin(), waiting.end(), ack_topics_[i]) != waiting.end();
-    if (!held_by_it) ack_unanswered_[i] = 0;
-    if (ask && held_by_it)
-      ack_unanswered_[i] = ril_common::livePublishers(ack_subs_[i].getTopic()) == 0 ? ack_unanswered_[i] + 1 : 0;
-    if (connected && ack_unanswered_[i] < ril_common::kLivenessChecks) continue;
+    if (connected && !ack_watch_[i].gone(ack_subs_[i].getTopic(), held_long && held_by_it)) continue;
     ack_connected_[i] = false;
-    ack_unanswered_[i] = 0;
     sim_->lockStep().gone(ack_topics_[i]);
     ROS_WARN("lock-step: %s: its node has gone; not waiting for it until it acknowledges a frame again",
              ack_topics_[i].c_str());

@@ -71,4 +71,16 @@ int livePublishers(const std::string& topic) {
   return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), answers));
 }
 
+bool PublisherWatch::gone(const std::string& topic, bool suspect) {
+  constexpr int kUnansweredCalls = 3;
+  const ros::WallTime now = ros::WallTime::now();
+  if (!suspect) unanswered_ = 0;
+  if (!suspect || (now - last_call_).toSec() < 1.0) return false;
+  last_call_ = now;
+  unanswered_ = livePublishers(topic) == 0 ? unanswered_ + 1 : 0;
+  if (unanswered_ < kUnansweredCalls) return false;
+  unanswered_ = 0;
+  return true;
+}
+
 }  // namespace ril_common

@@ -108,8 +108,8 @@ class RouteFollowerRos {
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time last_frame_, acknowledged_;        // lock-step: the last frame sent, the last acknowledged
   ros::WallTime last_frame_came_;
-  ros::WallTime last_odom_came_, last_liveness_check_;
-  int unanswered_ = 0;  // liveness checks of odom's publishers in a row that none answered
+  ros::WallTime last_odom_came_;
+  ril_common::PublisherWatch odom_watch_;  // the simulator
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;

@@ -205,16 +205,12 @@ void RouteFollowerRos::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg
 }
 
 // The simulator gone while a route is followed (no odometry for a second of wall time, and
-// nothing that publishes it answers, kLivenessChecks times): the route ends there, with the
-// robot's last known pose. A recorded run's bag that ends is no loss.
+// nothing that publishes it answers: PublisherWatch): the route ends there, with the robot's
+// last known pose. A recorded run's bag that ends is no loss.
 bool RouteFollowerRos::simulatorLost() {
   if (replay_ || !follower_ || !server_.isActive()) return false;
-  const ros::WallTime now = ros::WallTime::now();
-  if ((now - last_odom_came_).toSec() < 1.0) unanswered_ = 0;
-  if ((now - last_odom_came_).toSec() < 1.0 || (now - last_liveness_check_).toSec() < 1.0) return false;
-  last_liveness_check_ = now;
-  unanswered_ = ril_common::livePublishers(odom_sub_.getTopic()) == 0 ? unanswered_ + 1 : 0;
-  if (unanswered_ < ril_common::kLivenessChecks) return false;
+  const bool silent = (ros::WallTime::now() - last_odom_came_).toSec() >= 1.0;
+  if (!odom_watch_.gone(odom_sub_.getTopic(), silent)) return false;
   ROS_ERROR("the simulator is lost: nothing that publishes %s answers", odom_sub_.getTopic().c_str());
   end(false, "simulator lost: nothing that publishes " + odom_sub_.getTopic() + " answers");
   return true;

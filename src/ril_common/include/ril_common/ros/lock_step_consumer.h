@@ -32,9 +32,20 @@ bool waitForTransform(const tf2_ros::Buffer& buffer, const std::string& parent, 
 // How many of the nodes the master lists as publishing `topic` (resolved) answer a call
 // (XML-RPC getPid): a node killed without unregistering stays listed, and roscpp keeps
 // retrying its link, so neither the master nor Subscriber::getNumPublishers tell it has gone.
-// -1 if the master does not answer. A loaded node may miss a call: ask again before
-// concluding it has gone (kLivenessChecks).
+// -1 if the master does not answer.
 int livePublishers(const std::string& topic);
-constexpr int kLivenessChecks = 3;  // calls in a row, a second apart, unanswered: gone
+
+// Whether the publishers of a topic have gone: asked (livePublishers) at most once a second
+// while the caller suspects it, gone after 3 unanswered calls in a row (a loaded node may miss
+// one).
+class PublisherWatch {
+ public:
+  // `suspect`: the caller has heard nothing for a while; false resets the count.
+  bool gone(const std::string& topic, bool suspect);
+
+ private:
+  ros::WallTime last_call_;
+  int unanswered_ = 0;
+};
 
 }  // namespace ril_common
