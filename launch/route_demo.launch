@@ -22,7 +22,7 @@
   <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
   <arg name="send_route" default="true" doc="ril_follow sends the route; false: another client does"/>
   <arg name="respawn" default="false"
-       doc="true: the obstacle map, anchoring and the footstep planner respawned when they die (tests/faults_*.test); false: required, a death ends the run (a misconfigured node would respawn for ever)"/>
+       doc="true: the obstacle map, anchoring, the footstep planner and the follower respawned when they die (a respawned follower resumes the route: tests/faults_*.test); false: required, a death ends the run (a misconfigured node would respawn for ever)"/>
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"
        doc="the footstep planner's footstep set and options"/>
 
@@ -79,6 +79,7 @@
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find route_follower)/launch/route_follower.launch">
+    <arg name="respawn" value="$(arg respawn)"/>
     <arg name="lock_step" value="true"/>
     <arg name="wait_for_map" value="true"/>
     <arg name="output" value="$(arg output)"/>

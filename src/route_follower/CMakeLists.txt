@@ -16,9 +16,10 @@ catkin_python_setup()
 catkin_package(INCLUDE_DIRS include LIBRARIES route_follower route_follower_ros CATKIN_DEPENDS ${ROS_COMPONENTS})
 
 # ---- ROS-free core: the paper's action anchoring (symbolic actions -> navigation goals) ----
-add_library(route_follower src/core/route_follower.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(route_follower src/core/route_follower.cpp src/core/progress.cpp)
 target_include_directories(route_follower PUBLIC include)
-target_link_libraries(route_follower PUBLIC ril_common ril_common_maps)
+target_link_libraries(route_follower PUBLIC ril_common ril_common_maps PRIVATE nlohmann_json::nlohmann_json)
 
 # ---- ROS interface, node and client ----
 add_library(route_follower_ros src/ros/route_follower_ros.cpp src/ros/msg_conversion.cpp)

@@ -22,6 +22,7 @@
   <depend>actionlib_msgs</depend>
   <depend>ril_msgs</depend>
   <depend>ril_common</depend>
+  <depend>nlohmann-json-dev</depend>
   <!-- ril_follow (Python) and its module route_follower.ros_graph -->
   <exec_depend>rospy</exec_depend>
   <exec_depend>rosgraph</exec_depend>

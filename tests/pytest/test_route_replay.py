@@ -71,7 +71,8 @@ def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
     runs = json.loads(out.read_text())
     live_run, replayed = runs["live"], runs["replay"]
     assert live_run["success"], "the live run did not arrive: %s" % live_run["reason"]
-    assert replayed is not None, "the replayed follower gave no result"
+    assert replayed is not None, "the replayed follower gave no result; its last feedback: %s\n%s" % (
+        runs["last_feedback"], replay.logs(tmp_path / "replay_driver.log"))
     a, b = decisions(live_run["log"]), decisions(replayed["log"])
     assert [text for text, _, _ in a] == [text for text, _, _ in b], "\n".join(
         ["live:"] + live_run["log"] + ["replay:"] + replayed["log"])

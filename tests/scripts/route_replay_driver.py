@@ -48,7 +48,9 @@ def main():
     waiter.join(WAIT)
     if waiter.is_alive():
         raise SystemExit("route_replay_driver: no /follow_route server")
-    client.send_goal(FollowRouteGoal(route_text=live_goal.route_text, route=live_goal.route))
+    feedback = [None]  # the follower's last feedback: where it stood if no result comes
+    client.send_goal(FollowRouteGoal(route_text=live_goal.route_text, route=live_goal.route),
+                     feedback_cb=lambda f: feedback.__setitem__(0, f))
     if not routes.wait(WAIT):
         raise SystemExit("route_replay_driver: the interpreter did not answer")
     time.sleep(1.0)  # anchoring and the follower take the route, as live before the first frame
@@ -61,9 +63,12 @@ def main():
     while client.get_result() is None and time.monotonic() < until:
         time.sleep(0.2)
     result = client.get_result()
+    last = feedback[0]
     json.dump({"live": {"success": live_result.success, "reason": live_result.reason, "log": list(live_result.log)},
                "replay": None if result is None else
-               {"success": result.success, "reason": result.reason, "log": list(result.log)}},
+               {"success": result.success, "reason": result.reason, "log": list(result.log)},
+               "last_feedback": None if last is None else
+               {"segment": last.segment, "state": last.state, "action": last.action, "views": list(last.views)}},
               open(out, "w"), indent=1)
 
 

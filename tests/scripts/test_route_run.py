@@ -8,8 +8,9 @@ instruction). A route to be refused must be refused before the robot moves. The 
 (route_report: summary.json, report.png, topological_map.png in ~output_dir) must be written,
 and say what the result says.
 
-The test is the follow_route client: it sends the route file's text as the goal and gets the
-result itself (a refused route's result comes at once).
+The test is the follow_route client (route_follower.follow_client, as ril_follow): it sends
+the route file's text as the goal and gets the result itself (a refused route's result comes at
+once); a goal a respawned follower lost is sent again to resume.
 
 Private parameters: ~route_meta (tests/data/routes/NAME.yaml, from the repository root or
 absolute), ~route_file (the route sent), ~unrecognisable (the metadata's `unrecognisable` run:
@@ -20,7 +21,7 @@ name: the route is sent once it listens to the result, which a refused route get
 with SIGKILL once the robot has executed that many steps; the test then checks that it came
 back, respawned, and that the route still ends as its metadata says; "/sim@STEPS" kills the
 simulator for good: the route must then end with "simulator lost", every other node still up,
-and the report be written)."""
+and the report be written; a killed "/route_follower" must have resumed the route where it was)."""
 import math
 import os
 import signal
@@ -31,13 +32,13 @@ import time
 import unittest
 import xmlrpc.client
 
-import actionlib
 import rosgraph
 import rospy
 import rostest
+from route_follower.follow_client import RouteClient
 from route_follower.ros_graph import wait_for_subscriber
 from geometry_msgs.msg import PoseStamped
-from ril_msgs.msg import ExecutedStep, FollowRouteAction, FollowRouteGoal, WalkingStatus
+from ril_msgs.msg import ExecutedStep, FollowRouteGoal, WalkingStatus
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import city_judge  # noqa: E402
@@ -69,6 +70,7 @@ def node_pid(node):
 
 
 SIMULATOR = "/sim"
+FOLLOWER = "/route_follower"
 
 
 class Faults:
@@ -149,12 +151,12 @@ class RouteRunTest(unittest.TestCase):
         ]
         with open(rospy.get_param("~route_file")) as f:
             text = f.read()
-        cls.client = actionlib.SimpleActionClient("/follow_route", FollowRouteAction)
-        cls.client.wait_for_server()  # (sim time stands still until the route starts: no timeout in it)
+        client = RouteClient("/follow_route")
+        client.wait_for_server()  # (sim time stands still until the route starts: no timeout in it)
         wait_for_subscriber("/follow_route/result", rospy.get_param("~report_node", "/route_report"), 60.0)
-        cls.client.send_goal(FollowRouteGoal(route_text=text), done_cb=cls.on_done)
+        outcome = client.follow(FollowRouteGoal(route_text=text), timeout=cls.timeout)
+        cls.result, cls.resumes = outcome.result, outcome.resumes
         with cls.cond:
-            cls.cond.wait_for(lambda: cls.result is not None or rospy.is_shutdown(), cls.timeout)
             # A route refused at once: the latched pose may come after its result.
             cls.cond.wait_for(lambda: cls.truth or rospy.is_shutdown(), 10.0)
         # The report is written after the result; the test's end would stop its writer.
@@ -186,12 +188,6 @@ class RouteRunTest(unittest.TestCase):
             cls.walking = msg
             if msg.state == WalkingStatus.FALLEN and cls.fell is None:
                 cls.fell = msg.fall_reason or "fallen"
-
-    @classmethod
-    def on_done(cls, state, result):
-        with cls.cond:
-            cls.result = result
-            cls.cond.notify_all()
 
     def text(self):
         r = self.result
@@ -230,6 +226,10 @@ class RouteRunTest(unittest.TestCase):
             self.assertIsNotNone(pid, "%s was not running after %d steps" % (node, steps))
             if node != SIMULATOR:
                 self.assertIsNotNone(back, "%s (pid %d, killed after %d steps) did not come back" % (node, pid, steps))
+            if node == FOLLOWER:
+                self.assertGreaterEqual(self.resumes, 1, "the route was not sent again after the follower died")
+                self.assertIsNotNone(self.result)
+                self.assertTrue(any(line.startswith("resumed at segment") for line in self.result.log), self.text())
         if self.faults.kills_simulator:
             self.assertTrue(self.faults.others, "no other node was running")
             now = {n: node_pid(n) for n in self.faults.others}

@@ -69,8 +69,10 @@ struct Walk {
 // `turn_short`: a turn of more than 0.5 rad ends this share of it short, as the humanoid's turns
 // on the spot do.
 // `range`: how far perception sees (m).
+// `restart_every`: every so many ticks the follower is made anew and resumes the last one's
+// saved progress (a respawned node); 0: never.
 Walk walk(const std::vector<RouteAction>& route, ril_common::Pose2 start, const std::string& hidden = "", unsigned seed = 1,
-          double crossroads_bias = 0, double turn_short = 0, double range = 3.5) {
+          double crossroads_bias = 0, double turn_short = 0, double range = 3.5, int restart_every = 0) {
   RouteFollower follower(route);
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 0.02);  // m, anchoring's error at a few metres
@@ -109,6 +111,11 @@ Walk walk(const std::vector<RouteAction>& route, ril_common::Pose2 start, const 
     in.robot = robot;
     in.landmarks = anchors;
     in.standing = !goal;
+    if (restart_every > 0 && tick > 0 && tick % restart_every == 0) {
+      const std::string progress = follower.saveProgress();
+      follower = RouteFollower(route);
+      follower.resume(progress);
+    }
     const FollowerOutput out = follower.update(in);
     if (out.goal) {
       goal = out.goal;
@@ -194,6 +201,75 @@ TEST(RouteFollower, ATurnThatEndsShortIsAskedForAgain) {
   ASSERT_TRUE(run.success) << run.reason << "\n" << joined(run.log);
   expectAtFacade(run, 3 * kPitch, 0.5 * kPitch, -M_PI / 2);
   EXPECT_EQ(joined(run.log).find("taken as reached"), std::string::npos) << joined(run.log);
+}
+
+// The lines of a follower's log but its notes of having resumed.
+std::vector<std::string> withoutResumes(const std::vector<std::string>& log) {
+  std::vector<std::string> out;
+  for (const std::string& line : log)
+    if (line.rfind("resumed ", 0) != 0) out.push_back(line);
+  return out;
+}
+
+TEST(RouteFollower, AFollowerMadeAnewResumesWhereTheLastStopped) {
+  // A follower replaced at every frame by one resumed from its progress decides as the one never
+  // replaced, to the last bit: Fig. 2 with the crossroads anchored off and the turns ending
+  // short (resends, measured blocks, the street line re-centred), the station never recognised
+  // (the fallback), a crossing, and experiment 1.
+  struct Case {
+    std::string route, hidden;
+    ril_common::Pose2 start;
+    double crossroads_bias, turn_short;
+  };
+  const ril_common::Pose2 townhall{0.0, 0.5 * kPitch, M_PI / 2};
+  const std::vector<Case> cases = {
+      {readFile(FIG2_RIL), "", townhall, 0.35, 0.3},
+      {readFile(FIG2_RIL), "RailwayStation", townhall, 0.0, 0.0},
+      {"$START(LEFT, TownHall)\n$GO(FORWARD, CrossRoads)\n$CROSS(CrossRoads)\n$BE(AT, CrossRoads)\n$TURN(RIGHT)\n"
+       "$STOP(LEFT, Saturn)\n", "", townhall, 0.35, 0.0},
+      {readFile(EXPERIMENT1_RIL), "", {3 * kPitch, 0.5 * kPitch, M_PI / 2}, 0.0, 0.3}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.route.substr(0, 60) + " hidden '" + c.hidden + "'");
+    const auto route = interpret(c.route);
+    const Walk once = walk(route, c.start, c.hidden, 1, c.crossroads_bias, c.turn_short);
+    const Walk resumed = walk(route, c.start, c.hidden, 1, c.crossroads_bias, c.turn_short, 3.5, 1);
+    ASSERT_TRUE(once.success) << once.reason << "\n" << joined(once.log);
+    EXPECT_EQ(resumed.reason, once.reason);
+    EXPECT_EQ(withoutResumes(resumed.log), once.log);
+    EXPECT_GT(resumed.log.size(), once.log.size()) << "no resume noted";
+    EXPECT_EQ(resumed.end.x, once.end.x);
+    EXPECT_EQ(resumed.end.y, once.end.y);
+    EXPECT_EQ(resumed.end.yaw, once.end.yaw);
+    ASSERT_EQ(resumed.views.size(), once.views.size());
+    for (size_t i = 0; i < once.views.size(); ++i) EXPECT_EQ(resumed.views[i].text(), once.views[i].text());
+  }
+}
+
+TEST(RouteFollower, ProgressOfAnotherRouteOrMalformedIsRefusedAndChangesNothing) {
+  RouteFollower fig2(interpret(readFile(FIG2_RIL)));
+  RouteFollower other(interpret(readFile(EXPERIMENT1_RIL)));
+  FollowerInput in;
+  in.robot = {0, 0, M_PI / 2};
+  fig2.update(in);
+  const std::string before = other.saveProgress();
+  const auto refused = [&](const std::string& progress, const std::string& says) {
+    try {
+      other.resume(progress);
+      ADD_FAILURE() << "accepted: " << progress.substr(0, 80);
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(other.saveProgress(), before);
+  };
+  refused(fig2.saveProgress(), "another route");
+  refused("{\"plan\": [", "not JSON");
+  refused("[1, 2]", "not a JSON object");
+  std::string wrong = before;
+  wrong.replace(wrong.find("\"current\":0"), 11, "\"current\":\"x\"");
+  refused(wrong, "'current'");
+  std::string past = before;
+  past.replace(past.find("\"current\":0"), 11, "\"current\":99");
+  refused(past, "'current' is past");
 }
 
 TEST(RouteFollower, Experiment1EndsAtMcDonalds) {

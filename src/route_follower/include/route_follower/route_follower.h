@@ -143,6 +143,14 @@ class RouteFollower {
   // The procedures the route was grounded into, one line each (for the log and tests).
   std::vector<std::string> plan() const;
 
+  // Everything learnt on the way (the task under way, the street line, the goal sent, the
+  // counts, the expectations met, the log), as JSON: a follower of the same route made anew
+  // (its node died and was respawned) resumes from it, deciding on as this one would.
+  std::string saveProgress() const;
+  // Throws std::invalid_argument naming the field when `json` is malformed or is the progress
+  // of another route (another plan); the follower is then unchanged.
+  void resume(const std::string& json);
+
  private:
   enum class Kind { kWalk, kTurn };
   enum class End { kUnset, kCrossroads, kLandmark, kAcross };

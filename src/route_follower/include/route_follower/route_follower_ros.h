@@ -18,6 +18,7 @@
 #include <sensor_msgs/CameraInfo.h>
 
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,6 +47,7 @@ class StampedHistory {
   }
   const T* latest() const { return items_.empty() ? nullptr : &items_.back().second; }
   const ros::Time* latestStamp() const { return items_.empty() ? nullptr : &items_.back().first; }
+  const ros::Time* oldestStamp() const { return items_.empty() ? nullptr : &items_.front().first; }
 
  private:
   size_t capacity_;
@@ -78,7 +80,14 @@ class RouteFollowerRos {
   void onIdle();
   bool simulatorLost();  // ends the route if so
   bool overdue(const ros::Time& stamp) const;
-  void start(const ril_msgs::SymbolicRoute& route);
+  // `resume`: from the ~progress a follower of this route left (it died), if there is one.
+  void start(const ril_msgs::SymbolicRoute& route, bool resume);
+  void saveProgress();
+  void resumeProgress();
+  void forgetProgress();
+  // A plan call's answer into planner_failed_ / planner_not_ready_; in a replay, the recorded one.
+  void takeAnswer(const ril_msgs::FootstepPlannerStatus& status);
+  void takeRecordedAnswer(const ros::Time& stamp);
   void step(const ros::Time& stamp, const std::vector<SeenLandmark>& landmarks,
             const std::vector<ril_msgs::Anchor>& anchors);
   bool sendGoal(const ril_common::Pose2& goal, const ros::Time& stamp);
@@ -93,18 +102,20 @@ class RouteFollowerRos {
   bool replay_;        // a recorded run played back: no goals sent, nothing stopped
   double frame_data_timeout_;  // s, wall (lock-step): a frame's data not in after this long is not waited for
 
+  ros::NodeHandle pnh_;
   Server server_;
   std::optional<RouteFollower> follower_;
+  std::string saved_progress_;  // the last ~progress set
   ril_msgs::SymbolicRoute route_;
   ros::Time started_;
 
-  // 10 s of each: a frame is acted on with the data of its own stamp, and in a replay the bag
+  // 30 s of each: a frame is acted on with the data of its own stamp, and in a replay the bag
   // plays on while anchoring lags behind it (by seconds on a loaded machine).
-  StampedHistory<nav_msgs::Odometry> odom_{1000};           // at sim_node's 100 Hz
+  StampedHistory<nav_msgs::Odometry> odom_{3000};           // at sim_node's 100 Hz
   double walked_ = 0;  // m
-  StampedHistory<ril_msgs::WalkingStatus> walking_{1000};
-  StampedHistory<ril_common::OccupancyGrid> grids_{100};                // the obstacle grid (odom), 10 Hz
-  StampedHistory<ril_common::OccupancyGrid> markings_{100};             // the ground markings (odom)
+  StampedHistory<ril_msgs::WalkingStatus> walking_{3000};
+  StampedHistory<ril_common::OccupancyGrid> grids_{300};                // the obstacle grid (odom), 10 Hz
+  StampedHistory<ril_common::OccupancyGrid> markings_{300};             // the ground markings (odom)
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
   ros::Time last_frame_, acknowledged_;        // lock-step: the last frame sent, the last acknowledged
   ros::WallTime last_frame_came_;
@@ -113,6 +124,8 @@ class RouteFollowerRos {
   ros::Time goal_sent_;
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
+  std::map<ros::Time, ril_msgs::FootstepPlannerStatus> recorded_answers_;  // a replay: by goal stamp
+  std::optional<ros::Time> replayed_goal_;  // a replay: the goal "sent" at the last frame
 
   ros::ServiceClient parse_client_;
   ros::Publisher route_pub_, map_pub_;

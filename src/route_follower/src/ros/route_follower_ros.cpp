@@ -4,6 +4,7 @@
 #include <ril_msgs/PlanFootsteps.h>
 #include <std_srvs/Trigger.h>
 #include <tf2/utils.h>
+#include <xmlrpcpp/XmlRpcException.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,6 +49,7 @@ RouteFollowerRos::RouteFollowerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
       wait_for_map_(pnh.param("wait_for_map", false)),
       replay_(pnh.param("replay", false)),
       frame_data_timeout_(pnh.param("frame_data_timeout", 10.0)),
+      pnh_(pnh),
       server_(nh, "follow_route", false) {
   parse_client_ = nh.serviceClient<ril_msgs::ParseRoute>("ril/parse_route");
   // Latched: anchoring, the report and a bag get the route followed whenever they connect.
@@ -88,13 +90,13 @@ void RouteFollowerRos::onGoal() {
       return;
     }
     publishRoute(parse.response.route, &parse.response.map);
-    start(parse.response.route);
+    start(parse.response.route, goal->resume);
     return;
   }
   // An interpreted route: its topological map too if an interpreter is there to draw it.
   const bool mapped = !goal->route.text.empty() && interpret(goal->route.text, ros::Duration(0), &parse);
   publishRoute(goal->route, mapped ? &parse.response.map : nullptr);
-  start(goal->route);
+  start(goal->route, goal->resume);
 }
 
 bool RouteFollowerRos::interpret(const std::string& text, const ros::Duration& wait, ril_msgs::ParseRoute* call) {
@@ -112,10 +114,11 @@ void RouteFollowerRos::publishRoute(const ril_msgs::SymbolicRoute& route, const 
 void RouteFollowerRos::onPreempt() {
   stopWalking();
   follower_.reset();
+  forgetProgress();
   server_.setPreempted(ril_msgs::FollowRouteResult(), "preempted");
 }
 
-void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route) {
+void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route, bool resume) {
   route_ = route;
   if (!route.executable || route.actions.empty()) {
     ril_msgs::FollowRouteResult result;
@@ -134,8 +137,51 @@ void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route) {
   started_ = ros::Time::now();
   walked_ = 0;
   planner_failed_ = false;
+  saved_progress_.clear();
+  if (resume) resumeProgress();
   ROS_INFO("following a route of %d segments", follower_->segmentCount());
   onFrameData();  // the frame lock-step held for the route
+}
+
+// ~progress: what the follower had learnt, kept on the parameter server after every frame,
+// where it outlives this node: a respawned follower given the same route with `resume` goes on
+// from there (with the route's start time and the distance walked).
+void RouteFollowerRos::saveProgress() {
+  std::string progress = follower_->saveProgress();
+  if (progress == saved_progress_) return;
+  XmlRpc::XmlRpcValue value;
+  value["follower"] = progress;
+  value["started"] = started_.toSec();
+  value["walked"] = walked_;
+  pnh_.setParam("progress", value);
+  saved_progress_ = std::move(progress);
+}
+
+void RouteFollowerRos::resumeProgress() {
+  XmlRpc::XmlRpcValue value;
+  if (!pnh_.getParam("progress", value)) {
+    ROS_WARN("asked to resume the route, but %s holds no progress: starting it afresh", pnh_.resolveName("progress").c_str());
+    return;
+  }
+  try {
+    if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct || !value.hasMember("follower") || !value.hasMember("started") ||
+        !value.hasMember("walked"))
+      throw std::invalid_argument("not a struct of follower, started and walked");
+    follower_->resume(static_cast<std::string>(value["follower"]));
+    started_ = ros::Time(static_cast<double>(value["started"]));
+    walked_ = static_cast<double>(value["walked"]);
+    ROS_INFO("resumed the route at segment %d (%s)", follower_->segment(), follower_->state().c_str());
+  } catch (const std::invalid_argument& e) {
+    ROS_WARN("cannot resume the route from %s (%s): starting it afresh", pnh_.resolveName("progress").c_str(), e.what());
+  } catch (const XmlRpc::XmlRpcException& e) {
+    ROS_WARN("cannot resume the route from %s (%s): starting it afresh", pnh_.resolveName("progress").c_str(),
+             e.getMessage().c_str());
+  }
+}
+
+void RouteFollowerRos::forgetProgress() {
+  if (pnh_.hasParam("progress")) pnh_.deleteParam("progress");
+  saved_progress_.clear();
 }
 
 void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -158,6 +204,27 @@ void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::Co
   if (msg->trigger == "map" && msg->status != FootstepPlannerStatus::SOLVED) {
     planner_failed_ = true;
     planner_reason_ = msg->reason;
+  }
+  // A replay: what the planner answered the live follower's goals, by the goal's stamp.
+  if (replay_ && msg->trigger == "service") {
+    recorded_answers_[msg->goal.header.stamp] = *msg;
+    while (recorded_answers_.size() > 100) recorded_answers_.erase(recorded_answers_.begin());
+  }
+}
+
+// A replay: the live plan call's outcome for the goal sent at `stamp`, as sendGoal had it live.
+void RouteFollowerRos::takeRecordedAnswer(const ros::Time& stamp) {
+  const auto it = recorded_answers_.find(stamp);
+  if (it == recorded_answers_.end()) return;
+  takeAnswer(it->second);
+}
+
+void RouteFollowerRos::takeAnswer(const ril_msgs::FootstepPlannerStatus& status) {
+  if (status.status == FootstepPlannerStatus::NO_MAP) {
+    planner_not_ready_ = true;  // e.g. the soles not on tf yet, right after start-up
+  } else if (status.status != FootstepPlannerStatus::SOLVED) {
+    planner_failed_ = true;
+    planner_reason_ = status.reason;
   }
 }
 
@@ -242,7 +309,13 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   // The robot as it was at the frame (the simulator publishes its state at each frame's stamp).
   const nav_msgs::Odometry* odom = odom_.at(stamp);
   const ril_msgs::WalkingStatus* walking = walking_.at(stamp);
-  if (!odom) return;
+  if (!odom) {
+    ROS_WARN_THROTTLE(5.0, "no odometry at the frame of %.3f s (the oldest kept is %.3f s): frame skipped", stamp.toSec(),
+                      odom_.oldestStamp() ? odom_.oldestStamp()->toSec() : 0.0);
+    return;
+  }
+  if (replay_ && replayed_goal_) takeRecordedAnswer(*replayed_goal_);
+  replayed_goal_.reset();
   FollowerInput in;
   in.time = stamp.toSec();
   const auto& p = odom->pose.pose;
@@ -275,6 +348,8 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
   server_.publishFeedback(feedback);
   if (out.finished)
     end(out.success, out.reason + (in.fallen && !walking->fall_reason.empty() ? " (" + walking->fall_reason + ")" : ""));
+  else
+    saveProgress();
 }
 
 bool RouteFollowerRos::sendGoal(const ril_common::Pose2& goal, const ros::Time& stamp) {
@@ -284,23 +359,20 @@ bool RouteFollowerRos::sendGoal(const ril_common::Pose2& goal, const ros::Time& 
   call.request.goal.pose = ril_common::poseToMsg(goal);
   call.request.execute = true;
   goal_sent_ = stamp;
-  if (replay_) return true;  // a recorded run: the bag's walk is what came of it
+  if (replay_) {  // a recorded run: the bag's walk is what came of it, the bag's answer what the planner said
+    replayed_goal_ = stamp;
+    return true;
+  }
   if (!plan_client_.call(call)) {
     planner_failed_ = true;
     planner_reason_ = "service " + plan_client_.getService() + " is not available";
     return false;
   }
-  if (call.response.status.status == FootstepPlannerStatus::NO_MAP) {
-    planner_not_ready_ = true;  // e.g. the soles not on tf yet, right after start-up
-    return false;
-  }
-  if (call.response.status.status != FootstepPlannerStatus::SOLVED) {
-    planner_failed_ = true;
-    planner_reason_ = call.response.status.reason;
+  takeAnswer(call.response.status);
+  if (call.response.status.status == FootstepPlannerStatus::SOLVED) return true;
+  if (call.response.status.status != FootstepPlannerStatus::NO_MAP)
     ROS_WARN("goal (%.2f, %.2f, %.2f) not planned: %s", goal.x, goal.y, goal.yaw, planner_reason_.c_str());
-    return false;
-  }
-  return true;
+  return false;
 }
 
 void RouteFollowerRos::end(bool success, const std::string& reason) {
@@ -319,6 +391,7 @@ void RouteFollowerRos::end(bool success, const std::string& reason) {
   result.log = follower_->log();
   for (const ViewOutcome& v : follower_->views()) result.log.push_back("view: " + v.text());
   ROS_INFO("route %s: %s", success ? "done" : "failed", reason.c_str());
+  forgetProgress();
   if (success)
     server_.setSucceeded(result, reason);
   else
