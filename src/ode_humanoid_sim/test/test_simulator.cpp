@@ -46,6 +46,18 @@ TEST(LockStep, AGoneConsumerIsNotWaitedForUntilItAcknowledgesAgain) {
   EXPECT_FALSE(lock.present("stranger"));
 }
 
+TEST(LockStep, AnAcknowledgementOfAFrameNotSentIsRefused) {
+  LockStep lock({"anchoring"});
+  lock.frameSent(100);
+  EXPECT_FALSE(lock.acknowledge("anchoring", 200'000'000'000));  // 200 s ahead: garbage
+  EXPECT_TRUE(lock.holding());
+  EXPECT_FALSE(lock.acknowledge("stranger", 100));
+  EXPECT_TRUE(lock.acknowledge("anchoring", 100));
+  EXPECT_FALSE(lock.holding());
+  lock.frameSent(200);
+  EXPECT_EQ(lock.waitingFor(), std::vector<std::string>{"anchoring"});  // the refused one did not count
+}
+
 TEST(Simulator, CameraFramesComeAtTheirSimTimeRate) {
   SimulatorOptions options;
   options.camera_rate = 10.0;

@@ -106,5 +106,24 @@ TEST(MsgConversion, GridFaultsNameTheField) {
   EXPECT_NE(why(bad).find("rotated"), std::string::npos);
 }
 
+TEST(MsgConversion, APoseWithANonFiniteValueOrNoQuaternionIsNotValid) {
+  geometry_msgs::Pose pose;
+  pose.orientation.w = 1;
+  EXPECT_TRUE(isValidPose(pose));
+  geometry_msgs::Pose bad = pose;
+  bad.position.y = std::nan("");
+  EXPECT_FALSE(isValidPose(bad));
+  bad = pose;
+  bad.orientation.z = INFINITY;
+  EXPECT_FALSE(isValidPose(bad));
+  bad = pose;
+  bad.orientation.w = 0;  // a default message's
+  EXPECT_FALSE(isValidPose(bad));
+  geometry_msgs::Pose2D flat;
+  EXPECT_TRUE(isValidPose(flat));
+  flat.theta = -INFINITY;
+  EXPECT_FALSE(isValidPose(flat));
+}
+
 }  // namespace
 }  // namespace ril_common

@@ -101,6 +101,10 @@ FootstepPlannerRos::FootstepPlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
 }
 
 std::optional<ril_common::Pose2> FootstepPlannerRos::goalInFrame(const geometry_msgs::PoseStamped& goal, std::string* why) {
+  if (!ril_common::isValidPose(goal.pose)) {
+    *why = "its pose is not finite, or its orientation no quaternion";
+    return std::nullopt;
+  }
   if (goal.header.frame_id.empty() || goal.header.frame_id == frame_) return poseFromMsg(goal.pose);
   try {
     geometry_msgs::PoseStamped out;
@@ -116,7 +120,7 @@ void FootstepPlannerRos::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg)
   std::string why;
   const std::optional<ril_common::Pose2> goal = goalInFrame(*msg, &why);
   if (!goal) {
-    ROS_WARN("goal ignored: %s", why.c_str());
+    ROS_WARN_THROTTLE(5.0, "goal ignored: %s", why.c_str());
     return;
   }
   if (goal_ && execution_.walking() && std::hypot(goal->x - goal_->x, goal->y - goal_->y) <= goal_tolerance_xy_ &&
@@ -292,6 +296,10 @@ void FootstepPlannerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 }
 
 void FootstepPlannerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
+  if (!ril_common::isValidPose(msg->left_sole) || !ril_common::isValidPose(msg->right_sole)) {
+    ROS_WARN_THROTTLE(5.0, "walking_status ignored: a sole's pose is not finite");
+    return;
+  }
   const bool walking = msg->state == ril_msgs::WalkingStatus::WALKING || msg->state == ril_msgs::WalkingStatus::STOPPING;
   const ril_common::Pose2 soles[2] = {poseFromMsg(msg->left_sole), poseFromMsg(msg->right_sole)};
   execution_.status(msg->next_step, walking, msg->header.stamp.toSec(), soles);

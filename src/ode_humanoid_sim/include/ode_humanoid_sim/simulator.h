@@ -27,7 +27,9 @@ class LockStep {
  public:
   explicit LockStep(std::vector<std::string> consumers = {});
   void frameSent(int64_t stamp_ns);
-  void acknowledge(const std::string& consumer, int64_t stamp_ns);
+  // false, and nothing changes, for a consumer not listed or a frame not sent yet (a forged or
+  // garbled acknowledgement would otherwise let the simulation run on without that consumer).
+  bool acknowledge(const std::string& consumer, int64_t stamp_ns);
   void gone(const std::string& consumer);
   bool present(const std::string& consumer) const;
   bool holding() const;

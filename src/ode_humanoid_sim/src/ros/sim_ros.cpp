@@ -495,7 +495,7 @@ PlanStatus SimRos::takePlan(const ril_msgs::FootstepPlan& msg) {
   }
   last_plan_result_ = status.accepted ? "accepted " + std::to_string(steps.size()) + " steps" : status.message;
   if (!status.accepted && !status.ready) ROS_INFO("footstep plan not taken yet: %s", status.message.c_str());
-  else if (!status.accepted) ROS_WARN("footstep plan refused: %s", status.message.c_str());
+  else if (!status.accepted) ROS_WARN_THROTTLE(1.0, "footstep plan refused: %s", status.message.c_str());
   return status;
 }
 
@@ -519,10 +519,15 @@ bool SimRos::onStopWalking(std_srvs::Trigger::Request&, std_srvs::Trigger::Respo
 }
 
 void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstPtr& msg) {
-  if (!sim_->lockStep().present(consumer))
+  const bool was_present = sim_->lockStep().present(consumer);
+  if (!sim_->lockStep().acknowledge(consumer, static_cast<int64_t>(msg->stamp.toNSec()))) {
+    ROS_WARN_THROTTLE(5.0, "lock-step: %s acknowledges a frame at %.3f s not sent yet (sim time %.3f s): ignored",
+                      consumer.c_str(), msg->stamp.toSec(), sim_->timeNs() * 1e-9);
+    return;
+  }
+  if (!was_present)
     ROS_INFO("lock-step: %s acknowledges frames again (sim time %.3f s): waiting for it again", consumer.c_str(),
              msg->stamp.toSec());
-  sim_->lockStep().acknowledge(consumer, static_cast<int64_t>(msg->stamp.toNSec()));
 }
 
 bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {

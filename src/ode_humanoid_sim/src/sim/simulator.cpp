@@ -32,11 +32,12 @@ int LockStep::indexOf(const std::string& consumer) const {
   return it == consumers_.end() ? -1 : static_cast<int>(it - consumers_.begin());
 }
 
-void LockStep::acknowledge(const std::string& consumer, int64_t stamp_ns) {
+bool LockStep::acknowledge(const std::string& consumer, int64_t stamp_ns) {
   const int i = indexOf(consumer);
-  if (i < 0) return;
+  if (i < 0 || stamp_ns > frame_) return false;
   acknowledged_[i] = std::max(acknowledged_[i], stamp_ns);
   present_[i] = true;
+  return true;
 }
 
 void LockStep::gone(const std::string& consumer) {

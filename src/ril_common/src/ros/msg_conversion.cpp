@@ -26,6 +26,18 @@ Pose2 poseFromMsg(const geometry_msgs::Pose& pose) {
 
 Pose2 poseFromMsg(const geometry_msgs::Pose2D& pose) { return {pose.x, pose.y, pose.theta}; }
 
+bool isValidPose(const geometry_msgs::Pose& pose) {
+  const auto& p = pose.position;
+  const auto& q = pose.orientation;
+  for (double v : {p.x, p.y, p.z, q.x, q.y, q.z, q.w})
+    if (!std::isfinite(v)) return false;
+  return q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 1e-6;
+}
+
+bool isValidPose(const geometry_msgs::Pose2D& pose) {
+  return std::isfinite(pose.x) && std::isfinite(pose.y) && std::isfinite(pose.theta);
+}
+
 geometry_msgs::Pose poseToMsg(const Pose2& p) {
   geometry_msgs::Pose pose;
   pose.position.x = p.x;

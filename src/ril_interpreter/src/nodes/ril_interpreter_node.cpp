@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
     ril_msgs::SymbolicRoute route;
     ril_msgs::TopologicalMap map;
     interpretToMsgs(*interpreter, msg->data, *language, ros::Time::now(), &route, &map);
-    if (!route.executable) ROS_WARN("route refused: %s", route.diagnostics.back().message.c_str());
+    // Each in its answer; a burst of routes logged once a second.
+    if (!route.executable) ROS_WARN_THROTTLE(1.0, "route refused: %s", route.diagnostics.back().message.c_str());
     route_pub.publish(route);
     map_pub.publish(map);
   };

@@ -127,7 +127,7 @@ void RouteFollowerRos::start(const ril_msgs::SymbolicRoute& route, bool resume) 
     for (const ril_msgs::Diagnostic& d : route.diagnostics)
       if (d.severity == ril_msgs::Diagnostic::ERROR) result.reason += d.message + "; ";
     result.diagnostics = route.diagnostics;
-    ROS_WARN("%s", result.reason.c_str());
+    ROS_WARN_THROTTLE(1.0, "%s", result.reason.c_str());  // each in its result; a burst of goals logged once
     server_.setAborted(result, result.reason);
     return;
   }
@@ -185,6 +185,10 @@ void RouteFollowerRos::forgetProgress() {
 }
 
 void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
+  if (!ril_common::isValidPose(msg->pose.pose)) {
+    ROS_WARN_THROTTLE(5.0, "%s ignored: its pose is not finite, or its orientation no quaternion", odom_sub_.getTopic().c_str());
+    return;
+  }
   last_odom_came_ = ros::WallTime::now();
   const nav_msgs::Odometry* last = odom_.latest();
   if (last && follower_)
@@ -240,7 +244,18 @@ void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, Stam
 }
 
 void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
-  frame_anchors_ = msg;
+  const auto bad = [](const ril_msgs::Anchor& a) {
+    return !std::isfinite(a.position[0]) || !std::isfinite(a.position[1]) || !std::isfinite(a.position[2]) ||
+           !std::isfinite(a.confidence);
+  };
+  if (std::any_of(msg->anchors.begin(), msg->anchors.end(), bad)) {
+    ROS_WARN_THROTTLE(5.0, "anchors at %.3f s: those not finite ignored", msg->header.stamp.toSec());
+    auto kept = boost::make_shared<ril_msgs::Anchors>(*msg);
+    kept->anchors.erase(std::remove_if(kept->anchors.begin(), kept->anchors.end(), bad), kept->anchors.end());
+    frame_anchors_ = kept;
+  } else {
+    frame_anchors_ = msg;
+  }
   onFrameData();
 }
 

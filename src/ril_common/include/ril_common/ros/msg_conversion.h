@@ -26,6 +26,10 @@ namespace ril_common {
 Eigen::Isometry3d isometryFromMsg(const geometry_msgs::Transform& transform);
 
 Pose2 poseFromMsg(const geometry_msgs::Pose& pose);  // its heading: the yaw of its orientation
+// Every coordinate finite and the orientation a quaternion of non-zero length: a pose the
+// nodes take (a NaN from another publisher or a bag would spread through every estimate).
+bool isValidPose(const geometry_msgs::Pose& pose);
+bool isValidPose(const geometry_msgs::Pose2D& pose);  // every coordinate finite
 Pose2 poseFromMsg(const geometry_msgs::Pose2D& pose);
 geometry_msgs::Pose poseToMsg(const Pose2& pose);  // on the ground, heading yaw
 geometry_msgs::Pose2D pose2DToMsg(const Pose2& pose);
