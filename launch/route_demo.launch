@@ -21,8 +21,8 @@
   <arg name="output" default="log" doc="screen: every node's log on the console"/>
   <arg name="end_with_report" default="true" doc="the launch ends when the report is written"/>
   <arg name="send_route" default="true" doc="ril_follow sends the route; false: another client does"/>
-  <arg name="respawn" default="false"
-       doc="true: the obstacle map, anchoring, the footstep planner and the follower respawned when they die (a respawned follower resumes the route: tests/faults_*.test); false: required, a death ends the run (a misconfigured node would respawn for ever)"/>
+  <arg name="respawn" default="true"
+       doc="true: the obstacle map, anchoring, the footstep planner and the follower respawned (after 1 s) when they die (a respawned follower resumes the route: tests/faults_*.test; one that dies at start-up is not waited for after the simulator's startup_timeout, and the route fails without it); false: required, a death ends the run at once"/>
   <arg name="footsteps" default="$(find footstep_planner)/config/footsteps_humanoid.yaml"
        doc="the footstep planner's footstep set and options"/>
 

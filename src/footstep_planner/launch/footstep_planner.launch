@@ -11,7 +11,7 @@
   <arg name="failure_dir" default="" doc="save the map of every failed plan there"/>
   <arg name="output" default="screen"/>
   <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
-  <node pkg="footstep_planner" type="footstep_planner_node" name="footstep_planner" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
+  <node pkg="footstep_planner" type="footstep_planner_node" name="footstep_planner" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)" respawn_delay="1">
     <param name="footsteps" value="$(arg footsteps)"/>
     <param name="time_budget" value="$(arg time_budget)"/>
     <param name="max_expansions" value="$(arg max_expansions)"/>

@@ -10,7 +10,7 @@
   <arg name="map_topic" default="ril/topological_map" doc="its topological map"/>
   <arg name="output" default="screen"/>
   <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
-  <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
+  <node pkg="landmark_anchoring" type="anchoring_node" name="anchoring" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)" respawn_delay="1">
     <param name="lexicon" value="$(arg lexicon)"/>
     <param name="models_dir" value="$(arg models_dir)"/>
     <param name="lost_after" value="$(arg lost_after)"/>

@@ -10,7 +10,7 @@
   <arg name="tf_timeout" default="0.5" doc="s of wall time to wait for a frame's camera pose"/>
   <arg name="output" default="screen"/>
   <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
-  <node pkg="obstacle_map" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
+  <node pkg="obstacle_map" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)" respawn_delay="1">
     <param name="prior_map" value="$(arg prior_map)"/>
     <param name="resolution" value="$(arg resolution)"/>
     <param name="insert_every" value="$(arg insert_every)"/>

@@ -8,7 +8,7 @@
   <arg name="replay" default="false" doc="a recorded run played back: no goals sent"/>
   <arg name="output" default="screen"/>
   <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
-  <node pkg="route_follower" type="route_follower_node" name="route_follower" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)">
+  <node pkg="route_follower" type="route_follower_node" name="route_follower" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)" respawn_delay="1">
     <param name="lock_step" value="$(arg lock_step)"/>
     <param name="wait_for_map" value="$(arg wait_for_map)"/>
     <param name="replay" value="$(arg replay)"/>

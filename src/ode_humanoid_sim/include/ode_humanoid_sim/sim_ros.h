@@ -86,6 +86,8 @@ class SimRos {
   double startup_settle_ = 0.0;     // s, wall: lock-step's first frame, after the consumers are up
   bool consumers_ready_ = false;
   ros::WallTime consumers_up_since_;
+  double startup_timeout_ = 60.0;   // s, wall: lock-step's first frame goes without consumers not up by then; 0: waits
+  ros::WallTime startup_began_;
   ros::WallTime held_since_, last_held_warning_;  // lock-step holding since (zero: not held)
 
   ros::Publisher clock_pub_, joints_pub_, odom_pub_, truth_pub_, contact_pub_[2];

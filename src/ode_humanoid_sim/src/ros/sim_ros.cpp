@@ -123,6 +123,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   state_period_ns_ = std::llround(1e9 / positiveParam(pnh, "state_rate", 100.0));
   paused_ = pnh.param("paused", false);
   startup_settle_ = nonNegativeParam(pnh, "startup_settle", startup_settle_);
+  startup_timeout_ = nonNegativeParam(pnh, "startup_timeout", startup_timeout_);
   consumers_ready_ = options.lock_step_consumers.empty() || startup_settle_ == 0;
 
   for (int side = 0; side < 2; ++side) {
@@ -294,11 +295,27 @@ void SimRos::releaseGoneConsumers() {
 // In lock-step the first frame waits until every consumer is up (its acknowledgements have a
 // publisher) and robot_state_publisher takes the joints, and then ~startup_settle of wall time
 // for the consumers' tf subscriptions to connect: one that missed the first frame's transforms
-// would skip the frame, and the run would depend on how start-up went.
+// would skip the frame, and the run would depend on how start-up went. A consumer not up after
+// ~startup_timeout (a misconfigured node that dies at start, respawned again and again) is not
+// waited for, as one that has gone: the others' run goes on, and its failure shows there.
 bool SimRos::consumersReady() {
   if (consumers_ready_) return true;
+  const ros::WallTime now = ros::WallTime::now();
+  if (startup_began_.isZero()) startup_began_ = now;
   const bool up = joints_pub_.getNumSubscribers() > 0 &&
                   std::all_of(ack_subs_.begin(), ack_subs_.end(), [](const ros::Subscriber& s) { return s.getNumPublishers() > 0; });
+  if (!up && startup_timeout_ > 0 && (now - startup_began_).toSec() >= startup_timeout_) {
+    std::string missing = joints_pub_.getNumSubscribers() > 0 ? "" : "robot_state_publisher (joint_states)";
+    for (size_t i = 0; i < ack_subs_.size(); ++i) {
+      if (ack_subs_[i].getNumPublishers() > 0) continue;
+      sim_->lockStep().gone(ack_topics_[i]);
+      missing += (missing.empty() ? "" : ", ") + ack_topics_[i];
+    }
+    ROS_ERROR("lock-step: not up after ~startup_timeout (%.0f s of wall time): %s; the simulation starts without them",
+              startup_timeout_, missing.c_str());
+    consumers_ready_ = true;
+    return true;
+  }
   if (!up) {
     consumers_up_since_ = ros::WallTime();
     return false;
