@@ -2,7 +2,7 @@
 (launch/route_demo.launch, record:=true), then the bag played back (rosbag play --clock) into
 anchoring and the route follower alone (tests/launch/route_replay.launch, the follower's
 ~replay): the same segment decisions, in the same order (each procedure started and done,
-every expectation seen, the arrival), at the same places within 5 cm, and the same outcome.
+every expectation seen, the arrival), at the same places within 5 cm (headings within 2 degrees), and the same outcome.
 
 Needs the workspace built and sourced. Each phase has its own ROS master on a free port.
 """
@@ -30,11 +30,15 @@ NUMBER = re.compile(r"-?\d+\.\d+")
 # replay is not lock-stepped), so its counts agree within FRAMES.
 EVIDENCE = re.compile(r" \(frames centred on [^)]*\)")
 FRAMES = 2
+# The street's heading after a turn, in whole degrees: the kerbs turn it a little at every
+# frame, so a frame more or less gives a value either side of a half degree.
+HEADING = re.compile(r"heading (-?\d+) deg")
+DEGREES = 2
 
 
 def decisions(log):
-    """The follower's log without its plan (the same by construction), its numbers and its
-    frame counts apart."""
+    """The follower's log without its plan (the same by construction), its numbers, its frame
+    counts and its headings apart."""
     out = []
     for line in log:
         if line.startswith("plan: "):
@@ -42,7 +46,9 @@ def decisions(log):
         evidence = EVIDENCE.search(line)
         counts = [int(x) for x in re.findall(r"\d+", evidence.group(0))] if evidence else []
         line = EVIDENCE.sub("", line)
-        out.append((NUMBER.sub("#", line), [float(x) for x in NUMBER.findall(line)], counts))
+        headings = [int(x) for x in HEADING.findall(line)]
+        line = HEADING.sub("heading # deg", line)
+        out.append((NUMBER.sub("#", line), [float(x) for x in NUMBER.findall(line)], counts, headings))
     return out
 
 
@@ -74,10 +80,10 @@ def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
     assert replayed is not None, "the replayed follower gave no result; its last feedback: %s\n%s" % (
         runs["last_feedback"], replay.logs(tmp_path / "replay_driver.log"))
     a, b = decisions(live_run["log"]), decisions(replayed["log"])
-    assert [text for text, _, _ in a] == [text for text, _, _ in b], "\n".join(
-        ["live:"] + live_run["log"] + ["replay:"] + replayed["log"])
-    for (text, x, m), (_, y, n) in zip(a, b):
+    assert [d[0] for d in a] == [d[0] for d in b], "\n".join(["live:"] + live_run["log"] + ["replay:"] + replayed["log"])
+    for (text, x, m, h), (_, y, n, k) in zip(a, b):
         assert len(x) == len(y) and all(abs(p - q) <= 0.05 for p, q in zip(x, y)), (text, x, y)
         assert len(m) == len(n) and all(abs(p - q) <= FRAMES for p, q in zip(m, n)), (text, m, n)
+        assert len(h) == len(k) and all(abs(p - q) <= DEGREES for p, q in zip(h, k)), (text, h, k)
     assert (replayed["success"], replayed["reason"]) == (live_run["success"], live_run["reason"])
     bag.unlink()  # some 300 MB of stereo images; kept when the test fails
