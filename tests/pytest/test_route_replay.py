@@ -77,8 +77,8 @@ def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
     runs = json.loads(out.read_text())
     live_run, replayed = runs["live"], runs["replay"]
     assert live_run["success"], "the live run did not arrive: %s" % live_run["reason"]
-    assert replayed is not None, "the replayed follower gave no result; its last feedback: %s\n%s" % (
-        runs["last_feedback"], replay.logs(tmp_path / "replay_driver.log"))
+    assert replayed is not None, "the replayed follower gave no result (%.0f s after the bag); its last feedback: %s\n%s" % (
+        runs["waited_after_bag"], runs["last_feedback"], replay.logs(tmp_path / "replay_driver.log"))
     a, b = decisions(live_run["log"]), decisions(replayed["log"])
     assert [d[0] for d in a] == [d[0] for d in b], "\n".join(["live:"] + live_run["log"] + ["replay:"] + replayed["log"])
     for (text, x, m, h), (_, y, n, k) in zip(a, b):

@@ -48,25 +48,31 @@ def main():
     waiter.join(WAIT)
     if waiter.is_alive():
         raise SystemExit("route_replay_driver: no /follow_route server")
-    feedback = [None]  # the follower's last feedback: where it stood if no result comes
-    client.send_goal(FollowRouteGoal(route_text=live_goal.route_text, route=live_goal.route),
-                     feedback_cb=lambda f: feedback.__setitem__(0, f))
+    feedback = [None, time.monotonic()]  # the follower's last feedback (where it stood if no result comes), when
+
+    def on_feedback(f):
+        feedback[:] = [f, time.monotonic()]
+
+    client.send_goal(FollowRouteGoal(route_text=live_goal.route_text, route=live_goal.route), feedback_cb=on_feedback)
     if not routes.wait(WAIT):
         raise SystemExit("route_replay_driver: the interpreter did not answer")
     time.sleep(1.0)  # anchoring and the follower take the route, as live before the first frame
     play = subprocess.run(["rosbag", "play", "--clock", "-q", "-r", rate, bag_path, "--topics"] + topics)
     if play.returncode != 0:
         raise SystemExit("route_replay_driver: rosbag play failed")
-    # The bag ends with the live result; the last frames may still be on their way. (Wall time:
-    # sim time stands still once the bag's clock has ended.)
-    until = time.monotonic() + 20.0
-    while client.get_result() is None and time.monotonic() < until:
+    # The bag ends with the live result; anchoring may still work through the frames it holds
+    # (behind the bag on a loaded machine): waited for while the follower's feedback comes, a
+    # frame at a time. (Wall time: sim time stands still once the bag's clock has ended.)
+    bag_ended = time.monotonic()
+    until = bag_ended + 300.0
+    while client.get_result() is None and time.monotonic() < min(until, feedback[1] + 20.0):
         time.sleep(0.2)
     result = client.get_result()
     last = feedback[0]
     json.dump({"live": {"success": live_result.success, "reason": live_result.reason, "log": list(live_result.log)},
                "replay": None if result is None else
                {"success": result.success, "reason": result.reason, "log": list(result.log)},
+               "waited_after_bag": time.monotonic() - bag_ended,  # s, wall
                "last_feedback": None if last is None else
                {"segment": last.segment, "state": last.state, "action": last.action, "views": list(last.views)}},
               open(out, "w"), indent=1)
