@@ -37,74 +37,51 @@ def stand_in(cls):
     return msg
 
 
-def _fields(msg):
-    return zip(msg.__slots__, msg._slot_types)
-
-
 def _map(msg, leaf):
-    """`msg` with leaf(type, value) applied to every primitive field and array, recursively."""
-    for name, kind in _fields(msg):
+    """`msg` with leaf(name, type, value) applied to every primitive field and array,
+    recursively (an array of messages after its items)."""
+    for name, kind in zip(msg.__slots__, msg._slot_types):
         value = getattr(msg, name)
         if isinstance(value, genpy.Message):
             _map(value, leaf)
-        elif isinstance(value, (list, tuple)) and value and isinstance(value[0], genpy.Message):
+            continue
+        if isinstance(value, (list, tuple)) and value and isinstance(value[0], genpy.Message):
             for item in value:
                 _map(item, leaf)
-            setattr(msg, name, leaf(kind, value))
-        else:
-            setattr(msg, name, leaf(kind, value))
+        setattr(msg, name, leaf(name, kind, value))
     return msg
 
 
 def _floats(x):
-    def leaf(kind, value):
-        base = kind.split("[")[0]
-        if base in ("float32", "float64"):
+    def leaf(_name, kind, value):
+        if kind.split("[")[0] in ("float32", "float64"):
             return [x] * len(value) if "[" in kind else x
         return value
     return leaf
 
 
-def _truncated(kind, value):
-    if kind.endswith("[]"):  # fixed-size arrays (float64[36]) keep their size: rospy would not send them
-        return value[:len(value) // 2]
-    if kind == "string" and value:
+def _truncated(_name, kind, value):
+    if kind.endswith("[]") or (kind == "string" and value):  # fixed-size arrays (float64[36]): rospy would not send them
         return value[:len(value) // 2]
     return value
 
 
-def _sizes(kind, value):
+def _sizes(_name, kind, value):
     if kind in ("int8", "uint8", "int16", "uint16", "int32", "uint32", "int64", "uint64") and value:
         limit = 2 ** (int("".join(c for c in kind if c.isdigit())) - (0 if kind.startswith("u") else 1)) - 1
         return min(value * 2, limit)
     return value
 
 
-def _renamed(msg):
-    for name, _ in _fields(msg):
-        value = getattr(msg, name)
-        if name in ("frame_id", "child_frame_id") and isinstance(value, str):
-            setattr(msg, name, "garbage_frame")
-        elif isinstance(value, genpy.Message):
-            _renamed(value)
-        elif isinstance(value, (list, tuple)) and value and isinstance(value[0], genpy.Message):
-            for item in value:
-                _renamed(item)
-    return msg
+def _renamed(name, _kind, value):
+    return "garbage_frame" if name in ("frame_id", "child_frame_id") else value
 
 
-def _shifted(msg, seconds):
-    """`msg` with every stamp (and rosgraph_msgs/Clock's clock) moved by `seconds`."""
-    for name, kind in _fields(msg):
-        value = getattr(msg, name)
-        if kind == "time":
-            setattr(msg, name, rospy.Time.from_sec(value.to_sec() + seconds))
-        elif isinstance(value, genpy.Message):
-            _shifted(value, seconds)
-        elif isinstance(value, (list, tuple)) and value and isinstance(value[0], genpy.Message):
-            for item in value:
-                _shifted(item, seconds)
-    return msg
+def _shifted(seconds):
+    """Every stamp (and rosgraph_msgs/Clock's clock) moved by `seconds`."""
+    def leaf(_name, kind, value):
+        return rospy.Time.from_sec(value.to_sec() + seconds) if kind == "time" else value
+    return leaf
 
 
 def garbage(kind, sample):
@@ -121,9 +98,9 @@ def garbage(kind, sample):
     if kind == "sizes":
         return [_map(make(), _sizes)] * 5
     if kind == "frame":
-        return [_renamed(make())] * 5
+        return [_map(make(), _renamed)] * 5
     if kind == "backwards":
-        return [_shifted(make(), 200.0)] * 3 + [_shifted(make(), 100.0)] * 3 + [sample] * 3
+        return [_map(make(), _shifted(200.0))] * 3 + [_map(make(), _shifted(100.0))] * 3 + [sample] * 3
     if kind == "burst":
         return [sample] * BURST
     raise ValueError("unknown kind of garbage %r" % kind)

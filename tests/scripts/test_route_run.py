@@ -30,13 +30,12 @@ import json
 import threading
 import time
 import unittest
-import xmlrpc.client
 
 import rosgraph
 import rospy
 import rostest
 from route_follower.follow_client import RouteClient
-from route_follower.ros_graph import wait_for_subscriber
+from route_follower.ros_graph import node_pid, wait_for_subscriber
 from geometry_msgs.msg import PoseStamped
 from ril_msgs.msg import ExecutedStep, FollowRouteGoal, WalkingStatus
 
@@ -57,16 +56,6 @@ def reported(report, result, expect):
     if report == "refused":
         return expect["refusal"]["message"] in result.reason, "not refused as %r" % expect["refusal"]["message"]
     raise ValueError("unknown report %r in the route's metadata" % report)
-
-
-def node_pid(node):
-    """The process id of a running node, or None."""
-    try:
-        api = rosgraph.Master(rospy.get_name()).lookupNode(node)
-        code, _, pid = xmlrpc.client.ServerProxy(api).getPid(rospy.get_name())
-        return pid if code == 1 else None
-    except (OSError, xmlrpc.client.Error, rosgraph.MasterError):
-        return None  # not registered, or registered by a process that has gone
 
 
 SIMULATOR = "/sim"

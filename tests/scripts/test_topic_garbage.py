@@ -23,12 +23,12 @@ import subprocess
 import sys
 import time
 import unittest
-import xmlrpc.client
 
 import rosgraph
 import roslib.message
 import rospy
 import rostest
+from route_follower.ros_graph import node_pid
 from actionlib import SimpleActionClient
 from ril_msgs.msg import FollowRouteAction, FollowRouteActionResult, FollowRouteGoal
 from actionlib_msgs.msg import GoalStatus
@@ -39,14 +39,6 @@ from garbage import KINDS, garbage, stand_in  # noqa: E402
 
 WARN_OR_WORSE = Log.WARN | Log.ERROR | Log.FATAL
 SETTLE = 0.3  # s of wall time after a kind for its last messages to be taken
-
-
-def node_pid(master, node):
-    try:
-        code, _, pid = xmlrpc.client.ServerProxy(master.lookupNode(node)).getPid(rospy.get_name())
-        return pid if code == 1 else None
-    except (OSError, xmlrpc.client.Error, rosgraph.MasterError):
-        return None
 
 
 class TopicGarbageTest(unittest.TestCase):
@@ -63,11 +55,11 @@ class TopicGarbageTest(unittest.TestCase):
         rospy.Subscriber("/rosout", Log, lambda m: cls.logs.append((time.monotonic(), m)), queue_size=1000)
         rospy.Subscriber("/follow_route/result", FollowRouteActionResult, cls.on_result, queue_size=10)
         until = time.monotonic() + rospy.get_param("~startup_timeout", 120.0)
-        while time.monotonic() < until and any(node_pid(cls.master, n) is None for n in cls.nodes):
+        while time.monotonic() < until and any(node_pid(n) is None for n in cls.nodes):
             time.sleep(0.5)
         cls.samples = cls.take_samples()
         cls.start_late_nodes()
-        cls.pids = {n: node_pid(cls.master, n) for n in cls.nodes}
+        cls.pids = {n: node_pid(n) for n in cls.nodes}
         cls.outcomes = cls.run_garbage()
         for p in cls.late:
             p.terminate()
@@ -126,7 +118,7 @@ class TopicGarbageTest(unittest.TestCase):
             cls.late.append(subprocess.Popen(command.split() + ["__name:=" + name]))
             cls.nodes.append("/" + name)
         until = time.monotonic() + 60.0
-        while time.monotonic() < until and any(node_pid(cls.master, n) is None for n in cls.nodes):
+        while time.monotonic() < until and any(node_pid(n) is None for n in cls.nodes):
             time.sleep(0.5)
         time.sleep(2.0)  # their subscriptions connect
 
@@ -172,7 +164,7 @@ class TopicGarbageTest(unittest.TestCase):
         ended = time.monotonic()
         died = []
         for node in cls.nodes:
-            pid = node_pid(cls.master, node)
+            pid = node_pid(node)
             if cls.pids[node] is None or (pid is None and node in cls.end_after_result and cls.results > 0):
                 cls.pids[node] = None  # ended by design: its topics are tested while it ran
                 continue
@@ -181,7 +173,7 @@ class TopicGarbageTest(unittest.TestCase):
                 deadline = time.monotonic() + 30.0  # its respawn, for the next kinds
                 while pid is None and time.monotonic() < deadline:
                     time.sleep(0.5)
-                    pid = node_pid(cls.master, node)
+                    pid = node_pid(node)
                 cls.pids[node] = pid
         logged = {}
         for at, log in list(cls.logs):

@@ -163,6 +163,7 @@ void RouteFollowerRos::resumeProgress() {
     ROS_WARN("asked to resume the route, but %s holds no progress: starting it afresh", pnh_.resolveName("progress").c_str());
     return;
   }
+  std::string why;
   try {
     if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct || !value.hasMember("follower") || !value.hasMember("started") ||
         !value.hasMember("walked"))
@@ -171,16 +172,17 @@ void RouteFollowerRos::resumeProgress() {
     started_ = ros::Time(static_cast<double>(value["started"]));
     walked_ = static_cast<double>(value["walked"]);
     ROS_INFO("resumed the route at segment %d (%s)", follower_->segment(), follower_->state().c_str());
+    return;
   } catch (const std::invalid_argument& e) {
-    ROS_WARN("cannot resume the route from %s (%s): starting it afresh", pnh_.resolveName("progress").c_str(), e.what());
-  } catch (const XmlRpc::XmlRpcException& e) {
-    ROS_WARN("cannot resume the route from %s (%s): starting it afresh", pnh_.resolveName("progress").c_str(),
-             e.getMessage().c_str());
+    why = e.what();
+  } catch (const XmlRpc::XmlRpcException& e) {  // a member of the wrong type
+    why = e.getMessage();
   }
+  ROS_WARN("cannot resume the route from %s (%s): starting it afresh", pnh_.resolveName("progress").c_str(), why.c_str());
 }
 
 void RouteFollowerRos::forgetProgress() {
-  if (pnh_.hasParam("progress")) pnh_.deleteParam("progress");
+  pnh_.deleteParam("progress");  // false when there is none: nothing to forget
   saved_progress_.clear();
 }
 
@@ -329,7 +331,7 @@ void RouteFollowerRos::step(const ros::Time& stamp, const std::vector<SeenLandma
                       odom_.oldestStamp() ? odom_.oldestStamp()->toSec() : 0.0);
     return;
   }
-  if (replay_ && replayed_goal_) takeRecordedAnswer(*replayed_goal_);
+  if (replayed_goal_) takeRecordedAnswer(*replayed_goal_);
   replayed_goal_.reset();
   FollowerInput in;
   in.time = stamp.toSec();

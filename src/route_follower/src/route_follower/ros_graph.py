@@ -1,5 +1,6 @@
 """The running ROS graph as the master knows it (the ROS side of the module; rosgraph)."""
 import time
+import xmlrpc.client
 from xmlrpc.client import ServerProxy
 
 import rosgraph
@@ -31,6 +32,16 @@ def _connected(master, node, topic):
     except (OSError, rosgraph.MasterError):
         return False
     return code == 1 and any(len(c) > 5 and c[2] == "i" and c[4] == topic and c[5] for c in bus)
+
+
+def node_pid(node):
+    """The process id of a running node (XML-RPC getPid), or None: not registered, or
+    registered by a process that has gone (a node killed with SIGKILL stays registered)."""
+    try:
+        code, _, pid = ServerProxy(rosgraph.Master(rospy.get_name()).lookupNode(node)).getPid(rospy.get_name())
+        return pid if code == 1 else None
+    except (OSError, xmlrpc.client.Error, rosgraph.MasterError):
+        return None
 
 
 def wait_for_end(node, seconds):
