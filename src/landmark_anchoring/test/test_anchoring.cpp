@@ -205,6 +205,32 @@ TEST(Anchoring, AGroundPatchSeenInPartsStandsAtTheCentreOfAllThatWasSeen) {
   EXPECT_LT((m.anchors()[1].position.head<2>() - union_centroid).norm(), 0.03) << m.anchors()[1].position.transpose();
 }
 
+TEST(Anchoring, PiecesOfAPatchSplitByAnObstacleAreOnePatchWhereTheirFootprintsAre) {
+  // The crossroads at (3, 0) anchored; the next one, at (5, 0), seen 3 m ahead from a camera 0.5 m
+  // up at (2, 0), split in two by an obstacle in front of it. Each piece's uncertainty lies
+  // along its line of sight (0.3 m in range, 0.02 m across it), as stereo gives it.
+  const Eigen::Vector3d eye(2.0, 0.0, 0.5);
+  const auto piece = [&](double y0, double y1) {
+    const Eigen::Vector3d at(5.0, 0.5 * (y0 + y1), 0.0);
+    Percept p = percept("CrossRoads", FeatureClass::kColor, false, at, 0.9);
+    const Eigen::Vector3d ray = (at - eye).normalized();
+    p.covariance = 0.09 * ray * ray.transpose() + 0.0004 * (Eigen::Matrix3d::Identity() - ray * ray.transpose());
+    p.footprint = {{{4.6, y0}, {5.4, y0}, {5.4, y1}, {4.6, y1}}};
+    return p;
+  };
+  Percept before = percept("CrossRoads", FeatureClass::kColor, false, {3.0, 0.0, 0.0}, 0.9);
+  before.footprint = {{{2.6, -0.4}, {3.4, -0.4}, {3.4, 0.4}, {2.6, 0.4}}};
+  AnchorManager m;
+  m.update({before}, still(0.0));
+  m.update({before, piece(0.05, 0.4), piece(-0.4, -0.1)}, still(0.1));
+  ASSERT_EQ(m.anchors().size(), 2u) << "the pieces are one new patch";
+  EXPECT_LT((m.anchors()[0].position - Eigen::Vector3d(3.0, 0.0, 0.0)).norm(), 0.03)
+      << "the patch before stays where it is: " << m.anchors()[0].position.transpose();
+  const Eigen::Vector2d union_centroid(5.0, (0.35 * 0.225 - 0.3 * 0.25) / 0.65);
+  EXPECT_LT((m.anchors()[1].position.head<2>() - union_centroid).norm(), 0.03) << m.anchors()[1].position.transpose();
+  EXPECT_LT(std::abs(m.anchors()[1].position.z()), 0.02) << "on the road";
+}
+
 // The base at (x, y) heading yaw, and the frame of its camera there.
 Eigen::Isometry3d baseAt(double x, double y, double yaw) {
   Eigen::Isometry3d b = Eigen::Isometry3d::Identity();

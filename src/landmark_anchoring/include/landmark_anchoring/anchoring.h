@@ -168,8 +168,13 @@ class AnchorManager {
   void report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence, const std::string& text);
   Anchor& create(const Percept& p, double t);
   void fuse(Anchor& a, const Percept& p, double t);
+  // The cells (footprint_cell) inside the percept's footprint, and their centroid (odom x y).
+  std::set<std::pair<int, int>> footprintCells(const Percept& p) const;
+  Eigen::Vector2d centroid(const std::set<std::pair<int, int>>& cells) const;
   // Adds the percept's footprint to the anchor's; a patch's anchor stands at its centroid.
   void addFootprint(Anchor& a, const Percept& p) const;
+  // Pieces of one indefinite landmark seen in one frame as one percept.
+  Percept merged(const std::vector<const Percept*>& pieces) const;
   double sideMembership(const std::string& region, double bearing) const;
   double gateFor(const Percept& p) const;
 

@@ -98,20 +98,58 @@ bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) 
 
 }  // namespace
 
-void AnchorManager::addFootprint(Anchor& a, const Percept& p) const {
+std::set<std::pair<int, int>> AnchorManager::footprintCells(const Percept& p) const {
   const double c = options_.footprint_cell;
+  std::set<std::pair<int, int>> cells;
   for (const std::vector<Eigen::Vector2d>& poly : p.footprint) {
     if (poly.size() < 3) continue;
     Eigen::Vector2d lo = poly[0], hi = poly[0];
     for (const Eigen::Vector2d& q : poly) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
     for (int i = int(std::floor(lo.x() / c)); i <= int(std::floor(hi.x() / c)); ++i)
       for (int j = int(std::floor(lo.y() / c)); j <= int(std::floor(hi.y() / c)); ++j)
-        if (inside(poly, Eigen::Vector2d((i + 0.5) * c, (j + 0.5) * c))) a.footprint.insert({i, j});
+        if (inside(poly, Eigen::Vector2d((i + 0.5) * c, (j + 0.5) * c))) cells.insert({i, j});
   }
-  if (a.footprint.empty()) return;
+  return cells;
+}
+
+Eigen::Vector2d AnchorManager::centroid(const std::set<std::pair<int, int>>& cells) const {
+  const double c = options_.footprint_cell;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  for (const auto& [i, j] : a.footprint) sum += Eigen::Vector2d((i + 0.5) * c, (j + 0.5) * c);
-  a.position.head<2>() = sum / double(a.footprint.size());
+  for (const auto& [i, j] : cells) sum += Eigen::Vector2d((i + 0.5) * c, (j + 0.5) * c);
+  return sum / double(cells.size());
+}
+
+void AnchorManager::addFootprint(Anchor& a, const Percept& p) const {
+  const std::set<std::pair<int, int>> cells = footprintCells(p);
+  a.footprint.insert(cells.begin(), cells.end());
+  if (!a.footprint.empty()) a.position.head<2>() = centroid(a.footprint);
+}
+
+// The pieces show different parts of the landmark, not one point twice: their
+// information-weighted mean would intersect their lines of sight, which all pass through the
+// camera, and pull the point towards it (a crossroads split by an obstacle 3 m ahead came out
+// 0.8 m short and 0.15 m above the road, nearer the crossroads before it). So the point is
+// their mean weighted by how certain each is, within their hull, as uncertain as they are on
+// average; a ground patch's stands at the centre of its pieces' footprints, as its anchor does.
+Percept AnchorManager::merged(const std::vector<const Percept*>& pieces) const {
+  Percept m = *pieces.front();
+  if (pieces.size() == 1) return m;
+  double weights = 0;
+  m.position.setZero();
+  m.covariance.setZero();
+  for (const Percept* q : pieces) {
+    const double w = 1.0 / std::max(1e-12, q->covariance.trace());
+    weights += w;
+    m.position += w * q->position;
+    m.covariance += w * q->covariance;
+    m.confidence = std::max(m.confidence, q->confidence);
+    if (q != pieces.front()) m.footprint.insert(m.footprint.end(), q->footprint.begin(), q->footprint.end());
+  }
+  m.position /= weights;
+  m.covariance /= weights;
+  const std::set<std::pair<int, int>> cells = footprintCells(m);
+  if (!cells.empty()) m.position.head<2>() = centroid(cells);
+  return m;
 }
 
 void AnchorManager::setRoute(RouteContext route) {
@@ -487,31 +525,21 @@ void AnchorManager::update(const std::vector<Percept>& percepts, const StereoFra
   }
   if (options_.merge_same_frame) {
     // Pieces of one indefinite landmark (a patch split by something in front of it) are one
-    // percept: the information-weighted mean of their points.
-    std::vector<Percept> merged;
+    // percept.
+    std::vector<Percept> one_each;
     std::vector<bool> used(accepted.size(), false);
     for (size_t i = 0; i < accepted.size(); ++i) {
       if (used[i]) continue;
-      Percept p = accepted[i];
-      if (!p.definite) {
-        Eigen::Matrix3d info = p.covariance.inverse();
-        Eigen::Vector3d acc = info * p.position;
-        for (size_t j = i + 1; j < accepted.size(); ++j) {
-          const Percept& q = accepted[j];
-          if (used[j] || q.name != p.name || (q.position - p.position).norm() > gateFor(p)) continue;
-          const Eigen::Matrix3d qi = q.covariance.inverse();
-          info += qi;
-          acc += qi * q.position;
-          p.footprint.insert(p.footprint.end(), q.footprint.begin(), q.footprint.end());
-          p.confidence = std::max(p.confidence, q.confidence);
-          used[j] = true;
-        }
-        p.covariance = info.inverse();
-        p.position = p.covariance * acc;
+      std::vector<const Percept*> pieces{&accepted[i]};
+      for (size_t j = i + 1; j < accepted.size() && !accepted[i].definite; ++j) {
+        const Percept& q = accepted[j];
+        if (used[j] || q.name != accepted[i].name || (q.position - accepted[i].position).norm() > gateFor(accepted[i])) continue;
+        pieces.push_back(&q);
+        used[j] = true;
       }
-      merged.push_back(p);
+      one_each.push_back(merged(pieces));
     }
-    accepted.swap(merged);
+    accepted.swap(one_each);
   }
   associate(accepted, frame.time);
   for (Anchor& a : anchors_) {
