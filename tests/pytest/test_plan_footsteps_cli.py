@@ -172,6 +172,26 @@ def test_the_benchmarks_refined_plans_cost_less_than_the_1cm_lattices_optimum(ma
         assert result["cost"] <= q["optimum_1cm"], name
 
 
+def test_a_plan_stopped_by_a_limit_names_it_and_the_epsilon(maps, tmp_path):
+    """Issue 19: a search that hit search/max_states answered "solved" with an empty reason."""
+    import sys
+    sys.path.insert(0, str(ROOT / "src" / "footstep_planner" / "bench"))
+    import plan_bench
+    q = QUERIES["clutter_diagonal"]
+    for max_states, status in ((60000, "solved"), (1000, "solved")):
+        footsteps = plan_bench.with_options(plan_bench.DEFAULT_SET, {"search": {"max_states": max_states}},
+                                            tmp_path / "footsteps.yaml")
+        out = tmp_path / "plan.json"
+        run = plan_footsteps("--map", maps / (q["map"] + ".yaml"), "--start", ",".join(map(str, q["start"])),
+                             "--goal", ",".join(map(str, q["goal"])), "--footsteps", footsteps, "--json", out)
+        assert run.returncode == (0 if status == "solved" else 1), run.stdout + run.stderr
+        shown, result = printed(run.stdout), json.loads(out.read_text())
+        assert shown["status"] == result["status"] == status
+        assert shown["limit"].startswith("max_states") and result["limit"] == "max_states"
+        assert result["epsilon"] > 1.0
+        assert "search/max_states" in shown["reason"] and "epsilon %.2f" % result["epsilon"] in result["reason"]
+
+
 @pytest.mark.parametrize("start,goal,expected", [
     ("0.5,0.5,1.5708", "2.0,1.5,0", "goal"),  # the goal inside the corridor's central wall
     ("2.0,1.5,0", "0.5,3.3,1.5708", "start"),  # the start inside it

@@ -1,6 +1,7 @@
 # The planner benchmark's fixed queries (scripts/plan_bench.sh, docs/benchmarks.md) on the
 # generated maps of include/footstep_planner/test_maps.h (make_test_maps writes them as
-# map_server maps, 1 cm cells, 4 m x 4 m). start and goal are body poses [x, y, yaw]: the
+# map_server maps, 1 cm cells, 4 m x 4 m; the larger maps' queries, planned with the footstep sets
+# as shipped, are in queries_large.yaml). start and goal are body poses [x, y, yaw]: the
 # mid-point of the soles and their heading (m, m, rad) in the map's frame (the city patch is in
 # CITY.md's world frame).
 #
@@ -37,3 +38,9 @@ queries:
   - {name: city_o3, map: city_blocks, start: [4.2, 4.0, 0.0], goal: [5.8, 4.0, 0.0], optimum_1cm: 3.333}
   - {name: city_o2, map: city_blocks, start: [6.0, 2.1, 1.5708], goal: [6.0, 3.9, 1.5708], optimum_1cm: 3.320}
   - {name: city_turn, map: city_blocks, start: [4.0, 0.8, 1.5708], goal: [3.0, 4.0, 3.1416], optimum_1cm: 6.364}
+  # issue 19: goals behind the start (turn about, then walk), after the SBPL footstep planner's
+  # example maps (4 m x 4 m at 1 cm): a room with three walls, and an empty map centred on (0, 0)
+  - {name: room_turnabout, map: room_walls, start: [0.3, 1.5, 0.0], goal: [3.6, 2.0, 3.1416]}
+  - {name: room_back, map: room_walls, start: [2.0, 2.0, 0.0], goal: [0.6, 1.2, 0.0]}
+  - {name: empty_behind, map: empty, start: [1.0, 0.0, 0.0], goal: [-1.0, 0.0, 0.0]}
+  - {name: empty_turned, map: empty, start: [1.0, 0.0, 0.0], goal: [-1.0, 0.0, 3.1416]}

@@ -368,6 +368,50 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
   EXPECT_EQ(again.steps.size(), a.steps.size());
 }
 
+// A search stopped by a limit says which, and the epsilon it reached (issue 19: a plan that
+// hit search/max_states answered "solved" with an empty reason).
+TEST_F(FootstepSearch, AStateLimitSaysSoWithTheEpsilonReached) {
+  const Query& q = queries()[2];  // clutter, on the set's own 1 cm / 64-bin lattice
+  FootstepPlannerOptions o = asimo_;
+  o.allocated_time = std::numeric_limits<double>::infinity();
+  o.max_states = 60000;
+  const PlanRequest r = request(o, q.start, q.goal);
+  const PlanResult p = FootstepPlanner(o).plan(maps_.at(q.map), r);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_EQ(p.limit, PlanLimit::kStates);
+  EXPECT_STREQ(toString(p.limit), "max_states");
+  EXPECT_GT(p.epsilon, 1.0);
+  EXPECT_NE(p.reason.find("search/max_states"), std::string::npos) << p.reason;
+  char eps[32];
+  std::snprintf(eps, sizeof eps, "epsilon %.2f", p.epsilon);
+  EXPECT_NE(p.reason.find(eps), std::string::npos) << p.reason;
+  expectValidPlan(maps_.at(q.map).grid(), o, r, p, q.goal);
+  // Too few states for any plan: approximate, still naming the limit and the epsilon.
+  o.max_states = 300;
+  const PlanResult few = FootstepPlanner(o).plan(maps_.at(q.map), r);
+  EXPECT_EQ(few.status, PlanStatus::kApproximate);
+  EXPECT_EQ(few.limit, PlanLimit::kStates);
+  EXPECT_DOUBLE_EQ(few.epsilon, o.initial_epsilon);
+  std::snprintf(eps, sizeof eps, "epsilon %.2f", o.initial_epsilon);
+  EXPECT_NE(few.reason.find("search/max_states"), std::string::npos) << few.reason;
+  EXPECT_NE(few.reason.find(eps), std::string::npos) << few.reason;
+  // The time budget: a timeout naming it and the epsilon.
+  PlanRequest instant = r;
+  instant.time_budget = 1e-9;
+  const PlanResult timed = FootstepPlanner(asimo_).plan(maps_.at(q.map), instant);
+  EXPECT_EQ(timed.status, PlanStatus::kTimeout);
+  EXPECT_EQ(timed.limit, PlanLimit::kTime);
+  EXPECT_NE(timed.reason.find("time budget"), std::string::npos) << timed.reason;
+  EXPECT_NE(timed.reason.find("epsilon"), std::string::npos) << timed.reason;
+  // Converged: no limit, no reason.
+  ril_common::OccupancyGrid room(200, 200, 0.01, 0, 0);
+  const PlanResult easy = FootstepPlanner(asimo_).plan(ril_common::DistanceMap(room), request(asimo_, {0.5, 0.5, 0}, {1.2, 0.6, 0}));
+  ASSERT_EQ(easy.status, PlanStatus::kSolved) << easy.reason;
+  EXPECT_EQ(easy.limit, PlanLimit::kNone);
+  EXPECT_DOUBLE_EQ(easy.epsilon, 1.0);
+  EXPECT_EQ(easy.reason, "");
+}
+
 TEST_F(FootstepSearch, FirstFootHonoured) {
   FootstepPlanner planner(asimo_);
   const Query& q = queries()[3];

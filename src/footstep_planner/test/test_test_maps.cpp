@@ -6,6 +6,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <array>
+#include <cmath>
+#include <map>
 #include <string>
 
 namespace footstep_planner {
@@ -29,14 +32,20 @@ bool connected(const OccupancyGrid& g, double x0, double y0, double x1, double y
   return free_space.at<uint8_t>(iy1, ix1) == 2;
 }
 
-TEST(TestMaps, AreFourMetresSquareAtOneCentimetreAndDeterministic) {
+TEST(TestMaps, HaveTheirSizesAndResolutionsAndAreDeterministic) {
+  const std::map<std::string, std::array<double, 3>> sizes = {  // width, height (m), resolution
+      {"s_walls", {10, 6, 0.05}}, {"large_rooms", {20, 20, 0.05}}, {"fine_rooms", {10, 10, 0.02}}};
   for (const std::string& name : test_maps::names()) {
     const OccupancyGrid g = test_maps::make(name);
-    EXPECT_EQ(g.width, 400) << name;
-    EXPECT_EQ(g.height, 400) << name;
-    EXPECT_DOUBLE_EQ(g.resolution, 0.01);
+    const auto it = sizes.find(name);
+    const std::array<double, 3> want = it == sizes.end() ? std::array<double, 3>{4, 4, 0.01} : it->second;
+    EXPECT_EQ(g.width, std::lround(want[0] / want[2])) << name;
+    EXPECT_EQ(g.height, std::lround(want[1] / want[2])) << name;
+    EXPECT_DOUBLE_EQ(g.resolution, want[2]) << name;
+    EXPECT_DOUBLE_EQ(test_maps::nativeResolution(name), want[2]) << name;
     EXPECT_EQ(g.cells, test_maps::make(name).cells) << name;
   }
+  EXPECT_EQ(test_maps::make("corridor", 0.02).width, 200);
   EXPECT_NE(test_maps::clutter(0.01, 2).cells, test_maps::clutter(0.01, 1).cells);
   EXPECT_THROW(test_maps::make("maze"), std::invalid_argument);
 }
@@ -92,6 +101,31 @@ TEST(TestMaps, CityBlocksMatchCityMd) {
                              {5.0, 4.3}, {5.0, 3.7}, {5.9, 3.0}, {5.0, 3.0}, {3.5, 2.5}})
     EXPECT_FALSE(obstacleAt(g, x, y)) << x << ", " << y;
   EXPECT_TRUE(connected(g, 4.4, 2.0, 2.6, 2.0));
+}
+
+TEST(TestMaps, IssueNineteenMapsHaveTheirWallsAndWays) {
+  const OccupancyGrid room = test_maps::roomWalls();
+  for (const auto& [x, y] : {std::pair{1.35, 3.0}, {2.45, 1.0}, {3.5, 3.05}}) EXPECT_TRUE(obstacleAt(room, x, y)) << x << ", " << y;
+  for (const auto& [x, y] : {std::pair{1.35, 2.0}, {2.45, 2.0}, {2.7, 3.05}}) EXPECT_FALSE(obstacleAt(room, x, y)) << x << ", " << y;
+  EXPECT_TRUE(connected(room, 0.3, 1.5, 3.6, 2.0));
+  const OccupancyGrid empty = test_maps::empty();
+  EXPECT_DOUBLE_EQ(empty.origin_x, -2.0);
+  for (const int8_t v : empty.cells) EXPECT_FALSE(OccupancyGrid::isObstacle(v));
+  // The S: the first wall open only at its northern end, the second only at its southern end.
+  const OccupancyGrid s = test_maps::sWalls();
+  EXPECT_TRUE(obstacleAt(s, 3.3, 1.0) && obstacleAt(s, 3.3, 4.4) && obstacleAt(s, 6.7, 1.6) && obstacleAt(s, 6.7, 5.0));
+  EXPECT_FALSE(obstacleAt(s, 3.3, 5.2) || obstacleAt(s, 6.7, 0.8));
+  EXPECT_TRUE(connected(s, 0.5, 0.5, 9.5, 5.5));
+  for (double y = 0.05; y < 6.0; y += 0.05) EXPECT_TRUE(obstacleAt(s, 3.3, y) || y > 4.5) << y;
+  // The rooms: every wall has its gap, the corners are free and connected, the seed matters.
+  for (const std::string& name : {"large_rooms", "fine_rooms"}) {
+    const OccupancyGrid g = test_maps::make(name);
+    const double w = g.width * g.resolution;
+    EXPECT_FALSE(obstacleAt(g, 1.0, 1.0)) << name;
+    EXPECT_FALSE(obstacleAt(g, w - 1.0, w - 1.0)) << name;
+    EXPECT_TRUE(connected(g, 1.0, 1.0, w - 1.0, w - 1.0)) << name;
+    EXPECT_TRUE(connected(g, 1.0, w - 1.0, w - 1.0, 1.0)) << name;
+  }
 }
 
 }  // namespace

@@ -10,7 +10,10 @@ uint8 REFUSED=6           # the walking controller refused the plan
 Header header                    # stamp: the sim time the plan was made for; frame odom
 geometry_msgs/PoseStamped goal   # the goal planned for
 uint8 status
-string reason                    # why, for anything but SOLVED
+string reason                    # why, for anything but SOLVED; for SOLVED short of epsilon 1, the limit
+                                 # that stopped the search and the epsilon reached (empty: converged)
+string limit                     # the search's limit that stopped it: none, time_budget, max_expansions,
+                                 # max_states (with any status; epsilon: the inflation reached)
 string trigger                   # what caused the planning: goal, map, service
 int32 replace_from               # the plan's replace_from (see FootstepPlan)
 int32 steps                      # in the plan

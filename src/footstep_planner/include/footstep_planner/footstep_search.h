@@ -38,6 +38,18 @@ enum class PlanStatus {
 };
 const char* toString(PlanStatus status);
 
+// The limit that ended a search before it converged (epsilon 1): PlanResult::limit. A plan
+// stopped by one says so whatever its status (solved short of epsilon 1, timeout, approximate),
+// in `reason` too, with the epsilon reached.
+enum class PlanLimit {
+  kNone,        // none: converged, stopped at its first plan as asked, or ended otherwise
+  kTime,        // the time budget (allocated_time or the request's)
+  kExpansions,  // search/max_expansions (or the request's max_expansions)
+  kStates,      // search/max_states
+};
+// "none", "time_budget", "max_expansions", "max_states"
+const char* toString(PlanLimit limit);
+
 struct PlanRequest {
   Pose2 left, right;  // sole poses (l_sole, r_sole) now, both on the ground, in the map's frame
   Pose2 goal;         // body goal: the mid-point of the two soles and their heading
@@ -52,6 +64,8 @@ struct PlanResult {
   PlanStatus status = PlanStatus::kTimeout;
   std::string reason;             // why, for anything but kSolved; for kSolved, the limit that
                                   // stopped the search short of epsilon 1 and the epsilon reached
+                                  // (empty: converged)
+  PlanLimit limit = PlanLimit::kNone;  // the limit that stopped the search (see PlanLimit)
   std::vector<Footstep> steps;    // in order, durations set, first step from the request's stance
   double cost = 0.0;              // of the returned plan, in the set's step-cost units
   double lattice_cost = 0.0;      // of the search's plan before its refinement off the lattice

@@ -39,6 +39,16 @@ const char* toString(PlanStatus status) {
   return "?";
 }
 
+const char* toString(PlanLimit limit) {
+  switch (limit) {
+    case PlanLimit::kNone: return "none";
+    case PlanLimit::kTime: return "time_budget";
+    case PlanLimit::kExpansions: return "max_expansions";
+    case PlanLimit::kStates: return "max_states";
+  }
+  return "?";
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -262,6 +272,7 @@ struct FootstepPlanner::Impl {
   void record(const PlanRequest& request, PlanCall* call, bool completed);
   void refine(const ril_common::DistanceMap& on, const PlanRequest& request, PlanResult* result) const;
   std::string limitReason(Stop stop, double budget) const;
+  static PlanLimit limitOf(Stop stop);
   PlanResult search(const ril_common::DistanceMap& on, const PlanRequest& request, const ril_common::Pose2& goal, PlanCall* call);
   PlanResult closestStance(const ril_common::DistanceMap& on, const PlanRequest& request, const ril_common::Pose2& goal, Stop stop,
                            PlanCall* call);
@@ -389,7 +400,8 @@ PlanResult FootstepPlanner::Impl::planToStandIn(FootstepPlanner& planner, const 
     r.status = PlanStatus::kApproximate;
     r.reason = fmt("the goal cannot be reached from the start (no free way for the feet); the plan ends at the "
                    "closest reachable stance, %.3f m from the goal",
-                   distance);
+                   distance) +
+               (r.reason.empty() ? "" : "; the plan to it: " + r.reason);
   }
   return r;
 }
@@ -498,6 +510,16 @@ std::string FootstepPlanner::Impl::limitReason(Stop stop, double budget) const {
   return "";
 }
 
+PlanLimit FootstepPlanner::Impl::limitOf(Stop stop) {
+  switch (stop) {
+    case Stop::kTime: return PlanLimit::kTime;
+    case Stop::kExpansions: return PlanLimit::kExpansions;
+    case Stop::kStates: return PlanLimit::kStates;
+    case Stop::kDone: break;
+  }
+  return PlanLimit::kNone;
+}
+
 // ARA* from the request's stance to the goal stance `goal`.
 PlanResult FootstepPlanner::Impl::search(const ril_common::DistanceMap& on, const PlanRequest& request, const ril_common::Pose2& goal,
                                          PlanCall* call) {
@@ -524,14 +546,18 @@ PlanResult FootstepPlanner::Impl::search(const ril_common::DistanceMap& on, cons
   } else if (stop != Stop::kDone && goal_parent >= 0) {
     record(request, call, false);
   }
+  result.limit = limitOf(stop);
   if (result.solutions > 0) {
     refine(on, request, &result);
     const std::string stopped = limitReason(stop, call->budget);
     return call->finish(PlanStatus::kSolved,
                         stopped.empty() ? result.reason : fmt("stopped at epsilon %.2f by ", result.epsilon) + stopped);
   }
-  if (stop == Stop::kTime || stop == Stop::kExpansions)
-    return call->finish(PlanStatus::kTimeout, "no plan within " + limitReason(stop, call->budget));
+  if (stop == Stop::kTime || stop == Stop::kExpansions) {
+    result.epsilon = eps;
+    return call->finish(PlanStatus::kTimeout, "no plan within " + limitReason(stop, call->budget) +
+                                                  fmt(" (searching at epsilon %.2f)", eps));
+  }
   return closestStance(on, request, goal, stop, call);
 }
 
@@ -553,8 +579,9 @@ PlanResult FootstepPlanner::Impl::closestStance(const ril_common::DistanceMap& o
   refine(on, request, &result);
   result.epsilon = eps;
   result.goal = bodyOf(last == ril_common::Foot::kLeft ? sole : beside, last == ril_common::Foot::kLeft ? beside : sole);
-  const std::string why = stop == Stop::kStates ? "the search reached " + limitReason(stop, call->budget)
-                                                : std::string("no footstep sequence reaches the goal");
+  const std::string why = stop == Stop::kStates
+                              ? "the search reached " + limitReason(stop, call->budget) + fmt(" at epsilon %.2f before any plan", eps)
+                              : std::string("no footstep sequence reaches the goal");
   return call->finish(PlanStatus::kApproximate,
                       why + fmt("; the plan ends at the closest stance reached, %.3f m from the goal",
                                 std::hypot(result.goal.x - goal.x, result.goal.y - goal.y)));

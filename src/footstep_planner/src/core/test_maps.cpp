@@ -10,15 +10,15 @@ namespace footstep_planner {
 namespace test_maps {
 namespace {
 
-constexpr double kSide = 4.0;  // m, every map's width and height
+constexpr double kSide = 4.0;  // m, the width and height of the 4 m x 4 m maps
 
 // Paints boxes (m, in the map's frame) into an image whose row iy and column ix are the grid's
 // cells, with cv::fillConvexPoly (sub-cell corners: 4 fractional bits).
 class Painter {
  public:
-  Painter(double resolution, double ox, double oy, int8_t fill)
-      : res_(resolution), ox_(ox), oy_(oy),
-        img_(int(std::lround(kSide / resolution)), int(std::lround(kSide / resolution)), CV_8SC1,
+  Painter(double resolution, double ox, double oy, int8_t fill, double width = kSide, double height = kSide)
+      : res_(resolution), ox_(ox), oy_(oy), w_(width), h_(height),
+        img_(int(std::lround(height / resolution)), int(std::lround(width / resolution)), CV_8SC1,
              cv::Scalar(fill)) {}
 
   void box(double cx, double cy, double sx, double sy, int8_t value, double yaw = 0.0) {
@@ -41,10 +41,10 @@ class Painter {
   }
   // Walls of `thickness` along the map's border.
   void border(double thickness) {
-    extent(ox_, oy_, ox_ + kSide, oy_ + thickness, ril_common::OccupancyGrid::kOccupied);
-    extent(ox_, oy_ + kSide - thickness, ox_ + kSide, oy_ + kSide, ril_common::OccupancyGrid::kOccupied);
-    extent(ox_, oy_, ox_ + thickness, oy_ + kSide, ril_common::OccupancyGrid::kOccupied);
-    extent(ox_ + kSide - thickness, oy_, ox_ + kSide, oy_ + kSide, ril_common::OccupancyGrid::kOccupied);
+    extent(ox_, oy_, ox_ + w_, oy_ + thickness, ril_common::OccupancyGrid::kOccupied);
+    extent(ox_, oy_ + h_ - thickness, ox_ + w_, oy_ + h_, ril_common::OccupancyGrid::kOccupied);
+    extent(ox_, oy_, ox_ + thickness, oy_ + h_, ril_common::OccupancyGrid::kOccupied);
+    extent(ox_ + w_ - thickness, oy_, ox_ + w_, oy_ + h_, ril_common::OccupancyGrid::kOccupied);
   }
 
   ril_common::OccupancyGrid grid() const {
@@ -55,7 +55,7 @@ class Painter {
   }
 
  private:
-  double res_, ox_, oy_;
+  double res_, ox_, oy_, w_, h_;
   cv::Mat img_;
 };
 
@@ -121,16 +121,93 @@ ril_common::OccupancyGrid cityBlocks(double resolution) {
   return p.grid();
 }
 
+ril_common::OccupancyGrid roomWalls(double resolution) {
+  Painter p(resolution, 0.0, 0.0, kFree);
+  p.border(0.05);
+  p.extent(1.30, 2.30, 1.40, kSide, kOccupied);  // from the north wall down to y = 2.3
+  p.extent(2.40, 0.00, 2.50, 1.60, kOccupied);   // from the south wall up to y = 1.6
+  p.extent(2.90, 3.00, kSide, 3.10, kOccupied);  // from the east wall west to x = 2.9
+  return p.grid();
+}
+
+ril_common::OccupancyGrid empty(double resolution) { return Painter(resolution, -kSide / 2, -kSide / 2, kFree).grid(); }
+
+ril_common::OccupancyGrid sWalls(double resolution) {
+  constexpr double kWidth = 10.0, kHeight = 6.0;
+  Painter p(resolution, 0.0, 0.0, kFree, kWidth, kHeight);
+  p.border(0.1);
+  p.extent(3.25, 0.0, 3.35, kHeight - 1.5, kOccupied);  // open 1.5 m at the north
+  p.extent(6.65, 1.5, 6.75, kHeight, kOccupied);        // open 1.5 m at the south
+  return p.grid();
+}
+
+namespace {
+
+// `walls` walls across a width x height room (thickness 0.1 m) at even spacing along x, each
+// with one gap of `gap` m (alternately in the southern and northern part of the wall, its place
+// within that part seeded), and `boxes` seeded boxes of 0.2-0.6 m sides kept `clear` m from the
+// walls' gaps and the corners (where the queries start and end).
+ril_common::OccupancyGrid staggered(double resolution, double width, double height, int walls, double gap,
+                                    int boxes, unsigned seed) {
+  Painter p(resolution, 0.0, 0.0, kFree, width, height);
+  p.border(0.1);
+  std::mt19937 rng(seed);
+  std::vector<std::pair<double, double>> keep = {{1.0, 1.0}, {width - 1.0, height - 1.0}, {1.0, height - 1.0},
+                                                 {width - 1.0, 1.0}};
+  std::vector<double> wall_x;
+  for (int k = 1; k <= walls; ++k) {
+    const double x = width * k / (walls + 1);
+    const bool south = k % 2 == 1;
+    const double lo = south ? 0.1 : height / 2, hi = south ? height / 2 - gap : height - 0.1 - gap;
+    const double y = uniform(rng, lo, hi);
+    p.extent(x - 0.05, 0.0, x + 0.05, y, kOccupied);
+    p.extent(x - 0.05, y + gap, x + 0.05, height, kOccupied);
+    keep.push_back({x, y + gap / 2});
+    wall_x.push_back(x);
+  }
+  for (int placed = 0, tries = 0; placed < boxes && tries < 100000; ++tries) {
+    const double cx = uniform(rng, 0.3, width - 0.3), cy = uniform(rng, 0.3, height - 0.3);
+    const double sx = uniform(rng, 0.2, 0.6), sy = uniform(rng, 0.2, 0.6), yaw = uniform(rng, -M_PI, M_PI);
+    const double radius = std::hypot(sx, sy) / 2;
+    bool clear = true;
+    for (const auto& [kx, ky] : keep) clear = clear && std::hypot(cx - kx, cy - ky) > radius + 1.0;
+    for (const double x : wall_x) clear = clear && std::abs(cx - x) > radius + 0.7;  // ways along the walls stay open
+    if (!clear) continue;
+    p.box(cx, cy, sx, sy, kOccupied, yaw);
+    ++placed;
+  }
+  return p.grid();
+}
+
+}  // namespace
+
+ril_common::OccupancyGrid largeRooms(double resolution) { return staggered(resolution, 20.0, 20.0, 5, 1.2, 40, 19); }
+
+ril_common::OccupancyGrid fineRooms(double resolution) { return staggered(resolution, 10.0, 10.0, 3, 1.0, 15, 7); }
+
 const std::vector<std::string>& names() {
-  static const std::vector<std::string> kNames = {"corridor", "narrow_gap", "clutter", "city_blocks"};
+  static const std::vector<std::string> kNames = {"corridor", "narrow_gap", "clutter", "city_blocks", "room_walls",
+                                                  "empty", "s_walls", "large_rooms", "fine_rooms"};
   return kNames;
 }
 
+double nativeResolution(const std::string& name) {
+  if (name == "s_walls" || name == "large_rooms") return 0.05;
+  if (name == "fine_rooms") return 0.02;
+  return 0.01;
+}
+
 ril_common::OccupancyGrid make(const std::string& name, double resolution) {
+  if (resolution <= 0) resolution = nativeResolution(name);
   if (name == "corridor") return corridor(resolution);
   if (name == "narrow_gap") return narrowGap(resolution);
   if (name == "clutter") return clutter(resolution);
   if (name == "city_blocks") return cityBlocks(resolution);
+  if (name == "room_walls") return roomWalls(resolution);
+  if (name == "empty") return empty(resolution);
+  if (name == "s_walls") return sWalls(resolution);
+  if (name == "large_rooms") return largeRooms(resolution);
+  if (name == "fine_rooms") return fineRooms(resolution);
   std::string known;
   for (const std::string& n : names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown test map '" + name + "' (expected one of " + known + ")");

@@ -349,6 +349,7 @@ ril_msgs::FootstepPlannerStatus FootstepPlannerRos::statusMsg(const Outcome& out
   msg.goal = goal_msg_;
   msg.status = outcome.code;
   msg.reason = outcome.reason;
+  msg.limit = toString(outcome.result.limit);
   msg.trigger = trigger;
   msg.replace_from = outcome.replace_from;
   msg.steps = int(outcome.result.steps.size());

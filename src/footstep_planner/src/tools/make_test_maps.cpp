@@ -1,5 +1,7 @@
 // Writes the generated test maps (footstep_planner/test_maps.h) as map_server maps:
 //   make_test_maps OUT_DIR [--resolution M]   ->  OUT_DIR/<name>.yaml + <name>.pgm
+// Each map at its own resolution (test_maps::nativeResolution: 1 cm, s_walls and large_rooms
+// 5 cm, fine_rooms 2 cm) unless --resolution gives one for all.
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -10,7 +12,7 @@
 
 int main(int argc, char** argv) {
   std::string out;
-  double resolution = 0.01;
+  double resolution = 0;  // each map's own
   bool bad = false;
   for (int i = 1; i < argc && !bad; ++i) {
     const std::string arg = argv[i];
@@ -25,7 +27,7 @@ int main(int argc, char** argv) {
     }
   }
   if (bad || out.empty()) {
-    std::cerr << "usage: make_test_maps OUT_DIR [--resolution M (default 0.01)]\n";
+    std::cerr << "usage: make_test_maps OUT_DIR [--resolution M (default: each map's own, 0.01-0.05)]\n";
     return 2;
   }
   try {

@@ -6,6 +6,8 @@
 //
 // Start and goal are body poses (the mid-point of the soles and their heading, m and rad, in
 // the map's frame); the start stance has the soles side by side at +-foot/separation / 2.
+// Prints (and --json writes) the status, its reason, the limit that stopped the search short of
+// epsilon 1 (none, time_budget, max_expansions, max_states) and the epsilon reached.
 // Exit codes: 0 solved, 1 any other planner status (printed with its reason), 2 bad arguments
 // or input files.
 #include <algorithm>
@@ -186,6 +188,7 @@ void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPl
                {"separation", o.foot_separation}};
   j["status"] = fp::toString(r.status);
   j["reason"] = r.reason;
+  j["limit"] = fp::toString(r.limit);
   j["time_to_first"] = r.time_to_first;
   j["time_total"] = r.time_total;
   j["expansions"] = r.expansions;
@@ -241,6 +244,7 @@ int main(int argc, char** argv) {
             << grid.resolution << " m)\n"
             << "status:          " << fp::toString(r.status) << "\n";
   if (!r.reason.empty()) std::cout << "reason:          " << r.reason << "\n";
+  std::cout << "limit:           " << fp::toString(r.limit) << " (epsilon reached " << r.epsilon << ")\n";
   std::cout << "time_to_first:   " << r.time_to_first * 1e3 << " ms\n"
             << "time_total:      " << r.time_total * 1e3 << " ms\n"
             << "expansions:      " << r.expansions << "\n"
