@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "footstep_planner/footstep_search.h"
+#include "footstep_planner/test_maps.h"
 
 namespace footstep_planner {
 namespace {
@@ -98,6 +99,37 @@ TEST(FootstepHeuristic, BelowTheOptimalCostToGoAndEpsilonOneIsOptimal) {
                                      << q.goal.y;
     }
   }
+}
+
+// On a map of 5 cm cells the 2-D distance goes around walls two cells thick, as on 1 cm maps:
+// the margin of a coarse cell's clearance (half its diagonal and a map cell's) exceeds the
+// ASIMO foot's inscribed radius there, and opened every cell, walls included (issue 19: the
+// first plan on the S-shaped 10 m x 6 m map took seconds, the search lost behind the walls).
+TEST(FootstepHeuristic, GoesAroundWallsOnCoarseMaps) {
+  FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
+  o.cell_size = 0.03;
+  o.num_angle_bins = 32;
+  FootstepPlanner planner(o);
+  const ril_common::OccupancyGrid walled = test_maps::sWalls();
+  const ril_common::OccupancyGrid border = [&] {  // the border only
+    ril_common::OccupancyGrid g = walled;
+    for (int iy = 2; iy < g.height - 2; ++iy)
+      for (int ix = 2; ix < g.width - 2; ++ix) g.at(ix, iy) = ril_common::OccupancyGrid::kFree;
+    return g;
+  }();
+  const ril_common::OccupancyGrid& open = border;
+  const ril_common::Pose2 start{0.5, 0.5, 0}, goal{9.5, 5.5, 0};
+  const ril_common::Pose2 sole = planner.standingSole(start, ril_common::Foot::kLeft);
+  const double h_walls = planner.costToGoBound(ril_common::DistanceMap(walled), goal, sole, ril_common::Foot::kLeft);
+  const double h_open = planner.costToGoBound(ril_common::DistanceMap(open), goal, sole, ril_common::Foot::kLeft);
+  // The way around the walls is about 17-19 m, the straight line 10.3 m (the same h without the fix).
+  EXPECT_GT(h_walls, 1.25 * h_open) << h_walls << " against " << h_open << " without the walls";
+  // And the field is still a lower bound: from beside the goal, no more than the plan costs.
+  const PlanRequest r{planner.standingSole({8.8, 5.2, 0}, ril_common::Foot::kLeft),
+                      planner.standingSole({8.8, 5.2, 0}, ril_common::Foot::kRight), goal};
+  const PlanResult p = planner.plan(ril_common::DistanceMap(walled), r);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_LE(planner.costToGoBound(ril_common::DistanceMap(walled), goal, r.left, ril_common::Foot::kLeft), p.cost + 1e-9);
 }
 
 }  // namespace

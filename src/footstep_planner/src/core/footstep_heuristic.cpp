@@ -42,11 +42,27 @@ void DistanceField::build(const ril_common::DistanceMap& map, double cell_size, 
   // Any point of a coarse cell is within half its diagonal of the centre, whose distance is
   // looked up at the fine cell holding it (another half fine diagonal off).
   const double margin = cell * M_SQRT1_2 + g.resolution * M_SQRT1_2;
+  // That margin alone exceeds the foot's inscribed radius on coarse maps (5 cm cells: 0.071 m
+  // against the ASIMO foot's 0.05), where it opened every cell, walls included, and the distance
+  // went through them (issue 19: the search's first plan on a 10 m x 6 m map at 5 cm took
+  // seconds, lost at the walls). A foot's centre cannot lie in an obstacle either: a coarse cell
+  // that only obstacle cells cover is closed.
+  const auto covered = [&](int ix, int iy) {
+    const double x0 = ox + ix * cell - g.origin_x, y0 = oy + iy * cell - g.origin_y;
+    const int fx0 = std::max(0, int(std::floor(x0 / g.resolution + 1e-9)));
+    const int fy0 = std::max(0, int(std::floor(y0 / g.resolution + 1e-9)));
+    const int fx1 = std::min(g.width, int(std::ceil((x0 + cell) / g.resolution - 1e-9)));
+    const int fy1 = std::min(g.height, int(std::ceil((y0 + cell) / g.resolution - 1e-9)));
+    for (int fy = fy0; fy < fy1; ++fy)
+      for (int fx = fx0; fx < fx1; ++fx)
+        if (!ril_common::OccupancyGrid::isObstacle(g.at(fx, fy))) return false;
+    return true;  // (a cell beyond the map's edge holds no foot either)
+  };
   for (int iy = 0; iy < h; ++iy)
     for (int ix = 0; ix < w; ++ix) {
       const double x = std::min(ox + (ix + 0.5) * cell, g.origin_x + (g.width - 0.5) * g.resolution);
       const double y = std::min(oy + (iy + 0.5) * cell, g.origin_y + (g.height - 0.5) * g.resolution);
-      open[size_t(iy) * w + ix] = map.distance(x, y) + margin >= inscribed;
+      open[size_t(iy) * w + ix] = map.distance(x, y) + margin >= inscribed && !covered(ix, iy);
     }
 }
 
