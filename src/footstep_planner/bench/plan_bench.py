@@ -82,6 +82,7 @@ def main():
         r = json.loads(out_json.read_text())
         r["name"] = q["name"]
         r["optimum_1cm"] = q.get("optimum_1cm")
+        r["peer"] = q.get("peer")
         r["converged"] = r["status"] == "solved" and r["epsilon"] <= 1.0
         # the peak while planning above the resident size before it
         r["plan_memory_mb"] = max(0.0, r["memory_plan_peak_mb"] - r["memory_before_plan_mb"])
@@ -91,7 +92,8 @@ def main():
           "| steps | search's cost | cost | vs 1 cm optimum | peak memory (MB) | of it plan() (MB) |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        converged = "%.1f" % (1e3 * r["time_total"]) if r["converged"] else "not (%.0f ms)" % (1e3 * r["time_total"])
+        converged = "%.1f" % (1e3 * r["time_total"]) if r["converged"] else "not (%.0f ms%s)" % (
+            1e3 * r["time_total"], ", " + r["limit"] if r.get("limit", "none") != "none" else "")
         print("| %s | %s | %.2f | %s | %.2f | %d | %d | %.3f | %.3f | %s | %.1f | %.1f |" % (
             r["name"], r["status"], 1e3 * r["time_to_first"], converged, r["epsilon"], r["expansions"],
             len(r["steps"]), r["lattice_cost"], r["cost"],
@@ -120,6 +122,15 @@ def main():
         missed = [r["name"] for r in rows if r["name"] not in ok]
         print("target %s: %d of %d queries%s" % (what, len(ok), len(rows),
                                                   "" if not missed else " (missed: %s)" % ", ".join(missed)))
+    # queries_large.yaml: the SBPL planner's figures (issue 19) as the bar
+    for r in rows:
+        if not r.get("peer"):
+            continue
+        peer = r["peer"]
+        print("target %s: first plan sooner than the peer's %g ms: %s (%.1f ms); converged cost below its %g: %s (%s, %.3f)" % (
+            r["name"], peer["first_ms"], "met" if r["status"] == "solved" and 1e3 * r["time_to_first"] < peer["first_ms"] else "missed",
+            1e3 * r["time_to_first"], peer["cost"], "met" if r["converged"] and r["cost"] < peer["cost"] else "missed",
+            "converged" if r["converged"] else "not converged, epsilon %.2f" % r["epsilon"], r["cost"]))
     return 0 if len(solved) == len(rows) else 1
 
 
