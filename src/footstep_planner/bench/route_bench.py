@@ -9,8 +9,11 @@ scripts/route_bench.sh runs both around launch/route_demo.launch. Per frame: the
 from the frame (its camera_info) to each consumer's acknowledgement, and the frame cycle
 (frame to frame: the acknowledgements, then the simulator's 0.1 s of physics and the next
 pair's rendering). Wall times are this node's receive times (rosbag would log sim time).
+And each node's processor time (user + system, from /proc) per 0.1 s of sim time, which the
+load of other processes changes little: sampled every 5 s of wall time.
 """
 import json
+import os
 import statistics
 import sys
 import threading
@@ -32,14 +35,40 @@ def record(out):
         with lock:
             acks.setdefault(msg.consumer, {}).setdefault(msg.stamp.to_nsec(), time.monotonic())
 
+    cpu = []  # [sim time s, {node: processor s}]
+
+    def sample_cpu():
+        import rosgraph
+        from route_follower.ros_graph import node_pid
+        nodes = {n for kind in rosgraph.Master(rospy.get_name()).getSystemState() for _, ns in kind for n in ns}
+        seconds = {}
+        for node in sorted(nodes):
+            pid = node_pid(node)
+            try:
+                fields = open("/proc/%d/stat" % pid).read().rsplit(")", 1)[1].split()
+                seconds[node] = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+            except (TypeError, OSError, ValueError, IndexError):
+                continue
+        with lock:
+            cpu.append([rospy.get_time(), seconds])
+
+    def sample_cpu_every_5_s():
+        while not rospy.is_shutdown():
+            try:
+                sample_cpu()
+            except OSError:  # the master has gone: the run is over
+                return
+            time.sleep(5.0)
+
     rospy.init_node("route_bench_record")
+    threading.Thread(target=sample_cpu_every_5_s, daemon=True).start()
     rospy.Subscriber("/stereo/left/camera_info", CameraInfo, on_frame, queue_size=100, tcp_nodelay=True)
     for topic in ("/anchoring/frame_ack", "/obstacle_map/frame_ack", "/footstep_planner/frame_ack",
                   "/route_follower/frame_ack"):
         rospy.Subscriber(topic, FrameAck, on_ack, queue_size=100, tcp_nodelay=True)
     rospy.spin()
     with lock, open(out, "w") as f:
-        json.dump({"frames": frames, "acks": acks}, f)
+        json.dump({"frames": frames, "acks": acks, "cpu": cpu}, f)
 
 
 def median_ms(values):
@@ -61,6 +90,13 @@ def report(path, summary=None):
     last = [max(acks[c][s] for c in acks) - frames[s] for s in stamps if all(s in acks[c] for c in acks)]
     print("  the last acknowledgement: median %.1f ms of the cycle's %.1f ms; the rest: the simulator's 0.1 s "
           "of physics and the next pair's rendering" % (median_ms(last), median_ms(cycles)))
+    cpu = [c for c in doc.get("cpu", []) if c[0] > 0]
+    if len(cpu) >= 2 and cpu[-1][0] > cpu[0][0]:
+        (t0, first), (t1, last) = cpu[0], cpu[-1]
+        per_frame = {n: 100.0 * (last[n] - first[n]) / (t1 - t0) for n in last if n in first}
+        print("processor time per 0.1 s of sim time (%.0f s of sim): %.0f ms in all" % (t1 - t0, sum(per_frame.values())))
+        for node, ms in sorted(per_frame.items(), key=lambda kv: -kv[1]):
+            print("  %-28s %6.1f ms" % (node, ms))
     if summary:
         s = json.load(open(summary))
         print("run: %s; %.1f s sim in %.1f s wall: real-time factor %.2f; %s steps, %.1f m walked" % (

@@ -97,6 +97,11 @@ TEST(ImageEffects, ExposureScalesTheLinearImageAndNoiseHasItsSigma) {
   for (uint8_t v : n) sum += v, sq += (v - 128.0) * (v - 128.0);
   EXPECT_NEAR(sum / n.size(), 128.0, 0.05);
   EXPECT_NEAR(std::sqrt(sq / n.size()), std::sqrt(4.0 + 1.0 / 12), 0.05);  // rounding adds 1/12
+  // Whole grey levels, round(2 z): P(0) = P(|z| < 0.25), P(|level| >= 5) = P(|z| >= 2.25).
+  int zero = 0, far = 0;
+  for (uint8_t v : n) zero += v == 128, far += std::abs(v - 128) >= 5;
+  EXPECT_NEAR(zero / double(n.size()), std::erf(0.25 / std::sqrt(2.0)), 0.005);
+  EXPECT_NEAR(far / double(n.size()), std::erfc(2.25 / std::sqrt(2.0)), 0.002);
   std::vector<uint8_t> next = flat;
   noisy.apply(next.data(), next.size());
   EXPECT_NE(next, n) << "every frame its own noise";

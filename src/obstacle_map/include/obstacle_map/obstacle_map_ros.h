@@ -54,6 +54,7 @@ class ObstacleMapRos {
   int insert_every_ = 1;
   long frames_ = 0;
   bool changed_ = true;
+  bool octomap_stale_ = true;  // changed since the tree was last published
   bool grid_every_frame_ = false;   // lock-step: obstacle_grid after every frame, stamped with it
   bool frame_grid_changed_ = true;
   nav_msgs::OccupancyGrid frame_grid_, frame_markings_;

@@ -167,10 +167,17 @@ void ObstacleMapRos::publishFrameGrid(const ros::Time& stamp) {
 }
 
 void ObstacleMapRos::publish(const ros::TimerEvent&) {
+  const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
+  // The whole tree's serialisation was a tenth of the node's time in a route: only for someone
+  // listening (one who comes later gets it at the next tick: the topic is latched).
+  octomap_stale_ = octomap_stale_ || changed_;
+  if (octomap_stale_ && octomap_pub_.getNumSubscribers() > 0) {
+    octomap_pub_.publish(toMsg(*map_, odom_frame_, stamp));
+    octomap_stale_ = false;
+  }
   if (!changed_) return;
   changed_ = false;
-  const ros::Time stamp = last_stamp_.isZero() ? ros::Time::now() : last_stamp_;
-  octomap_pub_.publish(toMsg(*map_, odom_frame_, stamp));
+  if (grid_every_frame_) return;  // the grids went out with their frames
   markings_pub_.publish(ril_common::gridToMsg(markings_->grid(), odom_frame_, stamp));
   grid_pub_.publish(ril_common::gridToMsg(map_->project(), odom_frame_, stamp));
 }

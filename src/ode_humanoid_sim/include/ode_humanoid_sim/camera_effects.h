@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "ode_humanoid_sim/scene.h"
 
@@ -71,8 +72,11 @@ class ImageEffects {
   double exposure_ = 1.0;
   std::array<uint8_t, 256> exposed_;  // sRGB level -> the level at the exposure
   unsigned seed_;
-  std::mt19937 rng_;
-  std::normal_distribution<float> normal_{0.0f, 1.0f};
+  std::mt19937_64 rng_;
+  // The noise in whole grey levels, round(pixel_noise * z) for z standard normal, by inverse
+  // CDF at 2^16 equally likely quantiles: a 16-bit draw per byte (four from one 64-bit
+  // number) instead of a normal deviate, a quarter of the simulator's time at 320 x 240.
+  std::vector<int8_t> noise_levels_;
 };
 
 }  // namespace ode_humanoid_sim

@@ -78,6 +78,7 @@ class SimRos {
   std::vector<double> published_q_, published_v_;  // the last joint_states' positions and velocities
   int64_t published_q_ns_ = -1;
   int64_t next_state_ns_ = 0;
+  int64_t clock_period_ns_ = 0, next_clock_ns_ = 0;
   bool paused_ = false;
   int optical_link_[2];
   sensor_msgs::CameraInfo info_[2];

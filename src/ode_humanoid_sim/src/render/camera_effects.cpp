@@ -73,9 +73,27 @@ ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : o
   restart();
 }
 
+namespace {
+
+// Phi^-1(p) for the standard normal, by bisection of std::erfc (exact to 1e-12, made once).
+double inverseNormalCdf(double p) {
+  double lo = -10, hi = 10;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
 void ImageEffects::restart() {
   rng_.seed(seed_);
-  normal_.reset();
+  noise_levels_.assign(1 << 16, 0);
+  for (size_t i = 0; options_.pixel_noise > 0 && i < noise_levels_.size(); ++i) {
+    const double z = inverseNormalCdf((i + 0.5) / noise_levels_.size());
+    noise_levels_[i] = static_cast<int8_t>(std::clamp(std::lround(options_.pixel_noise * z), -127L, 127L));
+  }
   exposure_ = options_.exposure_min == options_.exposure_max
                   ? options_.exposure_min
                   : std::uniform_real_distribution<double>(options_.exposure_min, options_.exposure_max)(rng_);
@@ -85,10 +103,15 @@ void ImageEffects::restart() {
 
 void ImageEffects::apply(uint8_t* pixels, size_t size) {
   if (identity()) return;
-  const float sigma = static_cast<float>(options_.pixel_noise);
-  for (size_t i = 0; i < size; ++i) {
-    const float v = exposed_[pixels[i]] + (sigma > 0 ? sigma * normal_(rng_) : 0.0f);
-    pixels[i] = static_cast<uint8_t>(std::clamp(std::lround(v), 0L, 255L));
+  if (options_.pixel_noise == 0) {
+    for (size_t i = 0; i < size; ++i) pixels[i] = exposed_[pixels[i]];
+    return;
+  }
+  uint64_t bits = 0;
+  for (size_t i = 0; i < size; ++i, bits >>= 16) {
+    if (i % 4 == 0) bits = rng_();
+    const int v = exposed_[pixels[i]] + noise_levels_[bits & 0xffff];
+    pixels[i] = static_cast<uint8_t>(std::clamp(v, 0, 255));
   }
 }
 

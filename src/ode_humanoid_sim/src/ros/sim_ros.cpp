@@ -121,6 +121,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   pnh.param<std::vector<std::string>>("lock_step_topics", options.lock_step_consumers, {});
   real_time_factor_ = nonNegativeParam(pnh, "real_time_factor", 0.0);  // 0: as fast as possible
   state_period_ns_ = std::llround(1e9 / positiveParam(pnh, "state_rate", 100.0));
+  clock_period_ns_ = std::llround(1e9 / positiveParam(pnh, "clock_rate", 100.0));
   paused_ = pnh.param("paused", false);
   startup_settle_ = nonNegativeParam(pnh, "startup_settle", startup_settle_);
   startup_timeout_ = nonNegativeParam(pnh, "startup_timeout", startup_timeout_);
@@ -343,7 +344,13 @@ bool SimRos::advance() {
     if (targeted_[j] && !leg_joint_[j]) targets[j] = targets_[j];  // head and arms: joint_targets
   sim_->setTargets(targets);
   sim_->step();
-  publishClock();
+  // Every node takes each /clock message (each rospy node in Python): at every physics step
+  // they cost more than the stack's perception. At every frame's stamp too: in lock-step the
+  // consumers' time stands there.
+  if (sim_->timeNs() >= next_clock_ns_ || sim_->frameDue()) {
+    publishClock();
+    next_clock_ns_ = sim_->timeNs() + clock_period_ns_;
+  }
   if (walking_) publishExecutedSteps();
   if (sim_->imuSamples() != imu_published_) publishImu();
   if (sim_->timeNs() >= next_state_ns_) {
@@ -553,7 +560,7 @@ bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   if (walking_) walking_->reset();
   executed_published_ = 0;
   imu_published_ = 0;
-  next_state_ns_ = 0;
+  next_state_ns_ = next_clock_ns_ = 0;
   publishClock();
   return true;
 }
