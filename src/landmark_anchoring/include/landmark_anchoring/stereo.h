@@ -133,6 +133,7 @@ class StereoMatcher {
   StereoCamera cam_;
   cv::Mat left_, right_;
   cv::Mat gradient_;  // |d left / dx|, CV_16S
+  cv::Mat right_sum_, right_squares_;  // the right image's integral images (CV_64F): a window's sums at once
 };
 
 // Triangulation of a pixel at a given disparity, with the covariance from pixel and

@@ -51,6 +51,7 @@ void StereoMatcher::setImages(const cv::Mat& left_gray, const cv::Mat& right_gra
   left_ = left_gray;
   right_ = right_gray;
   cam_ = cam;
+  cv::integral(right_, right_sum_, right_squares_, CV_64F, CV_64F);
   gradient_.create(left_.size(), CV_16S);
   for (int y = 0; y < left_.rows; ++y) {
     const uint8_t* l = left_.ptr<uint8_t>(y);
@@ -106,17 +107,18 @@ bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, do
   thread_local std::vector<double> scores;
   scores.assign(d_max + 1, -2.0);
   int best = -1;
+  // The right window's sums from the integral images (exact: sums of whole grey levels).
+  const double *sum_top = right_sum_.ptr<double>(v - r), *sum_bottom = right_sum_.ptr<double>(v + r + 1);
+  const double *sq_top = right_squares_.ptr<double>(v - r), *sq_bottom = right_squares_.ptr<double>(v + r + 1);
   for (int d = d_min; d <= d_max; ++d) {
-    double sum = 0, sum2 = 0, cross = 0;
+    const int x0 = u - d - r, x1 = u - d + r + 1;
+    const double sum = sum_bottom[x1] - sum_bottom[x0] - sum_top[x1] + sum_top[x0];
+    const double sum2 = sq_bottom[x1] - sq_bottom[x0] - sq_top[x1] + sq_top[x0];
+    double cross = 0;
     int k = 0;
     for (int y = -r; y <= r; ++y) {
       const uint8_t* row = right_.ptr<uint8_t>(v + y) + (u - d);
-      for (int x = -r; x <= r; ++x) {
-        const double p = row[x];
-        sum += p;
-        sum2 += p * p;
-        cross += p * lp[k++];
-      }
+      for (int x = -r; x <= r; ++x) cross += row[x] * static_cast<double>(lp[k++]);
     }
     const double rvar = sum2 - sum * sum / n;
     if (rvar < 1e-6) continue;
@@ -138,21 +140,27 @@ bool StereoMatcher::matchOnPlane(int u, int v, const DisparityPlane& plane, doub
   double lvar;
   if (!leftWindow(u, v, lp, &lvar)) return false;
   const int n = (2 * r + 1) * (2 * r + 1);
+  // Each window pixel's own column on the plane, linearly interpolated along the row; the
+  // offsets shift it by whole pixels, so its weights are the same at every offset.
+  int columns[kWindowMax];
+  double weights[kWindowMax];
+  for (int y = -r, k = 0; y <= r; ++y)
+    for (int x = -r; x <= r; ++x, ++k) {
+      const double c = u + x - plane.at(u + x, v + y);
+      columns[k] = static_cast<int>(std::floor(c));
+      weights[k] = c - columns[k];
+      if (columns[k] - reach < 0 || columns[k] + reach + 1 >= right_.cols) return false;
+    }
   double scores[2 * reach + 1];
   for (int o = -reach; o <= reach; ++o) {
     double sum = 0, sum2 = 0, cross = 0;
-    int k = 0;
-    for (int y = -r; y <= r; ++y) {
-      const uint8_t* row = right_.ptr<uint8_t>(v + y);
-      for (int x = -r; x <= r; ++x) {
-        // The window pixel's own disparity on the plane, linearly interpolated along the row.
-        const double c = u + x - plane.at(u + x, v + y) - o;
-        const int c0 = static_cast<int>(std::floor(c));
-        if (c0 < 0 || c0 + 1 >= right_.cols) return false;
-        const double f = c - c0, p = (1 - f) * row[c0] + f * row[c0 + 1];
+    for (int y = -r, k = 0; y <= r; ++y) {
+      const uint8_t* row = right_.ptr<uint8_t>(v + y) - o;
+      for (int x = -r; x <= r; ++x, ++k) {
+        const double f = weights[k], p = (1 - f) * row[columns[k]] + f * row[columns[k] + 1];
         sum += p;
         sum2 += p * p;
-        cross += p * lp[k++];
+        cross += p * lp[k];
       }
     }
     const double rvar = sum2 - sum * sum / n;

@@ -17,7 +17,6 @@
 #include <cstddef>
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "ril_common/grid_map.h"
@@ -94,6 +93,16 @@ class ObstacleMap {
   struct Column {
     int occupied = 0, free = 0;
   };
+  // The columns and their projected cells, dense over keys [x0, x0 + width) x [y0, y0 +
+  // height), grown by a margin when a key falls outside: the projection is kept as voxels
+  // change (a pass over a hash map of every column at each frame was the node's largest cost).
+  struct Columns {
+    int x0 = 0, y0 = 0, width = 0, height = 0;
+    std::vector<Column> counts;
+    std::vector<int8_t> cells;  // ril_common::OccupancyGrid values, row-major from the lowest y
+    void clear() { *this = Columns(); }
+    size_t index(const octomap::OcTreeKey& key);  // of the key's column, growing to hold it
+  };
 
   void applySensorModel();
   Voxel stateOf(const octomap::OcTreeNode* node) const;
@@ -110,7 +119,7 @@ class ObstacleMap {
   // One insertion's voxels (members: their memory kept from frame to frame).
   VoxelKeySet free_, occupied_, ground_ends_, obstacle_ends_;
   octomap::KeyRay ray_;
-  std::unordered_map<uint32_t, Column> columns_;  // (key x << 16) | key y
+  Columns columns_;
   octomap::OcTreeKey key_min_, key_max_;           // of every voxel in the tree (x, y)
   bool has_keys_ = false;
 };

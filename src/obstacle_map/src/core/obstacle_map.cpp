@@ -98,9 +98,12 @@ void ObstacleMap::account(const octomap::OcTreeKey& key, Voxel from, Voxel to) {
   const ProjectionOptions& band = options_.projection;
   const bool in_band = top > band.min_height && bottom < band.max_height;
   const bool below_top = bottom <= band.max_height;
-  Column& c = columns_[(static_cast<uint32_t>(key[0]) << 16) | key[1]];
+  const size_t i = columns_.index(key);
+  Column& c = columns_.counts[i];
   c.occupied += (to == Voxel::kOccupied && in_band) - (from == Voxel::kOccupied && in_band);
   c.free += (to == Voxel::kFree && below_top) - (from == Voxel::kFree && below_top);
+  using Grid = ril_common::OccupancyGrid;
+  columns_.cells[i] = c.occupied > 0 ? Grid::kOccupied : c.free > 0 ? Grid::kFree : Grid::kUnknown;
   if (from != Voxel::kUnknown) return;
   if (!has_keys_) key_min_ = key_max_ = key;
   for (int a = 0; a < 2; ++a) {
@@ -108,6 +111,28 @@ void ObstacleMap::account(const octomap::OcTreeKey& key, Voxel from, Voxel to) {
     key_max_[a] = std::max(key_max_[a], key[a]);
   }
   has_keys_ = true;
+}
+
+size_t ObstacleMap::Columns::index(const octomap::OcTreeKey& key) {
+  const int x = key[0], y = key[1];
+  if (width == 0 || x < x0 || y < y0 || x >= x0 + width || y >= y0 + height) {
+    constexpr int kMargin = 64;  // cells added beyond the key on the side it fell out
+    const int nx0 = std::max(0, width ? std::min(x0, x - kMargin) : x - kMargin);
+    const int ny0 = std::max(0, height ? std::min(y0, y - kMargin) : y - kMargin);
+    const int nx1 = std::min(1 << 16, width ? std::max(x0 + width, x + kMargin + 1) : x + kMargin + 1);
+    const int ny1 = std::min(1 << 16, height ? std::max(y0 + height, y + kMargin + 1) : y + kMargin + 1);
+    Columns grown;
+    grown.x0 = nx0, grown.y0 = ny0, grown.width = nx1 - nx0, grown.height = ny1 - ny0;
+    grown.counts.resize(size_t(grown.width) * grown.height);
+    grown.cells.assign(grown.counts.size(), ril_common::OccupancyGrid::kUnknown);
+    for (int row = 0; row < height; ++row) {
+      const size_t from = size_t(row) * width, to = size_t(row + y0 - ny0) * grown.width + (x0 - nx0);
+      std::copy_n(counts.begin() + from, width, grown.counts.begin() + to);
+      std::copy_n(cells.begin() + from, width, grown.cells.begin() + to);
+    }
+    *this = std::move(grown);
+  }
+  return size_t(y - y0) * width + (x - x0);
 }
 
 void ObstacleMap::countTree() {
@@ -139,11 +164,10 @@ ril_common::OccupancyGrid ObstacleMap::project() const {
   const double ox = tree_->keyToCoord(key_min_[0]) - r / 2, oy = tree_->keyToCoord(key_min_[1]) - r / 2;
   ril_common::OccupancyGrid grid(key_max_[0] - key_min_[0] + 1, key_max_[1] - key_min_[1] + 1, r, std::round(ox / r) * r,
                      std::round(oy / r) * r, ril_common::OccupancyGrid::kUnknown);
-  for (const auto& [column, c] : columns_) {
-    if (c.occupied == 0 && c.free == 0) continue;
-    const int ix = static_cast<int>(column >> 16) - key_min_[0], iy = static_cast<int>(column & 0xffff) - key_min_[1];
-    grid.at(ix, iy) = c.occupied > 0 ? ril_common::OccupancyGrid::kOccupied : ril_common::OccupancyGrid::kFree;
-  }
+  // The kept cells over the keys' bounds, row by row.
+  for (int iy = 0; iy < grid.height; ++iy)
+    std::copy_n(columns_.cells.begin() + (size_t(key_min_[1] + iy - columns_.y0) * columns_.width + (key_min_[0] - columns_.x0)),
+                grid.width, grid.cells.begin() + size_t(iy) * grid.width);
   return grid;
 }
 
