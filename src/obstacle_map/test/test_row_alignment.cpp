@@ -56,7 +56,9 @@ std::vector<Eigen::Isometry3d> streetViews() {
 // nothing standing on it there.
 size_t pointsAboveTheRoad(la::testing::CityCamera* camera, bool align) {
   const om::StereoPoints stereo;
-  om::RowAlignment rows;
+  om::RowAlignmentOptions every_view;
+  every_view.every = 1;  // nine views, each measured
+  om::RowAlignment rows(every_view);
   size_t above = 0;
   for (const Eigen::Isometry3d& pose : streetViews()) {
     const la::StereoFrame f = camera->shoot(pose);
@@ -112,6 +114,30 @@ TEST(RowAlignment, ASyntheticPairsTurnIsMeasuredAndUndone) {
   om::RowAlignmentOptions bad;
   bad.window = 0;
   EXPECT_THROW(om::RowAlignment{bad}, std::invalid_argument);
+  bad = om::RowAlignmentOptions{};
+  bad.every = 0;
+  EXPECT_THROW(om::RowAlignment{bad}, std::invalid_argument);
+}
+
+TEST(RowAlignment, EveryNthPairIsMeasured) {
+  cv::Mat noise(240, 320, CV_32F);
+  cv::RNG(7).fill(noise, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.5);
+  cv::Mat left;
+  cv::normalize(noise, noise, 20, 235, cv::NORM_MINMAX);
+  noise.convertTo(left, CV_8U);
+  const ril_common::StereoCamera cam = camera320();
+  const auto pitched = [&](double pitch) {
+    return turnedView(left, cam, Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  };
+  om::RowAlignmentOptions o;
+  o.every = 3;
+  o.window = 1;  // the estimate is the last fit
+  om::RowAlignment rows(o);
+  EXPECT_NEAR(rows.observe(left, pitched(2e-3), cam).pitch, 2e-3, 1e-4) << "the first pair is measured";
+  EXPECT_NEAR(rows.observe(left, pitched(-1e-3), cam).pitch, 2e-3, 1e-4) << "the second is not";
+  EXPECT_NEAR(rows.observe(left, pitched(-1e-3), cam).pitch, 2e-3, 1e-4) << "nor the third";
+  EXPECT_NEAR(rows.observe(left, pitched(-1e-3), cam).pitch, -1e-3, 1e-4) << "the fourth is";
 }
 
 TEST(RowAlignment, ThePitchAndRollOfTheRightCameraOnTheCity) {

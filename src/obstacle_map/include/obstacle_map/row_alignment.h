@@ -27,7 +27,10 @@ struct RowAlignmentOptions {
   double max_offset = 3.0;         // px: a track moving farther across the rows is a mismatch
   double max_round_trip = 0.3;     // px: tracked back into the left image it must land this close
   int min_tracks = 30;             // a frame with fewer good tracks leaves the estimate as it is
-  int window = 15;                 // frames whose fits' median is the estimate
+  int window = 15;                 // fits whose median is the estimate
+  // Pairs: every n-th pair observed is measured (a rig's calibration ages over minutes, not
+  // frames; the tracking cost an eighth of the obstacle map's time at every frame).
+  int every = 5;
   // px: an estimate moving no pixel across the rows by more than this leaves the right image as
   // it is (resampling it smooths its noise, which costs the matcher more than a row offset of
   // a twentieth of a pixel does).
@@ -51,8 +54,8 @@ class RowAlignment {
   // The misalignment the grey pair (CV_8UC1, the camera's size) shows; tracks 0 (nothing
   // fitted) if too few corners track. std::invalid_argument for other images.
   RowMisalignment measure(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& camera) const;
-  // Measures the pair and, if it fits, takes it into the estimate (the median of the last
-  // `window` frames' fits); returns the estimate.
+  // Measures every `every`-th pair it is given and, if it fits, takes it into the estimate
+  // (the median of the last `window` fits); returns the estimate.
   const RowMisalignment& observe(const cv::Mat& left, const cv::Mat& right, const ril_common::StereoCamera& camera);
   // `right` as the calibrated right camera would see it by the estimate (`right` itself if
   // none or if it moves no pixel by min_shift).
@@ -67,7 +70,8 @@ class RowAlignment {
  private:
   RowAlignmentOptions options_;
   RowMisalignment estimate_;
-  std::deque<RowMisalignment> fits_;  // the last frames' fits
+  std::deque<RowMisalignment> fits_;  // the last fits
+  long observed_ = 0;                  // pairs given to observe
 };
 
 }  // namespace obstacle_map

@@ -64,7 +64,8 @@ void validate(const RowAlignmentOptions& o) {
   require(o.max_offset > 0, "max_offset must be > 0 px");
   require(o.max_round_trip > 0, "max_round_trip must be > 0 px");
   require(o.min_tracks >= 3, "min_tracks must be at least 3");
-  require(o.window >= 1, "window must be at least 1 frame");
+  require(o.window >= 1, "window must be at least 1 fit");
+  require(o.every >= 1, "every must be at least 1 pair");
   require(o.min_shift >= 0, "min_shift must be >= 0 px");
 }
 
@@ -113,6 +114,7 @@ RowMisalignment RowAlignment::measure(const cv::Mat& left, const cv::Mat& right,
 
 const RowMisalignment& RowAlignment::observe(const cv::Mat& left, const cv::Mat& right,
                                              const ril_common::StereoCamera& cam) {
+  if (observed_++ % options_.every != 0) return estimate_;
   const RowMisalignment m = measure(left, right, cam);
   if (m.tracks < options_.min_tracks) return estimate_;
   fits_.push_back(m);

@@ -33,6 +33,7 @@ ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_lis
   RowAlignmentOptions ro;
   read("row_alignment", &ro.enabled);
   read("row_alignment_window", &ro.window);
+  read("row_alignment_every", &ro.every);
   read("row_alignment_min_shift", &ro.min_shift);
   rows_ = std::make_unique<RowAlignment>(ro);  // validates
 
