@@ -40,3 +40,16 @@ accuracy:
 search_until_first_solution: false
 allocated_time: 7.0
 initial_epsilon: 8.0
+
+# This planner's own (not humanoid_navigation's): on maps of 4 cm cells or coarser (issue 19:
+# 10 m x 6 m and 20 m x 20 m at 5 cm), the state grid is the map's own cell with 32 heading bins,
+# one search may create 1000000 states, and the plan is refined off the lattice
+# (plan_refinement.h): the 1 cm / 64-bin lattice above has 25 times the states per square metre of
+# a 5 cm map, the search stopped at the state limit at epsilon 1.5 there (s_walls: cost 29.7),
+# while on this one it converges (24.4). Maps of finer cells keep the lattice above unchanged.
+coarse_maps:
+  resolution: 0.04
+  cell_size: 0.0
+  num_angle_bins: 32
+  max_states: 1000000
+  refine: true

@@ -78,6 +78,21 @@ search:
   # robot fell in the re-planning rostest and a route run with them; default: false
   refine: false
 
+# --- coarse maps (issue 19): on a map whose cells are coarse_maps/resolution or larger, the
+#     search plans on this lattice instead (the keys left out, or 0: the set's own value above;
+#     cell_size 0: the map's own cell). Maps of finer cells keep the lattice above unchanged:
+#     the route demo's obstacle grids are 2 cm, so its plans are untouched. On 5 cm maps the
+#     0.5 cm lattice (100 states a map cell and bin) stopped at the state limit before any plan
+#     on every generated 10 m x 6 m and 20 m x 20 m query (docs/benchmarks.md). The set's steps
+#     are snapped to the coarser grid within the bounds, turns still made standing (the
+#     refinement stays off); default: no coarse_maps (resolution 0). ---
+coarse_maps:
+  resolution: 0.04       # m: maps of 4 cm cells or coarser; default: 0 (none)
+  cell_size: 0.025       # state grid on them, m; default: 0 (the map's cell)
+  num_angle_bins: 72     # default: 0 (accuracy/num_angle_bins)
+  max_states: 1000000    # default: 0 (search/max_states)
+  refine: false          # default: search/refine
+
 # --- goal: the body pose (mid-point of the soles, heading); if its stance is not free, the
 #     nearest free stance within the tolerance stands in. ---
 goal:

@@ -109,6 +109,7 @@ TEST(FootstepHeuristic, GoesAroundWallsOnCoarseMaps) {
   FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
   o.cell_size = 0.03;
   o.num_angle_bins = 32;
+  o.coarse_maps = {};  // this lattice on the 5 cm map too, not the file's coarse_maps
   FootstepPlanner planner(o);
   const ril_common::OccupancyGrid walled = test_maps::sWalls();
   const ril_common::OccupancyGrid border = [&] {  // the border only

@@ -177,6 +177,23 @@ TEST_F(FootstepSearch, HumanoidPlanPassesTheWalkingControllersCheck) {
               1e3 * p.time_to_first, 1e3 * p.time_total, p.epsilon, p.expansions, p.steps.size());
 }
 
+// On a map of 5 cm cells (coarse_maps: 2.5 cm / 72 bins) the humanoid's plan still passes the
+// walking controller's check: the set's steps snapped within the bounds.
+TEST_F(FootstepSearch, HumanoidPlanOnACoarseMapPassesTheWalkingControllersCheck) {
+  FootstepPlanner planner(humanoid_);
+  const ril_common::StepLimits limits = ril_common::loadStepLimits(STEP_LIMITS);
+  const ril_common::OccupancyGrid gap = test_maps::narrowGap(0.05);
+  const ril_common::DistanceMap map(gap);
+  const PlanRequest r = request(humanoid_, {2.4, 1.5, 0.3}, {3.3, 2.5, M_PI / 2});
+  const PlanResult p = planner.plan(map, r);
+  ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+  EXPECT_DOUBLE_EQ(p.cell_size, 0.025);
+  EXPECT_FALSE(p.refine);
+  expectValidPlan(gap, humanoid_.forMap(0.05), r, p, r.goal);
+  const auto v = ril_common::checkSteps(limits, r.left, r.right, p.steps);
+  EXPECT_TRUE(v.ok()) << v.message;
+}
+
 TEST_F(FootstepSearch, EasyMapConvergesToEpsilonOne) {
   ril_common::OccupancyGrid room(200, 200, 0.01, 0, 0);
   FootstepPlanner planner(asimo_);
@@ -487,6 +504,45 @@ TEST_F(FootstepSearch, RefinedPlansAreCheaperAndValid) {
     EXPECT_LT(p.cost, 0.99 * l.cost);
     EXPECT_LE(p.steps.size(), l.steps.size());
     expectValidPlan(map.grid(), asimo_, r, p, q.goal);
+  }
+}
+
+// Issue 19: on a map of 5 cm cells the ASIMO set's file plans on coarse_maps' lattice (the map's
+// cell, 32 bins, refined) and says so; on 1 cm and 2 cm maps the same file gives the very plan of
+// the set's own lattice, as a file without coarse_maps does.
+TEST_F(FootstepSearch, CoarseMapsPlanOnTheirOwnLatticeFinerMapsAsBefore) {
+  FootstepPlannerOptions without = asimo_;
+  without.coarse_maps = {};
+  FootstepPlanner with_coarse(asimo_), plain(without);
+  const ril_common::Pose2 start{0.6, 0.6, 0}, goal{2.4, 1.5, 0.5};
+  for (const double resolution : {0.01, 0.02, 0.05}) {
+    SCOPED_TRACE(resolution);
+    const int cells = int(std::lround(3.0 / resolution));
+    const ril_common::OccupancyGrid room(cells, int(std::lround(2.0 / resolution)), resolution, 0, 0);
+    const ril_common::DistanceMap map(room);
+    const PlanRequest r = request(asimo_, start, goal);
+    const PlanResult p = with_coarse.plan(map, r);
+    ASSERT_EQ(p.status, PlanStatus::kSolved) << p.reason;
+    if (resolution < 0.04) {
+      EXPECT_EQ(p.cell_size, asimo_.cell_size);
+      EXPECT_EQ(p.num_angle_bins, asimo_.num_angle_bins);
+      EXPECT_FALSE(p.refine);
+      const PlanResult q = plain.plan(map, r);
+      expectSameSteps(p, q);
+      EXPECT_EQ(p.expansions, q.expansions);
+    } else {
+      EXPECT_DOUBLE_EQ(p.cell_size, resolution);
+      EXPECT_EQ(p.num_angle_bins, 32);
+      EXPECT_EQ(p.max_states, 1000000);
+      EXPECT_TRUE(p.refine);
+      EXPECT_DOUBLE_EQ(p.epsilon, 1.0);
+      expectValidPlan(room, asimo_.forMap(resolution), r, p, goal);
+      // The bound is the coarse lattice's too: below the optimal lattice plan's cost (from the
+      // start state either foot may leave first).
+      EXPECT_LE(std::min(with_coarse.costToGoBound(map, goal, r.left, ril_common::Foot::kLeft),
+                         with_coarse.costToGoBound(map, goal, r.right, ril_common::Foot::kRight)),
+                p.lattice_cost + 1e-9);
+    }
   }
 }
 

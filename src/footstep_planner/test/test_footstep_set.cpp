@@ -76,6 +76,41 @@ TEST(FootstepSet, LoadsHumanoidNavigationsAsimoSet) {
   EXPECT_FALSE(o.withinBounds({0.0, 0.10, 0}));
 }
 
+// Issue 19: on maps of coarse cells the ASIMO set plans on the map's own cell, 32 bins, 1000000
+// states, refined; maps of 1 cm and 2 cm cells keep its own lattice.
+TEST(FootstepSet, CoarseMapsOnlyOnMapsOfCoarseCells) {
+  const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_asimo.yaml");
+  EXPECT_DOUBLE_EQ(o.coarse_maps.resolution, 0.04);
+  for (const double fine : {0.01, 0.02, double(0.02f), 0.039}) {
+    const FootstepPlannerOptions f = o.forMap(fine);
+    EXPECT_EQ(f.cell_size, o.cell_size) << fine;
+    EXPECT_EQ(f.num_angle_bins, o.num_angle_bins) << fine;
+    EXPECT_EQ(f.max_states, o.max_states) << fine;
+    EXPECT_EQ(f.refine, o.refine) << fine;
+    EXPECT_EQ(f.coarse_maps.resolution, o.coarse_maps.resolution) << fine;
+  }
+  for (const double coarse : {0.04, double(0.04f), 0.05, 0.1}) {
+    const FootstepPlannerOptions c = o.forMap(coarse);
+    EXPECT_DOUBLE_EQ(c.cell_size, coarse);
+    EXPECT_EQ(c.num_angle_bins, 32);
+    EXPECT_EQ(c.max_states, 1000000);
+    EXPECT_TRUE(c.refine);
+    EXPECT_EQ(c.coarse_maps.resolution, 0.0) << "applied once";
+    EXPECT_EQ(c.footsteps.size(), o.footsteps.size());
+  }
+  // The humanoid set (the route demo's, on 2 cm grids): its own lattice up to 2 cm maps.
+  const FootstepPlannerOptions h = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_humanoid.yaml");
+  for (const double fine : {0.01, 0.02, double(0.02f)}) {
+    EXPECT_EQ(h.forMap(fine).cell_size, h.cell_size);
+    EXPECT_EQ(h.forMap(fine).num_angle_bins, h.num_angle_bins);
+    EXPECT_EQ(h.forMap(fine).max_states, h.max_states);
+  }
+  EXPECT_DOUBLE_EQ(h.forMap(0.05).cell_size, 0.025);
+  EXPECT_EQ(h.forMap(0.05).num_angle_bins, 72);
+  EXPECT_EQ(h.forMap(0.05).max_states, 1000000);
+  EXPECT_FALSE(h.forMap(0.05).refine);
+}
+
 TEST(FootstepSet, LoadsHumanoidNavigationsNaoSet) {
   const FootstepPlannerOptions o = loadFootstepPlannerOptions(CONFIG_DIR "/footsteps_nao.yaml");
   ASSERT_EQ(o.footsteps.size(), 12u);
@@ -139,6 +174,10 @@ TEST(FootstepSet, ErrorsNameTheFileAndKey) {
   EXPECT_NE(loadError(steps + "search: {max_expansions_retry: 0.5}\n").find("'search/max_expansions_retry'"),
             std::string::npos);
   EXPECT_NE(loadError(steps + "search: {refine: maybe}\n").find("'search/refine'"), std::string::npos);
+  EXPECT_NE(loadError(steps + "coarse_maps: {resolution: -0.05}\n").find("'coarse_maps/resolution'"), std::string::npos);
+  EXPECT_NE(loadError(steps + "coarse_maps: {num_angle_bins: 2}\n").find("'coarse_maps/num_angle_bins'"), std::string::npos);
+  EXPECT_NE(loadError(steps + "coarse_maps: {max_states: 10}\n").find("'coarse_maps/max_states'"), std::string::npos);
+  EXPECT_NE(loadError(steps + "coarse_maps: {refine: maybe}\n").find("'coarse_maps/refine'"), std::string::npos);
   EXPECT_NE(loadError(steps + "body_path: {iterations: 0}\n").find("'body_path/iterations' must be >= 1"),
             std::string::npos);
   EXPECT_NE(loadError(steps + "body_path: {iterations: -5}\n").find("'body_path/iterations' is not an integer"),

@@ -79,10 +79,17 @@ struct PlanResult {
   int solutions = 0;              // improved solutions found
   struct Iteration {
     double time, epsilon, cost;   // s since the call began; inflation; cost of its plan
+    long expansions = 0;          // expansions of the call until its end (all iterations so far)
+    long states = 0;              // states created until its end
   };
   std::vector<Iteration> iterations;  // every ARA* iteration that ended with a plan, in order
   std::vector<Pose2> body_path;   // the smoothed OMPL body path (empty if OMPL found none)
   std::string body_path_reason;   // why body_path is empty
+  // The lattice searched (the set's, or coarse_maps' on a map of coarse cells: footstep_set.h).
+  double cell_size = 0;           // m
+  int num_angle_bins = 0;
+  long max_states = 0;
+  bool refine = false;            // the plan refined off the lattice (search/refine)
   Pose2 goal;                     // the goal body pose planned to (another one for kApproximate,
                                   // or a free one within the goal tolerance)
   bool ok() const { return status == PlanStatus::kSolved || status == PlanStatus::kApproximate; }
@@ -95,7 +102,12 @@ class FootstepPlanner {
   FootstepPlanner(FootstepPlanner&&) noexcept;
   FootstepPlanner& operator=(FootstepPlanner&&) noexcept;
 
+  // On a map of coarse cells (options' coarse_maps), the plan of a planner of
+  // options().forMap(its resolution), held by this one.
   PlanResult plan(const ril_common::DistanceMap& map, const PlanRequest& request);
+  // Builds ahead what plan() builds on its first map of cells `resolution`: the coarse maps'
+  // planner and its heuristic tables (~30 ms), outside the plan's time (plan_footsteps).
+  void prepareFor(double resolution);
   const FootstepPlannerOptions& options() const { return options_; }
 
   // The search's heuristic: a lower bound of the cost of any plan to body goal `goal` (as

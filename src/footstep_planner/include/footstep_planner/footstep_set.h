@@ -53,6 +53,20 @@ struct FootstepPlannerOptions {
   double heuristic_cell_size = 0.04;  // search/heuristic_cell_size: 2-D Dijkstra grid (m)
   bool use_heuristic = true;          // search/heuristic: false searches without one (Dijkstra)
   bool refine = false;                // search/refine: refine the plan off the lattice (plan_refinement.h)
+  // --- another lattice on maps of coarse cells (own keys, coarse_maps/...; issue 19) ---
+  // On a map whose cells are coarse_maps/resolution or larger, the search plans with these in
+  // place of accuracy/cell_size, accuracy/num_angle_bins, search/max_states and search/refine
+  // (forMap()); maps of finer cells keep the set's own lattice. 0 / -1: the set's own value.
+  struct CoarseMaps {
+    double resolution = 0;  // coarse_maps/resolution (m); 0: none (every map: the set's lattice)
+    double cell_size = 0;   // coarse_maps/cell_size (m); 0: the map's own cell
+    int num_angle_bins = 0; // coarse_maps/num_angle_bins; 0: accuracy/num_angle_bins
+    long max_states = 0;    // coarse_maps/max_states; 0: search/max_states
+    int refine = -1;        // coarse_maps/refine (true 1 / false 0); -1: search/refine
+  } coarse_maps;
+  // The options a search on a map of cells `resolution` (m) plans with: these, or, on a coarse
+  // map, these with coarse_maps applied (and coarse_maps off in the copy).
+  FootstepPlannerOptions forMap(double resolution) const;
   // --- goal (own keys) ---
   double goal_tolerance_xy = 0.05;    // goal/tolerance/xy: a free stance this near may stand in (m)
   double goal_tolerance_yaw = 0.2;    // goal/tolerance/yaw (rad)

@@ -110,6 +110,7 @@ struct FootstepPlanner::Impl {
   FootstepHeuristic heuristic;  // cached while map and goal stay the same
   double reach;                 // farthest step within the bounds (m)
   int depth = 0;                // > 0: planning to a stand-in for an unreachable goal
+  std::unique_ptr<FootstepPlanner> coarse;  // of o.forMap() on coarse maps, built when first needed
 
   // Search state.
   const ril_common::DistanceMap* map = nullptr;
@@ -257,6 +258,15 @@ struct FootstepPlanner::Impl {
     }
   }
 
+  // The planner of a map of cells `resolution` when o.coarse_maps applies to it, else null.
+  FootstepPlanner* coarsePlanner(double resolution) {
+    if (!(o.coarse_maps.resolution > 0)) return nullptr;
+    const FootstepPlannerOptions mine = o.forMap(resolution);
+    if (mine.coarse_maps.resolution == o.coarse_maps.resolution) return nullptr;  // not a coarse map
+    if (!coarse || coarse->options().cell_size != mine.cell_size) coarse = std::make_unique<FootstepPlanner>(mine);
+    return coarse.get();
+  }
+
   // The pieces of one plan() call (defined below).
   std::string startError(const ril_common::DistanceMap& on, const PlanRequest& request) const;
   bool stanceFree(const ril_common::DistanceMap& on, const ril_common::Pose2& body) const;
@@ -290,9 +300,12 @@ FootstepPlanner& FootstepPlanner::operator=(FootstepPlanner&& other) noexcept {
 }
 
 double FootstepPlanner::costToGoBound(const ril_common::DistanceMap& map, const ril_common::Pose2& goal, const ril_common::Pose2& sole, ril_common::Foot last) {
+  if (FootstepPlanner* c = impl_->coarsePlanner(map.grid().resolution)) return c->costToGoBound(map, goal, sole, last);
   impl_->heuristic.prepare(map, goal);
   return impl_->heuristic.bound(sole, last, goal);
 }
+
+void FootstepPlanner::prepareFor(double resolution) { impl_->coarsePlanner(resolution); }
 
 ril_common::Pose2 FootstepPlanner::standingSole(const ril_common::Pose2& body, ril_common::Foot foot) const { return standingSoleOf(options_, body, foot); }
 
@@ -479,7 +492,7 @@ void FootstepPlanner::Impl::record(const PlanRequest& request, PlanCall* call, b
   steps.push_back({other, goal_sole[int(other)], 0});
   steps.push_back({last, goal_sole[int(last)], 0});
   const double cost = finishSteps(request, &steps);
-  if (completed) result.iterations.push_back({seconds(call->t0), eps, cost});
+  if (completed) result.iterations.push_back({seconds(call->t0), eps, cost, result.expansions, long(states.size())});
   if (result.solutions > 0 && cost >= result.cost - 1e-9) {
     if (completed) result.epsilon = eps;  // the same plan, now proven within a smaller bound
     return;
@@ -588,8 +601,13 @@ PlanResult FootstepPlanner::Impl::closestStance(const ril_common::DistanceMap& o
 }
 
 PlanResult FootstepPlanner::plan(const ril_common::DistanceMap& map, const PlanRequest& request) {
+  if (FootstepPlanner* c = impl_->coarsePlanner(map.grid().resolution)) return c->plan(map, request);
   PlanCall call;
   Impl& m = *impl_;
+  call.result.cell_size = options_.cell_size;
+  call.result.num_angle_bins = options_.num_angle_bins;
+  call.result.max_states = options_.max_states;
+  call.result.refine = options_.refine;
   call.budget = request.time_budget >= 0 ? request.time_budget : options_.allocated_time;
   m.max_expansions = request.max_expansions >= 0 ? request.max_expansions : options_.max_expansions;
   try {

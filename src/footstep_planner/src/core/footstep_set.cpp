@@ -123,6 +123,19 @@ StepDisplacement FootstepPlannerOptions::stepAsLeft(const Pose2& stance, const P
                                                 : StepDisplacement{rel.x, -rel.y, -rel.yaw};
 }
 
+FootstepPlannerOptions FootstepPlannerOptions::forMap(double resolution) const {
+  FootstepPlannerOptions o = *this;
+  // A map of exactly coarse_maps/resolution counts as coarse (its float resolution may be a
+  // hair below the double in the file).
+  if (!(coarse_maps.resolution > 0 && resolution >= coarse_maps.resolution * (1 - 1e-6))) return o;
+  o.cell_size = coarse_maps.cell_size > 0 ? coarse_maps.cell_size : resolution;
+  if (coarse_maps.num_angle_bins > 0) o.num_angle_bins = coarse_maps.num_angle_bins;
+  if (coarse_maps.max_states > 0) o.max_states = coarse_maps.max_states;
+  if (coarse_maps.refine >= 0) o.refine = coarse_maps.refine == 1;
+  o.coarse_maps = CoarseMaps{};
+  return o;
+}
+
 double FootstepPlannerOptions::stepCost(const Pose2& stance, const Pose2& target) const {
   return std::hypot(target.x - stance.x, target.y - stance.y) + step_cost +
          diff_angle_cost * std::abs(ril_common::wrapAngle(target.yaw - stance.yaw));
@@ -200,6 +213,21 @@ FootstepPlannerOptions loadFootstepPlannerOptions(const std::string& yaml_path) 
   r.positive("search/heuristic_cell_size", &o.heuristic_cell_size);
   r.get("search/heuristic", &o.use_heuristic);
   r.get("search/refine", &o.refine);
+  r.get("coarse_maps/resolution", &o.coarse_maps.resolution);
+  if (o.coarse_maps.resolution < 0) r.fail("coarse_maps/resolution", "must be >= 0 (0: none)");
+  r.get("coarse_maps/cell_size", &o.coarse_maps.cell_size);
+  if (o.coarse_maps.cell_size < 0) r.fail("coarse_maps/cell_size", "must be >= 0 (0: the map's cell)");
+  r.get("coarse_maps/num_angle_bins", &o.coarse_maps.num_angle_bins);
+  if (o.coarse_maps.num_angle_bins != 0 && (o.coarse_maps.num_angle_bins < 4 || o.coarse_maps.num_angle_bins > 4096))
+    r.fail("coarse_maps/num_angle_bins", "must be 0 (accuracy/num_angle_bins) or in [4, 4096]");
+  r.get("coarse_maps/max_states", &o.coarse_maps.max_states);
+  if (o.coarse_maps.max_states != 0 && o.coarse_maps.max_states < 1000)
+    r.fail("coarse_maps/max_states", "must be 0 (search/max_states) or >= 1000");
+  if (r.has("coarse_maps/refine")) {
+    bool refine = false;
+    r.get("coarse_maps/refine", &refine);
+    o.coarse_maps.refine = refine ? 1 : 0;
+  }
   r.get("goal/tolerance/xy", &o.goal_tolerance_xy);
   r.get("goal/tolerance/yaw", &o.goal_tolerance_yaw);
   if (o.goal_tolerance_xy < 0) r.fail("goal/tolerance/xy", "must be >= 0");

@@ -199,6 +199,12 @@ void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPl
   j["peak_memory_mb"] = memory.process_peak;
   j["memory_before_plan_mb"] = memory.before_plan;
   j["memory_plan_peak_mb"] = memory.plan_peak;
+  j["lattice"] = {{"cell_size", r.cell_size}, {"num_angle_bins", r.num_angle_bins}, {"max_states", r.max_states},
+                  {"refine", r.refine}};
+  j["iterations"] = nlohmann::json::array();
+  for (const fp::PlanResult::Iteration& it : r.iterations)
+    j["iterations"].push_back({{"time", it.time}, {"epsilon", it.epsilon}, {"cost", it.cost},
+                               {"expansions", it.expansions}, {"states", it.states}});
   j["steps"] = nlohmann::json::array();
   for (const fp::Footstep& s : r.steps)
     j["steps"].push_back({{"foot", ril_common::toString(s.foot)}, {"pose", poseJson(s.target)}, {"duration", s.duration}});
@@ -237,11 +243,14 @@ int main(int argc, char** argv) {
   request.time_budget = a.budget;
   const ril_common::DistanceMap map(grid);
   fp::FootstepPlanner planner(options);
+  planner.prepareFor(grid.resolution);  // a coarse map's lattice, as the planner's own, outside the plan's time
   fp::PlanResult r;
   const Memory memory = measureMemory([&] { r = planner.plan(map, request); });
 
   std::cout << "map:             " << a.map << " (" << grid.width << " x " << grid.height << " cells of "
             << grid.resolution << " m)\n"
+            << "lattice:         " << r.cell_size << " m x " << r.num_angle_bins << " bins, max_states " << r.max_states
+            << (r.refine ? ", refined" : "") << "\n"
             << "status:          " << fp::toString(r.status) << "\n";
   if (!r.reason.empty()) std::cout << "reason:          " << r.reason << "\n";
   std::cout << "limit:           " << fp::toString(r.limit) << " (epsilon reached " << r.epsilon << ")\n";
