@@ -88,14 +88,15 @@ def main():
         r["plan_memory_mb"] = max(0.0, r["memory_plan_peak_mb"] - r["memory_before_plan_mb"])
         rows.append(r)
 
-    print("| query | status | first solution (ms) | converged (ms) | final epsilon | expansions "
+    print("| query | status | first solution (ms) | converged (ms) | CPU time (ms) | final epsilon | expansions "
           "| steps | search's cost | cost | vs 1 cm optimum | peak memory (MB) | of it plan() (MB) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         converged = "%.1f" % (1e3 * r["time_total"]) if r["converged"] else "not (%.0f ms%s)" % (
             1e3 * r["time_total"], ", " + r["limit"] if r.get("limit", "none") != "none" else "")
-        print("| %s | %s | %.2f | %s | %.2f | %d | %d | %.3f | %.3f | %s | %.1f | %.1f |" % (
-            r["name"], r["status"], 1e3 * r["time_to_first"], converged, r["epsilon"], r["expansions"],
+        print("| %s | %s | %.2f | %s | %.1f | %.2f | %d | %d | %.3f | %.3f | %s | %.1f | %.1f |" % (
+            r["name"], r["status"], 1e3 * r["time_to_first"], converged, 1e3 * r.get("cpu_time", float("nan")),
+            r["epsilon"], r["expansions"],
             len(r["steps"]), r["lattice_cost"], r["cost"],
             "%+.1f %%" % (100 * (r["cost"] / r["optimum_1cm"] - 1)) if r.get("optimum_1cm") else "-",
             r["peak_memory_mb"], r["plan_memory_mb"]))
@@ -105,18 +106,23 @@ def main():
         return scale * statistics.median(r[key] for r in rs) if rs else float("nan")
 
     conv = [r for r in rows if r["converged"]]
-    print("| **median** (%d solved) | | %.2f | %.1f (%d converged) | %.2f | %d | %d | %.3f | %.3f | | %.1f | %.1f |" % (
+    print("| **median** (%d solved) | | %.2f | %.1f (%d converged) | %.1f | %.2f | %d | %d | %.3f | %.3f | | %.1f | %.1f |" % (
         len(solved), median("time_to_first", scale=1e3), median("time_total", conv, 1e3), len(conv),
+        median("cpu_time", conv, 1e3),
         median("epsilon"), median("expansions"), statistics.median(len(r["steps"]) for r in solved) if solved else 0,
         median("lattice_cost"), median("cost"), median("peak_memory_mb", rows), median("plan_memory_mb", rows)))
     print()
     first_ok = [r["name"] for r in rows if r["status"] == "solved" and 1e3 * r["time_to_first"] <= TARGET_FIRST_MS]
     conv_ok = [r["name"] for r in rows if r["converged"] and 1e3 * r["time_total"] <= TARGET_CONVERGED_MS]
+    # the same in CPU time (a shared machine's wall time counts the other processes' turns)
+    conv_cpu_ok = [r["name"] for r in rows if r["converged"] and 1e3 * r.get("cpu_time", 1e9) <= TARGET_CONVERGED_MS]
     cost_ok = [r["name"] for r in rows if r["status"] == "solved" and r.get("optimum_1cm")
                and r["cost"] <= r["optimum_1cm"] + 5e-4]  # optimum_1cm is given to 3 decimals
     mem_ok = [r["name"] for r in rows if r["peak_memory_mb"] <= TARGET_MEMORY_MB]
     for what, ok in (("first solution <= %g ms" % TARGET_FIRST_MS, first_ok),
                      ("converged (epsilon 1) <= %g ms" % TARGET_CONVERGED_MS, conv_ok),
+                     ("converged (epsilon 1) <= %g ms of CPU time (not the target: for a loaded machine)"
+                      % TARGET_CONVERGED_MS, conv_cpu_ok),
                      ("cost <= the 1 cm / 64-bin lattice's optimum (queries.yaml optimum_1cm)", cost_ok),
                      ("peak memory <= %g MB" % TARGET_MEMORY_MB, mem_ok)):
         missed = [r["name"] for r in rows if r["name"] not in ok]

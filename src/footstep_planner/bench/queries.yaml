@@ -18,9 +18,14 @@
 # optimum_1cm: the optimal cost of the query on the 1 cm / 64-bin lattice (A* at epsilon 1, no
 # state limit, the lattice refinement off; docs/benchmarks.md): the best any search on the
 # reference planner's lattice can return, the yardstick of "equal or lower cost".
+#
+# search/epsilon_decrease 7: ARA* goes from its first plan (epsilon 8) straight to epsilon 1
+# (issue 19, 2026-12-25 later): the iterations between re-expanded what the last one expands
+# again (empty_behind 311 920 expansions in all, 279 996 this way; the same plans and costs on all
+# 15 queries, fewer or as many expansions on each; docs/benchmarks.md).
 options:
   accuracy: {cell_size: 0.03, num_angle_bins: 32}
-  search: {max_states: 650000, refine: true}
+  search: {max_states: 650000, refine: true, epsilon_decrease: 7.0}
 queries:
   # the U-shaped 0.8 m corridor: one leg, and all three legs (two 90-degree bends)
   - {name: corridor_leg, map: corridor, start: [0.5, 0.5, 1.5708], goal: [0.5, 3.3, 1.5708], optimum_1cm: 4.881}

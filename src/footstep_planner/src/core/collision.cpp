@@ -21,7 +21,10 @@ double clearance(const ril_common::DistanceMap& map, double x, double y) {
 }  // namespace
 
 bool RectangleChecker::free(const ril_common::DistanceMap& map, const Pose2& p) const {
-  const double c = std::cos(p.yaw), s = std::sin(p.yaw);
+  return free(map, p, std::cos(p.yaw), std::sin(p.yaw));
+}
+
+bool RectangleChecker::free(const ril_common::DistanceMap& map, const Pose2& p, double c, double s) const {
   const ril_common::OccupancyGrid& g = map.grid();
   // Off the map is occupied, but the distances near the border do not know it: corners inside.
   const double ex = g.origin_x + g.width * g.resolution, ey = g.origin_y + g.height * g.resolution;

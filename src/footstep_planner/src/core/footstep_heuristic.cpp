@@ -369,7 +369,11 @@ void FootstepHeuristic::prepare(const ril_common::DistanceMap& map, const ril_co
 // on; the 2-D distance goes around it, so it is a lower bound only where no such obstacle lies
 // across every shorter way (a band the feet could straddle: a few centimetres with these sets).
 double FootstepHeuristic::bound(const ril_common::Pose2& sole, ril_common::Foot foot, const ril_common::Pose2& goal) const {
-  const ril_common::Pose2 c = feet_.centre(sole, foot);
+  return boundAt(feet_.centre(sole, foot), sole, foot, goal);
+}
+
+double FootstepHeuristic::boundAt(const ril_common::Pose2& c, const ril_common::Pose2& sole, ril_common::Foot foot,
+                                  const ril_common::Pose2& goal) const {
   const DistanceField& f = field_[int(foot)];
   const double raw = f.at(c.x, c.y);
   if (!std::isfinite(raw)) return kInf;

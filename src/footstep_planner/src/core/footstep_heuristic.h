@@ -45,6 +45,10 @@ class FootstepHeuristic {
   // The prepared heuristic of a state whose foot placed last, `foot`, is at `sole` (kInf: no
   // way for its centre).
   double bound(const ril_common::Pose2& sole, ril_common::Foot foot, const ril_common::Pose2& goal) const;
+  // The same with cos and sin of sole.yaw given (the lattice's tabled headings).
+  double bound(const ril_common::Pose2& sole, ril_common::Foot foot, const ril_common::Pose2& goal, double c, double s) const {
+    return boundAt(feet_.centre(sole, foot, c, s), sole, foot, goal);
+  }
   // Whether a foot's centre at `sole` has a way to its goal.
   bool reachable(const ril_common::Pose2& sole, ril_common::Foot foot) const;
   const DistanceField& field(ril_common::Foot foot) const { return field_[int(foot)]; }
@@ -71,6 +75,7 @@ class FootstepHeuristic {
   };
   static constexpr double kCoverCell = 0.01, kCoverDistance = 15.0;  // m: the cover table's cells, extent
 
+  double boundAt(const ril_common::Pose2& centre, const ril_common::Pose2& sole, ril_common::Foot foot, const ril_common::Pose2& goal) const;
   Pair pairOf(ril_common::Foot last, const ril_common::Pose2& from, const ril_common::Pose2& mid, const ril_common::Pose2& to) const;
   std::vector<StepDisplacement> closingSamples() const;
   void collectPairs(const StateLattice& lattice, std::vector<Pair>* pairs, std::vector<Pair>* closings) const;

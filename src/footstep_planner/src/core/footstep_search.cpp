@@ -160,7 +160,7 @@ struct FootstepPlanner::Impl {
       Node& n = states[int(i)];
       n.set(Node::kClosed, false);
       if (n.is(Node::kIncons)) n.set(Node::kIncons, false), n.set(Node::kOpen, true);
-      if (n.is(Node::kOpen)) heap.push_back({n.g + eps * n.h, float(n.g), int32_t(i)});
+      if (n.is(Node::kOpen) && n.g + n.h < goal_g) heap.push_back({n.g + eps * n.h, float(n.g), int32_t(i)});
     }
     std::make_heap(heap.begin(), heap.end(), later);
   }
@@ -171,9 +171,10 @@ struct FootstepPlanner::Impl {
     const int n = states.find(ix, iy, bin, foot, &fresh);
     if (!fresh) return n;
     Node& node = states[n];
-    const ril_common::Pose2 p = states.pose(node);
-    const bool free = feet.free(*map, p, foot);
-    if (free) node.h = float(heuristic.bound(p, foot, goal));
+    const ril_common::Pose2 p = states.pose(node);  // a lattice state: its bin's heading
+    const StateLattice::Heading& t = lattice.heading(node.bin);
+    const bool free = feet.free(*map, p, foot, t.c, t.s);
+    if (free) node.h = float(heuristic.bound(p, foot, goal, t.c, t.s));
     node.set(Node::kFree, free && std::isfinite(node.h));
     return n;
   }
@@ -253,6 +254,11 @@ struct FootstepPlanner::Impl {
     // that is admissible but not consistent.
     if (states[n].is(Node::kClosed) && eps > 1) {
       states[n].set(Node::kIncons, true);
+    } else if (g + states[n].h >= goal_g) {
+      // It cannot lead to a cheaper plan (h is a lower bound), and no iteration expands it:
+      // g + eps h >= goal_g ends each one first. Open, without a heap entry (nextIteration()
+      // skips it too): the same expansions, a smaller heap.
+      states[n].set(Node::kOpen, true);
     } else {
       push(n);
     }

@@ -14,6 +14,10 @@ ril_common::Pose2 standingSoleOf(const FootstepPlannerOptions& o, const ril_comm
 }
 
 StateLattice::StateLattice(const FootstepPlannerOptions& o) : o_(o), bin_width_(2 * M_PI / o.num_angle_bins) {
+  for (int b = 0; b < o_.num_angle_bins; ++b) {
+    const double yaw = wrapAngle(b * bin_width_);
+    heading_.push_back({yaw, std::cos(yaw), std::sin(yaw)});
+  }
   for (int f = 0; f < 2; ++f) {
     table_[f].resize(o_.num_angle_bins);
     for (int b = 0; b < o_.num_angle_bins; ++b) {

@@ -37,8 +37,15 @@ class StateLattice {
   double binWidth() const { return bin_width_; }
   int wrapBin(int b) const { return ((b % o_.num_angle_bins) + o_.num_angle_bins) % o_.num_angle_bins; }
   Pose2 cellPose(int ix, int iy, int bin) const {
-    return {(ix + 0.5) * o_.cell_size, (iy + 0.5) * o_.cell_size, ril_common::wrapAngle(bin * bin_width_)};
+    const double yaw = bin >= 0 && bin < o_.num_angle_bins ? heading_[bin].yaw : ril_common::wrapAngle(bin * bin_width_);
+    return {(ix + 0.5) * o_.cell_size, (iy + 0.5) * o_.cell_size, yaw};
   }
+  // A bin's heading (wrapAngle(bin * bin width), as cellPose's) and its cos and sin, tabled: the
+  // search needs them for every state it creates (collision check, heuristic).
+  struct Heading {
+    double yaw, c, s;
+  };
+  const Heading& heading(int bin) const { return heading_[bin]; }
   // The set's step d from `stance` for the swing foot, snapped to the grid (false: none fits).
   bool snap(const Pose2& stance, Foot swing, const StepDisplacement& d, int* ix, int* iy, int* bin) const;
   // The set's steps from a stance `foot` at heading bin `bin`, in cells.
@@ -47,6 +54,7 @@ class StateLattice {
  private:
   const FootstepPlannerOptions& o_;
   double bin_width_;
+  std::vector<Heading> heading_;                  // [bin]
   std::vector<std::vector<Successor>> table_[2];  // [stance foot][bin]
 };
 

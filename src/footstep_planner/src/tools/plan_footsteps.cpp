@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <functional>
 #include <fstream>
@@ -176,7 +177,7 @@ void drawPlan(const std::string& path, const ril_common::OccupancyGrid& grid, co
 nlohmann::json poseJson(const Pose2& p) { return {p.x, p.y, p.yaw}; }
 
 void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPlannerOptions& o,
-               const fp::PlanRequest& request, const fp::PlanResult& r, const Memory& memory) {
+               const fp::PlanRequest& request, const fp::PlanResult& r, const Memory& memory, double cpu_time) {
   nlohmann::json j;
   j["map"] = a.map;
   j["footsteps_file"] = a.footsteps;
@@ -191,6 +192,7 @@ void writeJson(const std::string& path, const Arguments& a, const fp::FootstepPl
   j["limit"] = fp::toString(r.limit);
   j["time_to_first"] = r.time_to_first;
   j["time_total"] = r.time_total;
+  j["cpu_time"] = cpu_time;  // s of CPU time of plan() (the process's)
   j["expansions"] = r.expansions;
   j["solutions"] = r.solutions;
   j["cost"] = r.cost;
@@ -245,7 +247,14 @@ int main(int argc, char** argv) {
   fp::FootstepPlanner planner(options);
   planner.prepareFor(grid.resolution);  // a coarse map's lattice, as the planner's own, outside the plan's time
   fp::PlanResult r;
-  const Memory memory = measureMemory([&] { r = planner.plan(map, request); });
+  // CPU time of plan() too: on a shared machine the wall time counts the other processes' turns.
+  timespec cpu0{}, cpu1{};
+  const Memory memory = measureMemory([&] {
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
+    r = planner.plan(map, request);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu1);
+  });
+  const double cpu_time = double(cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * double(cpu1.tv_nsec - cpu0.tv_nsec);
 
   std::cout << "map:             " << a.map << " (" << grid.width << " x " << grid.height << " cells of "
             << grid.resolution << " m)\n"
@@ -255,7 +264,7 @@ int main(int argc, char** argv) {
   if (!r.reason.empty()) std::cout << "reason:          " << r.reason << "\n";
   std::cout << "limit:           " << fp::toString(r.limit) << " (epsilon reached " << r.epsilon << ")\n";
   std::cout << "time_to_first:   " << r.time_to_first * 1e3 << " ms\n"
-            << "time_total:      " << r.time_total * 1e3 << " ms\n"
+            << "time_total:      " << r.time_total * 1e3 << " ms (CPU time " << cpu_time * 1e3 << " ms)\n"
             << "expansions:      " << r.expansions << "\n"
             << "solutions:       " << r.solutions << "\n"
             << "steps:           " << r.steps.size() << "\n"
@@ -265,7 +274,7 @@ int main(int argc, char** argv) {
             << memory.before_plan << " MB, peak while planning " << memory.plan_peak << " MB)\n";
   try {
     if (!a.png.empty()) drawPlan(a.png, grid, options, request, r);
-    if (!a.json.empty()) writeJson(a.json, a, options, request, r, memory);
+    if (!a.json.empty()) writeJson(a.json, a, options, request, r, memory, cpu_time);
   } catch (const std::exception& e) {
     std::cerr << "plan_footsteps: " << e.what() << "\n";
     return 2;
