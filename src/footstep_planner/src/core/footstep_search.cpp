@@ -81,6 +81,74 @@ struct Later {
 };
 constexpr Later later;
 
+// The open list: OpenEntry by `later`, in buckets of f (each `width` wide, the last one holding
+// everything beyond) of which only the current one, the lowest not empty, is a binary heap; the
+// others are appended to unordered and made a heap when they become the current one. The same
+// order as one binary heap of them all (a bucket's entries all come before a later bucket's),
+// but a pop sifts through one bucket's heap (hundreds of entries, in cache), not the whole
+// list's, and a push into a later bucket is an append.
+class OpenList {
+ public:
+  // Empties it; f up to about `f_scale` gets kBuckets buckets.
+  void reset(double f_scale) {
+    for (size_t b = 0; b < buckets_.size() && b <= last_; ++b) buckets_[b].clear();
+    buckets_.resize(kBuckets);
+    width_ = std::max(1e-6, f_scale / (kBuckets - 1));
+    cur_ = 0, last_ = 0, size_ = 0;
+  }
+  void push(const OpenEntry& e) {
+    const size_t b = bucketOf(e.f);
+    ++size_;
+    if (b <= cur_) {
+      std::vector<OpenEntry>& h = buckets_[cur_];
+      h.push_back(e);
+      std::push_heap(h.begin(), h.end(), later);
+      return;
+    }
+    buckets_[b].push_back(e);
+    last_ = std::max(last_, b);
+  }
+  // Appends without ordering (then heapify()): the rebuild of a new iteration.
+  void append(const OpenEntry& e) {
+    const size_t b = bucketOf(e.f);
+    buckets_[b].push_back(e);
+    last_ = std::max(last_, b);
+    ++size_;
+  }
+  void heapify() {
+    cur_ = 0;
+    while (cur_ < last_ && buckets_[cur_].empty()) ++cur_;
+    std::make_heap(buckets_[cur_].begin(), buckets_[cur_].end(), later);
+  }
+  bool empty() const { return size_ == 0; }
+  // The first entry (not empty()).
+  const OpenEntry& front() {
+    while (buckets_[cur_].empty()) {
+      std::vector<OpenEntry>().swap(buckets_[cur_]);  // done with: its memory back (no entry comes below cur_)
+      ++cur_;
+      std::make_heap(buckets_[cur_].begin(), buckets_[cur_].end(), later);
+    }
+    return buckets_[cur_].front();
+  }
+  void pop() {
+    front();
+    std::vector<OpenEntry>& h = buckets_[cur_];
+    std::pop_heap(h.begin(), h.end(), later);
+    h.pop_back();
+    --size_;
+  }
+
+ private:
+  static constexpr size_t kBuckets = 4096;
+  size_t bucketOf(double f) const {
+    const double b = f / width_;
+    return b <= 0 ? 0 : b >= double(kBuckets - 1) ? kBuckets - 1 : size_t(b);
+  }
+  std::vector<std::vector<OpenEntry>> buckets_;
+  double width_ = 1;
+  size_t cur_ = 0, last_ = 0, size_ = 0;
+};
+
 ril_common::Pose2 bodyOf(const ril_common::Pose2& left, const ril_common::Pose2& right) {
   return {(left.x + right.x) / 2, (left.y + right.y) / 2,
           wrapAngle(right.yaw + wrapAngle(left.yaw - right.yaw) / 2)};
@@ -115,10 +183,17 @@ struct FootstepPlanner::Impl {
   // Search state.
   const ril_common::DistanceMap* map = nullptr;
   StateTable states;
-  std::vector<OpenEntry> heap;
+  OpenList heap;
   ril_common::Pose2 goal_sole[2];
   double eps = 1;
+  double start_h = kInf;  // the start's bound (the larger of the two start states')
   double goal_g = kInf;
+  // The open list's bucket scale: f up to twice the first search's f at the start (beyond: the
+  // last bucket; any scale gives the same order, a good one small buckets).
+  double f_scale() const {
+    const double f = std::isfinite(goal_g) ? std::max(goal_g, eps * start_h) : eps * start_h;
+    return std::isfinite(f) && f > 0 ? 2 * f : 1.0;
+  }
   int goal_parent = -1;
 
   explicit Impl(const FootstepPlannerOptions& options)
@@ -134,35 +209,30 @@ struct FootstepPlanner::Impl {
   void push(int n) {
     Node& node = states[n];
     node.set(Node::kOpen, true);
-    heap.push_back({node.g + eps * node.h, float(node.g), n});
-    std::push_heap(heap.begin(), heap.end(), later);
+    heap.push({node.g + eps * node.h, float(node.g), n});
   }
   // Drops entries of nodes no longer open (expanded, or re-entered with a smaller g) from the
   // top; false: OPEN is empty.
   bool liveTop() {
-    while (!heap.empty() && !states[heap.front().node].is(Node::kOpen)) {
-      std::pop_heap(heap.begin(), heap.end(), later);
-      heap.pop_back();
-    }
+    while (!heap.empty() && !states[heap.front().node].is(Node::kOpen)) heap.pop();
     return !heap.empty();
   }
   int pop() {
     const int top = heap.front().node;
-    std::pop_heap(heap.begin(), heap.end(), later);
-    heap.pop_back();
+    heap.pop();
     states[top].set(Node::kOpen, false);
     return top;
   }
   // A new iteration (ARA*): nothing expanded yet; INCONS joins OPEN; OPEN re-keyed with eps.
   void nextIteration() {
-    heap.clear();
+    heap.reset(f_scale());
     for (size_t i = 0; i < states.size(); ++i) {
       Node& n = states[int(i)];
       n.set(Node::kClosed, false);
       if (n.is(Node::kIncons)) n.set(Node::kIncons, false), n.set(Node::kOpen, true);
-      if (n.is(Node::kOpen) && n.g + n.h < goal_g) heap.push_back({n.g + eps * n.h, float(n.g), int32_t(i)});
+      if (n.is(Node::kOpen) && n.g + n.h < goal_g) heap.append({n.g + eps * n.h, float(n.g), int32_t(i)});
     }
-    std::make_heap(heap.begin(), heap.end(), later);
+    heap.heapify();
   }
 
   // The state a step reaches (created on first sight, with its collision check and heuristic).
@@ -438,23 +508,26 @@ bool FootstepPlanner::Impl::standsAt(const PlanRequest& request, const ril_commo
 // the foot that must move first has no way to the goal.
 bool FootstepPlanner::Impl::seedStarts(const PlanRequest& request, const ril_common::Pose2& goal) {
   states.clear(map->grid().origin_x, map->grid().origin_y, size_t(o.max_states) + 64);  // no reallocation peak
-  heap.clear();
-  // Nor of the open list's (a state re-entered when improved): pages reserved but not yet
-  // written are not resident.
-  heap.reserve(2 * size_t(o.max_states));
+  heap.reset(kInf);  // rescaled below, once the start's bound is known
   goal_sole[0] = standingSoleOf(o, goal, ril_common::Foot::kLeft);
   goal_sole[1] = standingSoleOf(o, goal, ril_common::Foot::kRight);
   goal_g = kInf;
   goal_parent = -1;
   eps = o.initial_epsilon;
   const ril_common::Pose2 start_sole[2] = {request.left, request.right};
+  start_h = kInf;
+  int starts[2], nstarts = 0;
   for (const ril_common::Foot stance : {ril_common::Foot::kLeft, ril_common::Foot::kRight}) {
     if (request.first_foot >= 0 && int(ril_common::other(stance)) != request.first_foot) continue;
     const float h = float(heuristic.bound(start_sole[int(stance)], stance, goal));
     if (!std::isfinite(h)) continue;
-    push(states.addStart(start_sole[int(stance)], stance, h));
+    start_h = std::isfinite(start_h) ? std::max(start_h, double(h)) : double(h);
+    starts[nstarts++] = states.addStart(start_sole[int(stance)], stance, h);
   }
-  return !heap.empty();
+  if (nstarts == 0) return false;
+  heap.reset(f_scale());
+  for (int i = 0; i < nstarts; ++i) push(starts[i]);
+  return true;
 }
 
 // The steps of the path to state `last` (its start state excluded); returns that start state.
