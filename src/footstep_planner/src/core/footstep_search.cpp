@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "footstep_heuristic.h"
@@ -83,16 +84,20 @@ constexpr Later later;
 
 // The open list: OpenEntry by `later`, in buckets of f (each `width` wide, the last one holding
 // everything beyond) of which only the current one, the lowest not empty, is a binary heap; the
-// others are appended to unordered and made a heap when they become the current one. The same
-// order as one binary heap of them all (a bucket's entries all come before a later bucket's),
-// but a pop sifts through one bucket's heap (hundreds of entries, in cache), not the whole
-// list's, and a push into a later bucket is an append.
+// later ones are lists of chunks that entries are appended to, made the heap when they become
+// the current one. The same order as one binary heap of them all (a bucket's entries all come
+// before a later bucket's), but a pop sifts through one bucket's heap (hundreds of entries, in
+// cache), not the whole list's, and a push into a later bucket is an append. The chunks come
+// from slabs that are never moved, and go back to a free list once copied into the heap: the
+// memory is about that of the entries held at the most, as a binary heap's.
 class OpenList {
  public:
   // Empties it; f up to about `f_scale` gets kBuckets buckets.
   void reset(double f_scale) {
-    for (size_t b = 0; b < buckets_.size() && b <= last_; ++b) buckets_[b].clear();
-    buckets_.resize(kBuckets);
+    heap_.clear();
+    for (size_t b = 0; b < head_.size() && b <= last_; ++b) release(b);
+    head_.assign(kBuckets, -1);
+    tail_.assign(kBuckets, -1);
     width_ = std::max(1e-6, f_scale / (kBuckets - 1));
     cur_ = 0, last_ = 0, size_ = 0;
   }
@@ -100,51 +105,95 @@ class OpenList {
     const size_t b = bucketOf(e.f);
     ++size_;
     if (b <= cur_) {
-      std::vector<OpenEntry>& h = buckets_[cur_];
-      h.push_back(e);
-      std::push_heap(h.begin(), h.end(), later);
+      heap_.push_back(e);
+      std::push_heap(heap_.begin(), heap_.end(), later);
       return;
     }
-    buckets_[b].push_back(e);
-    last_ = std::max(last_, b);
+    append(b, e);
   }
   // Appends without ordering (then heapify()): the rebuild of a new iteration.
   void append(const OpenEntry& e) {
-    const size_t b = bucketOf(e.f);
-    buckets_[b].push_back(e);
-    last_ = std::max(last_, b);
     ++size_;
+    append(bucketOf(e.f), e);
   }
   void heapify() {
     cur_ = 0;
-    while (cur_ < last_ && buckets_[cur_].empty()) ++cur_;
-    std::make_heap(buckets_[cur_].begin(), buckets_[cur_].end(), later);
+    while (cur_ < last_ && head_[cur_] < 0) ++cur_;
+    take(cur_);
   }
+  // Room for n entries in the heap bucket (pages not written are not resident): no copy peak
+  // when it grows.
+  void reserve(size_t n) { heap_.reserve(n); }
   bool empty() const { return size_ == 0; }
   // The first entry (not empty()).
   const OpenEntry& front() {
-    while (buckets_[cur_].empty()) {
-      std::vector<OpenEntry>().swap(buckets_[cur_]);  // done with: its memory back (no entry comes below cur_)
-      ++cur_;
-      std::make_heap(buckets_[cur_].begin(), buckets_[cur_].end(), later);
-    }
-    return buckets_[cur_].front();
+    while (heap_.empty()) take(++cur_);  // entries never come below cur_: the next bucket's
+    return heap_.front();
   }
   void pop() {
     front();
-    std::vector<OpenEntry>& h = buckets_[cur_];
-    std::pop_heap(h.begin(), h.end(), later);
-    h.pop_back();
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    heap_.pop_back();
     --size_;
   }
 
  private:
   static constexpr size_t kBuckets = 4096;
+  static constexpr int kChunk = 15;  // entries a chunk: 248 bytes with its link and count
+  struct Chunk {
+    OpenEntry e[kChunk];
+    int32_t next, n;
+  };
+  static constexpr size_t kSlab = 4096;  // chunks a slab (1 MB)
   size_t bucketOf(double f) const {
     const double b = f / width_;
     return b <= 0 ? 0 : b >= double(kBuckets - 1) ? kBuckets - 1 : size_t(b);
   }
-  std::vector<std::vector<OpenEntry>> buckets_;
+  Chunk& chunk(int32_t i) { return slabs_[size_t(i) / kSlab][size_t(i) % kSlab]; }
+  int32_t newChunk() {
+    if (free_ < 0) {
+      slabs_.push_back(std::make_unique<Chunk[]>(kSlab));
+      for (size_t k = kSlab; k-- > 0;) {
+        const int32_t i = int32_t((slabs_.size() - 1) * kSlab + k);
+        chunk(i).next = free_, free_ = i;
+      }
+    }
+    const int32_t i = free_;
+    free_ = chunk(i).next;
+    chunk(i).next = -1, chunk(i).n = 0;
+    return i;
+  }
+  void append(size_t b, const OpenEntry& e) {
+    if (tail_[b] < 0 || chunk(tail_[b]).n == kChunk) {
+      const int32_t c = newChunk();
+      if (tail_[b] < 0) head_[b] = c;
+      else chunk(tail_[b]).next = c;
+      tail_[b] = c;
+    }
+    Chunk& t = chunk(tail_[b]);
+    t.e[t.n++] = e;
+    last_ = std::max(last_, b);
+  }
+  // Bucket b's chunks back to the free list.
+  void release(size_t b) {
+    for (int32_t c = head_[b]; c >= 0;) {
+      const int32_t next = chunk(c).next;
+      chunk(c).next = free_, free_ = c;
+      c = next;
+    }
+    head_[b] = tail_[b] = -1;
+  }
+  // Bucket b becomes the heap (which is empty).
+  void take(size_t b) {
+    for (int32_t c = head_[b]; c >= 0; c = chunk(c).next) heap_.insert(heap_.end(), chunk(c).e, chunk(c).e + chunk(c).n);
+    release(b);
+    std::make_heap(heap_.begin(), heap_.end(), later);
+  }
+
+  std::vector<OpenEntry> heap_;          // bucket cur_
+  std::vector<int32_t> head_, tail_;     // later buckets: their chunk lists (-1: empty)
+  std::vector<std::unique_ptr<Chunk[]>> slabs_;
+  int32_t free_ = -1;                    // the free chunks' list
   double width_ = 1;
   size_t cur_ = 0, last_ = 0, size_ = 0;
 };
@@ -509,6 +558,9 @@ bool FootstepPlanner::Impl::standsAt(const PlanRequest& request, const ril_commo
 bool FootstepPlanner::Impl::seedStarts(const PlanRequest& request, const ril_common::Pose2& goal) {
   states.clear(map->grid().origin_x, map->grid().origin_y, size_t(o.max_states) + 64);  // no reallocation peak
   heap.reset(kInf);  // rescaled below, once the start's bound is known
+  // Nor of the open list's heap (a state re-entered when improved): pages reserved but not yet
+  // written are not resident.
+  heap.reserve(2 * size_t(o.max_states));
   goal_sole[0] = standingSoleOf(o, goal, ril_common::Foot::kLeft);
   goal_sole[1] = standingSoleOf(o, goal, ril_common::Foot::kRight);
   goal_g = kInf;
