@@ -353,13 +353,10 @@ struct FootstepPlanner::Impl {
   void expandLattice(int s, ril_common::Foot foot, ril_common::Foot swing, const ril_common::Pose2& goal) {
     const int ix = states[s].ix, iy = states[s].iy, bin = states[s].bin;
     const std::vector<Successor>& steps = lattice.steps(foot, bin);
-    const auto key = [&](const Successor& d) {
-      return stateKey(ix + d.dix, iy + d.diy, lattice.wrapBin(bin + d.dbin), swing);
-    };
+    const auto key = [&](const Successor& d) { return stateKey(ix + d.dix, iy + d.diy, d.bin, swing); };
     for (const Successor& d : steps) states.prefetchSlot(key(d));
     for (const Successor& d : steps) states.prefetchNode(key(d));
-    for (const Successor& d : steps)
-      relax(s, state(ix + d.dix, iy + d.diy, lattice.wrapBin(bin + d.dbin), swing, goal), d.cost);
+    for (const Successor& d : steps) relax(s, state(ix + d.dix, iy + d.diy, d.bin, swing, goal), d.cost);
   }
   // State n reached from s by a step of `cost` (n < 0: none).
   void relax(int s, int n, double cost) {

@@ -26,7 +26,7 @@ StateLattice::StateLattice(const FootstepPlannerOptions& o) : o_(o), bin_width_(
         int ix = 0, iy = 0, bin = 0;
         const ril_common::Foot swing = ril_common::other(ril_common::Foot(f));
         if (!snap(stance, swing, d, &ix, &iy, &bin)) continue;
-        table_[f][b].push_back({ix, iy, bin - b, o_.stepCost(stance, cellPose(ix, iy, bin))});
+        table_[f][b].push_back({ix, iy, bin - b, o_.stepCost(stance, cellPose(ix, iy, bin)), bin});
       }
     }
   }

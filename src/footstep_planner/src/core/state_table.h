@@ -26,6 +26,7 @@ Pose2 standingSoleOf(const FootstepPlannerOptions& o, const Pose2& body, Foot fo
 struct Successor {
   int dix, diy, dbin;
   double cost;
+  int bin;  // the swing sole's bin (the stance's + dbin, wrapped): no division at each expansion
 };
 
 // The state grid: cells of accuracy/cell_size (origin at the map's), num_angle_bins headings,
