@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <vector>
 
 #include "footstep_heuristic.h"
@@ -81,6 +82,122 @@ struct Later {
 };
 constexpr Later later;
 
+// The open list: OpenEntry by `later`, in buckets of f (each `width` wide, the last one holding
+// everything beyond) of which only the current one, the lowest not empty, is a binary heap; the
+// later ones are lists of chunks that entries are appended to, made the heap when they become
+// the current one. The same order as one binary heap of them all (a bucket's entries all come
+// before a later bucket's), but a pop sifts through one bucket's heap (hundreds of entries, in
+// cache), not the whole list's, and a push into a later bucket is an append. The chunks come
+// from slabs that are never moved, and go back to a free list once copied into the heap: the
+// memory is about that of the entries held at the most, as a binary heap's.
+class OpenList {
+ public:
+  // Empties it; f up to about `f_scale` gets kBuckets buckets.
+  void reset(double f_scale) {
+    heap_.clear();
+    for (size_t b = 0; b < head_.size() && b <= last_; ++b) release(b);
+    head_.assign(kBuckets, -1);
+    tail_.assign(kBuckets, -1);
+    width_ = std::max(1e-6, f_scale / (kBuckets - 1));
+    cur_ = 0, last_ = 0, size_ = 0;
+  }
+  void push(const OpenEntry& e) {
+    const size_t b = bucketOf(e.f);
+    ++size_;
+    if (b <= cur_) {
+      heap_.push_back(e);
+      std::push_heap(heap_.begin(), heap_.end(), later);
+      return;
+    }
+    append(b, e);
+  }
+  // Appends without ordering (then heapify()): the rebuild of a new iteration.
+  void append(const OpenEntry& e) {
+    ++size_;
+    append(bucketOf(e.f), e);
+  }
+  void heapify() {
+    cur_ = 0;
+    while (cur_ < last_ && head_[cur_] < 0) ++cur_;
+    take(cur_);
+  }
+  // Room for n entries in the heap bucket (pages not written are not resident): no copy peak
+  // when it grows.
+  void reserve(size_t n) { heap_.reserve(n); }
+  bool empty() const { return size_ == 0; }
+  // The first entry (not empty()).
+  const OpenEntry& front() {
+    while (heap_.empty()) take(++cur_);  // entries never come below cur_: the next bucket's
+    return heap_.front();
+  }
+  void pop() {
+    front();
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    heap_.pop_back();
+    --size_;
+  }
+
+ private:
+  static constexpr size_t kBuckets = 4096;
+  static constexpr int kChunk = 15;  // entries a chunk: 248 bytes with its link and count
+  struct Chunk {
+    OpenEntry e[kChunk];
+    int32_t next, n;
+  };
+  static constexpr size_t kSlab = 4096;  // chunks a slab (1 MB)
+  size_t bucketOf(double f) const {
+    const double b = f / width_;
+    return b <= 0 ? 0 : b >= double(kBuckets - 1) ? kBuckets - 1 : size_t(b);
+  }
+  Chunk& chunk(int32_t i) { return slabs_[size_t(i) / kSlab][size_t(i) % kSlab]; }
+  int32_t newChunk() {
+    if (free_ < 0) {
+      slabs_.push_back(std::make_unique<Chunk[]>(kSlab));
+      for (size_t k = kSlab; k-- > 0;) {
+        const int32_t i = int32_t((slabs_.size() - 1) * kSlab + k);
+        chunk(i).next = free_, free_ = i;
+      }
+    }
+    const int32_t i = free_;
+    free_ = chunk(i).next;
+    chunk(i).next = -1, chunk(i).n = 0;
+    return i;
+  }
+  void append(size_t b, const OpenEntry& e) {
+    if (tail_[b] < 0 || chunk(tail_[b]).n == kChunk) {
+      const int32_t c = newChunk();
+      if (tail_[b] < 0) head_[b] = c;
+      else chunk(tail_[b]).next = c;
+      tail_[b] = c;
+    }
+    Chunk& t = chunk(tail_[b]);
+    t.e[t.n++] = e;
+    last_ = std::max(last_, b);
+  }
+  // Bucket b's chunks back to the free list.
+  void release(size_t b) {
+    for (int32_t c = head_[b]; c >= 0;) {
+      const int32_t next = chunk(c).next;
+      chunk(c).next = free_, free_ = c;
+      c = next;
+    }
+    head_[b] = tail_[b] = -1;
+  }
+  // Bucket b becomes the heap (which is empty).
+  void take(size_t b) {
+    for (int32_t c = head_[b]; c >= 0; c = chunk(c).next) heap_.insert(heap_.end(), chunk(c).e, chunk(c).e + chunk(c).n);
+    release(b);
+    std::make_heap(heap_.begin(), heap_.end(), later);
+  }
+
+  std::vector<OpenEntry> heap_;          // bucket cur_
+  std::vector<int32_t> head_, tail_;     // later buckets: their chunk lists (-1: empty)
+  std::vector<std::unique_ptr<Chunk[]>> slabs_;
+  int32_t free_ = -1;                    // the free chunks' list
+  double width_ = 1;
+  size_t cur_ = 0, last_ = 0, size_ = 0;
+};
+
 ril_common::Pose2 bodyOf(const ril_common::Pose2& left, const ril_common::Pose2& right) {
   return {(left.x + right.x) / 2, (left.y + right.y) / 2,
           wrapAngle(right.yaw + wrapAngle(left.yaw - right.yaw) / 2)};
@@ -110,14 +227,22 @@ struct FootstepPlanner::Impl {
   FootstepHeuristic heuristic;  // cached while map and goal stay the same
   double reach;                 // farthest step within the bounds (m)
   int depth = 0;                // > 0: planning to a stand-in for an unreachable goal
+  std::unique_ptr<FootstepPlanner> coarse;  // of o.forMap() on coarse maps, built when first needed
 
   // Search state.
   const ril_common::DistanceMap* map = nullptr;
   StateTable states;
-  std::vector<OpenEntry> heap;
+  OpenList heap;
   ril_common::Pose2 goal_sole[2];
   double eps = 1;
+  double start_h = kInf;  // the start's bound (the larger of the two start states')
   double goal_g = kInf;
+  // The open list's bucket scale: f up to twice the first search's f at the start (beyond: the
+  // last bucket; any scale gives the same order, a good one small buckets).
+  double f_scale() const {
+    const double f = std::isfinite(goal_g) ? std::max(goal_g, eps * start_h) : eps * start_h;
+    return std::isfinite(f) && f > 0 ? 2 * f : 1.0;
+  }
   int goal_parent = -1;
 
   explicit Impl(const FootstepPlannerOptions& options)
@@ -133,35 +258,30 @@ struct FootstepPlanner::Impl {
   void push(int n) {
     Node& node = states[n];
     node.set(Node::kOpen, true);
-    heap.push_back({node.g + eps * node.h, float(node.g), n});
-    std::push_heap(heap.begin(), heap.end(), later);
+    heap.push({node.g + eps * node.h, float(node.g), n});
   }
   // Drops entries of nodes no longer open (expanded, or re-entered with a smaller g) from the
   // top; false: OPEN is empty.
   bool liveTop() {
-    while (!heap.empty() && !states[heap.front().node].is(Node::kOpen)) {
-      std::pop_heap(heap.begin(), heap.end(), later);
-      heap.pop_back();
-    }
+    while (!heap.empty() && !states[heap.front().node].is(Node::kOpen)) heap.pop();
     return !heap.empty();
   }
   int pop() {
     const int top = heap.front().node;
-    std::pop_heap(heap.begin(), heap.end(), later);
-    heap.pop_back();
+    heap.pop();
     states[top].set(Node::kOpen, false);
     return top;
   }
   // A new iteration (ARA*): nothing expanded yet; INCONS joins OPEN; OPEN re-keyed with eps.
   void nextIteration() {
-    heap.clear();
+    heap.reset(f_scale());
     for (size_t i = 0; i < states.size(); ++i) {
       Node& n = states[int(i)];
       n.set(Node::kClosed, false);
       if (n.is(Node::kIncons)) n.set(Node::kIncons, false), n.set(Node::kOpen, true);
-      if (n.is(Node::kOpen)) heap.push_back({n.g + eps * n.h, float(n.g), int32_t(i)});
+      if (n.is(Node::kOpen) && n.g + n.h < goal_g) heap.append({n.g + eps * n.h, float(n.g), int32_t(i)});
     }
-    std::make_heap(heap.begin(), heap.end(), later);
+    heap.heapify();
   }
 
   // The state a step reaches (created on first sight, with its collision check and heuristic).
@@ -170,9 +290,10 @@ struct FootstepPlanner::Impl {
     const int n = states.find(ix, iy, bin, foot, &fresh);
     if (!fresh) return n;
     Node& node = states[n];
-    const ril_common::Pose2 p = states.pose(node);
-    const bool free = feet.free(*map, p, foot);
-    if (free) node.h = float(heuristic.bound(p, foot, goal));
+    const ril_common::Pose2 p = states.pose(node);  // a lattice state: its bin's heading
+    const StateLattice::Heading& t = lattice.heading(node.bin);
+    const bool free = feet.free(*map, p, foot, t.c, t.s);
+    if (free) node.h = float(heuristic.bound(p, foot, goal, t.c, t.s));
     node.set(Node::kFree, free && std::isfinite(node.h));
     return n;
   }
@@ -232,13 +353,10 @@ struct FootstepPlanner::Impl {
   void expandLattice(int s, ril_common::Foot foot, ril_common::Foot swing, const ril_common::Pose2& goal) {
     const int ix = states[s].ix, iy = states[s].iy, bin = states[s].bin;
     const std::vector<Successor>& steps = lattice.steps(foot, bin);
-    const auto key = [&](const Successor& d) {
-      return stateKey(ix + d.dix, iy + d.diy, lattice.wrapBin(bin + d.dbin), swing);
-    };
+    const auto key = [&](const Successor& d) { return stateKey(ix + d.dix, iy + d.diy, d.bin, swing); };
     for (const Successor& d : steps) states.prefetchSlot(key(d));
     for (const Successor& d : steps) states.prefetchNode(key(d));
-    for (const Successor& d : steps)
-      relax(s, state(ix + d.dix, iy + d.diy, lattice.wrapBin(bin + d.dbin), swing, goal), d.cost);
+    for (const Successor& d : steps) relax(s, state(ix + d.dix, iy + d.diy, d.bin, swing, goal), d.cost);
   }
   // State n reached from s by a step of `cost` (n < 0: none).
   void relax(int s, int n, double cost) {
@@ -252,9 +370,23 @@ struct FootstepPlanner::Impl {
     // that is admissible but not consistent.
     if (states[n].is(Node::kClosed) && eps > 1) {
       states[n].set(Node::kIncons, true);
+    } else if (g + states[n].h >= goal_g) {
+      // It cannot lead to a cheaper plan (h is a lower bound), and no iteration expands it:
+      // g + eps h >= goal_g ends each one first. Open, without a heap entry (nextIteration()
+      // skips it too): the same expansions, a smaller heap.
+      states[n].set(Node::kOpen, true);
     } else {
       push(n);
     }
+  }
+
+  // The planner of a map of cells `resolution` when o.coarse_maps applies to it, else null.
+  FootstepPlanner* coarsePlanner(double resolution) {
+    if (!(o.coarse_maps.resolution > 0)) return nullptr;
+    const FootstepPlannerOptions mine = o.forMap(resolution);
+    if (mine.coarse_maps.resolution == o.coarse_maps.resolution) return nullptr;  // not a coarse map
+    if (!coarse || coarse->options().cell_size != mine.cell_size) coarse = std::make_unique<FootstepPlanner>(mine);
+    return coarse.get();
   }
 
   // The pieces of one plan() call (defined below).
@@ -290,9 +422,12 @@ FootstepPlanner& FootstepPlanner::operator=(FootstepPlanner&& other) noexcept {
 }
 
 double FootstepPlanner::costToGoBound(const ril_common::DistanceMap& map, const ril_common::Pose2& goal, const ril_common::Pose2& sole, ril_common::Foot last) {
+  if (FootstepPlanner* c = impl_->coarsePlanner(map.grid().resolution)) return c->costToGoBound(map, goal, sole, last);
   impl_->heuristic.prepare(map, goal);
   return impl_->heuristic.bound(sole, last, goal);
 }
+
+void FootstepPlanner::prepareFor(double resolution) { impl_->coarsePlanner(resolution); }
 
 ril_common::Pose2 FootstepPlanner::standingSole(const ril_common::Pose2& body, ril_common::Foot foot) const { return standingSoleOf(options_, body, foot); }
 
@@ -419,8 +554,8 @@ bool FootstepPlanner::Impl::standsAt(const PlanRequest& request, const ril_commo
 // the foot that must move first has no way to the goal.
 bool FootstepPlanner::Impl::seedStarts(const PlanRequest& request, const ril_common::Pose2& goal) {
   states.clear(map->grid().origin_x, map->grid().origin_y, size_t(o.max_states) + 64);  // no reallocation peak
-  heap.clear();
-  // Nor of the open list's (a state re-entered when improved): pages reserved but not yet
+  heap.reset(kInf);  // rescaled below, once the start's bound is known
+  // Nor of the open list's heap (a state re-entered when improved): pages reserved but not yet
   // written are not resident.
   heap.reserve(2 * size_t(o.max_states));
   goal_sole[0] = standingSoleOf(o, goal, ril_common::Foot::kLeft);
@@ -429,13 +564,19 @@ bool FootstepPlanner::Impl::seedStarts(const PlanRequest& request, const ril_com
   goal_parent = -1;
   eps = o.initial_epsilon;
   const ril_common::Pose2 start_sole[2] = {request.left, request.right};
+  start_h = kInf;
+  int starts[2], nstarts = 0;
   for (const ril_common::Foot stance : {ril_common::Foot::kLeft, ril_common::Foot::kRight}) {
     if (request.first_foot >= 0 && int(ril_common::other(stance)) != request.first_foot) continue;
     const float h = float(heuristic.bound(start_sole[int(stance)], stance, goal));
     if (!std::isfinite(h)) continue;
-    push(states.addStart(start_sole[int(stance)], stance, h));
+    start_h = std::isfinite(start_h) ? std::max(start_h, double(h)) : double(h);
+    starts[nstarts++] = states.addStart(start_sole[int(stance)], stance, h);
   }
-  return !heap.empty();
+  if (nstarts == 0) return false;
+  heap.reset(f_scale());
+  for (int i = 0; i < nstarts; ++i) push(starts[i]);
+  return true;
 }
 
 // The steps of the path to state `last` (its start state excluded); returns that start state.
@@ -479,7 +620,7 @@ void FootstepPlanner::Impl::record(const PlanRequest& request, PlanCall* call, b
   steps.push_back({other, goal_sole[int(other)], 0});
   steps.push_back({last, goal_sole[int(last)], 0});
   const double cost = finishSteps(request, &steps);
-  if (completed) result.iterations.push_back({seconds(call->t0), eps, cost});
+  if (completed) result.iterations.push_back({seconds(call->t0), eps, cost, result.expansions, long(states.size())});
   if (result.solutions > 0 && cost >= result.cost - 1e-9) {
     if (completed) result.epsilon = eps;  // the same plan, now proven within a smaller bound
     return;
@@ -588,8 +729,13 @@ PlanResult FootstepPlanner::Impl::closestStance(const ril_common::DistanceMap& o
 }
 
 PlanResult FootstepPlanner::plan(const ril_common::DistanceMap& map, const PlanRequest& request) {
+  if (FootstepPlanner* c = impl_->coarsePlanner(map.grid().resolution)) return c->plan(map, request);
   PlanCall call;
   Impl& m = *impl_;
+  call.result.cell_size = options_.cell_size;
+  call.result.num_angle_bins = options_.num_angle_bins;
+  call.result.max_states = options_.max_states;
+  call.result.refine = options_.refine;
   call.budget = request.time_budget >= 0 ? request.time_budget : options_.allocated_time;
   m.max_expansions = request.max_expansions >= 0 ? request.max_expansions : options_.max_expansions;
   try {
