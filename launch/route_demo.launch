@@ -12,6 +12,7 @@
   <arg name="seed" default="1" doc="the simulation's seed: its solver and every sensor's noise"/>
   <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
   <arg name="rtf" default="0" doc="real-time factor of the simulation; 0: as fast as it goes"/>
+  <arg name="overlap" default="false" doc="the simulator steps on while the consumers work on a frame; what they answer takes effect at the next frame (sim_node's ~lock_step_overlap)"/>
   <arg name="record" default="false" doc="record the run to output_dir/run.bag"/>
   <arg name="output_dir" default="$(dirname)/../output/demo" doc="where the report goes"/>
   <!-- The Fig. 2 start (CITY.md): street x=0 between I(0,0) and I(0,1), heading north. -->
@@ -33,6 +34,7 @@
     <!-- a dead simulator ends the route with "simulator lost" and its report, not the launch -->
     <arg name="required" value="false"/>
     <arg name="real_time_factor" value="$(arg rtf)"/>
+    <arg name="lock_step_overlap" value="$(arg overlap)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
     <arg name="start_yaw" value="$(arg start_yaw)"/>

@@ -8,6 +8,7 @@
   <arg name="image_width" default="320"/>
   <arg name="image_height" default="240"/>
   <arg name="lock_step_topics" default="[]" doc="FrameAck topics of the frame consumers"/>
+  <arg name="lock_step_overlap" default="false" doc="lock-step: step on to the next frame while the consumers work on this one (their answers take effect at its stamp)"/>
   <arg name="start_x" default="0"/>
   <arg name="start_y" default="0"/>
   <arg name="start_yaw" default="0"/>
@@ -23,6 +24,7 @@
     <param name="world_file" value="$(arg world)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="lock_step_overlap" value="$(arg lock_step_overlap)"/>
     <param name="cameras" value="$(arg cameras)"/>
     <param name="image_width" value="$(arg image_width)"/>
     <param name="image_height" value="$(arg image_height)"/>

@@ -88,6 +88,25 @@ TEST(Simulator, LockStepStopsTimeUntilTheFrameIsAcknowledged) {
   EXPECT_EQ(sim.timeNs(), 1000000);
 }
 
+TEST(Simulator, OverlappedLockStepStepsOnToTheNextFrameOnly) {
+  SimulatorOptions options;
+  options.lock_step_consumers = {"anchoring"};
+  options.lock_step_overlap = true;
+  Simulator sim(humanoid(), {}, options);
+  ASSERT_TRUE(sim.frameDue());
+  sim.frameTaken();
+  int steps = 0;
+  while (sim.step()) ++steps;
+  EXPECT_EQ(steps, 100) << "the frame period of physics, unacknowledged";
+  EXPECT_EQ(sim.timeNs(), 100000000);
+  EXPECT_TRUE(sim.frameDue());
+  EXPECT_FALSE(sim.step()) << "held at the next frame";
+  sim.lockStep().acknowledge("anchoring", 0);
+  sim.frameTaken();
+  EXPECT_TRUE(sim.step());
+  EXPECT_EQ(sim.timeNs(), 101000000);
+}
+
 std::vector<double> runScripted(unsigned seed) {
   SimulatorOptions options;
   options.imu_seed = seed;

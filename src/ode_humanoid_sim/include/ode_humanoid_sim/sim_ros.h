@@ -16,6 +16,7 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,19 @@ class SimRos {
   int64_t next_state_ns_ = 0;
   int64_t clock_period_ns_ = 0, next_clock_ns_ = 0;
   bool paused_ = false;
+  // Overlapped lock-step (~lock_step_overlap): the simulation steps on to the next frame while
+  // the consumers work on this one, and sends nothing of it (and takes nothing in) until they
+  // have acknowledged this frame: they see what they would see held, what they answer takes
+  // effect at the next frame's stamp, and the physics and the perception share the two cores.
+  bool overlap_ = false;
+  bool deferring_ = false;                    // stepping ahead: messages wait in outbox_
+  std::vector<std::function<void()>> outbox_;  // in the order they were made
+  template <class Send>
+  void send(Send&& publish) {
+    if (deferring_) outbox_.emplace_back(std::forward<Send>(publish));
+    else publish();
+  }
+  void flushOutbox();
   int optical_link_[2];
   sensor_msgs::CameraInfo info_[2];
   sensor_msgs::Image image_[2];

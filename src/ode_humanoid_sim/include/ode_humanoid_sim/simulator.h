@@ -70,6 +70,9 @@ struct SimulatorOptions {
   // Where the robot starts, standing in its zero posture (world frame, on the ground).
   double start_x = 0.0, start_y = 0.0, start_yaw = 0.0;  // m, m, rad
   std::vector<std::string> lock_step_consumers;         // empty: no lock-step
+  // Lock-step overlapped: time goes on to the next frame while the consumers work on the last
+  // one (their answers take effect there); else it stops at each frame until they acknowledge it.
+  bool lock_step_overlap = false;
   // true (a debugging switch): odom, and the walking controller's base, are the ground truth
   // seen from where odometry started (no drift) instead of the robot's estimate.
   bool exact_odometry = false;

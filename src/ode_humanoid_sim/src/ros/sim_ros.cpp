@@ -123,6 +123,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   state_period_ns_ = std::llround(1e9 / positiveParam(pnh, "state_rate", 100.0));
   clock_period_ns_ = std::llround(1e9 / positiveParam(pnh, "clock_rate", 100.0));
   paused_ = pnh.param("paused", false);
+  overlap_ = options.lock_step_overlap = pnh.param("lock_step_overlap", false);
   startup_settle_ = nonNegativeParam(pnh, "startup_settle", startup_settle_);
   startup_timeout_ = nonNegativeParam(pnh, "startup_timeout", startup_timeout_);
   consumers_ready_ = options.lock_step_consumers.empty() || startup_settle_ == 0;
@@ -189,23 +190,23 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
           {}, ros::VoidPtr(), true);
     }
   }
-  clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
   // Latched: robot_state_publisher starting while lock-step holds still gets the joints.
-  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10, true);
+  joints_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 100, true);
   // Latched, as walking_status: a lock-step consumer waits for the robot's state at each frame's
   // stamp, and one whose subscription connects after the first frame's was sent (a loaded
   // start-up) would wait for it for ever, holding the simulation.
-  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 10, true);
+  odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 100, true);
   // Latched too: a judge that comes while lock-step holds (a refused route) still learns where
   // the robot stands.
-  truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 10, true);
+  truth_pub_ = nh.advertise<geometry_msgs::PoseStamped>("ground_truth/pose", 100, true);
   for (int side = 0; side < 2; ++side)
     contact_pub_[side] = nh.advertise<geometry_msgs::WrenchStamped>(
         std::string(side ? "r" : "l") + "_foot_contact", 10);
   if (sim_->hasImu()) imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 50);
   targets_sub_ = nh.subscribe("joint_targets", 10, &SimRos::onJointTargets, this);
   if (walking_) {
-    walking_pub_ = nh.advertise<ril_msgs::WalkingStatus>("walking_status", 10, true);
+    walking_pub_ = nh.advertise<ril_msgs::WalkingStatus>("walking_status", 100, true);
     executed_pub_ = nh.advertise<ril_msgs::ExecutedStep>("executed_steps", 100);
     plan_sub_ = nh.subscribe("footstep_plan", 10, &SimRos::onFootstepPlan, this);
     services_.push_back(pnh.advertiseService("execute_plan", &SimRos::onExecutePlan, this));
@@ -234,7 +235,8 @@ void SimRos::run() {
   const ros::WallTime wall_start = ros::WallTime::now();
   const int64_t sim_start = sim_->timeNs();
   while (ros::ok()) {
-    ros::spinOnce();
+    // Stepping ahead of the consumers, nothing is taken in before the next frame's stamp.
+    if (!deferring_ || sim_->frameDue()) ros::spinOnce();
     if (paused_ || !advance()) {
       if (paused_) {
         held_since_ = ros::WallTime();  // a pause is not a hold
@@ -328,7 +330,10 @@ bool SimRos::consumersReady() {
 
 bool SimRos::advance() {
   if (!consumersReady()) return false;
-  if (sim_->frameDue() && !sim_->lockStep().holding()) {
+  if (sim_->frameDue()) {
+    if (sim_->lockStep().holding()) return false;  // (overlapped) the consumers are at the last frame still
+    deferring_ = false;
+    flushOutbox();  // what happened since that frame, now that they are done with it
     // The robot's state at the frame's very stamp first: a consumer looks the camera up in tf
     // at that stamp and acts on the walking status of that stamp, and in lock-step no later
     // state comes until it has acknowledged.
@@ -336,8 +341,9 @@ bool SimRos::advance() {
     publishState();
     publishFrame();
     sim_->frameTaken();
+    deferring_ = overlap_ && sim_->lockStep().holding();
   }
-  if (sim_->lockStep().holding()) return false;
+  if (sim_->lockStep().holding() && !overlap_) return false;
   std::vector<double> targets = sim_->robot().targets();
   if (walking_) walking_->update(sim_->walkingSensors(), &targets);
   for (size_t j = 0; j < targets.size(); ++j)
@@ -361,10 +367,15 @@ bool SimRos::advance() {
   return true;
 }
 
+void SimRos::flushOutbox() {
+  for (const std::function<void()>& publish : outbox_) publish();
+  outbox_.clear();
+}
+
 void SimRos::publishClock() {
   rosgraph_msgs::Clock clock;
   clock.clock = now();
-  clock_pub_.publish(clock);
+  send([this, clock] { clock_pub_.publish(clock); });
 }
 
 void SimRos::publishState() {
@@ -389,30 +400,31 @@ void SimRos::publishState() {
   }
   published_q_ = q;
   published_q_ns_ = t_ns;
-  joints_pub_.publish(joints);
+  send([this, joints] { joints_pub_.publish(joints); });
 
   const std::string base = model.links()[model.root()].name;
   const Eigen::Isometry3d truth = sim_->linkInWorld(model.root());
   const Eigen::Isometry3d odom = sim_->baseInOdom();
-  tf_.sendTransform({transformMsg(truth * odom.inverse(), "world", "odom", stamp),
-                     transformMsg(odom, "odom", base, stamp)});
+  const std::vector<geometry_msgs::TransformStamped> transforms{transformMsg(truth * odom.inverse(), "world", "odom", stamp),
+                                                               transformMsg(odom, "odom", base, stamp)};
+  send([this, transforms] { tf_.sendTransform(transforms); });
   nav_msgs::Odometry odom_msg;
   odom_msg.header.stamp = stamp;
   odom_msg.header.frame_id = "odom";
   odom_msg.child_frame_id = base;
   odom_msg.pose.pose = poseMsg(odom);
-  odom_pub_.publish(odom_msg);
+  send([this, odom_msg] { odom_pub_.publish(odom_msg); });
   geometry_msgs::PoseStamped truth_msg;
   truth_msg.header.stamp = stamp;
   truth_msg.header.frame_id = "world";
   truth_msg.pose = poseMsg(truth);
-  truth_pub_.publish(truth_msg);
+  send([this, truth_msg] { truth_pub_.publish(truth_msg); });
   for (int side = 0; side < 2; ++side) {
     geometry_msgs::WrenchStamped contact;
     contact.header.stamp = stamp;
     contact.header.frame_id = "world";
     contact.wrench.force.z = sim_->soleForce(side);
-    contact_pub_[side].publish(contact);
+    send([this, side, contact] { contact_pub_[side].publish(contact); });
   }
 }
 
@@ -462,7 +474,8 @@ void SimRos::publishImu() {
   const ImuModel& imu = *sim_->imu();
   ros::Time stamp;
   stamp.fromNSec(static_cast<uint64_t>(sim_->imuStampNs()));
-  imu_pub_.publish(imuMsg(sim_->imuReading(), imu.gyroSampleSigma(), imu.accelSampleSigma(), imu_frame_, stamp));
+  const sensor_msgs::Imu msg = imuMsg(sim_->imuReading(), imu.gyroSampleSigma(), imu.accelSampleSigma(), imu_frame_, stamp);
+  send([this, msg] { imu_pub_.publish(msg); });
   imu_published_ = sim_->imuSamples();
 }
 
@@ -478,7 +491,7 @@ void SimRos::publishExecutedSteps() {
     msg.y = e.measured.y;
     msg.yaw = e.measured.yaw;
     msg.touchdown.fromSec(e.touchdown_time);
-    executed_pub_.publish(msg);
+    send([this, msg] { executed_pub_.publish(msg); });
   }
 }
 
@@ -502,7 +515,7 @@ void SimRos::publishWalking() {
   msg.last_plan_result = last_plan_result_;
   msg.left_sole = ril_common::pose2DToMsg(walking_->footReference(ril_common::Foot::kLeft));
   msg.right_sole = ril_common::pose2DToMsg(walking_->footReference(ril_common::Foot::kRight));
-  walking_pub_.publish(msg);
+  send([this, msg] { walking_pub_.publish(msg); });
 }
 
 PlanStatus SimRos::takePlan(const ril_msgs::FootstepPlan& msg) {
@@ -555,6 +568,8 @@ void SimRos::onAck(const std::string& consumer, const ril_msgs::FrameAck::ConstP
 }
 
 bool SimRos::onReset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  outbox_.clear();  // the time before the reset
+  deferring_ = false;
   sim_->reset();
   if (image_effects_) image_effects_->restart();
   if (walking_) walking_->reset();

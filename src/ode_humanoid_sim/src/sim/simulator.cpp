@@ -127,7 +127,8 @@ void Simulator::sampleImu() {
 }
 
 bool Simulator::step() {
-  if (lock_step_.holding()) return false;
+  // Held until the consumers have acknowledged the last frame; overlapped, at the next one only.
+  if (lock_step_.holding() && (!options_.lock_step_overlap || frameDue())) return false;
   robot_->driveServos();
   world_->step();
   ++step_count_;
