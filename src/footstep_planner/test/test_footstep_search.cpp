@@ -308,6 +308,14 @@ TEST_F(FootstepSearch, SameInputsSamePlan) {
   }
 }
 
+// The plan's reason names the limit that stopped it and the epsilon reached.
+void expectReasonNames(const PlanResult& p, const std::string& limit, double epsilon) {
+  EXPECT_NE(p.reason.find(limit), std::string::npos) << p.reason;
+  char eps[32];
+  std::snprintf(eps, sizeof eps, "epsilon %.2f", epsilon);
+  EXPECT_NE(p.reason.find(eps), std::string::npos) << p.reason;
+}
+
 // search/max_expansions: a budget in expansions ends the search at the same state whatever the
 // wall-clock budget (when it binds first), so that a caller in lock-step gets the same plan on
 // any machine; with an infinite time budget (footstep_planner_node's ~time_budget 0) on any
@@ -328,10 +336,7 @@ TEST_F(FootstepSearch, ExpansionLimitGivesTheSamePlanWhateverTheTimeBudget) {
     EXPECT_EQ(p.expansions, o.max_expansions) << "budget " << budget;
     EXPECT_GT(p.epsilon, 1.0);
     // Solved short of epsilon 1: the reason names the limit and the epsilon reached.
-    EXPECT_NE(p.reason.find("search/max_expansions"), std::string::npos) << p.reason;
-    char eps[32];
-    std::snprintf(eps, sizeof eps, "epsilon %.2f", p.epsilon);
-    EXPECT_NE(p.reason.find(eps), std::string::npos) << p.reason;
+    expectReasonNames(p, "search/max_expansions", p.epsilon);
     expectValidPlan(maps_.at(q.map).grid(), o, r, p, q.goal);
   }
   expectSameSteps(results[0], results[1]);
@@ -398,10 +403,7 @@ TEST_F(FootstepSearch, AStateLimitSaysSoWithTheEpsilonReached) {
   EXPECT_EQ(p.limit, PlanLimit::kStates);
   EXPECT_STREQ(toString(p.limit), "max_states");
   EXPECT_GT(p.epsilon, 1.0);
-  EXPECT_NE(p.reason.find("search/max_states"), std::string::npos) << p.reason;
-  char eps[32];
-  std::snprintf(eps, sizeof eps, "epsilon %.2f", p.epsilon);
-  EXPECT_NE(p.reason.find(eps), std::string::npos) << p.reason;
+  expectReasonNames(p, "search/max_states", p.epsilon);
   expectValidPlan(maps_.at(q.map).grid(), o, r, p, q.goal);
   // Too few states for any plan: approximate, still naming the limit and the epsilon.
   o.max_states = 300;
@@ -409,9 +411,7 @@ TEST_F(FootstepSearch, AStateLimitSaysSoWithTheEpsilonReached) {
   EXPECT_EQ(few.status, PlanStatus::kApproximate);
   EXPECT_EQ(few.limit, PlanLimit::kStates);
   EXPECT_DOUBLE_EQ(few.epsilon, o.initial_epsilon);
-  std::snprintf(eps, sizeof eps, "epsilon %.2f", o.initial_epsilon);
-  EXPECT_NE(few.reason.find("search/max_states"), std::string::npos) << few.reason;
-  EXPECT_NE(few.reason.find(eps), std::string::npos) << few.reason;
+  expectReasonNames(few, "search/max_states", o.initial_epsilon);
   // The time budget: a timeout naming it and the epsilon.
   PlanRequest instant = r;
   instant.time_budget = 1e-9;

@@ -72,6 +72,16 @@ size_t pointsAboveTheRoad(la::testing::CityCamera* camera, bool align) {
   return above;
 }
 
+// A blurred random texture (grey, 320 x 240): corners everywhere.
+cv::Mat texture(uint64_t seed) {
+  cv::Mat noise(240, 320, CV_32F), out;
+  cv::RNG(seed).fill(noise, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.5);
+  cv::normalize(noise, noise, 20, 235, cv::NORM_MINMAX);
+  noise.convertTo(out, CV_8U);
+  return out;
+}
+
 Eigen::Isometry3d turned(const Eigen::Vector3d& axis, double angle) {
   Eigen::Isometry3d e = Eigen::Isometry3d::Identity();
   e.linear() = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
@@ -81,12 +91,7 @@ Eigen::Isometry3d turned(const Eigen::Vector3d& axis, double angle) {
 }  // namespace
 
 TEST(RowAlignment, ASyntheticPairsTurnIsMeasuredAndUndone) {
-  cv::Mat noise(240, 320, CV_32F);
-  cv::RNG(4).fill(noise, cv::RNG::UNIFORM, 0, 255);
-  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.5);
-  cv::Mat left;
-  cv::normalize(noise, noise, 20, 235, cv::NORM_MINMAX);
-  noise.convertTo(left, CV_8U);
+  const cv::Mat left = texture(4);
   const ril_common::StereoCamera cam = camera320();
   for (const auto& [pitch, roll] : {std::pair{2e-3, 0.0}, {0.0, -1.5e-3}, {-1e-3, 1e-3}, {0.0, 0.0}}) {
     const Eigen::Matrix3d turn =
@@ -120,12 +125,7 @@ TEST(RowAlignment, ASyntheticPairsTurnIsMeasuredAndUndone) {
 }
 
 TEST(RowAlignment, EveryNthPairIsMeasured) {
-  cv::Mat noise(240, 320, CV_32F);
-  cv::RNG(7).fill(noise, cv::RNG::UNIFORM, 0, 255);
-  cv::GaussianBlur(noise, noise, cv::Size(0, 0), 1.5);
-  cv::Mat left;
-  cv::normalize(noise, noise, 20, 235, cv::NORM_MINMAX);
-  noise.convertTo(left, CV_8U);
+  const cv::Mat left = texture(7);
   const ril_common::StereoCamera cam = camera320();
   const auto pitched = [&](double pitch) {
     return turnedView(left, cam, Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitX()).toRotationMatrix());
