@@ -81,11 +81,11 @@ class SimRos {
   int64_t next_state_ns_ = 0;
   int64_t clock_period_ns_ = 0, next_clock_ns_ = 0;
   bool paused_ = false;
-  // Overlapped lock-step (~lock_step_overlap): the simulation steps on to the next frame while
-  // the consumers work on this one, and sends nothing of it (and takes nothing in) until they
-  // have acknowledged this frame: they see what they would see held, what they answer takes
-  // effect at the next frame's stamp, and the physics and the perception share the two cores.
-  bool overlap_ = false;
+  // Overlapped lock-step (~lock_step_overlap, SimulatorOptions): the simulation steps on to the
+  // next frame while the consumers work on this one, and sends nothing of it (and takes nothing
+  // in) until they have acknowledged this frame: they see what they would see held, what they
+  // answer takes effect at the next frame's stamp, and the physics and the perception share the
+  // two cores.
   bool deferring_ = false;                    // stepping ahead: messages wait in outbox_
   std::vector<std::function<void()>> outbox_;  // in the order they were made
   template <class Send>

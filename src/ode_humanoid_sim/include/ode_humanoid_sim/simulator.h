@@ -104,6 +104,7 @@ class Simulator {
   OdeRobot& robot() { return *robot_; }
   const OdeRobot& robot() const { return *robot_; }
   Eigen::Isometry3d linkInWorld(int link) const { return robot_->linkPose(link); }
+  const SimulatorOptions& options() const { return options_; }
   const Eigen::Isometry3d& baseInOdom() const { return options_.exact_odometry ? exact_base_ : estimator_->baseInOdom(); }
   const state_estimation::StateEstimator& estimator() const { return *estimator_; }
   double soleForce(int side) const;  // vertical contact force on the left (0) / right (1) foot, N

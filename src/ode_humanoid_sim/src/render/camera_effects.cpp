@@ -68,10 +68,6 @@ Scene withRunLight(const Scene& world, const LightOptions& o, unsigned seed) {
   return s;
 }
 
-ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : options_(options), seed_(seed) {
-  checkOptions(options_);
-  restart();
-}
 
 namespace {
 
@@ -87,13 +83,18 @@ double inverseNormalCdf(double p) {
 
 }  // namespace
 
-void ImageEffects::restart() {
-  rng_.seed(seed_);
-  noise_levels_.assign(1 << 16, 0);
+ImageEffects::ImageEffects(const ImageEffectOptions& options, unsigned seed) : options_(options), seed_(seed) {
+  checkOptions(options_);
+  noise_levels_.assign(1 << 16, 0);  // the options', once: a reset draws again from the same levels
   for (size_t i = 0; options_.pixel_noise > 0 && i < noise_levels_.size(); ++i) {
     const double z = inverseNormalCdf((i + 0.5) / noise_levels_.size());
     noise_levels_[i] = static_cast<int8_t>(std::clamp(std::lround(options_.pixel_noise * z), -127L, 127L));
   }
+  restart();
+}
+
+void ImageEffects::restart() {
+  rng_.seed(seed_);
   exposure_ = options_.exposure_min == options_.exposure_max
                   ? options_.exposure_min
                   : std::uniform_real_distribution<double>(options_.exposure_min, options_.exposure_max)(rng_);

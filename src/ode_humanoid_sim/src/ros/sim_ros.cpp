@@ -123,7 +123,7 @@ SimRos::SimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh) {
   state_period_ns_ = std::llround(1e9 / positiveParam(pnh, "state_rate", 100.0));
   clock_period_ns_ = std::llround(1e9 / positiveParam(pnh, "clock_rate", 100.0));
   paused_ = pnh.param("paused", false);
-  overlap_ = options.lock_step_overlap = pnh.param("lock_step_overlap", false);
+  options.lock_step_overlap = pnh.param("lock_step_overlap", false);
   startup_settle_ = nonNegativeParam(pnh, "startup_settle", startup_settle_);
   startup_timeout_ = nonNegativeParam(pnh, "startup_timeout", startup_timeout_);
   consumers_ready_ = options.lock_step_consumers.empty() || startup_settle_ == 0;
@@ -341,9 +341,9 @@ bool SimRos::advance() {
     publishState();
     publishFrame();
     sim_->frameTaken();
-    deferring_ = overlap_ && sim_->lockStep().holding();
+    deferring_ = sim_->options().lock_step_overlap && sim_->lockStep().holding();
   }
-  if (sim_->lockStep().holding() && !overlap_) return false;
+  if (sim_->lockStep().holding() && !sim_->options().lock_step_overlap) return false;
   std::vector<double> targets = sim_->robot().targets();
   if (walking_) walking_->update(sim_->walkingSensors(), &targets);
   for (size_t j = 0; j < targets.size(); ++j)
