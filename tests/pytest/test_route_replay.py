@@ -27,9 +27,13 @@ PLAYED = ["/tf", "/tf_static", "/odom", "/walking_status", "/stereo/left/image_r
 NUMBER = re.compile(r"-?\d+\.\d+")
 # How a walk's frames centred the robot (kerbs, crossroads, fronts, nothing): evidence, not a
 # decision. A played-back frame may come a frame earlier or later at a segment's ends (the
-# replay is not lock-stepped), so its counts agree within FRAMES.
+# replay is not lock-stepped), and on a loaded machine a frame may be lost in between (e.g.
+# anchoring without the camera's pose on tf in time; CI once counted 305 of a live 308 frames
+# on a crossroads, the decisions the same), so a count agrees within FRAMES plus FRAME_SHARE of
+# the live count.
 EVIDENCE = re.compile(r" \(frames centred on [^)]*\)")
 FRAMES = 2
+FRAME_SHARE = 0.03
 # The street's heading after a turn, in whole degrees: the kerbs turn it a little at every
 # frame, so a frame more or less gives a value either side of a half degree.
 HEADING = re.compile(r"heading (-?\d+) deg")
@@ -83,7 +87,7 @@ def test_a_played_back_run_gives_the_live_segment_decisions(tmp_path):
     assert [d[0] for d in a] == [d[0] for d in b], "\n".join(["live:"] + live_run["log"] + ["replay:"] + replayed["log"])
     for (text, x, m, h), (_, y, n, k) in zip(a, b):
         assert len(x) == len(y) and all(abs(p - q) <= 0.05 for p, q in zip(x, y)), (text, x, y)
-        assert len(m) == len(n) and all(abs(p - q) <= FRAMES for p, q in zip(m, n)), (text, m, n)
+        assert len(m) == len(n) and all(abs(p - q) <= FRAMES + FRAME_SHARE * p for p, q in zip(m, n)), (text, m, n)
         assert len(h) == len(k) and all(abs(p - q) <= DEGREES for p, q in zip(h, k)), (text, h, k)
     assert (replayed["success"], replayed["reason"]) == (live_run["success"], live_run["reason"])
     bag.unlink()  # some 300 MB of stereo images; kept when the test fails
