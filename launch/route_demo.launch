@@ -11,7 +11,8 @@
   <arg name="world" default="$(dirname)/../worlds/miniature_city.world"/>
   <arg name="seed" default="1" doc="the simulation's seed: its solver and every sensor's noise"/>
   <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
-  <arg name="rtf" default="0" doc="real-time factor of the simulation; 0: as fast as it goes"/>
+  <arg name="lock_step" default="true" doc="true: the simulation waits at every frame for each consumer's answer (the same run on any machine); false: it runs at rtf and never waits, each perception node takes the newest frame and drops what it cannot process"/>
+  <arg name="rtf" default="0" doc="real-time factor of the simulation; 0: as fast as it goes (lock-step), real time (free-running)"/>
   <arg name="overlap" default="false" doc="the simulator steps on while the consumers work on a frame; what they answer takes effect at the next frame (sim_node's ~lock_step_overlap)"/>
   <arg name="record" default="false" doc="record the run to output_dir/run.bag"/>
   <arg name="output_dir" default="$(dirname)/../output/demo" doc="where the report goes"/>
@@ -33,7 +34,7 @@
     <arg name="sensors" value="$(arg sensors)"/>
     <!-- a dead simulator ends the route with "simulator lost" and its report, not the launch -->
     <arg name="required" value="false"/>
-    <arg name="real_time_factor" value="$(arg rtf)"/>
+    <arg name="real_time_factor" value="$(eval arg('rtf') if arg('lock_step') or float(arg('rtf')) > 0 else 1.0)"/>
     <arg name="lock_step_overlap" value="$(arg overlap)"/>
     <arg name="start_x" value="$(arg start_x)"/>
     <arg name="start_y" value="$(arg start_y)"/>
@@ -41,8 +42,7 @@
     <!-- every consumer up before the first frame; feet set down at their planned heading -->
     <arg name="startup_settle" value="1.0"/>
     <arg name="heading_gain" value="1.0"/>
-    <arg name="lock_step_topics"
-         value="[/anchoring/frame_ack, /obstacle_map/frame_ack, /footstep_planner/frame_ack, /route_follower/frame_ack]"/>
+    <arg name="lock_step_topics" value="$(eval '[/anchoring/frame_ack, /obstacle_map/frame_ack, /footstep_planner/frame_ack, /route_follower/frame_ack]' if arg('lock_step') else '[]')"/>
   </include>
   <group ns="ril">
     <node pkg="ril_interpreter" type="ril_interpreter_node" name="interpreter" output="$(arg output)" required="true"/>
@@ -51,8 +51,9 @@
     <arg name="respawn" value="$(arg respawn)"/>
     <!-- the camera at each frame's exact pose: the same anchors in every run (waiting for its
          transforms however loaded the machine is) -->
-    <arg name="reproducible" value="true"/>
-    <arg name="tf_timeout" value="5.0"/>
+    <arg name="reproducible" value="$(arg lock_step)"/>
+    <arg name="tf_timeout" value="$(eval 5.0 if arg('lock_step') else 0.5)"/>
+    <arg name="queue_size" value="$(eval 100 if arg('lock_step') else 1)"/>
     <!-- the route the follower follows, as it hands it on -->
     <arg name="route_topic" value="/route_follower/route"/>
     <arg name="map_topic" value="/route_follower/topological_map"/>
@@ -62,7 +63,8 @@
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="grid_every_frame" value="true"/>
     <arg name="occupancy_threshold" value="0.8"/>
-    <arg name="tf_timeout" value="5.0"/>
+    <arg name="tf_timeout" value="$(eval 5.0 if arg('lock_step') else 0.5)"/>
+    <arg name="queue_size" value="$(eval 10 if arg('lock_step') else 1)"/>
     <!-- a quarter of the points: 13 mm apart at 2 m, finer than the 2 cm voxels, and the
          insertion (which sets the run's pace) four times as fast -->
     <arg name="stride" value="2"/>
@@ -72,18 +74,19 @@
     <arg name="respawn" value="$(arg respawn)"/>
     <arg name="footsteps" value="$(arg footsteps)"/>
     <arg name="failure_dir" value="$(arg output_dir)"/>
-    <!-- bounded by expansions alone, no wall-clock limit (time_budget 0, for the stand-ins'
-         plans and the expansion retry too): the same plans on any machine, however loaded -->
+    <!-- lock-step: bounded by expansions alone, no wall-clock limit (time_budget 0, for the
+         stand-ins' plans and the expansion retry too): the same plans on any machine, however
+         loaded; free-running: half a second of wall time too, as the robot walks on meanwhile -->
     <arg name="max_expansions" value="30000"/>
-    <arg name="time_budget" value="0"/>
-    <arg name="lock_step" value="true"/>
-    <arg name="wait_for_map" value="true"/>
+    <arg name="time_budget" value="$(eval 0 if arg('lock_step') else 0.5)"/>
+    <arg name="lock_step" value="$(arg lock_step)"/>
+    <arg name="wait_for_map" value="$(arg lock_step)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <include file="$(find route_follower)/launch/route_follower.launch">
     <arg name="respawn" value="$(arg respawn)"/>
-    <arg name="lock_step" value="true"/>
-    <arg name="wait_for_map" value="true"/>
+    <arg name="lock_step" value="$(arg lock_step)"/>
+    <arg name="wait_for_map" value="$(arg lock_step)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
   <!-- ril_follow sends the route once route_report listens (a refused route's result comes at

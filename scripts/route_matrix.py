@@ -9,6 +9,7 @@ the end (route_report's odometry_drift: position and heading, per 10 m of the tr
 the arrival count.
 
     scripts/route_matrix.py [--seeds 1-3] [--sensors FILE] [--routes NAME,...] [--out DIR]
+                            [--arg NAME:=VALUE ...]   # route_run.launch's, e.g. lock_step:=false
 
 Needs the workspace built (scripts/setup.sh). Each run takes 2-6 minutes on this 2-core machine.
 """
@@ -45,7 +46,7 @@ def seeds(text):
     return list(range(int(lo), int(hi or lo) + 1))
 
 
-def run(args, seed, sensors, out_dir, port):
+def run(args, seed, sensors, extra, out_dir, port):
     """One rostest run; returns (judge passed, summary or None)."""
     out_dir.mkdir(parents=True, exist_ok=True)
     (out_dir / "summary.json").unlink(missing_ok=True)
@@ -53,6 +54,7 @@ def run(args, seed, sensors, out_dir, port):
     cmd += [f"{k}:={v}" for k, v in args.items()] + [f"output_dir:={out_dir}", f"seed:={seed}"]
     if sensors:
         cmd.append(f"sensors:={sensors}")
+    cmd += extra
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
     log = out_dir / "rostest.log"
     with open(log, "w") as out:
@@ -74,6 +76,8 @@ def main():
     ap.add_argument("--routes", default="", help="comma-separated names, e.g. route_fig2 (default: every route test)")
     ap.add_argument("--out", default=str(ROOT / "build" / "bench" / "route_matrix"))
     ap.add_argument("--port", type=int, default=11431, help="the ROS master's port for the runs")
+    ap.add_argument("--arg", action="append", default=[], metavar="NAME:=VALUE",
+                    help="a route_run.launch argument for every run, e.g. lock_step:=false or rtf:=1.5")
     a = ap.parse_args()
     table = routes()
     names = a.routes.split(",") if a.routes else list(table)
@@ -81,22 +85,27 @@ def main():
     if unknown:
         sys.exit("route_matrix: no route test named %s (known: %s)" % (", ".join(unknown), ", ".join(table)))
     sensors = str(pathlib.Path(a.sensors).resolve()) if a.sensors else ""
-    print("sensors: %s\n" % (sensors or "sim_node's defaults"))
-    print("| route | seed | judge | follower | steps | drift m | % of distance | heading deg | deg per 10 m |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    bad = [x for x in a.arg if ":=" not in x]
+    if bad:
+        sys.exit("route_matrix: --arg %s: expected NAME:=VALUE" % bad[0])
+    print("sensors: %s; launch arguments: %s\n" % (sensors or "sim_node's defaults", " ".join(a.arg) or "none"))
+    print("| route | seed | judge | follower | steps | drift m | % of distance | heading deg | deg per 10 m | sim s | wall s | RTF |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     passed = total = 0
     for name in names:
         for seed in seeds(a.seeds):
-            ok, s = run(table[name], seed, sensors, pathlib.Path(a.out) / f"{name}_seed{seed}", a.port)
+            ok, s = run(table[name], seed, sensors, a.arg, pathlib.Path(a.out) / f"{name}_seed{seed}", a.port)
             total += 1
             passed += ok
             d = (s or {}).get("odometry_drift") or {}
             verdict = "-" if s is None else ("arrived" if s["success"] else "refused/stopped: " + s["reason"][:40])
-            print("| %s | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+            sim, wall = (s or {}).get("sim_time"), (s or {}).get("wall_time")
+            print("| %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
                 name, seed, "pass" if ok else "FAIL", verdict, cell((s or {}).get("steps_executed"), "%d"),
                 cell(d.get("position"), "%.3f"), cell(d.get("percent_of_distance"), "%.2f"),
                 cell(None if d.get("heading") is None else d["heading"] * 57.29578, "%.2f"),
-                cell(d.get("heading_deg_per_10m"), "%.2f")), flush=True)
+                cell(d.get("heading_deg_per_10m"), "%.2f"), cell(sim, "%.1f"), cell(wall, "%.1f"),
+                cell(sim / wall if sim and wall else None, "%.2f")), flush=True)
     print("\n%d of %d runs as their tests expect" % (passed, total))
 
 

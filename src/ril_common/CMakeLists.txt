@@ -20,8 +20,8 @@ catkin_package(INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES ril_common ril_common_maps ril_common_ros
   CATKIN_DEPENDS ${ROS_COMPONENTS})
 
-# ---- ROS-free core: poses, footsteps, step limits, input errors, the stereo camera model ----
-add_library(ril_common src/core/footsteps.cpp)
+# ---- ROS-free core: poses, footsteps, step limits, input errors, the stereo camera model, frame drops ----
+add_library(ril_common src/core/footsteps.cpp src/core/frame_drops.cpp)
 target_include_directories(ril_common PUBLIC include ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(ril_common PUBLIC yaml-cpp)
 
@@ -43,7 +43,7 @@ install(TARGETS ril_common ril_common_maps ril_common_ros
 install(DIRECTORY include/ril_common/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(ril_common_test test/test_footsteps.cpp)
+  catkin_add_gtest(ril_common_test test/test_footsteps.cpp test/test_frame_drops.cpp)
   target_link_libraries(ril_common_test ril_common gtest_main)
   target_compile_definitions(ril_common_test PRIVATE TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 

@@ -17,6 +17,9 @@
   <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
   <arg name="kill" default="[]" doc="faults: nodes killed mid-route, [NODE@STEPS, ...] (test_route_run.py)"/>
   <arg name="respawn" default="false" doc="route_demo's: respawn the obstacle map, anchoring and the planner"/>
+  <arg name="lock_step" default="true" doc="route_demo's: false runs free, at rtf (real time by default)"/>
+  <arg name="rtf" default="0" doc="route_demo's: the simulation's real-time factor"/>
+  <arg name="overlap" default="false" doc="route_demo's: the lock-step overlapped"/>
   <include file="$(dirname)/../../launch/route_demo.launch">
     <arg name="route" value="$(arg route)"/>
     <arg name="world" value="$(arg world)"/>
@@ -27,6 +30,9 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="sensors" value="$(arg sensors)"/>
     <arg name="respawn" value="$(arg respawn)"/>
+    <arg name="lock_step" value="$(arg lock_step)"/>
+    <arg name="rtf" value="$(arg rtf)"/>
+    <arg name="overlap" value="$(arg overlap)"/>
     <!-- the test sends the route and ends the run, not ril_follow and the report -->
     <arg name="end_with_report" value="false"/>
     <arg name="send_route" value="false"/>

@@ -8,6 +8,7 @@
   <arg name="occupancy_threshold" default="0.5" doc="probability above which a voxel is occupied"/>
   <arg name="stride" default="1" doc="px: every n-th pixel of every n-th row"/>
   <arg name="tf_timeout" default="0.5" doc="s of wall time to wait for a frame's camera pose"/>
+  <arg name="queue_size" default="10" doc="stereo frames kept while one is processed; 1: the newest only (free-running)"/>
   <arg name="output" default="screen"/>
   <arg name="respawn" default="false" doc="true: respawned when it dies; false: required, its death ends the launch"/>
   <node pkg="obstacle_map" type="obstacle_map_node" name="obstacle_map" output="$(arg output)" required="$(eval not respawn)" respawn="$(arg respawn)" respawn_delay="1">
@@ -17,6 +18,7 @@
     <param name="grid_every_frame" value="$(arg grid_every_frame)"/>
     <param name="occupancy_threshold" value="$(arg occupancy_threshold)"/>
     <param name="tf_timeout" value="$(arg tf_timeout)"/>
+    <param name="queue_size" value="$(arg queue_size)"/>
     <param name="stride" value="$(arg stride)"/>
   </node>
 </launch>

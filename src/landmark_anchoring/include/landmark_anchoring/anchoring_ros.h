@@ -29,6 +29,7 @@
 #include "landmark_anchoring/anchoring.h"
 #include "landmark_anchoring/msg_conversion.h"
 #include "landmark_anchoring/recognition.h"
+#include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/lock_step_consumer.h"
 
 namespace landmark_anchoring {
@@ -83,6 +84,7 @@ class AnchoringRos {
   std::unique_ptr<ros::AsyncSpinner> tf_spinner_;
   ros::Publisher percepts_pub_, anchors_pub_;
   ril_common::FrameAcknowledger ack_;
+  ril_common::FrameDrops drops_;  // the frames skipped while busy (free-running: ~queue_size 1)
   ros::ServiceServer query_srv_;
 };
 

@@ -129,6 +129,7 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
                            const sensor_msgs::CameraInfoConstPtr& left_info, const sensor_msgs::CameraInfoConstPtr& right_info) {
   const auto t0 = std::chrono::steady_clock::now();
   const ros::Time stamp = left->header.stamp;
+  ril_common::countFrame(left->header, "anchoring", &drops_);
   StereoFrame frame;
   try {
     const ril_common::StereoPair pair = ril_common::stereoPairOf(*left, *right, *left_info, *right_info);

@@ -24,6 +24,7 @@
 #include "obstacle_map/row_alignment.h"
 #include "obstacle_map/stereo_points.h"
 #include "obstacle_map/viewpoint_gate.h"
+#include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/lock_step_consumer.h"
 
 namespace obstacle_map {
@@ -73,6 +74,7 @@ class ObstacleMapRos {
   std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
   ros::Publisher octomap_pub_, grid_pub_, markings_pub_;
   ril_common::FrameAcknowledger ack_;
+  ril_common::FrameDrops drops_;  // the frames skipped while busy (free-running: ~queue_size 1)
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_;
 };

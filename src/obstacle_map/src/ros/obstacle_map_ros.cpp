@@ -108,6 +108,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
                              const sensor_msgs::CameraInfoConstPtr& left_info,
                              const sensor_msgs::CameraInfoConstPtr& right_info) {
   const ros::Time stamp = left->header.stamp;
+  ril_common::countFrame(left->header, "obstacle_map", &drops_);
   if (frames_++ % insert_every_ != 0) {
     publishFrameGrid(stamp);
     ack_.acknowledge(stamp);

@@ -98,6 +98,7 @@ class SimRos {
   sensor_msgs::CameraInfo info_[2];
   sensor_msgs::Image image_[2];
   bool frames_published_ = false;  // image_ and info_ hold the last frame
+  uint32_t frame_seq_ = 0;          // the frames' header.seq, from 1: consumers count what they skip
   double startup_settle_ = 0.0;     // s, wall: lock-step's first frame, after the consumers are up
   bool consumers_ready_ = false;
   ros::WallTime consumers_up_since_;

@@ -431,11 +431,13 @@ void SimRos::publishState() {
 void SimRos::publishFrame() {
   if (!renderer_) return;
   const ros::Time stamp = now();
+  ++frame_seq_;
   for (int side = 0; side < 2; ++side) {
     const Eigen::Isometry3d optical = sim_->linkInWorld(optical_link_[side]) * (side == 1 ? right_error_ : Eigen::Isometry3d::Identity());
     renderer_->render(optical, camera_, image_[side].data.data());
     image_effects_->apply(image_[side].data.data(), image_[side].data.size());
     image_[side].header.stamp = info_[side].header.stamp = stamp;
+    image_[side].header.seq = info_[side].header.seq = frame_seq_;
     camera_pub_[side].publish(image_[side], info_[side]);
   }
   frames_published_ = true;

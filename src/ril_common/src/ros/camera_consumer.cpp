@@ -5,6 +5,7 @@
 #include <string>
 
 #include <opencv2/imgproc.hpp>
+#include <ros/console.h>
 
 namespace ril_common {
 
@@ -44,6 +45,13 @@ StereoPair stereoPairOf(const sensor_msgs::Image& left, const sensor_msgs::Image
   if (!p.camera.valid() || p.left.size() != size || p.right.size() != size)
     throw std::invalid_argument("camera_info does not describe a rectified pair of these images");
   return p;
+}
+
+void countFrame(const std_msgs::Header& header, const std::string& consumer, FrameDrops* drops) {
+  if (drops->processed(header.seq) == 0) return;
+  ROS_INFO_THROTTLE(10.0, "%s: %llu of %llu frames dropped so far (they came while it was busy: the newest is taken)",
+                    consumer.c_str(), static_cast<unsigned long long>(drops->dropped()),
+                    static_cast<unsigned long long>(drops->dropped() + drops->processed()));
 }
 
 }  // namespace ril_common

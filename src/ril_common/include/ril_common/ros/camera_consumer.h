@@ -1,5 +1,5 @@
 // The camera consumer's side of sim_node's stereo topics (left/right image and camera_info):
-// their messages as the ROS-free cores take them. No state.
+// their messages as the ROS-free cores take them, and the frames a consumer skipped.
 #pragma once
 
 #include <sensor_msgs/CameraInfo.h>
@@ -7,6 +7,9 @@
 
 #include <opencv2/core.hpp>
 
+#include <string>
+
+#include "ril_common/frame_drops.h"
 #include "ril_common/stereo_camera.h"
 
 namespace ril_common {
@@ -27,5 +30,10 @@ struct StereoPair {
 };
 StereoPair stereoPairOf(const sensor_msgs::Image& left, const sensor_msgs::Image& right,
                         const sensor_msgs::CameraInfo& left_info, const sensor_msgs::CameraInfo& right_info);
+
+// The frame of `header` processed by `consumer`: the frames it skipped (by header.seq) counted
+// in `drops` and logged, throttled. A consumer that takes the newest frame only (~queue_size 1,
+// free-running) drops those that come while it is busy.
+void countFrame(const std_msgs::Header& header, const std::string& consumer, FrameDrops* drops);
 
 }  // namespace ril_common
