@@ -76,9 +76,10 @@
     <arg name="failure_dir" value="$(arg output_dir)"/>
     <!-- lock-step: bounded by expansions alone, no wall-clock limit (time_budget 0, for the
          stand-ins' plans and the expansion retry too): the same plans on any machine, however
-         loaded; free-running: half a second of wall time too, as the robot walks on meanwhile -->
+         loaded; free-running: the set's own second of wall time too (the expansions bound a
+         plan first on this machine, the retry's included), as the robot walks on meanwhile -->
     <arg name="max_expansions" value="30000"/>
-    <arg name="time_budget" value="$(eval 0 if arg('lock_step') else 0.5)"/>
+    <arg name="time_budget" value="$(eval 0 if arg('lock_step') else 1.0)"/>
     <arg name="lock_step" value="$(arg lock_step)"/>
     <arg name="wait_for_map" value="$(arg lock_step)"/>
     <arg name="output" value="$(arg output)"/>

@@ -32,6 +32,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(faults_mid_route.test ARGS output_dir:=${route_runs}/faults_mid_route)
   add_rostest(faults_simulator_lost.test ARGS output_dir:=${route_runs}/faults_simulator_lost)
   add_rostest(topic_garbage.test ARGS output_dir:=${route_runs}/topic_garbage)
+  add_rostest(free_running.test ARGS output_dir:=${route_runs}/free_running)
+  add_rostest(garbage_mid_route.test ARGS output_dir:=${route_runs}/garbage_mid_route)
   # The city with Burger King's logo swapped for a facade (station_to_lidl.yaml, unrecognisable).
   set(unrecognisable_world ${CMAKE_CURRENT_BINARY_DIR}/unrecognisable/miniature_city.world)
   get_filename_component(tests_dir ${CMAKE_CURRENT_SOURCE_DIR} REALPATH)  # src/ links to tests/

@@ -46,7 +46,7 @@ if(CATKIN_ENABLE_TESTING)
     include_directories(${ril_interpreter_INCLUDE_DIRS})
   endif()
   set(RIL_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-  catkin_add_gtest(test_route_follower test/test_route_follower.cpp)
+  catkin_add_gtest(test_route_follower test/test_route_follower.cpp test/test_stamped_history.cpp)
   target_link_libraries(test_route_follower route_follower_ros ${RIL_INTERPRETER_ROS} gtest_main)
   target_compile_definitions(test_route_follower PRIVATE
     RIL_LEXICON="${ril_interpreter_SOURCE_PREFIX}/config/lexicon.yaml"

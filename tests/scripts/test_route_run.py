@@ -21,7 +21,8 @@ name: the route is sent once it listens to the result, which a refused route get
 with SIGKILL once the robot has executed that many steps; the test then checks that it came
 back, respawned, and that the route still ends as its metadata says; "/sim@STEPS" kills the
 simulator for good: the route must then end with "simulator lost", every other node still up,
-and the report be written; a killed "/route_follower" must have resumed the route where it was)."""
+and the report be written; a killed "/route_follower" must have resumed the route where it was),
+~simulator (the node whose executed steps and walking states are the walk; default /sim)."""
 import math
 import os
 import signal
@@ -129,6 +130,7 @@ class RouteRunTest(unittest.TestCase):
         if rospy.get_param("~unrecognisable", False):
             cls.expect.update(cls.meta["unrecognisable"])
         cls.timeout = rospy.get_param("~timeout", 900.0)
+        cls.simulator = rospy.get_param("~simulator", "/sim")
         cls.cond = threading.Condition()
         cls.truth, cls.soles, cls.result, cls.fell = [], [], None, None
         cls.faults = Faults(rospy.get_param("~kill", []))
@@ -161,7 +163,14 @@ class RouteRunTest(unittest.TestCase):
         return os.path.exists(path) and os.path.getmtime(path) >= cls.started
 
     @classmethod
+    def from_simulator(cls, msg):
+        """Whether the simulator sent it: a second publisher's (tests/garbage_mid_route.test) is not the walk."""
+        return msg._connection_header.get("callerid") == cls.simulator
+
+    @classmethod
     def on_step(cls, msg):
+        if not cls.from_simulator(msg):
+            return
         # Where the sole landed, measured in odom; the route demo's odometry is exact (ground
         # truth from the start pose), so the world pose is the start composed with it.
         s = cls.meta["start"]
@@ -173,6 +182,8 @@ class RouteRunTest(unittest.TestCase):
 
     @classmethod
     def on_walking(cls, msg):
+        if not cls.from_simulator(msg):
+            return
         with cls.cond:
             cls.walking = msg
             if msg.state == WalkingStatus.FALLEN and cls.fell is None:

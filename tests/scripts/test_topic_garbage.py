@@ -10,13 +10,16 @@ tests/scripts/garbage.py (NaN and inf, empty messages, truncated arrays, contrad
 unknown frames, time going back, bursts) is published on it by this extra publisher. After each
 the test checks that every node still runs as the same process, and counts each node's
 warnings and errors on /rosout_agg: a node logs a kind of garbage, throttled, never once per
-message. The outcome of every topic and kind goes to ~report (JSON), for docs/benchmarks.md.
+message. Then each kind on the stereo pair's four topics at once, at one stamp, so that the
+consumers' pairing takes it as a frame (a camera driver gone wrong on both sides). The outcome
+of every topic and kind goes to ~report (JSON), for docs/benchmarks.md.
 
 Private parameters: ~nodes (the nodes under test), ~late_nodes ({name: command} started after
 the samples and tested too), ~route_file, ~sample_time (s, default 20), ~end_after_result (nodes that end by design
 once a follow_route result came: route_report; not counted as dead then), ~report (the JSON written), ~max_logs
 (warnings and errors one node may log for one kind on one topic; default 5), ~startup_timeout
 (s of wall time for the nodes to come up)."""
+import copy
 import json
 import os
 import subprocess
@@ -38,6 +41,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from garbage import KINDS, garbage, stand_in  # noqa: E402
 
 WARN_OR_WORSE = Log.WARN | Log.ERROR | Log.FATAL
+# The stereo pair as its consumers pair it (one stamp on all four), and the name its outcomes go by.
+STEREO = ["/stereo/left/image_raw", "/stereo/right/image_raw", "/stereo/left/camera_info", "/stereo/right/camera_info"]
+PAIR = "stereo pair (%s)" % ", ".join(STEREO)
 SETTLE = 0.3  # s of wall time after a kind for its last messages to be taken
 
 
@@ -146,17 +152,44 @@ class TopicGarbageTest(unittest.TestCase):
             while pub.get_num_connections() < len(subscribers) and time.monotonic() < until:
                 time.sleep(0.05)
             for kind in KINDS:
-                outcomes.append(cls.send(topic, type_name, subscribers, pub, kind, sample))
+                outcomes.append(cls.send(topic, type_name, subscribers, [pub], kind, [sample]))
             pub.unregister()
+        return outcomes + cls.run_stereo_garbage()
+
+    @classmethod
+    def run_stereo_garbage(cls):
+        """Each kind on the four stereo topics together, the samples at the left image's stamp:
+        every message of a kind published on all four before the next."""
+        subs = cls.subscriptions()
+        if not all(t in subs for t in STEREO):
+            return [{"topic": PAIR, "type": "", "error": "not every stereo topic has a subscriber under test"}]
+        samples = []
+        for topic in STEREO:
+            msg_class = roslib.message.get_message_class(subs[topic][0])
+            samples.append(copy.deepcopy(cls.sample_of(topic, subs[topic][0], msg_class)))
+        for sample in samples[1:]:
+            sample.header.stamp = samples[0].header.stamp
+        pubs = [rospy.Publisher(t, type(m), queue_size=200) for t, m in zip(STEREO, samples)]
+        subscribers = sorted({n for t in STEREO for n in subs[t][1]})
+        until = time.monotonic() + 3.0
+        while any(p.get_num_connections() < len(subs[t][1]) for p, t in zip(pubs, STEREO)) and time.monotonic() < until:
+            time.sleep(0.05)
+        outcomes = [cls.send(PAIR, "sensor_msgs/Image, sensor_msgs/CameraInfo", subscribers, pubs, kind, samples)
+                    for kind in KINDS]
+        for p in pubs:
+            p.unregister()
         return outcomes
 
     @classmethod
-    def send(cls, topic, type_name, subscribers, pub, kind, sample):
+    def send(cls, topic, type_name, subscribers, pubs, kind, samples):
+        """Each kind's messages made from samples[i] on pubs[i], the i-th message on every
+        publisher before the next."""
         started = time.monotonic()
-        messages = garbage(kind, sample)
-        for msg in messages:
+        batches = [garbage(kind, sample) for sample in samples]
+        for messages in zip(*batches):
             try:
-                pub.publish(msg)
+                for pub, msg in zip(pubs, messages):
+                    pub.publish(msg)
             except rospy.ROSSerializationException as e:
                 return {"topic": topic, "type": type_name, "kind": kind, "error": "not sent: %s" % str(e)[:200]}
             time.sleep(0.001 if kind == "burst" else 0.02)
@@ -179,7 +212,7 @@ class TopicGarbageTest(unittest.TestCase):
         for at, log in list(cls.logs):
             if started <= at <= ended and log.level & WARN_OR_WORSE and log.name in cls.nodes:
                 logged.setdefault(log.name, []).append(log.msg)
-        return {"topic": topic, "type": type_name, "kind": kind, "subscribers": subscribers, "sent": len(messages),
+        return {"topic": topic, "type": type_name, "kind": kind, "subscribers": subscribers, "sent": len(batches[0]),
                 "died": died, "logs": {n: {"count": len(m), "first": m[0][:200]} for n, m in logged.items()}}
 
     def test_every_node_stays_up(self):
@@ -198,7 +231,7 @@ class TopicGarbageTest(unittest.TestCase):
         self.assertEqual(unsent, [])
         topics = {o["topic"] for o in self.outcomes}
         for topic in ("/clock", "/tf", "/odom", "/stereo/left/image_raw", "/stereo/right/camera_info",
-                      "/obstacle_grid", "/anchoring/anchors"):
+                      "/obstacle_grid", "/anchoring/anchors", PAIR):
             self.assertIn(topic, topics)
 
 

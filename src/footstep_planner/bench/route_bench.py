@@ -1,20 +1,25 @@
 #!/usr/bin/python3
-"""Where a lock-stepped route run's wall time goes (docs/benchmarks.md, "Route following").
+"""Where a route run's wall time goes (docs/benchmarks.md, "Route following").
 
-    route_bench.py record OUT.json     # a node: logs the wall time each frame and each
-                                       # consumer's FrameAck arrives, until shut down
+    route_bench.py record OUT.json     # a node: logs the wall time each frame, each consumer's
+                                       # FrameAck and each frame's anchors and obstacle grid
+                                       # arrive, until shut down
     route_bench.py report OUT.json [SUMMARY_JSON]
 
 scripts/route_bench.sh runs both around launch/route_demo.launch. Per frame: the wall time
 from the frame (its camera_info) to each consumer's acknowledgement, and the frame cycle
 (frame to frame: the acknowledgements, then the simulator's 0.1 s of physics and the next
-pair's rendering). Wall times are this node's receive times (rosbag would log sim time).
+pair's rendering). Per output (anchoring's anchors, the obstacle grid; both carry their frame's
+stamp): the frames it answered and those it dropped (free-running: the node takes the newest
+frame), and the latency from the frame to its answer. Wall times are this node's receive
+times (rosbag would log sim time).
 And each node's processor time (user + system, from /proc) per 0.1 s of sim time, which the
 load of other processes changes little: sampled every 5 s of wall time.
 """
 import json
 import os
 import statistics
+import struct
 import sys
 import threading
 import time
@@ -25,7 +30,7 @@ def record(out):
     from ril_msgs.msg import FrameAck
     from sensor_msgs.msg import CameraInfo
     lock = threading.Lock()
-    frames, acks = {}, {}
+    frames, acks, outputs = {}, {}, {}
 
     def on_frame(msg):
         with lock:
@@ -34,6 +39,12 @@ def record(out):
     def on_ack(msg):
         with lock:
             acks.setdefault(msg.consumer, {}).setdefault(msg.stamp.to_nsec(), time.monotonic())
+
+    def on_output(topic, msg):
+        # AnyMsg: a grid is not decoded, only its header's stamp (after the uint32 seq).
+        secs, nsecs = struct.unpack_from("<II", msg._buff, 4)
+        with lock:
+            outputs.setdefault(topic, {}).setdefault(secs * 10**9 + nsecs, time.monotonic())
 
     cpu = []  # [sim time s, {node: processor s}]
 
@@ -66,9 +77,11 @@ def record(out):
     for topic in ("/anchoring/frame_ack", "/obstacle_map/frame_ack", "/footstep_planner/frame_ack",
                   "/route_follower/frame_ack"):
         rospy.Subscriber(topic, FrameAck, on_ack, queue_size=100, tcp_nodelay=True)
+    for topic in ("/anchoring/anchors", "/obstacle_grid"):
+        rospy.Subscriber(topic, rospy.AnyMsg, lambda m, t=topic: on_output(t, m), queue_size=100, tcp_nodelay=True)
     rospy.spin()
     with lock, open(out, "w") as f:
-        json.dump({"frames": frames, "acks": acks, "cpu": cpu}, f)
+        json.dump({"frames": frames, "acks": acks, "outputs": outputs, "cpu": cpu}, f)
 
 
 def median_ms(values):
@@ -88,8 +101,19 @@ def report(path, summary=None):
         print("  %-20s frame -> acknowledgement: median %6.1f ms, mean %6.1f ms, p90 %6.1f ms (%d frames)" % (
             consumer, median_ms(lat), 1e3 * statistics.mean(lat), 1e3 * sorted(lat)[int(0.9 * len(lat))], len(lat)))
     last = [max(acks[c][s] for c in acks) - frames[s] for s in stamps if all(s in acks[c] for c in acks)]
-    print("  the last acknowledgement: median %.1f ms of the cycle's %.1f ms; the rest: the simulator's 0.1 s "
-          "of physics and the next pair's rendering" % (median_ms(last), median_ms(cycles)))
+    if last:
+        print("  the last acknowledgement: median %.1f ms of the cycle's %.1f ms; the rest: the simulator's 0.1 s "
+              "of physics and the next pair's rendering" % (median_ms(last), median_ms(cycles)))
+    for topic, answered in sorted(doc.get("outputs", {}).items()):
+        answered = {int(k): v for k, v in answered.items()}
+        # The frames from the first answered to the last: before and after, the node was not up
+        # or the run was over.
+        span = [t for t in stamps if answered and min(answered) <= t <= max(answered)]
+        lat = [answered[t] - frames[t] for t in span if t in answered]
+        if not lat:
+            continue
+        print("  %-20s %d of %d frames answered, %d dropped; frame -> answer: median %6.1f ms, p90 %6.1f ms" % (
+            topic, len(lat), len(span), len(span) - len(lat), median_ms(lat), 1e3 * sorted(lat)[int(0.9 * len(lat))]))
     cpu = [c for c in doc.get("cpu", []) if c[0] > 0]
     if len(cpu) >= 2 and cpu[-1][0] > cpu[0][0]:
         (t0, first), (t1, last) = cpu[0], cpu[-1]

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -104,6 +106,18 @@ TEST(MsgConversion, GridFaultsNameTheField) {
   bad.info.origin.orientation.z = std::sin(0.25);
   bad.info.origin.orientation.w = std::cos(0.25);
   EXPECT_NE(why(bad).find("rotated"), std::string::npos);
+  // Not finite: a planner would size its canvas from them (it crashed on an inf resolution).
+  for (const double x : {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
+    bad = m;
+    bad.info.resolution = static_cast<float>(x);
+    EXPECT_NE(why(bad).find("info.resolution"), std::string::npos) << x;
+    bad = m;
+    bad.info.origin.position.y = x;
+    EXPECT_NE(why(bad).find("info.origin.position"), std::string::npos) << x;
+    bad = m;
+    bad.info.origin.orientation.w = x;
+    EXPECT_NE(why(bad).find("info.origin.orientation"), std::string::npos) << x;
+  }
 }
 
 TEST(MsgConversion, APoseWithANonFiniteValueOrNoQuaternionIsNotValid) {

@@ -309,6 +309,10 @@ void FootstepPlannerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr
 }
 
 void FootstepPlannerRos::onExecutedStep(const ril_msgs::ExecutedStep::ConstPtr& msg) {
+  if (!std::isfinite(msg->x) || !std::isfinite(msg->y) || !std::isfinite(msg->yaw)) {
+    ROS_WARN_THROTTLE(5.0, "executed_steps: step %d ignored: its pose is not finite", msg->index);
+    return;
+  }
   execution_.stepExecuted(msg->index, msg->commanded.foot == ril_msgs::Footstep::LEFT ? ril_common::Foot::kLeft : ril_common::Foot::kRight,
                           {msg->x, msg->y, msg->yaw});
   ++executed_received_;

@@ -533,7 +533,7 @@ PlanStatus SimRos::takePlan(const ril_msgs::FootstepPlan& msg) {
     status = walking_->replacePlan(msg.replace_from, steps);
   }
   last_plan_result_ = status.accepted ? "accepted " + std::to_string(steps.size()) + " steps" : status.message;
-  if (!status.accepted && !status.ready) ROS_INFO("footstep plan not taken yet: %s", status.message.c_str());
+  if (!status.accepted && !status.ready) ROS_INFO_THROTTLE(5.0, "footstep plan not taken yet: %s", status.message.c_str());
   else if (!status.accepted) ROS_WARN_THROTTLE(1.0, "footstep plan refused: %s", status.message.c_str());
   return status;
 }

@@ -96,10 +96,16 @@ nav_msgs::Path pathToMsg(const std::vector<Pose2>& path, const ros::Time& stamp,
 
 OccupancyGrid gridFromMsg(const nav_msgs::OccupancyGrid& msg) {
   const auto& info = msg.info;
-  if (!(info.resolution > 0)) throw std::invalid_argument("info.resolution must be > 0");
+  if (!(info.resolution > 0) || !std::isfinite(info.resolution))
+    throw std::invalid_argument("info.resolution must be finite and > 0");
   if (msg.data.size() != size_t(info.width) * info.height)
     throw std::invalid_argument("data has " + std::to_string(msg.data.size()) + " cells, info.width x info.height is " +
                                 std::to_string(size_t(info.width) * info.height));
+  if (!std::isfinite(info.origin.position.x) || !std::isfinite(info.origin.position.y))
+    throw std::invalid_argument("info.origin.position must be finite");
+  const auto& q = info.origin.orientation;
+  if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(q.w))
+    throw std::invalid_argument("info.origin.orientation must be finite");
   if (std::abs(tf2::getYaw(info.origin.orientation)) > 1e-6)
     throw std::invalid_argument("info.origin is rotated; expected a grid aligned with its frame");
   OccupancyGrid grid(int(info.width), int(info.height), info.resolution, info.origin.position.x, info.origin.position.y);

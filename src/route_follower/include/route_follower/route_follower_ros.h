@@ -24,35 +24,10 @@
 #include <string>
 
 #include "route_follower/route_follower.h"
+#include "route_follower/stamped_history.h"
 #include "ril_common/ros/lock_step_consumer.h"
 
 namespace route_follower {
-
-// The last `capacity` messages of a topic by stamp: the follower takes each at its frame's
-// stamp, so that a frame is decided on the same inputs live and from a bag.
-template <typename T>
-class StampedHistory {
- public:
-  explicit StampedHistory(size_t capacity) : capacity_(capacity) {}
-  void add(const ros::Time& stamp, T value) {
-    if (!items_.empty() && stamp < items_.back().first) items_.clear();  // time went back (reset)
-    items_.emplace_back(stamp, std::move(value));
-    if (items_.size() > capacity_) items_.pop_front();
-  }
-  // The newest at or before `stamp`, else nullptr.
-  const T* at(const ros::Time& stamp) const {
-    for (auto it = items_.rbegin(); it != items_.rend(); ++it)
-      if (it->first <= stamp) return &it->second;
-    return nullptr;
-  }
-  const T* latest() const { return items_.empty() ? nullptr : &items_.back().second; }
-  const ros::Time* latestStamp() const { return items_.empty() ? nullptr : &items_.back().first; }
-  const ros::Time* oldestStamp() const { return items_.empty() ? nullptr : &items_.front().first; }
-
- private:
-  size_t capacity_;
-  std::deque<std::pair<ros::Time, T>> items_;
-};
 
 class RouteFollowerRos {
  public:
@@ -70,6 +45,8 @@ class RouteFollowerRos {
   void onAnchors(const ril_msgs::Anchors::ConstPtr& msg);
   void onOdometry(const nav_msgs::Odometry::ConstPtr& msg);
   void onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg);
+  // A message refused by its StampedHistory, logged throttled.
+  void warnStale(const std::string& topic, const ros::Time& stamp, const ros::Time& newest);
   void onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg);
   // A grid into its history (obstacle_grid, ground_markings), then the frame if it is complete.
   void onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<ril_common::OccupancyGrid>* history, const char* topic);
@@ -117,7 +94,7 @@ class RouteFollowerRos {
   StampedHistory<ril_common::OccupancyGrid> grids_{300};                // the obstacle grid (odom), 10 Hz
   StampedHistory<ril_common::OccupancyGrid> markings_{300};             // the ground markings (odom)
   ril_msgs::Anchors::ConstPtr frame_anchors_;  // the frame not acted on yet
-  ros::Time last_frame_, acknowledged_;        // lock-step: the last frame sent, the last acknowledged
+  ros::Time last_frame_, acknowledged_;        // the last frame sent (lock-step), the last acted on
   ros::WallTime last_frame_came_;
   ros::WallTime last_odom_came_;
   ril_common::PublisherWatch odom_watch_;  // the simulator

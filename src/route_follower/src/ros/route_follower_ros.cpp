@@ -193,16 +193,28 @@ void RouteFollowerRos::onOdometry(const nav_msgs::Odometry::ConstPtr& msg) {
   }
   last_odom_came_ = ros::WallTime::now();
   const nav_msgs::Odometry* last = odom_.latest();
-  if (last && follower_)
-    walked_ += std::hypot(msg->pose.pose.position.x - last->pose.pose.position.x,
-                          msg->pose.pose.position.y - last->pose.pose.position.y);
-  odom_.add(msg->header.stamp, *msg);
+  const double step = last ? std::hypot(msg->pose.pose.position.x - last->pose.pose.position.x,
+                                        msg->pose.pose.position.y - last->pose.pose.position.y)
+                           : 0.0;
+  if (!odom_.add(msg->header.stamp, *msg, ros::Time::now())) {
+    warnStale(odom_sub_.getTopic(), msg->header.stamp, *odom_.latestStamp());
+    return;
+  }
+  if (follower_) walked_ += step;
   onFrameData();
 }
 
 void RouteFollowerRos::onWalkingStatus(const ril_msgs::WalkingStatus::ConstPtr& msg) {
-  walking_.add(msg->header.stamp, *msg);
+  if (!walking_.add(msg->header.stamp, *msg, ros::Time::now())) {
+    warnStale(walking_sub_.getTopic(), msg->header.stamp, *walking_.latestStamp());
+    return;
+  }
   onFrameData();
+}
+
+void RouteFollowerRos::warnStale(const std::string& topic, const ros::Time& stamp, const ros::Time& newest) {
+  ROS_WARN_THROTTLE(5.0, "%s at %.3f s ignored: older than the newest (%.3f s) while the clock has not gone back",
+                    topic.c_str(), stamp.toSec(), newest.toSec());
 }
 
 void RouteFollowerRos::onPlannerStatus(const ril_msgs::FootstepPlannerStatus::ConstPtr& msg) {
@@ -237,7 +249,10 @@ void RouteFollowerRos::takeAnswer(const ril_msgs::FootstepPlannerStatus& status)
 void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, StampedHistory<ril_common::OccupancyGrid>* history,
                               const char* topic) {
   try {
-    history->add(msg->header.stamp, ril_common::gridFromMsg(*msg));
+    if (!history->add(msg->header.stamp, ril_common::gridFromMsg(*msg), ros::Time::now())) {
+      warnStale(topic, msg->header.stamp, *history->latestStamp());
+      return;
+    }
   } catch (const std::invalid_argument& e) {
     ROS_WARN_THROTTLE(5.0, "%s ignored: %s", topic, e.what());
     return;
@@ -246,6 +261,14 @@ void RouteFollowerRos::onGrid(const nav_msgs::OccupancyGrid::ConstPtr& msg, Stam
 }
 
 void RouteFollowerRos::onAnchors(const ril_msgs::Anchors::ConstPtr& msg) {
+  // Anchors of a frame already acted on (late, or from a second publisher) would take the place
+  // of the next frame's own. Time gone back (a simulation reset, a bag looped) starts anew.
+  if (ros::Time::now() < acknowledged_) acknowledged_ = ros::Time();
+  if (!acknowledged_.isZero() && msg->header.stamp <= acknowledged_) {
+    ROS_WARN_THROTTLE(5.0, "anchors at %.3f s ignored: the frame at %.3f s was acted on already",
+                      msg->header.stamp.toSec(), acknowledged_.toSec());
+    return;
+  }
   const auto bad = [](const ril_msgs::Anchor& a) {
     return !std::isfinite(a.position[0]) || !std::isfinite(a.position[1]) || !std::isfinite(a.position[2]) ||
            !std::isfinite(a.confidence);
