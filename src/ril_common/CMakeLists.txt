@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-set(ROS_COMPONENTS roscpp tf2 tf2_ros tf2_eigen geometry_msgs nav_msgs sensor_msgs ril_msgs)
+set(ROS_COMPONENTS roscpp tf2 tf2_ros tf2_msgs tf2_eigen geometry_msgs nav_msgs sensor_msgs ril_msgs)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -30,8 +30,9 @@ add_library(ril_common_maps src/core/grid_map.cpp src/core/image_io.cpp)
 target_include_directories(ril_common_maps PUBLIC include ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ril_common_maps PUBLIC opencv_core opencv_imgproc PNG::PNG yaml-cpp)
 
-# ---- ROS layer: the lock-step and stereo consumers' side, the message conversions ----
-add_library(ril_common_ros src/ros/lock_step_consumer.cpp src/ros/camera_consumer.cpp src/ros/msg_conversion.cpp)
+# ---- ROS layer: the lock-step and stereo consumers' side (their tf across time going back), the message conversions ----
+add_library(ril_common_ros src/ros/lock_step_consumer.cpp src/ros/camera_consumer.cpp src/ros/msg_conversion.cpp
+  src/ros/tf_jump_guard.cpp)
 target_include_directories(ril_common_ros PUBLIC include ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(ril_common_ros PUBLIC ril_common ril_common_maps ${catkin_LIBRARIES} opencv_core
   opencv_imgproc)

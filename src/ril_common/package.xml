@@ -18,6 +18,7 @@
   <depend>libpng-dev</depend>
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
   <depend>geometry_msgs</depend>

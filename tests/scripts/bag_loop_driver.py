@@ -15,11 +15,24 @@ import threading
 import time
 
 import rosbag
+import rosgraph
 import rospy
 from ril_msgs.msg import Anchors
-from route_follower.ros_graph import wait_for_subscriber
 
 WAIT = 60.0  # s of wall time for the nodes to subscribe
+DELAY = 2.0  # s of wall time between the bag's topics advertised and its first message
+
+
+def wait_for_subscribers(topic, nodes, seconds):
+    """Whether every one of `nodes` has registered a subscription to `topic` within `seconds`."""
+    master = rosgraph.Master(rospy.get_name())
+    until = time.monotonic() + seconds
+    while time.monotonic() < until and not rospy.is_shutdown():
+        _, subscribers, _ = master.getSystemState()
+        if all(any(t == topic and n in ns for t, ns in subscribers) for n in nodes):
+            return True
+        time.sleep(0.2)
+    return False
 
 
 def anchors_of(msg):
@@ -54,11 +67,12 @@ def main():
 
     rospy.Subscriber("/anchoring/anchors", Anchors, on_anchors, queue_size=1000)
     rospy.Subscriber("/obstacle_grid", rospy.AnyMsg, on_grid, queue_size=1000)
-    for node in ("/anchoring", "/obstacle_map"):
-        if not wait_for_subscriber("/stereo/left/image_raw", node, WAIT):
-            raise SystemExit("bag_loop_driver: %s does not subscribe to /stereo/left/image_raw" % node)
-    play = subprocess.Popen(["rosbag", "play", "--clock", "-q", "--loop", "-r", str(rate), bag_path, "--topics"] + topics)
-    time.sleep(passes * duration / rate)
+    if not wait_for_subscribers("/stereo/left/image_raw", ["/anchoring", "/obstacle_map"], WAIT):
+        raise SystemExit("bag_loop_driver: anchoring and the obstacle map do not subscribe to /stereo/left/image_raw")
+    # -d: the nodes connect to the bag's publishers before its first message.
+    play = subprocess.Popen(["rosbag", "play", "--clock", "-q", "--loop", "-d", str(DELAY), "-r", str(rate), bag_path,
+                             "--topics"] + topics)
+    time.sleep(DELAY + passes * duration / rate)
     play.terminate()
     play.wait()
     time.sleep(5.0)  # what the nodes still hold

@@ -26,6 +26,7 @@
 #include "obstacle_map/viewpoint_gate.h"
 #include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/lock_step_consumer.h"
+#include "ril_common/ros/tf_jump_guard.h"
 
 namespace obstacle_map {
 
@@ -75,6 +76,7 @@ class ObstacleMapRos {
   ros::Publisher octomap_pub_, grid_pub_, markings_pub_;
   ril_common::FrameAcknowledger ack_;
   ril_common::FrameDrops drops_;  // the frames skipped while busy (free-running: ~queue_size 1)
+  std::unique_ptr<ril_common::TfJumpGuard> tf_guard_;
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_;
 };

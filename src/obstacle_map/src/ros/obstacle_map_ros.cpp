@@ -13,6 +13,7 @@ namespace obstacle_map {
 using ril_common::positiveParam;
 
 ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
+  tf_guard_ = std::make_unique<ril_common::TfJumpGuard>(nh, &tf_buffer_);
   odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
   tf_timeout_ = positiveParam(pnh, "tf_timeout", 0.5);
   insert_every_ = positiveParam(pnh, "insert_every", 1);
@@ -109,6 +110,8 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
                              const sensor_msgs::CameraInfoConstPtr& right_info) {
   const ros::Time stamp = left->header.stamp;
   ril_common::countFrame(left->header, "obstacle_map", &drops_);
+  if (tf_guard_->clockWentBack())
+    ROS_WARN("obstacle_map: the clock went back (a bag looped, a simulation reset): tf cleared but for its static transforms");
   if (frames_++ % insert_every_ != 0) {
     publishFrameGrid(stamp);
     ack_.acknowledge(stamp);
