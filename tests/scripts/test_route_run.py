@@ -39,6 +39,7 @@ from route_follower.follow_client import RouteClient
 from route_follower.ros_graph import node_pid, wait_for_subscriber
 from geometry_msgs.msg import PoseStamped
 from ril_msgs.msg import ExecutedStep, FollowRouteGoal, WalkingStatus
+from tf2_msgs.msg import TFMessage
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import city_judge  # noqa: E402
@@ -133,12 +134,14 @@ class RouteRunTest(unittest.TestCase):
         cls.simulator = rospy.get_param("~simulator", "/sim")
         cls.cond = threading.Condition()
         cls.truth, cls.soles, cls.result, cls.fell = [], [], None, None
+        cls.world_from_odom = []  # [(t, x, y, yaw)]: the simulator's world -> odom, its estimate's error
         cls.faults = Faults(rospy.get_param("~kill", []))
         cls.subs = [
             rospy.Subscriber("/ground_truth/pose", PoseStamped, keep(cls, "truth", append=True, convert=lambda m: (
                 m.pose.position.x, m.pose.position.y, yaw_of(m.pose.orientation))), queue_size=200),
             rospy.Subscriber("/executed_steps", ExecutedStep, cls.on_step, queue_size=100),
             rospy.Subscriber("/walking_status", WalkingStatus, cls.on_walking, queue_size=50),
+            rospy.Subscriber("/tf", TFMessage, cls.on_tf, queue_size=200),
         ]
         with open(rospy.get_param("~route_file")) as f:
             text = f.read()
@@ -171,14 +174,35 @@ class RouteRunTest(unittest.TestCase):
     def on_step(cls, msg):
         if not cls.from_simulator(msg):
             return
-        # Where the sole landed, measured in odom; the route demo's odometry is exact (ground
-        # truth from the start pose), so the world pose is the start composed with it.
-        s = cls.meta["start"]
-        c, n = math.cos(s["yaw"]), math.sin(s["yaw"])
+        # Where the sole landed, measured in odom (the robot's estimate): into the world by
+        # the simulator's world -> odom at its touch-down (test_route).
         with cls.cond:
-            cls.soles.append({"x": s["x"] + c * msg.x - n * msg.y, "y": s["y"] + n * msg.x + c * msg.y,
-                              "yaw": s["yaw"] + msg.yaw})
+            cls.soles.append((msg.touchdown.to_sec(), msg.x, msg.y, msg.yaw))
             cls.faults.on_steps(len(cls.soles))
+
+    @classmethod
+    def on_tf(cls, msg):
+        if not cls.from_simulator(msg):
+            return
+        for t in msg.transforms:
+            if t.header.frame_id.lstrip("/") == "world" and t.child_frame_id.lstrip("/") == "odom":
+                tr = t.transform
+                with cls.cond:
+                    cls.world_from_odom.append((t.header.stamp.to_sec(), tr.translation.x, tr.translation.y,
+                                                yaw_of(tr.rotation)))
+
+    @classmethod
+    def soles_in_world(cls, soles, world_from_odom):
+        """Each sole (t, x, y, yaw in odom) composed with the world -> odom at or before its
+        touch-down (the first there is, for one before it)."""
+        out, i = [], 0
+        for t, x, y, yaw in soles:
+            while i + 1 < len(world_from_odom) and world_from_odom[i + 1][0] <= t:
+                i += 1
+            _, ox, oy, oyaw = world_from_odom[i]
+            c, n = math.cos(oyaw), math.sin(oyaw)
+            out.append({"x": ox + c * x - n * y, "y": oy + n * x + c * y, "yaw": oyaw + yaw})
+        return out
 
     @classmethod
     def on_walking(cls, msg):
@@ -196,8 +220,10 @@ class RouteRunTest(unittest.TestCase):
     def test_route(self):
         self.assertIsNotNone(self.result, "no follow_route result within %.0f s" % self.timeout)
         with self.cond:
-            truth, soles = list(self.truth), list(self.soles)
+            truth, soles, world_from_odom = list(self.truth), list(self.soles), list(self.world_from_odom)
         self.assertTrue(truth, "no ground truth came")
+        self.assertTrue(world_from_odom or not soles, "no world -> odom on /tf from the simulator")
+        soles = self.soles_in_world(soles, world_from_odom)
         s = self.meta["start"]
         self.assertLess(math.hypot(truth[0][0] - s["x"], truth[0][1] - s["y"]), 0.05,
                         "the run did not start at the metadata's start %s: %s" % (s, truth[0]))

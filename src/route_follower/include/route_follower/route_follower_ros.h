@@ -98,7 +98,7 @@ class RouteFollowerRos {
   ros::WallTime last_frame_came_;
   ros::WallTime last_odom_came_;
   ril_common::PublisherWatch odom_watch_;  // the simulator
-  ros::Time goal_sent_;
+  ros::Time goal_sent_;  // when the last goal's plan went to the controller: a status before it knows nothing of it
   bool planner_failed_ = false, planner_not_ready_ = false;
   std::string planner_reason_;
   std::map<ros::Time, ril_msgs::FootstepPlannerStatus> recorded_answers_;  // a replay: by goal stamp

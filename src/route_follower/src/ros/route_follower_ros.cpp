@@ -408,6 +408,9 @@ bool RouteFollowerRos::sendGoal(const ril_common::Pose2& goal, const ros::Time& 
     planner_reason_ = "service " + plan_client_.getService() + " is not available";
     return false;
   }
+  // The plan is with the controller from now: free-running, sim time went on while it was
+  // made, and the statuses of that time, standing, knew nothing of it (lock-stepped, the same).
+  goal_sent_ = std::max(goal_sent_, ros::Time::now());
   takeAnswer(call.response.status);
   if (call.response.status.status == FootstepPlannerStatus::SOLVED) return true;
   if (call.response.status.status != FootstepPlannerStatus::NO_MAP)
