@@ -57,7 +57,10 @@ def main():
     if not routes.wait(WAIT):
         raise SystemExit("route_replay_driver: the interpreter did not answer")
     time.sleep(1.0)  # anchoring and the follower take the route, as live before the first frame
-    play = subprocess.run(["rosbag", "play", "--clock", "-q", "-r", rate, bag_path, "--topics"] + topics)
+    # -d: anchoring and the follower connect to the bag's publishers before its first message
+    # (after rosbag's own 0.2 s the first frames' tf could be lost, and anchoring, waiting
+    # ~tf_timeout for each, fell behind the bag for good).
+    play = subprocess.run(["rosbag", "play", "--clock", "-q", "-d", "2", "-r", rate, bag_path, "--topics"] + topics)
     if play.returncode != 0:
         raise SystemExit("route_replay_driver: rosbag play failed")
     # The bag ends with the live result; anchoring may still work through the frames it holds

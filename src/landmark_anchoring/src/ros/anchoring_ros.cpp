@@ -133,6 +133,10 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
   ril_common::countFrame(left->header, "anchoring", &drops_);
   if (tf_guard_->clockWentBack())
     ROS_WARN("anchoring: the clock went back (a bag looped, a simulation reset): tf cleared but for its static transforms");
+  if (tf_guard_->fromBeforeTheJump(stamp)) {
+    ROS_WARN_THROTTLE(5.0, "anchoring: a frame at %.3f s from before the clock went back: skipped", stamp.toSec());
+    return;
+  }
   StereoFrame frame;
   try {
     const ril_common::StereoPair pair = ril_common::stereoPairOf(*left, *right, *left_info, *right_info);

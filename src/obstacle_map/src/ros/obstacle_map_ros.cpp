@@ -112,6 +112,10 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
   ril_common::countFrame(left->header, "obstacle_map", &drops_);
   if (tf_guard_->clockWentBack())
     ROS_WARN("obstacle_map: the clock went back (a bag looped, a simulation reset): tf cleared but for its static transforms");
+  if (tf_guard_->fromBeforeTheJump(stamp)) {
+    ROS_WARN_THROTTLE(5.0, "obstacle_map: a frame at %.3f s from before the clock went back: skipped", stamp.toSec());
+    return;
+  }
   if (frames_++ % insert_every_ != 0) {
     publishFrameGrid(stamp);
     ack_.acknowledge(stamp);

@@ -15,9 +15,17 @@ bool TfJumpGuard::clockWentBack() {
   const bool back = now < last_;
   last_ = now;
   if (!back) return false;
+  jumped_ = true;
   buffer_->clear();
   for (const auto& kv : statics_) buffer_->setTransform(kv.second, "tf_jump_guard", true);
   return true;
+}
+
+bool TfJumpGuard::fromBeforeTheJump(const ros::Time& stamp) {
+  if (!jumped_) return false;
+  if (stamp > ros::Time::now() + ros::Duration(1.0)) return true;
+  jumped_ = false;
+  return false;
 }
 
 }  // namespace ril_common

@@ -22,6 +22,11 @@ class TfJumpGuard {
   // At each frame: true if the clock has gone back since the last call (the buffer cleared,
   // the static transforms put back).
   bool clockWentBack();
+  // After the clock went back: whether a frame is one of the time before, still queued (stamped
+  // more than a second ahead of the clock), to be skipped instead of waited for; the first frame
+  // that is not ends the jump. False when the clock never went back (a consumer started while
+  // the simulation holds has no clock yet).
+  bool fromBeforeTheJump(const ros::Time& stamp);
 
  private:
   void onStatic(const tf2_msgs::TFMessage::ConstPtr& msg);
@@ -30,6 +35,7 @@ class TfJumpGuard {
   ros::Subscriber static_sub_;
   std::map<std::string, geometry_msgs::TransformStamped> statics_;  // by child frame
   ros::Time last_;
+  bool jumped_ = false;
 };
 
 }  // namespace ril_common
