@@ -31,7 +31,6 @@
 #include "landmark_anchoring/recognition.h"
 #include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/lock_step_consumer.h"
-#include "ril_common/ros/tf_jump_guard.h"
 
 namespace landmark_anchoring {
 
@@ -85,8 +84,7 @@ class AnchoringRos {
   std::unique_ptr<ros::AsyncSpinner> tf_spinner_;
   ros::Publisher percepts_pub_, anchors_pub_;
   ril_common::FrameAcknowledger ack_;
-  ril_common::FrameDrops drops_;  // the frames skipped while busy (free-running: ~queue_size 1)
-  std::unique_ptr<ril_common::TfJumpGuard> tf_guard_;
+  std::unique_ptr<ril_common::FrameIntake> intake_;  // frames skipped, tf across the clock going back
   ros::ServiceServer query_srv_;
 };
 

@@ -17,7 +17,7 @@
 namespace landmark_anchoring {
 
 AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
-  tf_guard_ = std::make_unique<ril_common::TfJumpGuard>(nh, &tf_buffer_);
+  intake_ = std::make_unique<ril_common::FrameIntake>(nh, &tf_buffer_, "anchoring");
   const std::string share = ros::package::getPath("landmark_anchoring");
   const std::string lexicon =
       pnh.param<std::string>("lexicon", ros::package::getPath("ril_interpreter") + "/config/lexicon.yaml");
@@ -130,13 +130,7 @@ void AnchoringRos::onFrame(const sensor_msgs::ImageConstPtr& left, const sensor_
                            const sensor_msgs::CameraInfoConstPtr& left_info, const sensor_msgs::CameraInfoConstPtr& right_info) {
   const auto t0 = std::chrono::steady_clock::now();
   const ros::Time stamp = left->header.stamp;
-  ril_common::countFrame(left->header, "anchoring", &drops_);
-  if (tf_guard_->clockWentBack())
-    ROS_WARN("anchoring: the clock went back (a bag looped, a simulation reset): tf cleared but for its static transforms");
-  if (tf_guard_->fromBeforeTheJump(stamp)) {
-    ROS_WARN_THROTTLE(5.0, "anchoring: a frame at %.3f s from before the clock went back: skipped", stamp.toSec());
-    return;
-  }
+  if (!intake_->take(left->header)) return;
   StereoFrame frame;
   try {
     const ril_common::StereoPair pair = ril_common::stereoPairOf(*left, *right, *left_info, *right_info);

@@ -26,7 +26,6 @@
 #include "obstacle_map/viewpoint_gate.h"
 #include "ril_common/ros/camera_consumer.h"
 #include "ril_common/ros/lock_step_consumer.h"
-#include "ril_common/ros/tf_jump_guard.h"
 
 namespace obstacle_map {
 
@@ -75,8 +74,7 @@ class ObstacleMapRos {
   std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
   ros::Publisher octomap_pub_, grid_pub_, markings_pub_;
   ril_common::FrameAcknowledger ack_;
-  ril_common::FrameDrops drops_;  // the frames skipped while busy (free-running: ~queue_size 1)
-  std::unique_ptr<ril_common::TfJumpGuard> tf_guard_;
+  std::unique_ptr<ril_common::FrameIntake> intake_;  // frames skipped, tf across the clock going back
   ros::ServiceServer save_srv_;
   ros::Timer publish_timer_;
 };

@@ -13,7 +13,7 @@ namespace obstacle_map {
 using ril_common::positiveParam;
 
 ObstacleMapRos::ObstacleMapRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listener_(tf_buffer_) {
-  tf_guard_ = std::make_unique<ril_common::TfJumpGuard>(nh, &tf_buffer_);
+  intake_ = std::make_unique<ril_common::FrameIntake>(nh, &tf_buffer_, "obstacle_map");
   odom_frame_ = pnh.param<std::string>("odom_frame", "odom");
   tf_timeout_ = positiveParam(pnh, "tf_timeout", 0.5);
   insert_every_ = positiveParam(pnh, "insert_every", 1);
@@ -109,13 +109,7 @@ void ObstacleMapRos::onFrame(const sensor_msgs::ImageConstPtr& left, const senso
                              const sensor_msgs::CameraInfoConstPtr& left_info,
                              const sensor_msgs::CameraInfoConstPtr& right_info) {
   const ros::Time stamp = left->header.stamp;
-  ril_common::countFrame(left->header, "obstacle_map", &drops_);
-  if (tf_guard_->clockWentBack())
-    ROS_WARN("obstacle_map: the clock went back (a bag looped, a simulation reset): tf cleared but for its static transforms");
-  if (tf_guard_->fromBeforeTheJump(stamp)) {
-    ROS_WARN_THROTTLE(5.0, "obstacle_map: a frame at %.3f s from before the clock went back: skipped", stamp.toSec());
-    return;
-  }
+  if (!intake_->take(left->header)) return;
   if (frames_++ % insert_every_ != 0) {
     publishFrameGrid(stamp);
     ack_.acknowledge(stamp);

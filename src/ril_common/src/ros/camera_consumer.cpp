@@ -54,4 +54,18 @@ void countFrame(const std_msgs::Header& header, const std::string& consumer, Fra
                     static_cast<unsigned long long>(drops->dropped() + drops->processed()));
 }
 
+FrameIntake::FrameIntake(ros::NodeHandle& nh, tf2_ros::Buffer* buffer, const std::string& consumer)
+    : consumer_(consumer), tf_guard_(nh, buffer) {}
+
+bool FrameIntake::take(const std_msgs::Header& header) {
+  countFrame(header, consumer_, &drops_);
+  if (tf_guard_.clockWentBack())
+    ROS_WARN("%s: the clock went back (a bag looped, a simulation reset): tf cleared but for its static transforms",
+             consumer_.c_str());
+  if (!tf_guard_.fromBeforeTheJump(header.stamp)) return true;
+  ROS_WARN_THROTTLE(5.0, "%s: a frame at %.3f s from before the clock went back: skipped", consumer_.c_str(),
+                    header.stamp.toSec());
+  return false;
+}
+
 }  // namespace ril_common

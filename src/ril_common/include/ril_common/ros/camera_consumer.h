@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ril_common/frame_drops.h"
+#include "ril_common/ros/tf_jump_guard.h"
 #include "ril_common/stereo_camera.h"
 
 namespace ril_common {
@@ -35,5 +36,19 @@ StereoPair stereoPairOf(const sensor_msgs::Image& left, const sensor_msgs::Image
 // in `drops` and logged, throttled. A consumer that takes the newest frame only (~queue_size 1,
 // free-running) drops those that come while it is busy.
 void countFrame(const std_msgs::Header& header, const std::string& consumer, FrameDrops* drops);
+
+// A stereo consumer's first look at each frame: the frames it skipped counted (countFrame), its
+// tf across the clock going back (TfJumpGuard, logged), and whether to take the frame at all
+// (false: one of the time before the clock went back).
+class FrameIntake {
+ public:
+  FrameIntake(ros::NodeHandle& nh, tf2_ros::Buffer* buffer, const std::string& consumer);
+  bool take(const std_msgs::Header& header);
+
+ private:
+  std::string consumer_;
+  FrameDrops drops_;
+  TfJumpGuard tf_guard_;
+};
 
 }  // namespace ril_common
