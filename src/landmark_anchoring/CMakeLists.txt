@@ -67,6 +67,7 @@ if(CATKIN_ENABLE_TESTING)
   # Unit tests without the simulator.
   catkin_add_gtest(anchoring_core_test
     test/test_appearance.cpp
+    test/test_components.cpp
     test/test_stereo.cpp
   )
   target_link_libraries(anchoring_core_test landmark_anchoring gtest_main)

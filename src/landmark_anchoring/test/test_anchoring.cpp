@@ -23,7 +23,8 @@ const ModelLibrary& library() {
 
 // Walks: a camera pose per frame, 10 frames a second.
 struct Walker {
-  explicit Walker(const sim::Scene& scene = city().scene()) : camera(320, 240, scene), rec(library()) {}
+  explicit Walker(const sim::Scene& scene = city().scene(), RecognizerOptions options = {})
+      : camera(320, 240, scene), rec(library(), options) {}
   void step(const Eigen::Isometry3d& pose) {
     const StereoFrame f = camera.shoot(pose, t);
     last = rec.recognise(f);
@@ -366,6 +367,78 @@ TEST(Anchoring, IndefinitePercepstGateAndLifecycleStates) {
   EXPECT_EQ(m.anchors()[0].state, AnchorState::kReacquired);
   m.update({percept("CrossRoads", FeatureClass::kColor, false, {2.05, 0.05, 0}, 0.9)}, still(1.0));
   EXPECT_EQ(m.anchors()[0].state, AnchorState::kTracked);
+}
+
+}  // namespace
+}  // namespace landmark_anchoring
+
+namespace landmark_anchoring {
+namespace {
+
+std::vector<Percept> symbolsOf(const std::vector<Percept>& ps) {
+  std::vector<Percept> out;
+  for (const Percept& p : ps)
+    if (p.feature_class == FeatureClass::kSymbol) out.push_back(p);
+  return out;
+}
+
+RecognizerOptions siftEveryFrame() {
+  RecognizerOptions o;
+  o.sift_revisit = 0;
+  return o;
+}
+
+TEST(Recognition, ARegionSiftFoundNoLogoOnIsNotSearchedAgainAndGivesTheSamePercepts) {
+  // North along x=3 towards O2's three orange traffic cones (BurgerKing's hue, no logo), 4 s at
+  // 0.2 m/s: SIFT runs on them a third as often or less, and each frame's Symbol percepts are
+  // those of SIFT on every frame.
+  Walker remembering, searching(city().scene(), siftEveryFrame());
+  int searches_remembering = 0, searches_searching = 0;
+  for (double y = 1.4; y <= 2.2 + 1e-9; y += 0.02) {
+    const Eigen::Isometry3d pose = heading(5.95, y, M_PI / 2, 0.2);
+    remembering.step(pose);
+    searching.step(pose);
+    searches_remembering += remembering.rec.timing().sift_searches;
+    searches_searching += searching.rec.timing().sift_searches;
+    const std::vector<Percept> a = symbolsOf(remembering.last), b = symbolsOf(searching.last);
+    ASSERT_EQ(a.size(), b.size()) << "y " << y;
+    for (size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].name, b[i].name) << "y " << y;
+      EXPECT_EQ(a[i].weak, b[i].weak) << "y " << y;
+      EXPECT_EQ(a[i].roi, b[i].roi) << "y " << y;
+      EXPECT_LT((a[i].position - b[i].position).norm(), 1e-9) << "y " << y;
+    }
+  }
+  EXPECT_GE(searches_searching, 40) << "SIFT runs on the cones: the walk tests what it says";
+  EXPECT_LT(searches_remembering, searches_searching / 3);
+}
+
+TEST(Recognition, ALogoMissedFarAwayIsRecognisedWithinASecondOfSiftOnEveryFrame) {
+  // East along street y=1 towards KarStadt from where it is too small for SIFT: the first
+  // frame it is recognised in comes at most sift_revisit (1 s) after the first with SIFT on
+  // every frame, and from then on it is recognised in as many frames.
+  const auto firstRecognised = [](Walker* w, int* frames) {
+    double first = -1;
+    *frames = 0;
+    for (double x = -3.0; x <= 0.6 + 1e-9; x += 0.04) {
+      w->step(heading(x, 2.0, -0.35));
+      for (const Percept& p : w->last)
+        if (p.name == "KarStadt" && !p.weak) {
+          if (first < 0) first = w->t - 0.1;
+          ++*frames;
+          break;
+        }
+    }
+    return first;
+  };
+  Walker remembering, searching(city().scene(), siftEveryFrame());
+  int n_remembering, n_searching;
+  const double t_remembering = firstRecognised(&remembering, &n_remembering);
+  const double t_searching = firstRecognised(&searching, &n_searching);
+  ASSERT_GT(t_searching, 0.5) << "KarStadt is first too far for SIFT: the walk tests what it says";
+  ASSERT_GE(t_remembering, 0);
+  EXPECT_LE(t_remembering, t_searching + 1.0 + 1e-6);
+  EXPECT_GE(n_remembering, n_searching - 10);
 }
 
 }  // namespace

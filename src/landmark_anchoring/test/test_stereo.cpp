@@ -188,6 +188,31 @@ TEST(Stereo, AThinStripOfGroundFarAheadIsLocatedWithoutBias) {
   }
 }
 
+TEST(Stereo, ARegionsDisparityIsWhereMatchTemplateFindsItsBestMatch) {
+  // The fronto-parallel wall at 1.5 m (7.9 px): regionDisparity against OpenCV's normalised
+  // correlation of the region's box along its rows (cv::matchTemplate, TM_CCOEFF_NORMED).
+  const StereoCamera cam = camera320();
+  cv::Mat left, right;
+  planePair(cam, Eigen::Vector3d(0, 0, 1), 1.5, texture(1600, 1200, 9), &left, &right);
+  StereoMatcher m;
+  m.setImages(left, right, cam);
+  for (const cv::Rect roi : {cv::Rect(120, 90, 40, 30), cv::Rect(150, 60, 90, 120), cv::Rect(200, 200, 12, 12)}) {
+    const int d_max = std::min(static_cast<int>(std::ceil(cam.disparityAt(m.options().min_depth))), roi.x);
+    const int d_min = std::max(0, static_cast<int>(std::floor(cam.disparityAt(m.options().max_depth))));
+    cv::Mat result;
+    cv::matchTemplate(right(cv::Rect(roi.x - d_max, roi.y, roi.width + d_max - d_min, roi.height)), left(roi), result,
+                      cv::TM_CCOEFF_NORMED);
+    cv::Point best;
+    cv::minMaxLoc(result, nullptr, nullptr, nullptr, &best);
+    const float s0 = result.at<float>(0, best.x - 1), s1 = result.at<float>(0, best.x), s2 = result.at<float>(0, best.x + 1);
+    const double expected = d_max - (best.x + 0.5 * (s0 - s2) / (s0 - 2 * s1 + s2));
+    double d;
+    ASSERT_TRUE(m.regionDisparity(roi, &d)) << roi;
+    EXPECT_NEAR(d, expected, 1e-3) << roi;
+    EXPECT_NEAR(d, cam.disparityAt(1.5), 0.1) << roi;
+  }
+}
+
 TEST(Stereo, FlatRegionGivesNoPlane) {
   const StereoCamera cam = camera320();
   const cv::Mat flat(240, 320, CV_8UC1, cv::Scalar(128));

@@ -73,6 +73,11 @@ struct RecognizerOptions {
   double ratio = 0.8;                // Lowe's ratio test
   double ransac_px = 4.0;            // homography reprojection threshold, px of 320 x 240
   int min_sift_matches = 6;
+  // s: a region of a walk (frames with a pose, time going on) on which SIFT found no logo is
+  // not searched again for this long while it stays where it was (0.25 m), the camera within
+  // 0.5 m of where it saw it, and the region within 1.3 times its area then: a traffic cone
+  // or a red wall walked past costs one SIFT a second, not ten. 0: SIFT on every frame.
+  double sift_revisit = 1.0;
   // Regions smaller than this (px of a 320 x 240 image; scaled with the image) are skipped.
   int min_area_symbol = 150, min_area_color = 80, min_area_shape = 250;
   int min_windows = 3;
@@ -85,6 +90,7 @@ void checkOptions(const RecognizerOptions& options);
 
 struct RecognitionTiming {
   double total_ms = 0, prepare_ms = 0, symbol_ms = 0, color_ms = 0, shape_ms = 0, texture_ms = 0;
+  int sift_searches = 0;  // regions SIFT ran on
 };
 
 class Recognizer {

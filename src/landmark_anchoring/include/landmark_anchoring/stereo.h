@@ -116,6 +116,10 @@ class StereoMatcher {
 
  private:
   static constexpr int kMaxPatchRadius = 8, kWindowMax = (2 * kMaxPatchRadius + 1) * (2 * kMaxPatchRadius + 1);
+  // The ZNCC of the left image's window w with the right image's at every whole disparity
+  // d_lo..d_hi (w.x - d_hi >= 0): (*scores)[d - d_lo], -2 where either window is flat; the
+  // left window's sum of squared deviations from its mean.
+  void windowScores(const cv::Rect& w, int d_lo, int d_hi, std::vector<double>* scores, double* left_var) const;
   // The zero-mean window of left pixel (u, v) and its variance; false at the border or flat.
   bool leftWindow(int u, int v, float* window, double* variance) const;
   // The disparity of left pixel (u, v) within 2 px of a plane, its window warped by the plane

@@ -76,6 +76,7 @@ std::vector<Percept> Recognizer::recognise(const StereoFrame& frame) {
   run(options_.colors, *im.colors, &timing_.color_ms);
   run(options_.shapes, *im.shapes, &timing_.shape_ms);
   run(options_.textures, *im.textures, &timing_.texture_ms);
+  timing_.sift_searches = im.context.sift_searches;
   timing_.total_ms = msSince(t0);
   im.context.frame = nullptr;
   return out;

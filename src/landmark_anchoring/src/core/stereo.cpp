@@ -91,12 +91,46 @@ bool StereoMatcher::leftWindow(int u, int v, float* window, double* variance) co
   return var >= n * 4.0;  // else a flat patch
 }
 
+void StereoMatcher::windowScores(const cv::Rect& w, int d_lo, int d_hi, std::vector<double>* scores, double* left_var) const {
+  // The window's products with the right image at every disparity at once, in integers: the
+  // innermost loop runs along a right row (vectorised), the sums are exact. A row's products
+  // fit 32 bits (320 px x 255 x 255).
+  const int nd = d_hi - d_lo + 1, n = w.area();
+  thread_local std::vector<int64_t> cross;
+  thread_local std::vector<int32_t> row_cross;
+  cross.assign(nd, 0);
+  int64_t left_sum = 0, left_squares = 0;
+  for (int y = w.y; y < w.y + w.height; ++y) {
+    const uint8_t* lrow = left_.ptr<uint8_t>(y) + w.x;
+    const uint8_t* rrow = right_.ptr<uint8_t>(y) + w.x - d_hi;  // rrow[x + k]: disparity d_hi - k
+    row_cross.assign(nd, 0);
+    for (int x = 0; x < w.width; ++x) {
+      const int32_t l = lrow[x];
+      left_sum += l, left_squares += l * l;
+      const uint8_t* rr = rrow + x;
+      for (int k = 0; k < nd; ++k) row_cross[k] += l * rr[k];
+    }
+    for (int k = 0; k < nd; ++k) cross[k] += row_cross[k];
+  }
+  *left_var = left_squares - static_cast<double>(left_sum) * left_sum / n;
+  scores->assign(nd, -2.0);
+  // The right window's sums from the integral images (exact: sums of whole grey levels).
+  const double *sum_top = right_sum_.ptr<double>(w.y), *sum_bottom = right_sum_.ptr<double>(w.y + w.height);
+  const double *sq_top = right_squares_.ptr<double>(w.y), *sq_bottom = right_squares_.ptr<double>(w.y + w.height);
+  for (int d = d_lo; d <= d_hi; ++d) {
+    const int x0 = w.x - d, x1 = w.x - d + w.width;
+    const double sum = sum_bottom[x1] - sum_bottom[x0] - sum_top[x1] + sum_top[x0];
+    const double sum2 = sq_bottom[x1] - sq_bottom[x0] - sq_top[x1] + sq_top[x0];
+    const double rvar = sum2 - sum * sum / n;
+    if (rvar < 1e-6 || *left_var < 1e-6) continue;
+    (*scores)[d - d_lo] = (cross[d_hi - d] - left_sum * sum / n) / std::sqrt(*left_var * rvar);
+  }
+}
+
 bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, double d_lo, double d_hi,
                           bool complete_range) const {
   const int r = options_.patch_radius;
-  float lp[kWindowMax];
-  double lvar;
-  if (!leftWindow(u, v, lp, &lvar)) return false;
+  if (u - r < 0 || v - r < 0 || u + r >= left_.cols || v + r >= left_.rows) return false;
   if (d_hi < 0) d_hi = cam_.disparityAt(options_.min_depth);
   if (d_lo < 0) d_lo = cam_.disparityAt(options_.max_depth);
   const int d_max = std::min(static_cast<int>(std::ceil(d_hi)) + 1, u - r);
@@ -105,31 +139,16 @@ bool StereoMatcher::match(int u, int v, double* disparity, double* score_out, do
   if (d_max <= d_min + 2) return false;
   const int n = (2 * r + 1) * (2 * r + 1);
   thread_local std::vector<double> scores;
-  scores.assign(d_max + 1, -2.0);
-  int best = -1;
-  // The right window's sums from the integral images (exact: sums of whole grey levels).
-  const double *sum_top = right_sum_.ptr<double>(v - r), *sum_bottom = right_sum_.ptr<double>(v + r + 1);
-  const double *sq_top = right_squares_.ptr<double>(v - r), *sq_bottom = right_squares_.ptr<double>(v + r + 1);
-  for (int d = d_min; d <= d_max; ++d) {
-    const int x0 = u - d - r, x1 = u - d + r + 1;
-    const double sum = sum_bottom[x1] - sum_bottom[x0] - sum_top[x1] + sum_top[x0];
-    const double sum2 = sq_bottom[x1] - sq_bottom[x0] - sq_top[x1] + sq_top[x0];
-    double cross = 0;
-    int k = 0;
-    for (int y = -r; y <= r; ++y) {
-      const uint8_t* row = right_.ptr<uint8_t>(v + y) + (u - d);
-      for (int x = -r; x <= r; ++x) cross += row[x] * static_cast<double>(lp[k++]);
-    }
-    const double rvar = sum2 - sum * sum / n;
-    if (rvar < 1e-6) continue;
-    scores[d] = cross / std::sqrt(lvar * rvar);
-    if (best < 0 || scores[d] > scores[best]) best = d;
-  }
-  if (best < 0 || scores[best] < options_.min_score) return false;
-  for (int d = d_min; d <= d_max; ++d)
-    if (std::abs(d - best) > 1 && scores[d] > scores[best] - options_.uniqueness) return false;
-  const double sub = best > d_min && best < d_max ? parabolaPeak(scores[best - 1], scores[best], scores[best + 1]) : 0.0;
-  *disparity = best + sub;
+  double left_var;
+  windowScores(cv::Rect(u - r, v - r, 2 * r + 1, 2 * r + 1), d_min, d_max, &scores, &left_var);
+  if (left_var < n * 4.0) return false;  // a flat patch
+  const int best = static_cast<int>(std::max_element(scores.begin(), scores.end()) - scores.begin());
+  if (scores[best] < options_.min_score) return false;
+  for (int k = 0; k < static_cast<int>(scores.size()); ++k)
+    if (std::abs(k - best) > 1 && scores[k] > scores[best] - options_.uniqueness) return false;
+  const int last = static_cast<int>(scores.size()) - 1;
+  const double sub = best > 0 && best < last ? parabolaPeak(scores[best - 1], scores[best], scores[best + 1]) : 0.0;
+  *disparity = d_min + best + sub;
   if (score_out) *score_out = scores[best];
   return true;
 }
@@ -199,20 +218,17 @@ bool StereoMatcher::regionDisparity(const cv::Rect& roi_in, double* disparity) c
   const int d_max = std::min(static_cast<int>(std::ceil(cam_.disparityAt(options_.min_depth))), roi.x);
   const int d_min = std::max(0, static_cast<int>(std::floor(cam_.disparityAt(options_.max_depth))));
   if (d_max <= d_min + 2) return false;
-  // The right image strip where the region can be: columns roi.x - d_max .. roi.x - d_min + width.
-  const cv::Rect strip(roi.x - d_max, roi.y, roi.width + d_max - d_min, roi.height);
-  cv::Mat result;
-  cv::matchTemplate(right_(strip), left_(roi), result, cv::TM_CCOEFF_NORMED);
-  // result(0, k): template at strip column k, i.e. disparity d_max - k.
-  double best_v;
-  cv::Point best;
-  cv::minMaxLoc(result, nullptr, &best_v, nullptr, &best);
-  if (!(best_v > 0.5)) return false;
-  const int k = best.x;
-  const double sub = k > 0 && k + 1 < result.cols
-                         ? parabolaPeak(result.at<float>(0, k - 1), result.at<float>(0, k), result.at<float>(0, k + 1))
-                         : 0.0;
-  *disparity = d_max - (k + sub);
+  thread_local std::vector<double> scores;
+  double left_var;
+  windowScores(roi, d_min, d_max, &scores, &left_var);
+  // The largest disparity of equal scores, as cv::matchTemplate's first maximum along the strip.
+  int best = static_cast<int>(scores.size()) - 1;
+  for (int k = best - 1; k >= 0; --k)
+    if (scores[k] > scores[best]) best = k;
+  if (!(scores[best] > 0.5)) return false;
+  const int last = static_cast<int>(scores.size()) - 1;
+  const double sub = best > 0 && best < last ? parabolaPeak(scores[best - 1], scores[best], scores[best + 1]) : 0.0;
+  *disparity = d_min + best + sub;
   return true;
 }
 

@@ -32,6 +32,7 @@ AnchoringRos::AnchoringRos(ros::NodeHandle nh, ros::NodeHandle pnh) : tf_listene
   RecognizerOptions ro;
   ro.accept = pnh.param("accept", ro.accept);
   ro.candidate = pnh.param("candidate", ro.candidate);
+  ro.sift_revisit = pnh.param("sift_revisit", ro.sift_revisit);
   recognizer_ = std::make_unique<Recognizer>(models_, ro);
   AnchoringOptions ao;
   ao.lost_after = pnh.param("lost_after", ao.lost_after);

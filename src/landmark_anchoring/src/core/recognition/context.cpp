@@ -67,6 +67,34 @@ cv::Point2d nearestInMask(const cv::Mat& mask, const cv::Rect& roi, double cx, d
   return out;
 }
 
+int connectedComponentsWithStats(const cv::Mat& mask, cv::Mat* labels, cv::Mat* stats, cv::Mat* centroids) {
+  const int n = cv::connectedComponents(mask, *labels, 8, CV_32S);
+  *stats = cv::Mat::zeros(n, cv::CC_STAT_MAX, CV_32S);
+  std::vector<double> sum_x(n, 0.0), sum_y(n, 0.0);
+  std::vector<int> x0(n, labels->cols), y0(n, labels->rows), x1(n, -1), y1(n, -1), area(n, 0);
+  for (int y = 0; y < labels->rows; ++y) {
+    const int* l = labels->ptr<int>(y);
+    for (int x = 0; x < labels->cols; ++x) {
+      const int c = l[x];
+      if (c == 0) continue;
+      ++area[c];
+      sum_x[c] += x, sum_y[c] += y;
+      x0[c] = std::min(x0[c], x), x1[c] = std::max(x1[c], x);
+      y0[c] = std::min(y0[c], y), y1[c] = std::max(y1[c], y);
+    }
+  }
+  *centroids = cv::Mat::zeros(n, 2, CV_64F);
+  for (int c = 1; c < n; ++c) {
+    int* st = stats->ptr<int>(c);
+    st[cv::CC_STAT_LEFT] = x0[c], st[cv::CC_STAT_TOP] = y0[c];
+    st[cv::CC_STAT_WIDTH] = x1[c] - x0[c] + 1, st[cv::CC_STAT_HEIGHT] = y1[c] - y0[c] + 1;
+    st[cv::CC_STAT_AREA] = area[c];
+    centroids->at<double>(c, 0) = sum_x[c] / area[c];
+    centroids->at<double>(c, 1) = sum_y[c] / area[c];
+  }
+  return n;
+}
+
 cv::Mat inHsvRange(const cv::Mat& hsv, const cv::Vec3i& lo, const cv::Vec3i& hi) {
   cv::Mat mask;
   cv::inRange(hsv, cv::Scalar(std::max(0, lo[0]), lo[1], lo[2]), cv::Scalar(std::min(179, hi[0]), hi[1], hi[2]), mask);
@@ -97,6 +125,7 @@ void Context::prepare(const StereoFrame& f) {
   CV_Assert(f.left.type() == CV_8UC3 && f.right.type() == CV_8UC3 && f.left.size() == f.right.size());
   frame = &f;
   scale = f.left.cols / 320.0;
+  sift_searches = 0;
   cv::cvtColor(f.left, hsv, cv::COLOR_RGB2HSV);
   cv::cvtColor(f.left, gray_l, cv::COLOR_RGB2GRAY);
   cv::cvtColor(f.right, gray_r, cv::COLOR_RGB2GRAY);

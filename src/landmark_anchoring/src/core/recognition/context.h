@@ -50,6 +50,12 @@ cv::Point2d nearestInMask(const cv::Mat& mask, const cv::Rect& roi, double cx, d
 // hi[0] > 179 takes in the other end of it too (reds).
 cv::Mat inHsvRange(const cv::Mat& hsv, const cv::Vec3i& lo, const cv::Vec3i& hi);
 
+// cv::connectedComponentsWithStats (8-connected, CV_32S labels, the same labels, stats and
+// centroids) for the components; row 0, the background, left zero. OpenCV's own takes the
+// background's statistics too, pixel by pixel: six times the labelling's time, a tenth of a
+// frame's recognition.
+int connectedComponentsWithStats(const cv::Mat& mask, cv::Mat* labels, cv::Mat* stats, cv::Mat* centroids);
+
 // The outline of a component (the contour with the most points), in image pixels: the contours
 // were found in its box.
 std::vector<cv::Point2f> outlineOf(const std::vector<std::vector<cv::Point>>& contours, const cv::Rect& box);
@@ -71,6 +77,7 @@ struct Context {
   cv::Mat hsv, gray_l, gray_r;
   Eigen::Vector3d up_cam = Eigen::Vector3d(0, -1, 0);
   double scale = 1.0;  // image width / 320: the options' pixel sizes are for 320 x 240
+  mutable int sift_searches = 0;  // of the frame (RecognitionTiming)
 
   void prepare(const StereoFrame& f);
 
@@ -86,7 +93,7 @@ struct Context {
     const int k = std::max(1, static_cast<int>(std::lround(2 * scale)));
     cv::morphologyEx(*mask, *mask, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1)));
     cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(*mask, labels, stats, centroids, 8, CV_32S);
+    const int n = connectedComponentsWithStats(*mask, &labels, &stats, &centroids);
     for (int c = 1; c < n; ++c) {
       if (stats.at<int>(c, cv::CC_STAT_AREA) < min_area) continue;
       const cv::Rect box(stats.at<int>(c, 0), stats.at<int>(c, 1), stats.at<int>(c, 2), stats.at<int>(c, 3));

@@ -5,6 +5,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <utility>
 
 #include "context.h"
@@ -64,7 +65,7 @@ class SymbolRecogniser : public Recogniser {
     cv::inRange(c_.hsv, cv::Scalar(0, opt_.sat_min, opt_.val_min), cv::Scalar(180, 255, 255), sat);
     const int k = std::max(1, static_cast<int>(std::lround(c_.scale)));
     cv::morphologyEx(sat, sat, cv::MORPH_CLOSE, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * k + 1, 2 * k + 1)));
-    const int n = cv::connectedComponentsWithStats(sat, cs.labels, cs.stats, cs.centroids, 8, CV_32S);
+    const int n = connectedComponentsWithStats(sat, &cs.labels, &cs.stats, &cs.centroids);
     for (int c = 1; c < n; ++c)
       if (cs.area(c) >= c_.area(opt_.min_area_symbol)) cs.order.push_back(c);
     std::stable_sort(cs.order.begin(), cs.order.end(), [&](int a, int b) { return cs.area(a) > cs.area(b); });
@@ -73,26 +74,25 @@ class SymbolRecogniser : public Recogniser {
 
   // The percept of component c, false if no logo's hue fits it or none reaches the candidate
   // level; *by_homography: its region is a logo's quadrilateral.
-  bool componentPercept(const Components& cs, int c, Percept* p, bool* by_homography) const {
+  bool componentPercept(const Components& cs, int c, Percept* p, bool* by_homography) {
     const cv::Rect box = cs.box(c);
     const cv::Mat comp = cs.labels(box) == c;
     const HueHistogram hist = roiHistogram(c_.hsv, box, comp);
     const Candidates cand = candidates(hist, box, cs.area(c));
     if (cand.empty()) return false;
-    cv::Mat patch;
-    cv::Matx33d to_image = cv::Matx33d::eye();  // patch pixel -> image pixel
-    siftPatch(comp, box, cand, &patch, &to_image);
+    const Surface surface = makeSurface(c_.stereo.fitPlane(comp, box, kNearRegionDisparity), c_.frame->camera, c_.up_cam);
+    const std::optional<Sighting> sighting = sightingOf(surface, box, cs.area(c));
     std::vector<cv::KeyPoint> kps;
     cv::Mat desc;
-    sift_->detectAndCompute(patch, cv::noArray(), kps, desc);
-    if (opt_.debug) std::fprintf(stderr, "  SIFT patch %dx%d: %d keypoints\n", patch.cols, patch.rows, desc.rows);
+    const bool searched = !(sighting && missedRecently(*sighting));
+    if (searched) siftKeypoints(comp, box, surface, cand, &kps, &desc);
     std::vector<Measurement> ms;
     std::vector<Geo> geos;
     for (const auto& [r, m] : cand) {
       Measurement me;
       me.model = m;
       me.hue_correlation = r;
-      const Geo g = desc.rows >= opt_.min_sift_matches ? matchLogo(desc, kps, to_image, *m) : Geo{};
+      const Geo g = desc.rows >= opt_.min_sift_matches ? matchLogo(desc, kps, *m) : Geo{};
       me.sift_inliers = g.inliers;
       if (opt_.debug) std::fprintf(stderr, "  %s: %d homography inliers\n", m->name.c_str(), g.inliers);
       ms.push_back(me);
@@ -104,6 +104,7 @@ class SymbolRecogniser : public Recogniser {
       if (geos[i].inliers > geos[gi].inliers) gi = i;
     p->feature_class = FeatureClass::kSymbol;
     *by_homography = geos[gi].inliers > 0;
+    if (sighting && searched && !*by_homography) remember(*sighting);
     if (*by_homography) {
       if (!logoRegion(geos[gi].h, gi, &ms, p)) return false;
     } else {
@@ -131,13 +132,29 @@ class SymbolRecogniser : public Recogniser {
     return cand;
   }
 
+  // The SIFT keypoints of a region (image pixels) and their descriptors.
+  void siftKeypoints(const cv::Mat& comp, const cv::Rect& box, const Surface& surface, const Candidates& cand,
+                     std::vector<cv::KeyPoint>* kps, cv::Mat* desc) const {
+    cv::Mat patch;
+    cv::Matx33d to_image = cv::Matx33d::eye();  // patch pixel -> image pixel
+    siftPatch(comp, box, surface, cand, &patch, &to_image);
+    sift_->detectAndCompute(patch, cv::noArray(), *kps, *desc);
+    ++c_.sift_searches;
+    if (opt_.debug) std::fprintf(stderr, "  SIFT patch %dx%d: %d keypoints\n", patch.cols, patch.rows, desc->rows);
+    for (cv::KeyPoint& k : *kps) {
+      const cv::Vec3d x = to_image * cv::Vec3d(k.pt.x, k.pt.y, 1.0);
+      k.pt = cv::Point2f(static_cast<float>(x[0] / x[2]), static_cast<float>(x[1] / x[2]));
+    }
+  }
+
   // The image SIFT runs on for a region (with a margin): rectified to a front view of its plane
   // when stereo finds one (the facade seen squarely, at a resolution fit for the logos' size),
   // else as seen, scaled down if large.
-  void siftPatch(const cv::Mat& comp, const cv::Rect& box, const Candidates& cand, cv::Mat* patch, cv::Matx33d* to_image) const {
+  void siftPatch(const cv::Mat& comp, const cv::Rect& box, const Surface& surface, const Candidates& cand, cv::Mat* patch,
+                 cv::Matx33d* to_image) const {
     double logo_side = 0;
     for (const auto& cm : cand) logo_side = std::max({logo_side, cm.second->size_m[0], cm.second->size_m[1]});
-    if (rectify(comp, box, 1.2 * logo_side, patch, to_image)) return;
+    if (rectify(comp, box, surface, 1.2 * logo_side, patch, to_image)) return;
     const cv::Rect roi = grown(box, box.width / 5 + 2, box.height / 5 + 2) & c_.imageRect();
     const double f = std::min(1.0, opt_.sift_max_side / static_cast<double>(std::max(roi.width, roi.height)));
     *patch = c_.gray_l(roi);
@@ -145,13 +162,12 @@ class SymbolRecogniser : public Recogniser {
     *to_image = cv::Matx33d(1 / f, 0, roi.x, 0, 1 / f, roi.y, 0, 0, 1);
   }
 
-  // A front view of the plane of a region: the patch and the homography from its pixels to
-  // the image's. False if stereo finds no plane for it. The patch frames the component's own
+  // A front view of a region on its plane s: the patch and the homography from its pixels to
+  // the image's. False if stereo found no plane for it. The patch frames the component's own
   // outline on the plane, not its image rectangle: seen obliquely, the rectangle's far corners
   // reach well beyond the logo on the plane and would leave it less than half the patch's side.
-  bool rectify(const cv::Mat& comp, const cv::Rect& box, double min_side, cv::Mat* patch, cv::Matx33d* to_image) const {
-    const DisparityPlane plane = c_.stereo.fitPlane(comp, box, kNearRegionDisparity);
-    const Surface s = makeSurface(plane, c_.frame->camera, c_.up_cam);
+  bool rectify(const cv::Mat& comp, const cv::Rect& box, const Surface& s, double min_side, cv::Mat* patch,
+               cv::Matx33d* to_image) const {
     if (!s.valid) return false;
     const StereoCamera& cam = c_.frame->camera;
     std::vector<std::vector<cv::Point>> contours;
@@ -182,10 +198,9 @@ class SymbolRecogniser : public Recogniser {
     return true;
   }
 
-  // Logo m against the region's keypoints (patch pixels, mapped to the image by to_image):
-  // Lowe's ratio test, then a plausible homography by RANSAC.
-  Geo matchLogo(const cv::Mat& desc, const std::vector<cv::KeyPoint>& kps, const cv::Matx33d& to_image,
-                const AppearanceModel& m) const {
+  // Logo m against the region's keypoints (image pixels): Lowe's ratio test, then a plausible
+  // homography by RANSAC.
+  Geo matchLogo(const cv::Mat& desc, const std::vector<cv::KeyPoint>& kps, const AppearanceModel& m) const {
     Geo g;
     std::vector<std::vector<cv::DMatch>> knn;
     matcher_.knnMatch(desc, m.descriptors, knn, 2);
@@ -193,9 +208,7 @@ class SymbolRecogniser : public Recogniser {
     for (const auto& pair : knn) {
       if (pair.size() < 2 || pair[0].distance >= opt_.ratio * pair[1].distance) continue;
       src.push_back(m.keypoints[pair[0].trainIdx].pt);
-      const cv::Point2f q = kps[pair[0].queryIdx].pt;
-      const cv::Vec3d x = to_image * cv::Vec3d(q.x, q.y, 1.0);
-      dst.emplace_back(static_cast<float>(x[0] / x[2]), static_cast<float>(x[1] / x[2]));
+      dst.push_back(kps[pair[0].queryIdx].pt);
     }
     if (static_cast<int>(src.size()) < opt_.min_sift_matches) return g;
     std::vector<uint8_t> inl;
@@ -274,11 +287,44 @@ class SymbolRecogniser : public Recogniser {
     c_.localise(p, comp, box);
   }
 
+  // Where a region was seen, in odom: SIFT's misses are remembered by it.
+  struct Sighting {
+    Eigen::Vector3d region, camera;  // m, odom
+    double area = 0;                 // px
+    double time = 0;                 // s
+  };
+
+  // The sighting of a region of a walk: false without the camera's pose or the region's plane.
+  std::optional<Sighting> sightingOf(const Surface& s, const cv::Rect& box, int area) {
+    const StereoFrame& f = *c_.frame;
+    if (!f.has_pose || opt_.sift_revisit <= 0) return std::nullopt;
+    if (!misses_.empty() && f.time < misses_.back().time) misses_.clear();  // time went back: another walk
+    Eigen::Vector3d centre;
+    if (!s.point(f.camera, box.x + 0.5 * box.width, box.y + 0.5 * box.height, &centre)) return std::nullopt;
+    return Sighting{f.left_in_odom * centre, f.left_in_odom.translation(), static_cast<double>(area), f.time};
+  }
+
+  // Whether SIFT missed on this region shortly before, seen as it is now.
+  bool missedRecently(const Sighting& now) const {
+    return std::any_of(misses_.begin(), misses_.end(), [&](const Sighting& m) {
+      return now.time > m.time && now.time - m.time < opt_.sift_revisit && (now.region - m.region).norm() < 0.25 &&
+             (now.camera - m.camera).norm() < 0.5 && now.area < 1.3 * m.area;
+    });
+  }
+
+  void remember(const Sighting& miss) {
+    const double t = miss.time;
+    misses_.erase(std::remove_if(misses_.begin(), misses_.end(), [&](const Sighting& m) { return t - m.time >= opt_.sift_revisit; }),
+                  misses_.end());
+    misses_.push_back(miss);
+  }
+
   const Context& c_;
   const RecognizerOptions& opt_;
   const std::vector<const AppearanceModel*> symbols_;
   const cv::Ptr<cv::SIFT> sift_;
   const cv::BFMatcher matcher_{cv::NORM_L2};
+  std::vector<Sighting> misses_;  // oldest first
 };
 
 }  // namespace

@@ -93,7 +93,7 @@ class TextureRecogniser : public Recogniser {
     const cv::Mat dark = (sh.vf < thr * sh.mf) & sh.dim;
     *wallish = sh.pale & (sh.S <= m.wall_sat_max);
     cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(dark, labels, stats, centroids, 8, CV_32S);
+    const int n = connectedComponentsWithStats(dark, &labels, &stats, &centroids);
     std::vector<Window> wins;
     for (int c = 1; c < n; ++c) {
       const int a = stats.at<int>(c, cv::CC_STAT_AREA);
