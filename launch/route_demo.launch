@@ -13,7 +13,7 @@
   <arg name="sensors" default="" doc="sim_node's sensor parameters over their defaults (sim.launch)"/>
   <arg name="lock_step" default="true" doc="true: the simulation waits at every frame for each consumer's answer (the same run on any machine); false: it runs at rtf and never waits, each perception node takes the newest frame and drops what it cannot process"/>
   <arg name="rtf" default="0" doc="real-time factor of the simulation; 0: as fast as it goes (lock-step), real time (free-running)"/>
-  <arg name="overlap" default="false" doc="the simulator steps on while the consumers work on a frame; what they answer takes effect at the next frame (sim_node's ~lock_step_overlap)"/>
+  <arg name="overlap" default="true" doc="lock-step: the simulator steps on while the consumers work on a frame; what they answer takes effect at the next frame (sim_node's ~lock_step_overlap; deterministic as without, one frame of latency); false: the simulation waits at each frame with its physics too"/>
   <arg name="record" default="false" doc="record the run to output_dir/run.bag"/>
   <arg name="output_dir" default="$(dirname)/../output/demo" doc="where the report goes"/>
   <!-- The Fig. 2 start (CITY.md): street x=0 between I(0,0) and I(0,1), heading north. -->

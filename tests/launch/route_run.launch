@@ -19,7 +19,7 @@
   <arg name="respawn" default="false" doc="route_demo's: respawn the obstacle map, anchoring and the planner"/>
   <arg name="lock_step" default="true" doc="route_demo's: false runs free, at rtf (real time by default)"/>
   <arg name="rtf" default="0" doc="route_demo's: the simulation's real-time factor"/>
-  <arg name="overlap" default="false" doc="route_demo's: the lock-step overlapped"/>
+  <arg name="overlap" default="true" doc="route_demo's: the lock-step overlapped"/>
   <include file="$(dirname)/../../launch/route_demo.launch">
     <arg name="route" value="$(arg route)"/>
     <arg name="world" value="$(arg world)"/>

@@ -76,7 +76,10 @@ ConceptRegion groundPredicate(const AppearanceModel& m) {
     case FeatureClass::kShape:
       g.dims[kHueCorrelation] = interval(0.5, 1.0, 0.15);
       g.dims[kShapeMatch] = interval(0.6, 1.0, 0.15);
-      g.dims[kSize] = interval(0.3, 1.3 * m.size_m[0], 0.05);  // visible width: enough of the facade to judge
+      // The visible width: at least enough of the facade to judge, an edge of evidence, not
+      // of likeness (2 cm: stereo's precision at a few metres). With 5 cm, a 0.245 m box of a
+      // brick-like brown with dark arrows on it was a railway station (0.51) under a dim light.
+      g.dims[kSize] = interval(0.3, 1.3 * m.size_m[0], 0.02);
       break;
     case FeatureClass::kTexture:
       g.dims[kTextureMatch] = interval(0.6, 1.0, 0.15);
