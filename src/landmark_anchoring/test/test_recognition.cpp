@@ -136,8 +136,9 @@ TEST_F(RecognitionTest, EveryLandmarkFromItsStreetPerClassPrecisionRecallAndPosi
       ps.rel_errors.push_back(rel);
       ps.distances.push_back(hit.range);
       if (rel > 0.05) {
-        std::snprintf(buf, sizeof buf, "%s: %s at %.2f m off by %.1f %%", v.label.c_str(), p.name.c_str(), hit.range,
-                      100 * rel);
+        std::snprintf(buf, sizeof buf, "%s: %s at %.2f m off by %.1f %% (pixel (%.0f, %.0f) on %s; stereo at %.2f m)",
+                      v.label.c_str(), p.name.c_str(), hit.range, 100 * rel, p.pixel.x, p.pixel.y, hit.model.c_str(),
+                      p.distance);
         ps.far_off.push_back(buf);
       }
       if (hit.model == v.target_model) {
