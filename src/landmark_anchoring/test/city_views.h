@@ -7,10 +7,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -279,6 +281,27 @@ inline std::vector<View> cityViews(const sim::WorldModel& w = city()) {
     }
   }
   return views;
+}
+
+// The camera's light, exposure and noise from the environment ($ANCHORING_LIGHT_SEED: a run's
+// light drawn from it; $ANCHORING_PIXEL_NOISE: grey levels; $ANCHORING_EXPOSURE: a gain); what
+// they are.
+inline std::string setConditionsFromEnvironment(CityCamera* camera) {
+  std::ostringstream what;
+  if (const char* seed = std::getenv("ANCHORING_LIGHT_SEED")) {
+    ode_humanoid_sim::LightOptions light;
+    light.enabled = true;
+    const ode_humanoid_sim::Scene s = ode_humanoid_sim::withRunLight(city().scene(), light, unsigned(std::atoi(seed)));
+    camera->setScene(s);
+    what << "light of seed " << seed << " (sun towards " << s.sun_direction.normalized().transpose() << ", sun "
+         << s.sun_color.y() << ", ambient " << s.ambient.y() << "); ";
+  }
+  ode_humanoid_sim::ImageEffectOptions effects;
+  if (const char* noise = std::getenv("ANCHORING_PIXEL_NOISE")) effects.pixel_noise = std::atof(noise);
+  if (const char* gain = std::getenv("ANCHORING_EXPOSURE")) effects.exposure_min = effects.exposure_max = std::atof(gain);
+  camera->setEffects(effects, 1);
+  what << "pixel noise " << effects.pixel_noise << ", exposure " << effects.exposure_min;
+  return what.str();
 }
 
 }  // namespace landmark_anchoring::testing

@@ -64,25 +64,6 @@ class RecognitionTest : public ::testing::Test {
 };
 ModelLibrary* RecognitionTest::library_ = nullptr;
 
-// The camera's light, exposure and noise from the environment (see the top); what they are.
-std::string setConditionsFromEnvironment(CityCamera* camera) {
-  std::ostringstream what;
-  if (const char* seed = std::getenv("ANCHORING_LIGHT_SEED")) {
-    ode_humanoid_sim::LightOptions light;
-    light.enabled = true;
-    const ode_humanoid_sim::Scene s = ode_humanoid_sim::withRunLight(city().scene(), light, unsigned(std::atoi(seed)));
-    camera->setScene(s);
-    what << "light of seed " << seed << " (sun towards " << s.sun_direction.normalized().transpose() << ", sun "
-         << s.sun_color.y() << ", ambient " << s.ambient.y() << "); ";
-  }
-  ode_humanoid_sim::ImageEffectOptions effects;
-  if (const char* noise = std::getenv("ANCHORING_PIXEL_NOISE")) effects.pixel_noise = std::atof(noise);
-  if (const char* gain = std::getenv("ANCHORING_EXPOSURE")) effects.exposure_min = effects.exposure_max = std::atof(gain);
-  camera->setEffects(effects, 1);
-  what << "pixel noise " << effects.pixel_noise << ", exposure " << effects.exposure_min;
-  return what.str();
-}
-
 const char* classOf(const ModelLibrary& lib, const std::string& name) {
   const AppearanceModel* m = lib.find(name);
   return m ? toString(m->feature_class) : "?";

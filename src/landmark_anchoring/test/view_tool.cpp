@@ -2,6 +2,7 @@
 // every percept next to what the world's ground truth says is under its pixel; writes the left
 // image with the percepts drawn (debugging aid, not a test).
 //   anchoring_view_tool EX EY EZ TX TY TZ [OUT.png] [WIDTH HEIGHT]   eyes at E looking at T
+// (the light and camera effects from the environment as anchoring_recognition_test takes them).
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
                                                                  {"Building", FeatureClass::kTexture, "building"},
                                                                  {"CrossRoads", FeatureClass::kColor, "crossroads"}});
   CityCamera cam(w, h);
+  std::printf("%s\n", setConditionsFromEnvironment(&cam).c_str());
   const Eigen::Isometry3d pose = lookAt(eye, target);
   const StereoFrame frame = cam.shoot(pose);
   RecognizerOptions ro;
