@@ -324,6 +324,39 @@ TEST(Anchoring, DefiniteLandmarkSeenInTwoPlacesIsReported) {
   EXPECT_LT((m.anchors()[0].position - Eigen::Vector3d(2, -1, 0.5)).norm(), 0.02) << "the outlier is not fused";
 }
 
+TEST(Anchoring, DefiniteLandmarkSeenBrieflyInOnePlaceAndOftenInAnotherMovesThere) {
+  // A false RailwayStation for 0.3 s (a brown box under a dim light), lost; then the real one,
+  // 4 m on: the anchor moves once the real one has the more sightings, not before.
+  AnchorManager m;
+  double t = 0;
+  const auto frame = [&](std::vector<Percept> ps) {
+    m.update(ps, still(t));
+    t += 0.1;
+  };
+  for (int k = 0; k < 3; ++k) frame({percept("RailwayStation", FeatureClass::kShape, true, {2, -1, 0.2}, 0.75)});
+  for (int k = 0; k < 15; ++k) frame({});
+  ASSERT_EQ(m.anchors().size(), 1u);
+  ASSERT_EQ(m.anchors()[0].state, AnchorState::kLost);
+  const Eigen::Vector3d real(2, 3, 0.4);
+  for (int k = 0; k < 3; ++k) frame({percept("RailwayStation", FeatureClass::kShape, true, real, 0.95)});
+  EXPECT_LT((m.anchors()[0].position - Eigen::Vector3d(2, -1, 0.2)).norm(), 0.02) << "as many sightings: it stays";
+  frame({percept("RailwayStation", FeatureClass::kShape, true, real, 0.95)});
+  ASSERT_EQ(m.anchors().size(), 1u) << "a definite landmark keeps one anchor";
+  EXPECT_LT((m.anchors()[0].position - real).norm(), 0.02) << m.anchors()[0].position.transpose();
+  EXPECT_EQ(m.anchors()[0].observations, 4);
+  ASSERT_FALSE(m.reports().empty());
+  EXPECT_NE(m.reports().back().text.find("moved"), std::string::npos) << m.reports().back().text;
+}
+
+TEST(Anchoring, DefiniteLandmarkSeenOftenStaysWhenSeenBrieflyElsewhere) {
+  AnchorManager m;
+  double t = 0;
+  for (int k = 0; k < 10; ++k, t += 0.1) m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2, -1, 0.5}, 0.95)}, still(t));
+  for (int k = 0; k < 15; ++k, t += 0.1) m.update({}, still(t));
+  for (int k = 0; k < 10; ++k, t += 0.1) m.update({percept("KarStadt", FeatureClass::kSymbol, true, {2, 3, 0.5}, 0.9)}, still(t));
+  EXPECT_LT((m.anchors()[0].position - Eigen::Vector3d(2, -1, 0.5)).norm(), 0.02);
+}
+
 TEST(Anchoring, DefiniteLandmarkNotRecognisedIsGroundedByTheRouteRelations) {
   // "pass the Building on the LEFT and BurgerKing on the RIGHT" (segment 4 of Fig. 4): the
   // logo is not recognised (too few SIFT points), a weak candidate of its hue is on the right.

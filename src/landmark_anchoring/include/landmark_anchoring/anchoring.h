@@ -82,6 +82,13 @@ struct Anchor {
   // showed inside its outline. The union of what every view saw: a patch cut by the image's
   // border or by something in front of it is seen whole only over several views.
   std::set<std::pair<int, int>> footprint;
+  // A definite landmark seen in another place (beyond conflict_distance): the percepts there,
+  // their mean position and the latest. Once they outnumber the anchor's own while the anchor
+  // is lost, the anchor moves there (one brief false sighting does not hold the landmark).
+  int rival_observations = 0;
+  Eigen::Vector3d rival_position = Eigen::Vector3d::Zero();  // m, odom
+  double rival_first_seen = 0;                               // s
+  Percept rival_percept;
 };
 
 // Something the anchoring module says about a frame.
@@ -102,6 +109,7 @@ struct AnchoringOptions {
                                   // landmark's percept this close is the same landmark
   double max_signature_distance = 3.0;  // knoxel distance of a percept to the anchor's gamma
   double conflict_distance = 1.0; // m (plus 3 sigma): a definite landmark seen farther from its anchor is reported
+                                  // (and the anchor moves there once seen there more often, while lost where it was)
   double signature_rate = 0.3;    // weight of a new knoxel in gamma (at least 1/n)
   double drift_rate = 0.02;       // m per sqrt(s): odometry drift added to an anchor's uncertainty
   double side_margin = 0.1;       // rad: bearings within this of straight ahead are on neither side
@@ -168,6 +176,9 @@ class AnchorManager {
   void report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence, const std::string& text);
   Anchor& create(const Percept& p, double t);
   void fuse(Anchor& a, const Percept& p, double t);
+  // A definite landmark's percept beyond its anchor's gate: counted in the anchor's rival place,
+  // and the anchor moved there when that place has the more sightings and the anchor is lost.
+  void rival(Anchor& a, const Percept& p, double t);
   // The cells (footprint_cell) inside the percept's footprint, and their centroid (odom x y).
   std::set<std::pair<int, int>> footprintCells(const Percept& p) const;
   Eigen::Vector2d centroid(const std::set<std::pair<int, int>>& cells) const;

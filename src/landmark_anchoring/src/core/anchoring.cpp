@@ -284,6 +284,42 @@ void AnchorManager::fuse(Anchor& a, const Percept& p, double t) {
   a.percept = p;
 }
 
+void AnchorManager::rival(Anchor& a, const Percept& p, double t) {
+  if (a.rival_observations > 0 && (p.position - a.rival_position).norm() > options_.conflict_distance)
+    a.rival_observations = 0;  // a third place: counted afresh
+  if (a.rival_observations == 0) a.rival_first_seen = t, a.rival_position = p.position;
+  ++a.rival_observations;
+  a.rival_position += (p.position - a.rival_position) / a.rival_observations;
+  a.rival_percept = p;
+  if (a.state != AnchorState::kLost || a.rival_observations <= a.observations) return;
+  const Eigen::Vector3d from = a.position;
+  const int seen_there = a.observations, seen_here = a.rival_observations;
+  Percept at = a.rival_percept;
+  at.position = a.rival_position;
+  const double e = extentSigma(at.feature_class);
+  a.position = at.position;
+  a.covariance = at.covariance + e * e * Eigen::Matrix3d::Identity();
+  a.signature = at.knoxel;
+  a.hue_signature = at.hue;
+  a.confidence = at.confidence;
+  a.first_seen = a.rival_first_seen;
+  a.last_seen = t;
+  a.observations = seen_here;
+  a.footprint.clear();
+  addFootprint(a, at);
+  a.state = AnchorState::kReacquired;
+  a.seen = true;
+  a.side_bearing = bearingOf(a.position);
+  a.percept = at;
+  a.rival_observations = 0;
+  for (const RouteSymbol& s : route_.symbols)
+    if (s.id == a.symbol) a.choice_confidence = a.confidence * sideMembership(s.region, a.side_bearing);
+  a.note = fmt("%s (anchor %d%s%s) moved from (%.2f, %.2f), seen there %d times, to (%.2f, %.2f), seen there %d times since",
+               a.name.c_str(), a.id, a.symbol.empty() ? "" : ", ", a.symbol.c_str(), from.x(), from.y(), seen_there,
+               a.position.x(), a.position.y(), seen_here);
+  report(AnchorReport::kConflict, a.id, a.symbol, a.confidence, a.note);
+}
+
 void AnchorManager::associate(const std::vector<Percept>& percepts, double t) {
   std::vector<const Percept*> order;
   for (const Percept& p : percepts) order.push_back(&p);
@@ -308,6 +344,8 @@ void AnchorManager::associate(const std::vector<Percept>& percepts, double t) {
         a->note = fmt("%s seen at (%.2f, %.2f), %.2f m from its anchor at (%.2f, %.2f): a definite landmark in two places",
                       p->name.c_str(), p->position.x(), p->position.y(), d, a->position.x(), a->position.y());
         report(AnchorReport::kConflict, a->id, a->symbol, p->confidence, a->note);
+        if (!updated.count(a->id)) rival(*a, *p, t);
+        if (a->rival_observations == 0) updated.insert(a->id);  // moved: it took the percept
         continue;
       }
       fuse(*a, *p, t);
