@@ -88,7 +88,6 @@ struct Anchor {
   int rival_observations = 0;
   Eigen::Vector3d rival_position = Eigen::Vector3d::Zero();  // m, odom
   double rival_first_seen = 0;                               // s
-  Percept rival_percept;
 };
 
 // Something the anchoring module says about a frame.
@@ -176,9 +175,11 @@ class AnchorManager {
   void report(AnchorReport::Kind k, int anchor, const std::string& symbol, double confidence, const std::string& text);
   Anchor& create(const Percept& p, double t);
   void fuse(Anchor& a, const Percept& p, double t);
+  // An anchor's state from a first percept (position, uncertainty, signature, footprint).
+  void restart(Anchor& a, const Percept& p, double t) const;
   // A definite landmark's percept beyond its anchor's gate: counted in the anchor's rival place,
-  // and the anchor moved there when that place has the more sightings and the anchor is lost.
-  void rival(Anchor& a, const Percept& p, double t);
+  // and the anchor moved there (true) when that place has the more sightings and the anchor is lost.
+  bool rival(Anchor& a, const Percept& p, double t);
   // The cells (footprint_cell) inside the percept's footprint, and their centroid (odom x y).
   std::set<std::pair<int, int>> footprintCells(const Percept& p) const;
   Eigen::Vector2d centroid(const std::set<std::pair<int, int>>& cells) const;

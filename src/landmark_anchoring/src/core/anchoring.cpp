@@ -216,13 +216,7 @@ void AnchorManager::report(AnchorReport::Kind k, int anchor, const std::string& 
   reports_.push_back(r);
 }
 
-Anchor& AnchorManager::create(const Percept& p, double t) {
-  Anchor a;
-  a.id = next_id_++;
-  a.name = p.name;
-  a.feature_class = p.feature_class;
-  a.definite = p.definite;
-  a.state = AnchorState::kFound;
+void AnchorManager::restart(Anchor& a, const Percept& p, double t) const {
   a.position = p.position;
   const double e = extentSigma(p.feature_class);
   a.covariance = p.covariance + e * e * Eigen::Matrix3d::Identity();
@@ -232,9 +226,20 @@ Anchor& AnchorManager::create(const Percept& p, double t) {
   a.first_seen = a.last_seen = t;
   a.observations = 1;
   a.seen = true;
+  a.footprint.clear();
   addFootprint(a, p);
   a.side_bearing = bearingOf(a.position);
   a.percept = p;
+}
+
+Anchor& AnchorManager::create(const Percept& p, double t) {
+  Anchor a;
+  a.id = next_id_++;
+  a.name = p.name;
+  a.feature_class = p.feature_class;
+  a.definite = p.definite;
+  a.state = AnchorState::kFound;
+  restart(a, p, t);
   anchors_.push_back(a);
   report(AnchorReport::kFound, a.id, "", p.confidence,
          fmt("found %s (anchor %d) at (%.2f, %.2f, %.2f) on the %s, %.2f m away, confidence %.2f", p.name.c_str(), a.id,
@@ -284,33 +289,21 @@ void AnchorManager::fuse(Anchor& a, const Percept& p, double t) {
   a.percept = p;
 }
 
-void AnchorManager::rival(Anchor& a, const Percept& p, double t) {
+bool AnchorManager::rival(Anchor& a, const Percept& p, double t) {
   if (a.rival_observations > 0 && (p.position - a.rival_position).norm() > options_.conflict_distance)
     a.rival_observations = 0;  // a third place: counted afresh
   if (a.rival_observations == 0) a.rival_first_seen = t, a.rival_position = p.position;
   ++a.rival_observations;
   a.rival_position += (p.position - a.rival_position) / a.rival_observations;
-  a.rival_percept = p;
-  if (a.state != AnchorState::kLost || a.rival_observations <= a.observations) return;
+  if (a.state != AnchorState::kLost || a.rival_observations <= a.observations) return false;
   const Eigen::Vector3d from = a.position;
   const int seen_there = a.observations, seen_here = a.rival_observations;
-  Percept at = a.rival_percept;
+  Percept at = p;
   at.position = a.rival_position;
-  const double e = extentSigma(at.feature_class);
-  a.position = at.position;
-  a.covariance = at.covariance + e * e * Eigen::Matrix3d::Identity();
-  a.signature = at.knoxel;
-  a.hue_signature = at.hue;
-  a.confidence = at.confidence;
+  restart(a, at, t);
   a.first_seen = a.rival_first_seen;
-  a.last_seen = t;
   a.observations = seen_here;
-  a.footprint.clear();
-  addFootprint(a, at);
   a.state = AnchorState::kReacquired;
-  a.seen = true;
-  a.side_bearing = bearingOf(a.position);
-  a.percept = at;
   a.rival_observations = 0;
   for (const RouteSymbol& s : route_.symbols)
     if (s.id == a.symbol) a.choice_confidence = a.confidence * sideMembership(s.region, a.side_bearing);
@@ -318,6 +311,7 @@ void AnchorManager::rival(Anchor& a, const Percept& p, double t) {
                a.name.c_str(), a.id, a.symbol.empty() ? "" : ", ", a.symbol.c_str(), from.x(), from.y(), seen_there,
                a.position.x(), a.position.y(), seen_here);
   report(AnchorReport::kConflict, a.id, a.symbol, a.confidence, a.note);
+  return true;
 }
 
 void AnchorManager::associate(const std::vector<Percept>& percepts, double t) {
@@ -344,8 +338,7 @@ void AnchorManager::associate(const std::vector<Percept>& percepts, double t) {
         a->note = fmt("%s seen at (%.2f, %.2f), %.2f m from its anchor at (%.2f, %.2f): a definite landmark in two places",
                       p->name.c_str(), p->position.x(), p->position.y(), d, a->position.x(), a->position.y());
         report(AnchorReport::kConflict, a->id, a->symbol, p->confidence, a->note);
-        if (!updated.count(a->id)) rival(*a, *p, t);
-        if (a->rival_observations == 0) updated.insert(a->id);  // moved: it took the percept
+        if (!updated.count(a->id) && rival(*a, *p, t)) updated.insert(a->id);  // moved: it took the percept
         continue;
       }
       fuse(*a, *p, t);

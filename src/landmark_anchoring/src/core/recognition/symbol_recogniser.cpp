@@ -40,6 +40,7 @@ class SymbolRecogniser : public Recogniser {
 
   void recognise(std::vector<Percept>* out) override {
     if (symbols_.empty()) return;
+    if (!misses_.empty() && c_.frame->time < misses_.back().time) misses_.clear();  // time went back: another walk
     const Components cs = saturatedComponents();
     // A part of a logo already found (inside its quadrilateral) is skipped.
     std::vector<std::vector<cv::Point2f>> found;
@@ -295,10 +296,9 @@ class SymbolRecogniser : public Recogniser {
   };
 
   // The sighting of a region of a walk: false without the camera's pose or the region's plane.
-  std::optional<Sighting> sightingOf(const Surface& s, const cv::Rect& box, int area) {
+  std::optional<Sighting> sightingOf(const Surface& s, const cv::Rect& box, int area) const {
     const StereoFrame& f = *c_.frame;
     if (!f.has_pose || opt_.sift_revisit <= 0) return std::nullopt;
-    if (!misses_.empty() && f.time < misses_.back().time) misses_.clear();  // time went back: another walk
     Eigen::Vector3d centre;
     if (!s.point(f.camera, box.x + 0.5 * box.width, box.y + 0.5 * box.height, &centre)) return std::nullopt;
     return Sighting{f.left_in_odom * centre, f.left_in_odom.translation(), static_cast<double>(area), f.time};
